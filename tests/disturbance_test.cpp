@@ -248,12 +248,12 @@ TEST(ObstacleOn, TakesTheSlot) {
 
 TEST(ObstacleOn, InTheHousehold) {
   Session r("household_service",
-            "obstacle_on:table_position_6@tick:1,obstacle_on:bar_front_4@tick:1");
+            "obstacle_on:table_position_8@tick:1,obstacle_on:bar_front_4@tick:1");
   r.advance();
   ASSERT_EQ(r.events.size(), 2u);
-  EXPECT_TRUE(r.holds("On(obstacle_1, table_position_6)"));
+  EXPECT_TRUE(r.holds("On(obstacle_1, table_position_8)"));
   EXPECT_TRUE(r.holds("On(obstacle_2, bar_front_4)"));
-  EXPECT_FALSE(r.holds("Clear(table_position_6)"));
+  EXPECT_FALSE(r.holds("Clear(table_position_8)"));
   EXPECT_FALSE(r.holds("Clear(bar_front_4)"));
   r.expect_valid();
 }

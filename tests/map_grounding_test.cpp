@@ -54,9 +54,16 @@ TEST(MapGrounding, NarrowsByWhatSomethingRestsOnOrIn) {
   }
 }
 
+TEST(MapGrounding, MultiWordNamesAreWholeNames) {
+  const SemanticMap house = scene("household_service");
+  EXPECT_EQ(ground(house, "the potato chips", kWords), std::vector<std::string>{"potato_chips"});
+  EXPECT_EQ(ground(house, "the box of cookies", kWords), std::vector<std::string>{"cookie_box"});
+  EXPECT_EQ(ground(house, "the box", kWords), std::vector<std::string>{"box"});
+}
+
 TEST(MapGrounding, NothingForWhatTheMapDoesNotHave) {
   const SemanticMap house = scene("household_service");
-  EXPECT_TRUE(ground(house, "the potato chips", kWords).empty());
+  EXPECT_TRUE(ground(house, "the pizza", kWords).empty());
   EXPECT_TRUE(ground(house, "", kWords).empty());
   EXPECT_TRUE(ground(house, "the", kWords).empty());
 }

@@ -64,6 +64,8 @@
   <object id="cookie" name="cookie" color="orange" shape="cylinder" category="snack" x="0.5" y="1.1" z="0.77" size_x="0.08" size_y="0.08" size_z="0.04" on="table_position_3"/>
   <object id="nut" name="nut" color="brown" shape="cylinder" category="snack" x="0.5" y="1.3" z="0.8" size_x="0.08" size_y="0.08" size_z="0.1" on="table_position_4"/>
   <object id="candy" name="candy" color="red" shape="cuboid" category="snack" x="0.5" y="1.5" z="0.77" size_x="0.1" size_y="0.06" size_z="0.04" on="table_position_5"/>
+  <object id="potato_chips" name="potato chips" color="yellow" shape="cuboid" category="snack" x="0.5" y="1.7" z="0.85" size_x="0.15" size_y="0.08" size_z="0.2" on="table_position_6"/>
+  <object id="cookie_box" name="box of cookies" color="blue" shape="cuboid" category="snack" x="0.8" y="0.7" z="0.78" size_x="0.12" size_y="0.08" size_z="0.06" on="table_position_7"/>
   <object id="coke" name="coke" color="red" shape="cylinder" category="drink" x="3.6" y="-1.6" z="1.11" size_x="0.066" size_y="0.066" size_z="0.12" on="bar_position_1"/>
   <object id="water" name="water" color="blue" shape="cylinder" category="drink" x="3.6" y="-1.3" z="1.175" size_x="0.07" size_y="0.07" size_z="0.25" on="bar_position_2"/>
   <object id="tea" name="tea" color="green" shape="cylinder" category="drink" x="3.6" y="-1" z="1.16" size_x="0.07" size_y="0.07" size_z="0.22" on="bar_position_3"/>
