@@ -5,16 +5,24 @@
 ignored: [the, a, an, my, your, this, that, these, those]
 # "X on Y" narrows X to what rests on or in Y.
 relations: [on, in, from, inside, onto, into]
-# A target that is one of these means the last target named before it.
-pronouns: [it, them]
+# A target that is one of these means the last target named before it ...
+pronouns: [it]
+# ... and one of these all the targets of the last step that named any ("them").
+plural_pronouns: [them]
 
 # The action word (labeled B-Action) names an action lemma. A word under several lemmas
 # ("move") takes the first whose condition has all its roles in the step.
 actions:
-  pick: [pick, grab, grasp, take, lift, fetch, get]
-  place: [place, put, set, drop, lay, move, bring, deliver, leave]
-  move_to: [go, move, navigate, drive, head, walk, come]
+  pick: [pick, grab, grasp, take, lift, fetch, get, retrieve, collect, hold]
+  place: [place, put, set, drop, lay, move, bring, deliver, leave, carry, transfer, return, position]
+  move_to: [go, move, navigate, drive, head, walk, come, proceed, travel, approach, return]
   open: [open]
+
+# Inflected action words ("the robot places it", "after picking it up"): a word not under
+# `actions` is tried without each suffix (with the replacement), then with an `e`, then with a
+# doubled last letter undone; irregular forms are looked up.
+suffixes: {ies: y, ied: y, ing: "", es: "", ed: "", s: ""}
+irregular: {took: take, taken: take, got: get, brought: bring, held: hold, went: go, drove: drive, came: come, laid: lay, left: leave, put: put, set: set}
 
 # The condition that holds after a step of each lemma; arguments are the roles target,
 # destination, location. Its predicate must be one the ATL can achieve.

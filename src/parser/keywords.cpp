@@ -18,10 +18,13 @@ const std::vector<std::string> kRoles{"target", "destination", "location"};
 
 struct KeywordSpec {
   map::GroundingWords words;
-  std::set<std::string> pronouns;
+  std::set<std::string> pronouns;         // the last target named
+  std::set<std::string> plural_pronouns;  // the targets of the last step that named any
   std::vector<std::pair<std::string, std::vector<std::string>>> actions;  // lemma -> verbs
   std::map<std::string, atl::Atom> conditions;  // lemma -> condition over role names
   std::set<std::string> transient;
+  std::vector<std::pair<std::string, std::string>> suffixes;  // "ing" -> "": placing -> place
+  std::map<std::string, std::string> irregular;               // "took" -> "take"
 };
 
 namespace {
@@ -54,7 +57,16 @@ KeywordSpec read_spec(const std::string& path) {
   for (auto& w : string_list(root, "ignored", path)) spec.words.ignored.insert(w);
   for (auto& w : string_list(root, "relations", path)) spec.words.relations.insert(w);
   for (auto& w : string_list(root, "pronouns", path)) spec.pronouns.insert(w);
+  for (auto& w : string_list(root, "plural_pronouns", path)) spec.plural_pronouns.insert(w);
   for (auto& p : string_list(root, "transient", path, false)) spec.transient.insert(p);
+  for (const char* key : {"suffixes", "irregular"})
+    if (!root[key] || !root[key].IsMap())
+      throw InputError(path, root.Mark().line + 1, std::string("'") + key + "' must be a mapping");
+  for (const auto& entry : root["suffixes"])
+    spec.suffixes.emplace_back(lower(entry.first.as<std::string>()),
+                               lower(entry.second.IsNull() ? "" : entry.second.as<std::string>()));
+  for (const auto& entry : root["irregular"])
+    spec.irregular[lower(entry.first.as<std::string>())] = lower(entry.second.as<std::string>());
   if (!root["actions"].IsMap() || !root["conditions"].IsMap())
     throw InputError(path, root.Mark().line + 1, "'actions' and 'conditions' must be mappings");
   for (const auto& entry : root["actions"])
@@ -74,22 +86,23 @@ KeywordSpec read_spec(const std::string& path) {
   return spec;
 }
 
-// One role span or action word, in order of the text.
+// One role span or action word, in order of the text. A span does not continue across lines.
 std::vector<Keyword> keywords_of(const std::vector<std::string>& words,
-                                 const std::vector<Label>& labels) {
+                                 const std::vector<Label>& labels, const std::vector<int>& lines) {
   std::vector<Keyword> out;
   bool open = false;
   for (std::size_t i = 0; i < words.size() && i < labels.size(); ++i) {
     const std::string label = to_string(labels[i]);
+    const int line = i < lines.size() ? lines[i] : 0;
     if (label == "O") {
       open = false;
       continue;
     }
     const std::string role = label.substr(2);
-    if (label[0] == 'I' && open && out.back().role == role) {
+    if (label[0] == 'I' && open && out.back().role == role && out.back().line == line) {
       out.back().text += " " + words[i];
     } else {
-      out.push_back({words[i], role});
+      out.push_back({words[i], role, line});
       open = role != "Action";  // an action is one word; I- after it starts nothing new
     }
   }
@@ -98,8 +111,30 @@ std::vector<Keyword> keywords_of(const std::vector<std::string>& words,
 
 struct StepKeywords {
   std::string verb;
+  int line = 0;
   std::map<std::string, std::vector<std::string>> spans;  // role (lower case) -> phrases
 };
+
+// The word, then what it may be an inflection of: "places" -> place, "dropped" -> drop,
+// "carries" -> carry, "took" -> take.
+std::vector<std::string> verb_forms(const std::string& word, const KeywordSpec& spec) {
+  std::vector<std::string> forms{word};
+  if (auto it = spec.irregular.find(word); it != spec.irregular.end()) forms.push_back(it->second);
+  for (const auto& [suffix, replacement] : spec.suffixes) {
+    if (word.size() <= suffix.size() + 1 || !word.ends_with(suffix)) continue;
+    const std::string stem = word.substr(0, word.size() - suffix.size());
+    forms.push_back(stem + replacement);
+    forms.push_back(stem + "e");
+    if (stem.size() > 2 && stem.back() == stem[stem.size() - 2])
+      forms.push_back(stem.substr(0, stem.size() - 1));
+  }
+  return forms;
+}
+
+std::string describe(const StepKeywords& step, std::size_t n) {
+  return (step.line > 0 ? "line " + std::to_string(step.line) : "step " + std::to_string(n + 1)) +
+         " (" + step.verb + ")";
+}
 
 }  // namespace
 
@@ -111,31 +146,42 @@ KeywordParser& KeywordParser::operator=(KeywordParser&&) noexcept = default;
 
 ParseResult KeywordParser::parse(const std::vector<std::string>& words,
                                  const std::vector<Label>& labels, const map::SemanticMap& map,
-                                 const atl::Library& library) const {
+                                 const atl::Library& library, const std::vector<int>& lines) const {
   ParseResult result;
-  result.keywords = keywords_of(words, labels);
+  result.keywords = keywords_of(words, labels, lines);
 
   std::vector<StepKeywords> steps;
   for (const Keyword& k : result.keywords) {
     if (k.role == "Action") {
-      steps.push_back({lower(k.text), {}});
-    } else if (steps.empty()) {
-      result.errors.push_back("'" + k.text + "' comes before any action");
+      steps.push_back({lower(k.text), k.line, {}});
+    } else if (steps.empty() || steps.back().line != k.line) {
+      continue;  // a name in an explanation ("the cup is on the table"), not a step
     } else {
       steps.back().spans[lower(k.role)].push_back(k.text);
     }
   }
 
   const std::vector<std::string> never = library.unachievable_predicates();
-  std::string last_target;
+  std::vector<std::string> last_targets;  // of the last step that named a target
+  bool last_unknown = false;              // ... and it named something the map lacks
   for (std::size_t n = 0; n < steps.size(); ++n) {
     const StepKeywords& step = steps[n];
-    const std::string where = "step " + std::to_string(n + 1) + " (" + step.verb + ")";
+    const std::string where = describe(step, n);
+    // Any later step ends a transient condition, even one that turns out faulty.
+    std::erase_if(result.goals,
+                  [&](const Goal& g) { return spec_->transient.count(g.condition.name); });
+    // An action word with nothing to act on is no step ("once it is holding it", a dash the
+    // tagger took for a verb).
+    if (step.spans.empty()) continue;
     // The first lemma of the verb whose condition finds all its roles in the step.
     const atl::Atom* condition = nullptr;
     bool known = false;
+    const std::vector<std::string> forms = verb_forms(step.verb, *spec_);
     for (const auto& [lemma, verbs] : spec_->actions) {
-      if (std::find(verbs.begin(), verbs.end(), step.verb) == verbs.end()) continue;
+      if (std::none_of(forms.begin(), forms.end(), [&](const auto& f) {
+            return std::find(verbs.begin(), verbs.end(), f) != verbs.end();
+          }))
+        continue;
       known = true;
       const atl::Atom& c = spec_->conditions.at(lemma);
       if (std::all_of(c.args.begin(), c.args.end(),
@@ -153,71 +199,110 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
       continue;
     }
 
-    Goal goal{{condition->name, {}}, {}, {}, {}};
+    // One id per phrase; a pronoun stands for the last target(s).
+    auto ground = [&](const std::string& phrase, bool target) -> std::vector<std::string> {
+      // "it flat", "them down": a pronoun and words that name nothing is the pronoun.
+      const std::string first = lower(phrase.substr(0, phrase.find(' ')));
+      const bool pronoun_first =
+          spec_->pronouns.count(first) || spec_->plural_pronouns.count(first);
+      const std::string word =
+          pronoun_first && map::ground(map, phrase, spec_->words).empty() ? first : lower(phrase);
+      if (target && (spec_->pronouns.count(word) || spec_->plural_pronouns.count(word))) {
+        if (last_unknown) {
+          result.errors.push_back(where + ": '" + phrase + "' refers to what the map lacks");
+          return {};
+        }
+        if (last_targets.empty())
+          result.errors.push_back(where + ": '" + phrase + "' refers to nothing yet");
+        if (last_targets.empty() || spec_->plural_pronouns.count(word)) return last_targets;
+        return {last_targets.back()};
+      }
+      const auto ids = map::ground(map, phrase, spec_->words);
+      if (ids.empty())
+        result.errors.push_back(where + ": the map has nothing called '" + phrase + "'");
+      else if (ids.size() > 1)
+        result.errors.push_back(where + ": '" + phrase + "' is ambiguous (" +
+                                std::to_string(ids.size()) + " matches)");
+      return ids.size() == 1 ? ids : std::vector<std::string>{};
+    };
+    // Several targets ("the ball and the block") give one condition each.
+    std::vector<std::string> targets;
     bool grounded = true;
+    if (std::count(condition->args.begin(), condition->args.end(), "target")) {
+      const auto& phrases = step.spans.at("target");
+      for (std::size_t i = 0; i < phrases.size(); ++i) {
+        // "grab the cup and hold it": a pronoun after a name of the same step is that name.
+        const std::string first = lower(phrases[i].substr(0, phrases[i].find(' ')));
+        if (i > 0 && (spec_->pronouns.count(first) || spec_->plural_pronouns.count(first)))
+          continue;
+        const auto ids = ground(phrases[i], true);
+        grounded = grounded && !ids.empty();
+        targets.insert(targets.end(), ids.begin(), ids.end());
+      }
+      if (grounded) last_targets = targets;
+      last_unknown = !grounded;
+    } else {
+      targets.emplace_back();  // one condition, without a target
+    }
+    std::map<std::string, std::string> others;  // destination, location -> id
     for (const std::string& role : condition->args) {
-      const std::string& phrase = step.spans.at(role).front();
-      std::string id;
-      if (role == "target" && spec_->pronouns.count(lower(phrase))) {
-        id = last_target;
-        if (id.empty()) result.errors.push_back(where + ": '" + phrase + "' refers to nothing yet");
-      } else {
-        const auto ids = map::ground(map, phrase, spec_->words);
-        if (ids.size() == 1)
-          id = ids.front();
-        else if (ids.empty())
-          result.errors.push_back(where + ": the map has nothing called '" + phrase + "'");
-        else
-          result.errors.push_back(where + ": '" + phrase + "' is ambiguous (" +
-                                  std::to_string(ids.size()) + " matches)");
-      }
-      if (id.empty()) {
+      if (role == "target") continue;
+      const auto ids = ground(step.spans.at(role).front(), false);
+      if (ids.empty())
         grounded = false;
-        continue;
-      }
-      if (role == "target") last_target = id;
-      goal.condition.args.push_back(id);
-      (role == "target"        ? goal.target
-       : role == "destination" ? goal.destination
-                               : goal.location) = id;
+      else
+        others[role] = ids.front();
     }
     if (!grounded) continue;
-    try {
-      library.check_goal(goal.condition, &map, where, 0);
-    } catch (const InputError& e) {
-      result.errors.push_back(e.what());
-      continue;
-    }
-    if (std::find(never.begin(), never.end(), goal.condition.name) != never.end()) {
-      result.errors.push_back(where + ": no action of the ATL achieves " + goal.condition.name);
-      continue;
-    }
 
-    // What this step undoes among the conditions so far.
-    auto& goals = result.goals;
-    std::erase_if(goals, [&](const Goal& g) {
-      return spec_->transient.count(g.condition.name) ||
-             (g.condition.name == goal.condition.name && !g.condition.args.empty() &&
-              g.condition.args.front() == goal.condition.args.front());
-    });
-    for (const atl::ActionTemplate& a : library.actions)
-      for (const atl::Term& post : a.post) {
-        if (post.name != goal.condition.name || post.args.size() != goal.condition.args.size())
-          continue;
-        std::map<std::string, std::string> binding;
-        for (std::size_t i = 0; i < post.args.size(); ++i)
-          binding[post.args[i]] = goal.condition.args[i];
-        for (const atl::Term& del : a.del) {
-          atl::Atom undone{del.name, {}};
-          for (const auto& arg : del.args)
-            if (binding.count(arg)) undone.args.push_back(binding[arg]);
-          if (undone.args.size() != del.args.size()) continue;  // not all bound: unknown which
-          std::erase_if(goals, [&](const Goal& g) { return g.condition == undone; });
-        }
+    for (const std::string& target : targets) {
+      Goal goal{{condition->name, {}}, {}, {}, {}};
+      for (const std::string& role : condition->args) {
+        const std::string& id = role == "target" ? target : others.at(role);
+        goal.condition.args.push_back(id);
+        (role == "target"        ? goal.target
+         : role == "destination" ? goal.destination
+                                 : goal.location) = id;
       }
-    goals.push_back(std::move(goal));
+      add_goal(std::move(goal), where, map, library, never, result);
+    }
   }
   return result;
+}
+
+// Checks a step's condition and adds it, dropping the goals it replaces or undoes.
+void KeywordParser::add_goal(Goal goal, const std::string& where, const map::SemanticMap& map,
+                             const atl::Library& library, const std::vector<std::string>& never,
+                             ParseResult& result) const {
+  try {
+    library.check_goal(goal.condition, &map, where, 0);
+  } catch (const InputError& e) {
+    result.errors.push_back(e.what());
+    return;
+  }
+  if (std::find(never.begin(), never.end(), goal.condition.name) != never.end()) {
+    result.errors.push_back(where + ": no action of the ATL achieves " + goal.condition.name);
+    return;
+  }
+  auto& goals = result.goals;
+  // A later condition on the same thing replaces the earlier one (picking up what was placed).
+  std::erase_if(goals, [&](const Goal& g) { return g.target && g.target == goal.target; });
+  for (const atl::ActionTemplate& a : library.actions)
+    for (const atl::Term& post : a.post) {
+      if (post.name != goal.condition.name || post.args.size() != goal.condition.args.size())
+        continue;
+      std::map<std::string, std::string> binding;
+      for (std::size_t i = 0; i < post.args.size(); ++i)
+        binding[post.args[i]] = goal.condition.args[i];
+      for (const atl::Term& del : a.del) {
+        atl::Atom undone{del.name, {}};
+        for (const auto& arg : del.args)
+          if (binding.count(arg)) undone.args.push_back(binding[arg]);
+        if (undone.args.size() != del.args.size()) continue;  // not all bound: unknown which
+        std::erase_if(goals, [&](const Goal& g) { return g.condition == undone; });
+      }
+    }
+  goals.push_back(std::move(goal));
 }
 
 }  // namespace llmbt::parser

@@ -29,6 +29,7 @@ struct KeywordSpec;  // data/parser/keywords.yaml, read by load_keyword_spec
 struct Keyword {
   std::string text;
   std::string role;  // "Action", "Target", "Destination", "Location"
+  int line = 0;      // 1-based line of the text; 0 when the words came without lines
 };
 
 struct Goal {
@@ -50,11 +51,18 @@ class KeywordParser {
   KeywordParser(KeywordParser&&) noexcept;
   KeywordParser& operator=(KeywordParser&&) noexcept;
 
-  // `labels` has one label per word.
+  // `labels` has one label per word; `lines` (optional) the 1-based line of each word: a
+  // step then ends at its line's end. A name with no action before it on its line belongs to
+  // an explanation ("the cup is on the table"), not to a step, and is passed over.
   ParseResult parse(const std::vector<std::string>& words, const std::vector<Label>& labels,
-                    const map::SemanticMap& map, const atl::Library& library) const;
+                    const map::SemanticMap& map, const atl::Library& library,
+                    const std::vector<int>& lines = {}) const;
 
  private:
+  void add_goal(Goal goal, const std::string& where, const map::SemanticMap& map,
+                const atl::Library& library, const std::vector<std::string>& never,
+                ParseResult& result) const;
+
   std::unique_ptr<KeywordSpec> spec_;
 };
 
