@@ -91,7 +91,7 @@ TEST(ParserCorpus, StepsGroundToMapIds) {
       EXPECT_TRUE(step.action != "move_to" || step.location) << e->text;
     }
   }
-  EXPECT_EQ(actions, (std::set<std::string>{"move_to", "open", "pick", "place"}));
+  EXPECT_EQ(actions, (std::set<std::string>{"move_to", "open", "pick", "place", "unknown"}));
   EXPECT_GT(pronouns, 0);
 }
 
@@ -123,9 +123,13 @@ TEST(ParserCorpus, HeldOutPhrasingsNeverInTrain) {
 }
 
 // Every word of a target/destination/location span comes from the scene maps (names, colors,
-// shapes, categories, ids), or is a pronoun of the spec.
+// shapes, categories, ids), is a pronoun of the spec, or names one of the spec's objects that
+// no scene has.
 TEST(ParserCorpus, SpanWordsComeFromTheScenes) {
-  std::set<std::string> scene_words{"it"};
+  std::set<std::string> scene_words{"it", "them", "on"};  // "the ball on position 2"
+  for (const char* w : {"stapler", "teddy", "bear", "yellow", "mug", "scissors", "apple", "remote",
+                        "control", "wooden", "spoon", "laptop", "glass", "vase"})
+    scene_words.insert(w);
   for (const char* scene : {"cargo_sorting", "household_service"}) {
     const auto m = map::read_map_file(kData + "/scenes/" + scene + ".xml");
     auto add = [&](std::string text) {

@@ -6,6 +6,7 @@
 
 #include "llmbt/atl/atl.hpp"
 #include "llmbt/map/map_xml.hpp"
+#include "llmbt/parser/evaluation.hpp"
 #include "llmbt/parser/keywords.hpp"
 
 namespace llmbt::parser {
@@ -107,12 +108,12 @@ TEST(Keywords, ALaterPlacementOfTheSameObjectReplacesTheEarlierOne) {
 }
 
 TEST(Keywords, WhatTheMapLacksIsAnErrorNeverAGoal) {
-  const ParseResult chips =
-      parse("household_service", "Pick/A up the potato/T chips/t . Place/A them/T on the desk/D .");
-  EXPECT_TRUE(chips.goals.empty());
-  ASSERT_FALSE(chips.errors.empty());
-  EXPECT_NE(chips.errors[0].find("nothing called 'potato chips'"), std::string::npos)
-      << chips.errors[0];
+  const ParseResult banana =
+      parse("household_service", "Pick/A up the ripe/T banana/t . Place/A it/T on the desk/D .");
+  EXPECT_TRUE(banana.goals.empty());
+  ASSERT_FALSE(banana.errors.empty());
+  EXPECT_NE(banana.errors[0].find("nothing called 'ripe banana'"), std::string::npos)
+      << banana.errors[0];
 
   const ParseResult juggle = parse("household_service", "Juggle/A the milk/T .");
   EXPECT_TRUE(juggle.goals.empty());
@@ -134,25 +135,6 @@ TEST(Keywords, WhatTheMapLacksIsAnErrorNeverAGoal) {
   EXPECT_NE(wrong.errors[0].find("is not a place"), std::string::npos) << wrong.errors[0];
 }
 
-// The goals a generated step list means, from its step records (not from its words).
-Texts expected_goals(const Example& e) {
-  std::vector<std::pair<std::string, std::string>> goals;  // (target, condition)
-  for (const Step& s : e.steps) {
-    std::erase_if(goals, [](const auto& g) { return g.second.rfind("Near(", 0) == 0; });
-    std::string c;
-    if (s.action == "pick") c = "Holding(" + *s.target + ")";
-    if (s.action == "place") c = "On(" + *s.target + ", " + *s.destination + ")";
-    if (s.action == "open") c = "Open(" + *s.target + ")";
-    if (s.action == "move_to") c = "Near(" + *s.location + ")";
-    const std::string subject = s.target ? *s.target : c;
-    std::erase_if(goals, [&](const auto& g) { return g.first == subject; });
-    goals.emplace_back(subject, c);
-  }
-  Texts out;
-  for (const auto& g : goals) out.push_back(g.second);
-  return out;
-}
-
 TEST(Keywords, GoldLabelsOfTheGeneratedTestSplitGiveExactlyTheIntendedGoals) {
   const CorpusGenerator generator(data("parser/corpus.yaml"), LLMBT_DATA);
   const Corpus corpus = generator.generate({7, 0, 0, 300});
@@ -160,11 +142,17 @@ TEST(Keywords, GoldLabelsOfTheGeneratedTestSplitGiveExactlyTheIntendedGoals) {
   std::string first_wrong;
   for (const Example& e : corpus.test) {
     const std::string name = e.scene;
-    const ParseResult r = parser().parse(e.words, e.labels, scene(name).map, scene(name).atl);
-    if (r.errors.empty() && goals_of(r) == expected_goals(e))
+    const ParseResult r =
+        parser().parse(e.words, e.labels, scene(name).map, scene(name).atl, e.lines);
+    if (r.errors.empty() != has_unknown_step(e) && goals_of(r) == intended_goals(e))
       ++right;
-    else if (first_wrong.empty())
-      first_wrong = e.text + "\n  got: " + (r.errors.empty() ? "" : r.errors[0]);
+    else if (first_wrong.empty()) {
+      first_wrong = e.text + "\n  want:";
+      for (const auto& g : intended_goals(e)) first_wrong += " " + g;
+      first_wrong += "\n  got:";
+      for (const auto& g : goals_of(r)) first_wrong += " " + g;
+      for (const auto& error : r.errors) first_wrong += "\n  error: " + error;
+    }
   }
   EXPECT_EQ(right, static_cast<int>(corpus.test.size())) << first_wrong;
 }

@@ -65,9 +65,16 @@ class Writer {
       capitalize_ = false;
     }
     example_.text += shown;
-    for (auto& word : basic_tokenize(shown, false)) {
-      example_.words.push_back(std::move(word));
-      example_.labels.push_back(label);
+    std::size_t pos = 0;
+    while (pos <= shown.size()) {
+      const std::size_t end = std::min(shown.find('\n', pos), shown.size());
+      for (auto& word : basic_tokenize(std::string_view(shown).substr(pos, end - pos), false)) {
+        example_.words.push_back(std::move(word));
+        example_.labels.push_back(label);
+        example_.lines.push_back(line_);
+      }
+      if (end < shown.size()) ++line_;
+      pos = end + 1;
     }
   }
   // The first word is B-Action, the rest ("up" of "pick up") O.
@@ -88,14 +95,15 @@ class Writer {
  private:
   Example& example_;
   bool capitalize_ = false;
+  int line_ = 1;
 };
 
 // State while writing one answer.
 struct Context {
   const SceneSpec& scene;
   bool train;
-  std::string held;            // the object picked last
-  std::string last_target;     // for pronouns
+  std::vector<std::string> held;          // the object(s) picked last
+  std::vector<std::string> last_targets;  // for pronouns
   bool particle_verb = false;  // "put down it" is not English: no pronoun after "put down"
 };
 
@@ -107,6 +115,13 @@ std::vector<const T*> allowed(const std::vector<T>& items, bool train) {
   return out;
 }
 
+bool starts_with_verb(const StepTemplate& t) {
+  return t.segments.front().placeholder && t.segments.front().text == "verb";
+}
+
+// An answer is a list (one step per line, a list marker before each; now and then two steps on
+// one line or an aside between them) or, in one of five answers, prose (steps after
+// connectors, on one or two lines).
 class Generator {
  public:
   Generator(const CorpusSpec& spec, std::uint64_t seed) : spec_(spec), rng_(seed) {}
@@ -118,33 +133,104 @@ class Generator {
     example.scene = scene.map.scene;
     Writer writer(example);
     if (rng_.one_in(2)) writer.text(rng_.pick(spec_.preambles) + "\n");
-    const auto markers = allowed(spec_.markers, train);
-    const ListMarker& marker = *markers.at(rng_.below(markers.size()));
+    for (std::size_t i = rng_.one_in(3) ? 1 + rng_.below(2) : 0; i > 0; --i)
+      line_of(writer, rng_.pick(spec_.explanations), context);
+    std::vector<const ActionSpec*> plan;
     const std::size_t tasks = 1 + rng_.below(static_cast<std::size_t>(spec_.max_tasks));
-    int n = 0;
-    for (std::size_t t = 0; t < tasks; ++t) {
-      for (const auto& lemma : rng_.pick(scene.plans)) {
-        write_marker(writer, marker, ++n);
-        example.steps.push_back(step(writer, spec_.action(lemma), context));
-        writer.text("\n");
-      }
-    }
+    for (std::size_t t = 0; t < tasks; ++t)
+      for (const auto& id : rng_.pick(scene.plans)) plan.push_back(&spec_.action(id));
+    if (rng_.one_in(5))
+      write_prose(writer, plan, context, example.steps);
+    else
+      write_list(writer, plan, context, example.steps);
     if (rng_.one_in(2)) writer.text(rng_.pick(spec_.closings) + "\n");
     return example;
   }
 
  private:
-  void write_marker(Writer& writer, const ListMarker& marker, int n) {
-    for (const auto& segment : marker.segments)
-      writer.text(segment.placeholder ? std::to_string(n) : segment.text);
-    writer.text(" ");
-    writer.capitalize_next();
+  void write_list(Writer& writer, const std::vector<const ActionSpec*>& plan, Context& context,
+                  std::vector<Step>& steps) {
+    const auto markers = allowed(spec_.markers, context.train);
+    const ListMarker& marker = *markers.at(rng_.below(markers.size()));
+    int n = 0;
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      for (const auto& segment : marker.segments)
+        writer.text(segment.placeholder ? std::to_string(++n) : segment.text);
+      writer.text(" ");
+      writer.capitalize_next();
+      steps.push_back(rng_.one_in(15) ? unknown_step(writer, context)
+                                      : step(writer, *plan[i], context, false));
+      if (i + 1 < plan.size() && rng_.one_in(5)) {  // the next step on the same line
+        writer.text(rng_.pick(spec_.joiners) + " ");
+        steps.push_back(step(writer, *plan[++i], context, true));
+      }
+      if (rng_.one_in(6)) writer.text(rng_.pick(spec_.step_endings));
+      writer.text(".\n");
+      if (rng_.one_in(8))
+        line_of(writer, rng_.pick(rng_.one_in(2) ? spec_.asides : spec_.explanations), context);
+    }
   }
 
-  Step step(Writer& writer, const ActionSpec& action, Context& context) {
-    const auto templates = allowed(action.templates, context.train);
+  void write_prose(Writer& writer, const std::vector<const ActionSpec*>& plan, Context& context,
+                   std::vector<Step>& steps) {
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      if (i > 0) writer.text(rng_.one_in(4) ? "\n" : " ");
+      writer.capitalize_next();
+      if (rng_.one_in(2)) writer.text(rng_.pick(spec_.connectors) + " ");
+      if (rng_.one_in(3)) writer.text(rng_.pick(spec_.subjects) + " ");
+      steps.push_back(step(writer, *plan[i], context, true));
+      if (rng_.one_in(6)) writer.text(rng_.pick(spec_.step_endings));
+      writer.text(".");
+    }
+    writer.text("\n");
+  }
+
+  // A line that asks nothing of the robot, naming random objects and locations: all O.
+  void line_of(Writer& writer, const std::vector<Segment>& segments, Context& context) {
+    const auto& map = context.scene.map;
+    writer.capitalize_next();
+    for (const auto& segment : segments) {
+      if (!segment.placeholder) {
+        writer.text(segment.text);
+        continue;
+      }
+      const std::string& id = segment.text == "object"
+                                  ? map.objects.at(rng_.below(map.objects.size())).id
+                                  : map.locations.at(rng_.below(map.locations.size())).id;
+      const Phrase& phrase = rng_.pick(context.scene.phrases.at(id));
+      writer.text(phrase.determiner.empty() ? phrase.words
+                                            : phrase.determiner + " " + phrase.words);
+    }
+    writer.text("\n");
+  }
+
+  // A step a parser must report: an unknown verb on a real object, or a known verb on an object
+  // no scene has. Later pronouns do not refer to it.
+  Step unknown_step(Writer& writer, Context& context) {
+    const ActionSpec& pick = spec_.action("pick");
+    if (rng_.one_in(2)) {
+      writer.verb(rng_.pick(spec_.unknown_verbs));
+      writer.text(" ");
+      const auto& objects = context.scene.map.objects;
+      writer.span(rng_.pick(context.scene.phrases.at(objects.at(rng_.below(objects.size())).id)),
+                  Role::Target);
+    } else {
+      writer.verb(rng_.pick(pick.verbs));
+      writer.text(" ");
+      writer.span(Phrase{rng_.pick(spec_.determiners), rng_.pick(spec_.unknown_objects)},
+                  Role::Target);
+    }
+    context.last_targets = {""};
+    return Step{"unknown", "unknown", {}, {}, {}, {}, false};
+  }
+
+  // One step; `verb_first` when it follows a connector or joiner ("..., then grab it").
+  Step step(Writer& writer, const ActionSpec& action, Context& context, bool verb_first) {
+    std::vector<const StepTemplate*> templates;
+    for (const StepTemplate* t : allowed(action.templates, context.train))
+      if (!verb_first || starts_with_verb(*t)) templates.push_back(t);
     const StepTemplate& chosen = *templates.at(rng_.below(templates.size()));
-    Step step{action.lemma, chosen.id, {}, {}, {}, false};
+    Step step{action.lemma, chosen.id, {}, {}, {}, {}, false};
     for (const auto& segment : chosen.segments) {
       if (!segment.placeholder) {
         writer.text(segment.text);
@@ -160,37 +246,48 @@ class Generator {
   }
 
   void fill(Writer& writer, const ActionSpec& action, Role role, Context& context, Step& step) {
-    const std::string id = choose(action.roles.at(role), context, step);
-    const bool pronoun = role == Role::Target && id == context.last_target &&
-                         !context.particle_verb && !spec_.pronouns.empty() && rng_.one_in(2);
+    const std::vector<std::string> ids = choose(action.roles.at(role), context, step);
+    const bool pronoun = role == Role::Target && ids == context.last_targets &&
+                         !context.particle_verb && rng_.one_in(2);
     if (pronoun) {
-      writer.span(Phrase{"", rng_.pick(spec_.pronouns)}, role);
+      const auto& words = ids.size() == 1 ? spec_.pronouns : spec_.plural_pronouns;
+      writer.span(Phrase{"", rng_.pick(words)}, role);
     } else {
-      writer.span(rng_.pick(context.scene.phrases.at(id)), role);
+      for (std::size_t i = 0; i < ids.size(); ++i) {
+        if (i > 0) writer.text(" " + rng_.pick(spec_.conjunctions) + " ");
+        writer.span(rng_.pick(context.scene.phrases.at(ids[i])), role);
+      }
     }
     if (role == Role::Target) {
-      context.last_target = id;
-      step.target = id;
+      context.last_targets = ids;
+      step.target = ids.front();
+      step.targets = ids;
       step.target_is_pronoun = pronoun;
     } else {
-      (role == Role::Destination ? step.destination : step.location) = id;
+      (role == Role::Destination ? step.destination : step.location) = ids.front();
     }
   }
 
-  // An entity for a role: `object`, `held`, `support` or location kinds.
-  std::string choose(const std::vector<std::string>& kinds, Context& context, const Step& step) {
+  // The entities for a role: `object`, `objects` (two), `held`, `support` or location kinds.
+  std::vector<std::string> choose(const std::vector<std::string>& kinds, Context& context,
+                                  const Step& step) {
     const auto& map = context.scene.map;
-    if (kinds.front() == "held" && !context.held.empty()) return context.held;
-    if (kinds.front() == "held" || kinds.front() == "object") {
-      context.held = map.objects.at(rng_.below(map.objects.size())).id;
+    const std::string& kind = kinds.front();
+    if (kind == "held" && !context.held.empty()) return context.held;
+    if (kind == "held" || kind == "object" || kind == "objects") {
+      const std::size_t first = rng_.below(map.objects.size());
+      context.held = {map.objects[first].id};
+      if (kind == "objects")  // a second, different object
+        context.held.push_back(
+            map.objects[(first + 1 + rng_.below(map.objects.size() - 1)) % map.objects.size()].id);
       return context.held;
     }
-    if (kinds.front() == "support") return support(map, step.target.value_or(context.held));
+    if (kind == "support") return {support(map, step.target ? *step.target : context.held.front())};
     std::vector<std::string> ids;
     for (const auto& location : map.locations)
       if (std::count(kinds.begin(), kinds.end(), map::to_string(location.kind)))
         ids.push_back(location.id);
-    return rng_.pick(ids);
+    return {rng_.pick(ids)};
   }
 
   // The location the object rests on, or one of the locations that hold it.

@@ -14,8 +14,9 @@ namespace llmbt::parser {
 namespace {
 
 const std::set<std::string> kStepPlaceholders{"verb", "target", "destination", "location"};
-const std::set<std::string> kPhrasePlaceholders{"det", "name", "color", "shape", "category", "id"};
-const std::set<std::string> kEntityKinds{"object", "held", "support"};
+const std::set<std::string> kPhrasePlaceholders{"det",      "name", "color",  "shape",
+                                                "category", "id",   "support"};
+const std::set<std::string> kEntityKinds{"object", "objects", "held", "support"};
 
 std::vector<Segment> split_template(std::string_view text) {
   std::vector<Segment> segments;
@@ -94,8 +95,9 @@ std::vector<std::vector<Segment>> phrase_list(const Reader& reader, const YAML::
   return phrases;
 }
 
-ActionSpec read_action(const Reader& reader, const std::string& lemma, const YAML::Node& node) {
-  ActionSpec action{lemma, reader.strings(reader.get(node, "verbs"), "verbs"), {}, {}};
+ActionSpec read_action(const Reader& reader, const std::string& id, const YAML::Node& node) {
+  const std::string lemma = node["lemma"] ? reader.scalar(node["lemma"], "lemma") : id;
+  ActionSpec action{id, lemma, reader.strings(reader.get(node, "verbs"), "verbs"), {}, {}};
   for (const auto& entry : reader.get(node, "roles")) {
     const auto role = role_from_string(entry.first.as<std::string>());
     if (!role) reader.fail(entry.first, "unknown role " + entry.first.as<std::string>());
@@ -117,14 +119,18 @@ ActionSpec read_action(const Reader& reader, const std::string& lemma, const YAM
       if (s.text == "verb")
         has_verb = true;
       else if (!action.roles.count(*role_from_string(s.text)))
-        reader.fail(item, "template " + t.id + " uses {" + s.text + "}, not a role of " + lemma);
+        reader.fail(item, "template " + t.id + " uses {" + s.text + "}, not a role of " + id);
     }
     if (!has_verb) reader.fail(item, "template " + t.id + " has no {verb}");
     action.templates.push_back(std::move(t));
   }
   if (std::none_of(action.templates.begin(), action.templates.end(),
                    [](const auto& t) { return !t.held_out; }))
-    reader.fail(node, "action " + lemma + " needs a template that is not held out");
+    reader.fail(node, "action " + id + " needs a template that is not held out");
+  if (std::none_of(action.templates.begin(), action.templates.end(), [](const auto& t) {
+        return !t.held_out && t.segments.front().placeholder && t.segments.front().text == "verb";
+      }))
+    reader.fail(node, "action " + id + " needs a template that starts with {verb} (for prose)");
   return action;
 }
 
@@ -186,14 +192,17 @@ SceneSpec read_scene(
     const std::map<std::string, std::vector<std::vector<Segment>>>& location_phrases) {
   SceneSpec scene{map::read_map_file(path), {}, {}};
   std::vector<Entity> entities;
-  for (const auto& o : scene.map.objects)
+  for (const auto& o : scene.map.objects) {
+    const map::Location* support = o.on ? scene.map.find_location(*o.on) : nullptr;
     entities.push_back({o.id,
                         {{"name", o.name},
                          {"color", o.color},
                          {"shape", o.shape},
                          {"category", o.category.value_or("")},
-                         {"id", spaced_id(o.id)}},
+                         {"id", spaced_id(o.id)},
+                         {"support", support ? support->name : ""}},
                         &object_phrases});
+  }
   for (const auto& l : scene.map.locations) {
     const auto kind = location_phrases.find(map::to_string(l.kind));
     entities.push_back(
@@ -214,10 +223,10 @@ std::optional<Role> role_from_string(std::string_view token) {
   return std::nullopt;
 }
 
-const ActionSpec& CorpusSpec::action(const std::string& lemma) const {
+const ActionSpec& CorpusSpec::action(const std::string& id) const {
   for (const auto& a : actions)
-    if (a.lemma == lemma) return a;
-  throw std::logic_error("no action " + lemma);
+    if (a.id == id) return a;
+  throw std::logic_error("no action " + id);
 }
 
 CorpusSpec read_corpus_spec(const std::string& path, const std::string& data_dir) {
@@ -233,6 +242,18 @@ CorpusSpec read_corpus_spec(const std::string& path, const std::string& data_dir
   CorpusSpec spec;
   spec.determiners = r.strings(r.get(root, "determiners"), "determiners");
   spec.pronouns = r.strings(r.get(root, "pronouns"), "pronouns");
+  spec.plural_pronouns = r.strings(r.get(root, "plural_pronouns"), "plural_pronouns");
+  spec.conjunctions = r.strings(r.get(root, "conjunctions"), "conjunctions");
+  spec.joiners = r.strings(r.get(root, "step_joiners"), "step_joiners");
+  spec.connectors = r.strings(r.get(root, "prose_connectors"), "prose_connectors");
+  for (const auto& item : r.get(root, "asides"))
+    spec.asides.push_back(r.segments(item, {"object"}, "an aside"));
+  for (const auto& item : r.get(root, "explanations"))
+    spec.explanations.push_back(r.segments(item, {"object", "location"}, "an explanation"));
+  spec.subjects = r.strings(r.get(root, "prose_subjects"), "prose_subjects");
+  spec.step_endings = r.strings(r.get(root, "step_endings"), "step_endings");
+  spec.unknown_verbs = r.strings(r.get(root, "unknown_verbs"), "unknown_verbs");
+  spec.unknown_objects = r.strings(r.get(root, "unknown_objects"), "unknown_objects");
   spec.preambles = r.strings(r.get(root, "preambles"), "preambles");
   spec.closings = r.strings(r.get(root, "closings"), "closings");
   for (const auto& item : r.get(root, "list_markers")) {
@@ -263,10 +284,10 @@ CorpusSpec read_corpus_spec(const std::string& path, const std::string& data_dir
       r.fail(plans, "no plans for robot kind " + map::to_string(scene.map.robot.kind));
     for (const auto& plan : kind_plans) {
       scene.plans.push_back(r.strings(plan, "a plan"));
-      for (const auto& lemma : scene.plans.back())
+      for (const auto& id : scene.plans.back())
         if (std::none_of(spec.actions.begin(), spec.actions.end(),
-                         [&](const auto& a) { return a.lemma == lemma; }))
-          r.fail(plan, "unknown action " + lemma + " in a plan");
+                         [&](const auto& a) { return a.id == id; }))
+          r.fail(plan, "unknown action " + id + " in a plan");
     }
     spec.scenes.push_back(std::move(scene));
   }

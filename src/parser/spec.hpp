@@ -34,7 +34,8 @@ struct ListMarker {
 };
 
 struct ActionSpec {
-  std::string lemma;
+  std::string id;     // its key under `actions:`, what plans name
+  std::string lemma;  // what it means: pick, place, move_to, open (the key unless `lemma:`)
   std::vector<std::string> verbs;
   std::map<Role, std::vector<std::string>> roles;  // role -> entity kinds
   std::vector<StepTemplate> templates;
@@ -55,6 +56,16 @@ struct SceneSpec {
 struct CorpusSpec {
   std::vector<std::string> determiners;
   std::vector<std::string> pronouns;
+  std::vector<std::string> plural_pronouns;        // for a group of targets ("them")
+  std::vector<std::string> conjunctions;           // between two targets ("and")
+  std::vector<std::string> joiners;                // between two steps on one line (", then")
+  std::vector<std::string> connectors;             // before a step in prose ("After that,")
+  std::vector<std::vector<Segment>> asides;        // lines between steps, over {object}; all O
+  std::vector<std::string> step_endings;           // after a step, naming nothing (all O)
+  std::vector<std::vector<Segment>> explanations;  // reasoning lines, over {object} {location}
+  std::vector<std::string> subjects;               // before a step in prose ("the robot should")
+  std::vector<std::string> unknown_verbs;          // actions no robot here knows (labeled B-Action)
+  std::vector<std::string> unknown_objects;        // names no scene has (labeled as targets)
   std::vector<std::string> preambles;
   std::vector<std::string> closings;
   std::vector<ListMarker> markers;
@@ -62,7 +73,7 @@ struct CorpusSpec {
   int max_tasks = 1;
   std::vector<SceneSpec> scenes;
 
-  const ActionSpec& action(const std::string& lemma) const;
+  const ActionSpec& action(const std::string& id) const;
 };
 
 // Throws InputError(path, line, reason) for a bad spec, and the map's InputError for a bad map.

@@ -21,9 +21,11 @@ std::optional<Label> label_from_string(std::string_view token);
 
 // One step as generated: what a keyword parser should recover from it.
 struct Step {
-  std::string action;                 // the action lemma of corpus.yaml: "pick", "place", "move_to"
+  std::string action;  // the action lemma of corpus.yaml: "pick", "place", "move_to", "open", or
+                       // "unknown" for a step a parser must report (an unknown verb or object)
   std::string template_id;            // the step template it was written with
   std::optional<std::string> target;  // map ids the spans name (a pronoun: its referent)
+  std::vector<std::string> targets;   // all targets when a step names several (target: the first)
   std::optional<std::string> destination;
   std::optional<std::string> location;
   bool target_is_pronoun = false;
@@ -35,6 +37,7 @@ struct Example {
   std::string text;
   std::vector<std::string> words;
   std::vector<Label> labels;
+  std::vector<int> lines;   // the 1-based line of each word in `text`; empty from CoNLL
   std::vector<Step> steps;  // empty for an example read from CoNLL
 };
 
