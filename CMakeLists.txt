@@ -36,6 +36,7 @@ find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # --- the library: every module; dependencies stay private to it -------------------------------
 add_library(llmbt SHARED
@@ -64,13 +65,17 @@ add_library(llmbt SHARED
   src/parser/spec.cpp
   src/parser/wordpiece.cpp
   src/parser/keywords.cpp
+  src/parser/safetensors.cpp
+  src/parser/model.cpp
+  src/parser/tagger.cpp
+  src/parser/evaluation.cpp
 )
 add_library(llmbt::llmbt ALIAS llmbt)
 target_include_directories(llmbt PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(llmbt PRIVATE tinyxml2::tinyxml2 yaml-cpp nlohmann_json::nlohmann_json PkgConfig::GVC
-                      $<BUILD_INTERFACE:llmbt_warnings>)
+                      Eigen3::Eigen $<BUILD_INTERFACE:llmbt_warnings>)
 set_target_properties(llmbt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # --- the command line ---------------------------------------------------------------------------
@@ -82,11 +87,27 @@ add_executable(llmbt_cli
   src/app/data_dir.cpp
   src/app/atl_commands.cpp
   src/app/run_command.cpp
+  src/app/parse_commands.cpp
 )
 set_target_properties(llmbt_cli PROPERTIES OUTPUT_NAME llmbt)
 target_compile_definitions(llmbt_cli PRIVATE LLMBT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(llmbt_cli PRIVATE llmbt CLI11::CLI11 llmbt_warnings)
 target_include_directories(llmbt_cli PRIVATE src/app)
+
+# --- the parser's trainer: the only part that uses libtorch -----------------------------------
+option(LLMBT_BUILD_TRAINER "Build llmbt-train-parser when libtorch is installed" ON)
+if(LLMBT_BUILD_TRAINER)
+  find_package(Torch QUIET)
+  if(Torch_FOUND)
+    add_executable(llmbt_train_parser src/parser/train/train_parser.cpp)
+    set_target_properties(llmbt_train_parser PROPERTIES OUTPUT_NAME llmbt-train-parser)
+    target_link_libraries(llmbt_train_parser PRIVATE llmbt CLI11::CLI11 nlohmann_json::nlohmann_json
+                          ${TORCH_LIBRARIES} llmbt_warnings)
+    install(TARGETS llmbt_train_parser RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  else()
+    message(STATUS "libtorch not found: llmbt-train-parser is not built")
+  endif()
+endif()
 
 if(LLMBT_BUILD_TESTS)
   enable_testing()

@@ -8,6 +8,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtinyxml2-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libgraphviz-dev fonts-dejavu-core
+  libeigen3-dev
+  # the parser's trainer only (llmbt-train-parser); OpenBLAS, else torch runs ~20x slower
+  libtorch-dev libopenblas0-openmp
 )
 
 missing=()

@@ -15,8 +15,9 @@ scripts/build.sh
 ctest --test-dir build --output-on-failure -j"$jobs"
 
 echo "== sanitizer build and tests"
+# The trainer is left out here: libtorch is not built with the sanitizers.
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DLLMBT_SANITIZE=ON -DLLMBT_WERROR=ON \
-  -DLLMBT_BUILD_BENCHMARKS=OFF >/dev/null
+  -DLLMBT_BUILD_BENCHMARKS=OFF -DLLMBT_BUILD_TRAINER=OFF >/dev/null
 cmake --build build-sanitize -j"$jobs"
 ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
 

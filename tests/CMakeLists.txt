@@ -15,6 +15,8 @@ add_executable(llmbt_tests
   parser_corpus_test.cpp
   parser_wordpiece_test.cpp
   parser_keywords_test.cpp
+  parser_model_test.cpp
+  parser_cli_test.cpp
 )
 target_link_libraries(llmbt_tests PRIVATE llmbt tinyxml2::tinyxml2 nlohmann_json::nlohmann_json GTest::gtest_main
                       llmbt_warnings)
@@ -28,3 +30,11 @@ if(LLMBT_SANITIZE)
   set(sanitizer_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()
 gtest_discover_tests(llmbt_tests PROPERTIES ENVIRONMENT "${sanitizer_env}")
+
+# Training through `llmbt train-parser` on a small corpus: the trainer checks that the Eigen
+# forward pass reproduces torch's logits for the model it wrote, and fails otherwise.
+if(TARGET llmbt_train_parser)
+  add_test(NAME parser.train_smoke
+           COMMAND llmbt_cli train-parser --out ${CMAKE_CURRENT_BINARY_DIR}/train_smoke --train 300
+                   --dev 50 --epochs 1 --hidden 32 --layers 1 --heads 2 --ffn 64 --threads 1)
+endif()
