@@ -35,4 +35,10 @@ std::string scene_path(const std::string& name) {
       "no scene or map file '" + name + "'" + (known.empty() ? "" : " (scenes: " + known + ")"));
 }
 
+std::string default_atl_path(const map::SemanticMap& map) {
+  return (fs::path(data_dir()) / "atl" / (map::to_string(map.robot.kind) + ".yaml")).string();
+}
+
+std::string default_model_dir() { return (fs::path(data_dir()) / "models" / "parser").string(); }
+
 }  // namespace llmbt::app

@@ -4,10 +4,16 @@
 
 #include <string>
 
+#include "llmbt/map/semantic_map.hpp"
+
 namespace llmbt::app {
 
 std::string data_dir();
 // `name` from data/scenes/ (with or without .xml), or the path of any schema-v1 map.
 std::string scene_path(const std::string& name);
+// data/atl/<robot kind>.yaml for the map's robot.
+std::string default_atl_path(const map::SemanticMap& map);
+// data/models/parser: the shipped keyword tagger.
+std::string default_model_dir();
 
 }  // namespace llmbt::app

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("llmbt ") + LLMBT_VERSION);
   app.require_subcommand(1);
   llmbt::app::add_run_command(app);
+  llmbt::app::add_parse_commands(app);
   llmbt::app::add_atl_commands(app);
   llmbt::app::add_bt_commands(app);
   llmbt::app::add_map_commands(app);

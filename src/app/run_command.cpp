@@ -24,7 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RunArgs {
-  std::string scene, goals, atl, disturb, out, sim_config;
+  std::string scene, goals, steps, model, atl, disturb, out, sim_config;
   std::uint64_t seed = 1;
   bool json = false;
   update::Bounds bounds;
@@ -88,12 +88,25 @@ std::vector<atl::Atom> read_goals(const RunArgs& args, const atl::Library& lib,
 int run(const RunArgs& args) {
   const std::string scene = scene_path(args.scene);
   const map::SemanticMap map = map::read_map_file(scene);
-  const std::string atl_path =
-      !args.atl.empty()
-          ? args.atl
-          : (fs::path(data_dir()) / "atl" / (map::to_string(map.robot.kind) + ".yaml")).string();
+  const std::string atl_path = !args.atl.empty() ? args.atl : default_atl_path(map);
   const atl::Library library = atl::load_library(atl_path);
-  const std::vector<atl::Atom> goals = read_goals(args, library, map);
+  std::vector<atl::Atom> goals;
+  if (!args.steps.empty()) {
+    const parser::ParseResult parsed =
+        load_parser(args.model.empty() ? default_model_dir() : args.model)
+            .parse(read_steps(args.steps), map, library);
+    if (!args.json) std::cout << describe_parse(parsed);
+    if (!parsed.errors.empty() || parsed.goals.empty()) {
+      std::cerr << "llmbt: the steps cannot become a task: "
+                << (parsed.errors.empty() ? "they name no action the robot can do"
+                                          : parsed.errors.front())
+                << "\n";
+      return 1;
+    }
+    goals = goal_atoms(parsed);
+  } else {
+    goals = read_goals(args, library, map);
+  }
 
   std::vector<world::Disturbance> disturbances;
   if (args.disturb == "random")
@@ -169,9 +182,13 @@ void add_run_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("run", "Run a task in simulation with BTs Update");
   cmd->add_option("--scene", args->scene, "scene name in data/scenes/ or a semantic map file")
       ->required();
-  cmd->add_option("--goals", args->goals,
-                  "goal conditions: \"On(OBJECT, PLACE); Near(TARGET); ...\"")
-      ->required();
+  CLI::Option* goals = cmd->add_option("--goals", args->goals,
+                                       "goal conditions: \"On(OBJECT, PLACE); Near(TARGET); ...\"");
+  CLI::Option* steps = cmd->add_option("--steps", args->steps,
+                                       "descriptive steps to parse into the goals (a file, or -)");
+  goals->excludes(steps);
+  steps->excludes(goals);
+  cmd->add_option("--model", args->model, "parser model directory (default: data/models/parser)");
   cmd->add_option("--atl", args->atl, "ATL file (default: data/atl/<robot kind>.yaml)");
   cmd->add_option("--disturb", args->disturb,
                   "KIND[:TARGET]@tick:N|start:ACTION|done:ACTION[,...], or random");
@@ -187,6 +204,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--max-seconds", args->bounds.max_seconds, "wall-time bound")
       ->capture_default_str();
   cmd->callback([args] {
+    if (args->goals.empty() && args->steps.empty())
+      throw InputError("run", 0, "give the task as --goals or --steps");
     const int code = run(*args);
     if (code != 0) throw TaskFailed{code};
   });

@@ -1,0 +1,340 @@
+// `llmbt parse`, `llmbt eval-parser` and `llmbt train-parser`: the Parser module on the
+// command line.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "commands.hpp"
+#include "data_dir.hpp"
+#include "llmbt/bt/render.hpp"
+#include "llmbt/error.hpp"
+#include "llmbt/map/map_xml.hpp"
+#include "llmbt/parser/evaluation.hpp"
+#include "llmbt/update/expand.hpp"
+
+namespace llmbt::app {
+namespace fs = std::filesystem;
+
+// Steps longer than this are no language model's answer.
+constexpr std::size_t kMaxStepBytes = 1 << 20;
+
+std::string read_steps(const std::string& file) {
+  std::string text;
+  if (file == "-") {
+    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+  } else {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) throw InputError(file, 0, "no such file");
+    std::ifstream in(file, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (in.bad()) throw InputError(file, 0, "cannot read the file");
+  }
+  const std::string source = file == "-" ? "<stdin>" : file;
+  if (text.size() > kMaxStepBytes) throw InputError(source, 0, "more than 1 MiB of steps");
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(source, 0, "no steps (the input is empty)");
+  return text;
+}
+
+parser::Parser load_parser(const std::string& model_dir) {
+  return parser::Parser(
+      parser::Tagger::load(model_dir),
+      parser::KeywordParser((fs::path(data_dir()) / "parser" / "keywords.yaml").string()));
+}
+
+std::vector<atl::Atom> goal_atoms(const parser::ParseResult& result) {
+  std::vector<atl::Atom> atoms;
+  for (const auto& g : result.goals) atoms.push_back(g.condition);
+  return atoms;
+}
+
+std::string parse_json(const parser::ParseResult& result) {
+  using Json = nlohmann::ordered_json;
+  auto id = [](const std::optional<std::string>& v) { return v ? Json(*v) : Json(nullptr); };
+  Json j;
+  j["goals"] = Json::array();
+  for (const auto& g : result.goals)
+    j["goals"].push_back(Json{{"condition", g.condition.name},
+                              {"target", id(g.target)},
+                              {"destination", id(g.destination)},
+                              {"location", id(g.location)},
+                              {"text", g.condition.text()}});
+  j["keywords"] = Json::array();
+  for (const auto& k : result.keywords)
+    j["keywords"].push_back({{"text", k.text}, {"label", k.role}});
+  j["errors"] = result.errors;
+  return j.dump();
+}
+
+std::string describe_parse(const parser::ParseResult& result) {
+  std::string out = "keywords:";
+  for (const auto& k : result.keywords) out += " [" + k.role + " " + k.text + "]";
+  out += "\ngoals:";
+  if (result.goals.empty()) out += " none";
+  for (std::size_t i = 0; i < result.goals.size(); ++i)
+    out += "\n  " + std::to_string(i + 1) + ". " + result.goals[i].condition.text();
+  out += "\n";
+  if (!result.errors.empty()) {
+    out += "errors:\n";
+    for (const auto& e : result.errors) out += "  " + e + "\n";
+  }
+  return out;
+}
+
+namespace {
+
+struct ParseArgs {
+  std::string map, steps, atl, model;
+  bool json = false;
+};
+
+int parse(const ParseArgs& args) {
+  const map::SemanticMap map = map::read_map_file(args.map);
+  const atl::Library library =
+      atl::load_library(args.atl.empty() ? default_atl_path(map) : args.atl);
+  const parser::Parser parser = load_parser(args.model.empty() ? default_model_dir() : args.model);
+  const parser::ParseResult result = parser.parse(read_steps(args.steps), map, library);
+  if (args.json) {
+    std::cout << parse_json(result) << "\n";
+  } else {
+    std::cout << describe_parse(result);
+    if (!result.goals.empty())
+      std::cout << "initial tree:\n"
+                << bt::to_text(update::initial_tree(library, goal_atoms(result)));
+  }
+  if (!result.errors.empty()) {
+    std::cerr << "llmbt: parse: " << result.errors.size()
+              << (result.errors.size() == 1 ? " problem" : " problems")
+              << " in the steps: " << result.errors.front() << "\n";
+    return 1;
+  }
+  if (result.goals.empty()) {
+    std::cerr << "llmbt: parse: the steps name no action the robot can do\n";
+    return 1;
+  }
+  return 0;
+}
+
+struct EvalArgs {
+  std::string model, eval_dir;
+  bool json = false, verbose = false;
+};
+
+std::vector<std::string> texts(const std::vector<atl::Atom>& atoms) {
+  std::vector<std::string> out;
+  for (const auto& a : atoms) out.push_back(a.text());
+  return out;
+}
+
+std::string percent(int right, int all) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.1f%%", all == 0 ? 0.0 : 100.0 * right / all);
+  return buffer;
+}
+
+int eval_parser(const EvalArgs& args) {
+  using Json = nlohmann::ordered_json;
+  const std::string data = data_dir();
+  const std::string model_dir = args.model.empty() ? default_model_dir() : args.model;
+  const parser::Parser parser = load_parser(model_dir);
+
+  // The generated test split the model never saw: the corpus of its training record.
+  parser::CorpusOptions corpus_options;
+  if (std::ifstream record(fs::path(model_dir) / "training.json"); record) {
+    const Json j = Json::parse(record, nullptr, false);
+    if (j.is_object() && j.contains("corpus") && j.contains("seed")) {
+      corpus_options = {j["seed"].get<std::uint64_t>(), j["corpus"]["train"].get<int>(),
+                        j["corpus"]["dev"].get<int>(), j["corpus"]["test"].get<int>()};
+    }
+  }
+  const parser::Corpus corpus =
+      parser::CorpusGenerator((fs::path(data) / "parser" / "corpus.yaml").string(), data)
+          .generate(corpus_options);
+  std::map<std::string, std::pair<map::SemanticMap, atl::Library>> scenes;
+  auto scene = [&](const std::string& path) -> const std::pair<map::SemanticMap, atl::Library>& {
+    auto it = scenes.find(path);
+    if (it == scenes.end()) {
+      map::SemanticMap m = map::read_map_file(path);
+      atl::Library lib = atl::load_library(default_atl_path(m));
+      it = scenes.emplace(path, std::make_pair(std::move(m), std::move(lib))).first;
+    }
+    return it->second;
+  };
+  std::map<std::string, std::string> scene_files;  // scene attribute -> file
+  for (const auto& entry : fs::directory_iterator(fs::path(data) / "scenes"))
+    if (entry.path().extension() == ".xml")
+      scene_files[map::read_map_file(entry.path().string()).scene] = entry.path().string();
+
+  std::vector<std::vector<parser::Label>> gold, predicted;
+  int test_right = 0;
+  std::vector<std::string> test_failures;  // the first few, tagged
+  for (const parser::Example& e : corpus.test) {
+    const parser::TaggedText tagged = parser.tagger().tag(e.text);
+    if (tagged.words != e.words)
+      throw std::logic_error("eval-parser: the tagger split a generated answer differently");
+    gold.push_back(e.labels);
+    predicted.push_back(tagged.labels);
+    const auto& [map, library] = scene(scene_files.at(e.scene));
+    const parser::ParseResult r = parser.parse(e.text, map, library);
+    const bool right = parser::goals_right(parser::intended_goals(e), parser::has_unknown_step(e),
+                                           texts(goal_atoms(r)), !r.errors.empty());
+    test_right += right;
+    if (!right && test_failures.size() < 10) {
+      std::string shown;
+      for (std::size_t i = 0; i < tagged.words.size(); ++i)
+        shown +=
+            (i > 0 && tagged.lines[i] != tagged.lines[i - 1] ? "\n    " : " ") + tagged.words[i] +
+            (tagged.labels[i] == parser::Label::O ? "" : "/" + parser::to_string(tagged.labels[i]));
+      test_failures.push_back(shown);
+    }
+  }
+  const auto scores = parser::label_scores(gold, predicted);
+
+  Json report;
+  report["model"] = model_dir;
+  report["test_split"] = {
+      {"answers", corpus.test.size()}, {"seed", corpus_options.seed}, {"exact", test_right}};
+  for (const auto& [label, s] : scores)
+    report["test_split"]["labels"][label] = {
+        {"precision", s.precision()}, {"recall", s.recall()}, {"f1", s.f1()}};
+
+  const std::string eval_dir =
+      args.eval_dir.empty() ? (fs::path(data) / "eval").string() : args.eval_dir;
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(eval_dir, ec))
+    if (entry.path().extension() == ".yaml" &&
+        entry.path().stem().string().rfind("parser_", 0) == 0)
+      files.push_back(entry.path().string());
+  if (ec || files.empty()) throw InputError(eval_dir, 0, "no parser_*.yaml evaluation files");
+  std::sort(files.begin(), files.end());
+  int hand_right = 0, hand_all = 0;
+  std::string failures;
+  report["hand_written"] = Json::array();
+  for (const auto& file : files) {
+    const parser::EvalSet set = parser::read_eval_set(file);
+    const auto& [map, library] = scene((fs::path(data) / set.scene).string());
+    int right = 0;
+    Json wrong = Json::array();
+    for (const parser::EvalList& list : set.lists) {
+      const parser::ParseResult r = parser.parse(list.steps, map, library);
+      const auto got = texts(goal_atoms(r));
+      if (parser::goals_right(texts(list.goals), list.expect_errors, got, !r.errors.empty())) {
+        ++right;
+        continue;
+      }
+      std::string got_text, want_text;
+      for (const auto& g : got) got_text += (got_text.empty() ? "" : "; ") + g;
+      for (const auto& g : texts(list.goals)) want_text += (want_text.empty() ? "" : "; ") + g;
+      failures += "  " + list.id + " (" + file + ":" + std::to_string(list.line) +
+                  ")\n    want: " + want_text + (list.expect_errors ? " + errors" : "") +
+                  "\n    got:  " + got_text + "\n";
+      for (const auto& e : r.errors) failures += "    error: " + e + "\n";
+      wrong.push_back(
+          {{"id", list.id}, {"want", texts(list.goals)}, {"got", got}, {"errors", r.errors}});
+    }
+    hand_right += right;
+    hand_all += static_cast<int>(set.lists.size());
+    report["hand_written"].push_back({{"file", file},
+                                      {"scene", set.scene},
+                                      {"lists", set.lists.size()},
+                                      {"exact", right},
+                                      {"wrong", wrong}});
+  }
+
+  if (args.json) {
+    std::cout << report.dump() << "\n";
+    return 0;
+  }
+  std::printf("generated test split: %zu answers (corpus seed %llu)\n", corpus.test.size(),
+              static_cast<unsigned long long>(corpus_options.seed));
+  std::printf("  %-14s %9s %7s %7s\n", "label", "precision", "recall", "F1");
+  for (const auto& [label, s] : scores)
+    if (label != "all")
+      std::printf("  %-14s %9.4f %7.4f %7.4f\n", label.c_str(), s.precision(), s.recall(), s.f1());
+  const auto& all = scores.at("all");
+  std::printf("  %-14s %9.4f %7.4f %7.4f\n", "all (micro)", all.precision(), all.recall(),
+              all.f1());
+  std::printf("  exact goal sets: %d/%zu (%s)\n", test_right, corpus.test.size(),
+              percent(test_right, static_cast<int>(corpus.test.size())).c_str());
+  std::printf("hand-written step lists (never trained on):\n");
+  for (const auto& set : report["hand_written"])
+    std::printf("  %-40s %d/%d exact (%s)\n", set["file"].get<std::string>().c_str(),
+                set["exact"].get<int>(), set["lists"].get<int>(),
+                percent(set["exact"].get<int>(), set["lists"].get<int>()).c_str());
+  std::printf("  total: %d/%d exact (%s)\n", hand_right, hand_all,
+              percent(hand_right, hand_all).c_str());
+  if (args.verbose) {
+    for (const auto& f : test_failures) std::cout << "wrong in the test split:\n   " << f << "\n";
+    if (!failures.empty()) std::cout << "wrong:\n" << failures;
+  }
+  return 0;
+}
+
+// Runs llmbt-train-parser (built beside llmbt when libtorch is installed) with the arguments
+// given, defaulting --data and --out to the data directory and its shipped model.
+[[noreturn]] void train_parser(std::vector<std::string> args) {
+  std::error_code ec;
+  const fs::path trainer =
+      fs::read_symlink("/proc/self/exe", ec).parent_path() / "llmbt-train-parser";
+  if (ec || !fs::is_regular_file(trainer, ec))
+    throw InputError(
+        "train-parser", 0,
+        "llmbt-train-parser is not built: it needs libtorch (apt-get install libtorch-dev "
+        "libopenblas0-openmp, then rebuild)");
+  auto given = [&](const std::string& flag) {
+    return std::any_of(args.begin(), args.end(),
+                       [&](const auto& a) { return a == flag || a.rfind(flag + "=", 0) == 0; });
+  };
+  if (!given("--data")) args.insert(args.begin(), {"--data", data_dir()});
+  if (!given("--out")) args.insert(args.begin(), {"--out", default_model_dir()});
+  std::vector<char*> argv{const_cast<char*>(trainer.c_str())};
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  execv(trainer.c_str(), argv.data());
+  throw InputError(trainer.string(), 0, "cannot run it");
+}
+
+}  // namespace
+
+void add_parse_commands(CLI::App& app) {
+  auto args = std::make_shared<ParseArgs>();
+  CLI::App* cmd =
+      app.add_subcommand("parse", "Descriptive steps -> keywords -> goal conditions (Parser)");
+  cmd->add_option("--map", args->map, "the semantic map (XML)")->required();
+  cmd->add_option("--steps", args->steps, "the steps: a file, or - for standard input")->required();
+  cmd->add_option("--atl", args->atl, "ATL file (default: data/atl/<robot kind>.yaml)");
+  cmd->add_option("--model", args->model, "model directory (default: data/models/parser)");
+  cmd->add_flag("--json", args->json, "print goals, keywords and errors as JSON");
+  cmd->callback([args] {
+    if (const int code = parse(*args); code != 0) throw TaskFailed{code};
+  });
+
+  auto eval = std::make_shared<EvalArgs>();
+  CLI::App* eval_cmd = app.add_subcommand(
+      "eval-parser",
+      "Label F1 on the generated test split, exact goal sets there and on data/eval/");
+  eval_cmd->add_option("--model", eval->model, "model directory (default: data/models/parser)");
+  eval_cmd->add_option("--eval-dir", eval->eval_dir,
+                       "folder of parser_*.yaml lists (default: data/eval)");
+  eval_cmd->add_flag("--json", eval->json, "print the scores as JSON");
+  eval_cmd->add_flag("--verbose,-v", eval->verbose, "list every step list that came out wrong");
+  eval_cmd->callback([eval] { eval_parser(*eval); });
+
+  CLI::App* train = app.add_subcommand(
+      "train-parser",
+      "Train the keyword tagger with libtorch (runs llmbt-train-parser; --help for its options)");
+  train->set_help_flag();
+  train->prefix_command();
+  train->callback([train] { train_parser(train->remaining()); });
+}
+
+}  // namespace llmbt::app

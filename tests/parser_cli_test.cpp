@@ -1,0 +1,140 @@
+// `llmbt parse`, `llmbt run --steps` and `llmbt eval-parser` with the shipped model, as users
+// script them: DESIGN.md's JSON, errors instead of guesses, exit 2 for bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code;
+  std::string out, err;
+};
+
+class ParserCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("llmbt_parser_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Outcome run(const std::string& args, const std::string& stdin_text = "") {
+    const std::string in = file("stdin", stdin_text);
+    const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
+    const std::string command =
+        std::string(LLMBT_EXE) + " " + args + " >" + out + " 2>" + err + " <" + in;
+    const int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  }
+  std::string file(const std::string& name, const std::string& content) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << content;
+    return p.string();
+  }
+  static std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  static std::string scene(const std::string& name) {
+    return std::string(LLMBT_DATA) + "/scenes/" + name + ".xml";
+  }
+  fs::path dir_;
+};
+
+TEST_F(ParserCli, ParseJsonHasGoalsWithRoleIdsKeywordsAndErrors) {
+  const auto r = run("parse --map " + scene("cargo_sorting") + " --steps - --json",
+                     "Sure! Here are the steps:\n1. Pick up the red ball.\n"
+                     "2. Put it on position 2 of layer 1.\n");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["goals"].size(), 1u) << r.out;
+  EXPECT_EQ(j["goals"][0]["condition"], "On");
+  EXPECT_EQ(j["goals"][0]["target"], "object_9");
+  EXPECT_EQ(j["goals"][0]["destination"], "position_12");
+  EXPECT_TRUE(j["goals"][0]["location"].is_null());
+  EXPECT_TRUE(j["errors"].empty());
+  EXPECT_NE(std::find(j["keywords"].begin(), j["keywords"].end(),
+                      nlohmann::json{{"text", "red ball"}, {"label", "Target"}}),
+            j["keywords"].end())
+      << r.out;
+}
+
+TEST_F(ParserCli, UnknownObjectsAndActionsAreReportedNotGuessed) {
+  const auto r = run("parse --map " + scene("household_service") + " --json --steps " +
+                     file("steps.txt",
+                          "1. Go to the kitchen.\n2. Grab the banana.\n"
+                          "3. Wipe the table.\n"));
+  EXPECT_EQ(r.exit_code, 1);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["goals"].empty()) << r.out;
+  const std::string errors = j["errors"].dump();
+  EXPECT_NE(errors.find("banana"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("unknown action 'wipe'"), std::string::npos) << errors;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST_F(ParserCli, BadInputIsExitTwoWithOneLine) {
+  for (const auto& [args, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"parse --map " + scene("cargo_sorting") + " --steps " + file("empty.txt", "\n \n"),
+            "no steps"},
+           {"parse --map " + scene("cargo_sorting") + " --steps " + (dir_ / "none.txt").string(),
+            "none.txt: no such file"},
+           {"parse --map " + file("bad.xml", "<semantic_map") + " --steps -", "bad.xml:1"},
+           {"parse --map " + scene("cargo_sorting") + " --steps - --model " + dir_.string(),
+            "config.json: no such file"},
+           {"run --scene cargo_sorting", "give the task as --goals or --steps"},
+       }) {
+    const auto r = run(args, "1. Pick up the red ball.\n");
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+TEST_F(ParserCli, RunFromStepsFinishesTheTaskInSimulation) {
+  const auto r = run("run --scene household_service --json --disturb random --seed 3 --steps -",
+                     "1. Go to the kitchen.\n2. Open the fridge.\n3. Take the juice.\n"
+                     "4. Go back to the living room.\n5. Put the juice on the desk.\n");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "success") << r.out;
+}
+
+TEST_F(ParserCli, RunRefusesStepsWithProblems) {
+  const auto r = run("run --scene cargo_sorting --steps -",
+                     "1. Pick up the purple pyramid.\n2. Put it on layer 2.\n");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("purple pyramid"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("cannot become a task"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("verdict"), std::string::npos) << "it ran anyway:\n" << r.out;
+}
+
+// The bar: at least 95% of the hand-written lists exactly right.
+TEST_F(ParserCli, EvalParserMeetsTheBarOnTheHandWrittenSet) {
+  const auto r = run("eval-parser --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  int right = 0, all = 0;
+  for (const auto& set : j["hand_written"]) {
+    right += set["exact"].get<int>();
+    all += set["lists"].get<int>();
+  }
+  EXPECT_GE(all, 40);
+  EXPECT_GE(right, 0.95 * all) << r.out;
+  EXPECT_GE(j["test_split"]["exact"].get<int>(), 0.95 * j["test_split"]["answers"].get<int>());
+  EXPECT_GT(j["test_split"]["labels"]["all"]["f1"].get<double>(), 0.95);
+}
+
+}  // namespace
