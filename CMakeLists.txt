@@ -25,8 +25,9 @@ target_compile_options(llmbt_warnings INTERFACE -Wall -Wextra -Wpedantic
                        # GCC 12 warns falsely on std::string concatenation at -O2 (GCC bug 105651)
                        $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 if(LLMBT_SANITIZE)
+  # -O1: the parser's Eigen forward pass is ~50x slower unoptimised (the usual ASan advice too)
   target_compile_options(llmbt_warnings INTERFACE -fsanitize=address,undefined
-                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
   target_link_options(llmbt_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 

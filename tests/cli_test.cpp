@@ -1,7 +1,8 @@
 // The `llmbt` command line as users script it: exit 0 on success; on bad input exit 2 with
 // one line on stderr that names the file (and line), and no output file touched.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+
+#include "cli_fixture.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -13,44 +14,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
+using llmbt_test::Outcome;
+using llmbt_test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class Cli : public ::testing::Test {
+class Cli : public llmbt_test::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("llmbt_cli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  Outcome run(const std::string& args) {
-    const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
-    const std::string command =
-        std::string(LLMBT_EXE) + " " + args + " >" + out + " 2>" + err + " </dev/null";
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-  }
-  std::string file(const std::string& name, const std::string& content) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << content;
-    return p.string();
-  }
-  static std::string data(const std::string& rel) { return std::string(LLMBT_DATA) + "/" + rel; }
-
   // Exit 2 with exactly one line on stderr that contains `needle`.
   void expect_bad_input(const Outcome& r, const std::string& needle) {
     EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -58,8 +26,6 @@ class Cli : public ::testing::Test {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(r.err.find("terminate"), std::string::npos);
   }
-
-  fs::path dir_;
 };
 
 TEST_F(Cli, VersionAndHelp) {

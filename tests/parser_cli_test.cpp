@@ -1,7 +1,8 @@
 // `llmbt parse`, `llmbt run --steps` and `llmbt eval-parser` with the shipped model, as users
 // script them: DESIGN.md's JSON, errors instead of guesses, exit 2 for bad input.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+
+#include "cli_fixture.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -13,45 +14,9 @@
 namespace {
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code;
-  std::string out, err;
-};
-
-class ParserCli : public ::testing::Test {
+class ParserCli : public llmbt_test::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("llmbt_parser_cli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  Outcome run(const std::string& args, const std::string& stdin_text = "") {
-    const std::string in = file("stdin", stdin_text);
-    const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
-    const std::string command =
-        std::string(LLMBT_EXE) + " " + args + " >" + out + " 2>" + err + " <" + in;
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-  }
-  std::string file(const std::string& name, const std::string& content) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << content;
-    return p.string();
-  }
-  static std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  static std::string scene(const std::string& name) {
-    return std::string(LLMBT_DATA) + "/scenes/" + name + ".xml";
-  }
-  fs::path dir_;
+  static std::string scene(const std::string& name) { return data("scenes/" + name + ".xml"); }
 };
 
 TEST_F(ParserCli, ParseJsonHasGoalsWithRoleIdsKeywordsAndErrors) {

@@ -4,18 +4,13 @@
 
 #include <algorithm>
 
-#include "../common/read_file.hpp"
+#include "../common/yaml_file.hpp"
 #include "llmbt/error.hpp"
 
 namespace llmbt::parser {
 
 EvalSet read_eval_set(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(detail::read_text_file(path));
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, e.mark.line + 1, "malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = detail::read_yaml_file(path);
   auto fail = [&](const YAML::Node& at, const std::string& reason) {
     return InputError(path, at.Mark().line + 1, reason);
   };

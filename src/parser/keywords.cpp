@@ -6,7 +6,7 @@
 #include <map>
 #include <set>
 
-#include "../common/read_file.hpp"
+#include "../common/yaml_file.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/grounding.hpp"
 
@@ -46,12 +46,7 @@ std::vector<std::string> string_list(const YAML::Node& node, const std::string& 
 }
 
 KeywordSpec read_spec(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(detail::read_text_file(path));
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, e.mark.line + 1, "malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = detail::read_yaml_file(path);
   if (!root.IsMap()) throw InputError(path, 0, "the keyword spec must be a mapping");
   KeywordSpec spec;
   for (auto& w : string_list(root, "ignored", path)) spec.words.ignored.insert(w);

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <set>
 
-#include "../common/read_file.hpp"
+#include "../common/yaml_file.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
 
@@ -230,13 +230,7 @@ const ActionSpec& CorpusSpec::action(const std::string& id) const {
 }
 
 CorpusSpec read_corpus_spec(const std::string& path, const std::string& data_dir) {
-  const std::string text = detail::read_text_file(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path, e.mark.line + 1, "malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = detail::read_yaml_file(path);
   if (!root.IsMap()) throw InputError(path, 0, "expected a mapping at the top");
   const Reader r(path);
   CorpusSpec spec;

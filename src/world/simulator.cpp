@@ -8,7 +8,7 @@
 #include <initializer_list>
 #include <stdexcept>
 
-#include "../common/read_file.hpp"
+#include "../common/yaml_file.hpp"
 #include "geometry.hpp"
 #include "llmbt/error.hpp"
 
@@ -321,13 +321,7 @@ void put(Object& o, const Rest& r) {
 }  // namespace
 
 SimulatorConfig load_simulator_config(const std::string& path) {
-  const std::string text = llmbt::detail::read_text_file(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path, e.mark.line + 1, e.msg);
-  }
+  const YAML::Node root = llmbt::detail::read_yaml_file(path);
   SimulatorConfig c;
   if (root.IsNull()) return c;
   const ConfigReader r(path);
