@@ -34,12 +34,19 @@ const KeywordParser& parser() {
   return p;
 }
 
-// "Pick/A up the red/T ball/t" : a word with /A /T /D /L starts that role, /t /d /l continue it.
+// "Pick/A up the red/T ball/t" : a word with /A /T /D /L starts that role, /t /d /l continue it;
+// "|" starts a new line.
 ParseResult parse(const std::string& scene_name, const std::string& tagged) {
   std::vector<std::string> words;
   std::vector<Label> labels;
+  std::vector<int> lines;
+  int line = 1;
   std::istringstream in(tagged);
   for (std::string token; in >> token;) {
+    if (token == "|") {
+      ++line;
+      continue;
+    }
     const auto slash = token.rfind('/');
     Label label = Label::O;
     if (slash != std::string::npos && slash + 2 == token.size()) {
@@ -55,9 +62,10 @@ ParseResult parse(const std::string& scene_name, const std::string& tagged) {
     }
     words.push_back(token);
     labels.push_back(label);
+    lines.push_back(line);
   }
   const Scene& s = scene(scene_name);
-  return parser().parse(words, labels, s.map, s.atl);
+  return parser().parse(words, labels, s.map, s.atl, lines);
 }
 
 std::vector<std::string> goals_of(const ParseResult& r) {
@@ -105,6 +113,39 @@ TEST(Keywords, ALaterPlacementOfTheSameObjectReplacesTheEarlierOne) {
                            "Pick/A object/T 3/t . Place/A it/T at position/D 12/d . "
                            "Pick/A it/T . Put/A it/T on position/D 13/d .")),
             Texts{"On(object_3, position_13)"});
+}
+
+TEST(Keywords, SeveralTargetsAndThem) {
+  EXPECT_EQ(goals_of(parse("cargo_sorting",
+                           "Pick/A up the red/T ball/t and the blue/T cylinder/t . | "
+                           "Put/A them/T on layer/D 3/d .")),
+            (Texts{"On(object_9, layer_3)", "On(object_6, layer_3)"}));
+  // "it" is the last one named.
+  EXPECT_EQ(
+      goals_of(parse("cargo_sorting",
+                     "Grab/A object/T 1/t and object/T 2/t . | Place/A it/T on layer/D 1/d .")),
+      (Texts{"Holding(object_1)", "On(object_2, layer_1)"}));
+}
+
+TEST(Keywords, NamesOutsideStepsAndNoiseAroundThem) {
+  // An explanation line names things but is no step; a pronoun after a name is that name; a
+  // place tagged as a second target is passed over; inflected verbs are verbs.
+  const ParseResult r =
+      parse("household_service",
+            "The milk/T is on the bar/D . | "
+            "The robot takes/A the milk/T out of the fridge/T and holds/A it/T . | "
+            "Then it places/A it/T on the desk/D .");
+  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+  EXPECT_EQ(goals_of(r), Texts{"On(milk, desk)"});
+}
+
+TEST(Keywords, AFaultyStepStillEndsNear) {
+  const ParseResult r =
+      parse("household_service", "Go/A to the kitchen/L . | Juggle/A the milk/T .");
+  EXPECT_TRUE(r.goals.empty());
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_NE(r.errors[0].find("line 2 (juggle): unknown action 'juggle'"), std::string::npos)
+      << r.errors[0];
 }
 
 TEST(Keywords, WhatTheMapLacksIsAnErrorNeverAGoal) {

@@ -50,19 +50,15 @@ asides:
 step_endings:
   - " so that it does not fall"
   - ", making sure it stays stable"
-  - " until it is stable"
   - " one after the other"
   - " for the user"
   - " if there is room"
   - " to make room"
   - " without knocking anything over"
   - " as the last step"
-  - " while keeping it level"
   - ", then release it"
   - " where it belongs"
   - " to finish the task"
-  - " (the higher one)"
-  - ", next to each other"
 
 # Reasoning lines before or between the steps, over {object} and {location} (all labeled O).
 explanations:
@@ -98,6 +94,14 @@ list_markers:
   - {text: "{n}:"}
   - {text: "Step {n}:"}
   - {text: "({n})", held_out: true}
+
+# Half the answers compose their marker instead: opening + number + closing, the number in digits,
+# a letter or a roman numeral ("Task b:", "[iii]"), or a bullet; `_` stands for a space. A
+# composition that spells a held-out marker is drawn again.
+composed_markers:
+  openings: ["_", "_", "Step_", "step_", "Task_", "Part_", "(", "[", "#", "**", "**Step_"]
+  closings: [".", ")", ":", "_-", "]", ":**", ".**", "_>", "_"]
+  bullets: ["-", "*", "+", "•", "·", "–", "o", "=>"]
 
 # Phrases for an object ({support}: the name of the location it rests on), tried in random order; a phrase that also fits another object of the
 # scene is skipped, so every phrase names exactly one object ({id} always does).

@@ -152,10 +152,13 @@ class Generator {
                   std::vector<Step>& steps) {
     const auto markers = allowed(spec_.markers, context.train);
     const ListMarker& marker = *markers.at(rng_.below(markers.size()));
-    int n = 0;
+    const bool compose = rng_.one_in(2);
+    const Composition composition{rng_.pick(spec_.marker_openings),
+                                  rng_.pick(spec_.marker_closings), rng_.pick(spec_.bullets),
+                                  rng_.below(4)};
     for (std::size_t i = 0; i < plan.size(); ++i) {
-      for (const auto& segment : marker.segments)
-        writer.text(segment.placeholder ? std::to_string(++n) : segment.text);
+      writer.text(compose ? composed_marker(composition, static_cast<int>(i) + 1)
+                          : render(marker, static_cast<int>(i) + 1));
       writer.text(" ");
       writer.capitalize_next();
       steps.push_back(rng_.one_in(15) ? unknown_step(writer, context)
@@ -169,6 +172,36 @@ class Generator {
       if (rng_.one_in(8))
         line_of(writer, rng_.pick(rng_.one_in(2) ? spec_.asides : spec_.explanations), context);
     }
+  }
+
+  struct Composition {
+    std::string opening, closing, bullet;
+    std::size_t style;  // 0 bullet, 1 digits, 2 letter, 3 roman numeral
+  };
+
+  static std::string render(const ListMarker& marker, int n) {
+    std::string out;
+    for (const auto& segment : marker.segments)
+      out += segment.placeholder ? std::to_string(n) : segment.text;
+    return out;
+  }
+
+  // A composed marker; a bullet where it would spell a held-out marker.
+  std::string composed_marker(const Composition& c, int n) const {
+    static const char* const kRoman[] = {"i",  "ii",  "iii",  "iv", "v",
+                                         "vi", "vii", "viii", "ix", "x"};
+    if (c.style == 0) return c.bullet;
+    const std::string number = c.style == 1 ? std::to_string(n)
+                               : c.style == 2
+                                   ? std::string(1, static_cast<char>('a' + (n - 1) % 26))
+                                   : (n <= 10 ? kRoman[n - 1] : std::to_string(n));
+    std::string text = c.opening + number + c.closing;
+    std::replace(text.begin(), text.end(), '_', ' ');
+    const auto first = text.find_first_not_of(' '), last = text.find_last_not_of(' ');
+    text = text.substr(first, last - first + 1);
+    for (const auto& held : spec_.markers)
+      if (held.held_out && render(held, n) == text) return c.bullet;
+    return text;
   }
 
   void write_prose(Writer& writer, const std::vector<const ActionSpec*>& plan, Context& context,

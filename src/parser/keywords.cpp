@@ -230,6 +230,14 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
         const std::string first = lower(phrases[i].substr(0, phrases[i].find(' ')));
         if (i > 0 && (spec_->pronouns.count(first) || spec_->plural_pronouns.count(first)))
           continue;
+        // "take the juice out of the fridge": a further target of another kind (a place after
+        // an object) is a place the tagger took for a target, not a second thing to act on.
+        if (i > 0 && !targets.empty()) {
+          const auto ids = map::ground(map, phrases[i], spec_->words);
+          if (ids.size() == 1 && (map.find_object(ids.front()) == nullptr) !=
+                                     (map.find_object(targets.front()) == nullptr))
+            continue;
+        }
         const auto ids = ground(phrases[i], true);
         grounded = grounded && !ids.empty();
         targets.insert(targets.end(), ids.begin(), ids.end());

@@ -255,6 +255,10 @@ CorpusSpec read_corpus_spec(const std::string& path, const std::string& data_dir
     spec.markers.push_back({r.scalar(text_node, "a list marker"),
                             r.segments(text_node, {"n"}, "a list marker"), r.held_out(item)});
   }
+  const YAML::Node composed = r.get(root, "composed_markers");
+  spec.marker_openings = r.strings(r.get(composed, "openings"), "openings");
+  spec.marker_closings = r.strings(r.get(composed, "closings"), "closings");
+  spec.bullets = r.strings(r.get(composed, "bullets"), "bullets");
   const auto object_phrases = phrase_list(r, r.get(root, "object_phrases"), "object_phrases");
   std::map<std::string, std::vector<std::vector<Segment>>> location_phrases;
   for (const auto& entry : r.get(root, "location_phrases")) {

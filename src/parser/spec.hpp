@@ -69,6 +69,9 @@ struct CorpusSpec {
   std::vector<std::string> preambles;
   std::vector<std::string> closings;
   std::vector<ListMarker> markers;
+  // Composed markers: an opening, the step number (digits, a letter or a roman numeral) and a
+  // closing; or a bullet. None may spell a held-out marker.
+  std::vector<std::string> marker_openings, marker_closings, bullets;
   std::vector<ActionSpec> actions;
   int max_tasks = 1;
   std::vector<SceneSpec> scenes;

@@ -35,6 +35,7 @@ struct Options {
   int train = 6000, dev = 300, test = 300;
   int epochs = 4, batch = 32, threads = 2;
   double lr = 2e-3, warmup = 0.06, weight_decay = 0.01, dropout = 0.1;
+  double unk_rate = 0.03;  // share of training pieces shown as [UNK]: words the corpus lacks
   int vocab_size = 3000, min_frequency = 2;
   llmbt::parser::ModelConfig model;
 };
@@ -236,6 +237,8 @@ int train(const Options& o) {
             << " pieces\n";
 
   BertTagger model(config, o.dropout);
+  const int unk_id = vocab.id(llmbt::parser::kUnk), cls = vocab.id(llmbt::parser::kCls),
+            sep = vocab.id(llmbt::parser::kSep);
   torch::optim::AdamW optimizer(model.parameters(),
                                 torch::optim::AdamWOptions(o.lr).weight_decay(o.weight_decay));
   const long steps_per_epoch = (static_cast<long>(train_lines.size()) + o.batch - 1) / o.batch;
@@ -262,6 +265,10 @@ int train(const Options& o) {
         static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
       torch::Tensor gold;
       auto [ids, mask] = pad(batch, &gold);
+      // Pieces seen as [UNK] (labels kept), so that unknown words do not throw the tagger.
+      const auto unk =
+          torch::rand(ids.sizes()).lt(o.unk_rate) & mask.eq(1) & ids.ne(cls) & ids.ne(sep);
+      ids.masked_fill_(unk, unk_id);
       auto loss = torch::nn::functional::cross_entropy(
           model.forward(ids, mask).view({-1, n_labels}), gold.view({-1}),
           torch::nn::functional::CrossEntropyFuncOptions().ignore_index(-100));
@@ -325,6 +332,7 @@ int train(const Options& o) {
       {"epochs", o.epochs},
       {"batch", o.batch},
       {"lr", o.lr},
+      {"unk_rate", o.unk_rate},
       {"dropout", o.dropout},
       {"threads", o.threads},
       {"parameters",
@@ -362,6 +370,9 @@ int main(int argc, char** argv) {
   app.add_option("--epochs", o.epochs)->capture_default_str()->check(CLI::Range(1, 1000));
   app.add_option("--batch", o.batch)->capture_default_str()->check(CLI::Range(1, 4096));
   app.add_option("--lr", o.lr, "peak learning rate")->capture_default_str();
+  app.add_option("--unk-rate", o.unk_rate, "share of training pieces replaced by [UNK]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.5));
   app.add_option("--threads", o.threads)->capture_default_str()->check(CLI::Range(1, 256));
   app.add_option("--hidden", o.model.hidden_size)
       ->capture_default_str()
