@@ -77,6 +77,9 @@ explanations:
   - "{object} and {object} are the ones to move."
   - "There are two free spots on {location}."
 
+# Words between a list marker and the step, now and then: "2. I'll grab the cup."
+step_prefixes: ["I'll", "I will", "we'll", "you can", "simply", "just", "please", "now", "also", "then", "the arm should", "let the robot", "next I'll", "to start,", "after that I'll"]
+
 # Words before a step written in prose: "After that, the robot should grab the cup."
 prose_subjects: [the robot should, it should, the robot will, the robot needs to, we need to, I would]
 
@@ -100,7 +103,9 @@ list_markers:
 # composition that spells a held-out marker is drawn again.
 composed_markers:
   openings: ["_", "_", "Step_", "step_", "Task_", "Part_", "(", "[", "#", "**", "**Step_"]
-  closings: [".", ")", ":", "_-", "]", ":**", ".**", "_>", "_"]
+  closings: [".", ")", ":", "_-", "_—", "]", ":**", ".**", "_>", "_"]
+  # the number as a word (style 4), for "Step three:"
+  number_words: [one, two, three, four, five, six, seven, eight, nine, ten, eleven, twelve]
   bullets: ["-", "*", "+", "•", "·", "–", "o", "=>"]
 
 # Phrases for an object ({support}: the name of the location it rests on), tried in random order; a phrase that also fits another object of the

@@ -3,6 +3,8 @@
 
 # Words that do not name anything: dropped before grounding a phrase in the map.
 ignored: [the, a, an, my, your, this, that, these, those]
+# Words of a verb phrase after the verb ("pick up"): not part of what it names.
+particles: [up, down, out, off, over, back, away]
 # "X on Y" narrows X to what rests on or in Y.
 relations: [on, in, from, inside, onto, into]
 # A target that is one of these means the last target named before it ...

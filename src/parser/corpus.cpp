@@ -155,14 +155,16 @@ class Generator {
     const bool compose = rng_.one_in(2);
     const Composition composition{rng_.pick(spec_.marker_openings),
                                   rng_.pick(spec_.marker_closings), rng_.pick(spec_.bullets),
-                                  rng_.below(4)};
+                                  rng_.below(5)};
     for (std::size_t i = 0; i < plan.size(); ++i) {
       writer.text(compose ? composed_marker(composition, static_cast<int>(i) + 1)
                           : render(marker, static_cast<int>(i) + 1));
       writer.text(" ");
       writer.capitalize_next();
+      const bool prefixed = rng_.one_in(5);  // "I'll grab ...": a template that opens with the verb
+      if (prefixed) writer.text(rng_.pick(spec_.step_prefixes) + " ");
       steps.push_back(rng_.one_in(15) ? unknown_step(writer, context)
-                                      : step(writer, *plan[i], context, false));
+                                      : step(writer, *plan[i], context, prefixed));
       if (i + 1 < plan.size() && rng_.one_in(5)) {  // the next step on the same line
         writer.text(rng_.pick(spec_.joiners) + " ");
         steps.push_back(step(writer, *plan[++i], context, true));
@@ -176,7 +178,7 @@ class Generator {
 
   struct Composition {
     std::string opening, closing, bullet;
-    std::size_t style;  // 0 bullet, 1 digits, 2 letter, 3 roman numeral
+    std::size_t style;  // 0 bullet, 1 digits, 2 letter, 3 roman numeral, 4 number word
   };
 
   static std::string render(const ListMarker& marker, int n) {
@@ -191,10 +193,12 @@ class Generator {
     static const char* const kRoman[] = {"i",  "ii",  "iii",  "iv", "v",
                                          "vi", "vii", "viii", "ix", "x"};
     if (c.style == 0) return c.bullet;
-    const std::string number = c.style == 1 ? std::to_string(n)
-                               : c.style == 2
-                                   ? std::string(1, static_cast<char>('a' + (n - 1) % 26))
-                                   : (n <= 10 ? kRoman[n - 1] : std::to_string(n));
+    const auto index = static_cast<std::size_t>(n - 1);
+    const std::string number = c.style == 1   ? std::to_string(n)
+                               : c.style == 2 ? std::string(1, static_cast<char>('a' + index % 26))
+                               : c.style == 3 ? (n <= 10 ? kRoman[index] : std::to_string(n))
+                               : index < spec_.number_words.size() ? spec_.number_words[index]
+                                                                   : std::to_string(n);
     std::string text = c.opening + number + c.closing;
     std::replace(text.begin(), text.end(), '_', ' ');
     const auto first = text.find_first_not_of(' '), last = text.find_last_not_of(' ');

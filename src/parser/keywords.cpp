@@ -3,12 +3,14 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <set>
 
 #include "../common/yaml_file.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/grounding.hpp"
+#include "llmbt/parser/wordpiece.hpp"
 
 namespace llmbt::parser {
 
@@ -25,6 +27,7 @@ struct KeywordSpec {
   std::set<std::string> transient;
   std::vector<std::pair<std::string, std::string>> suffixes;  // "ing" -> "": placing -> place
   std::map<std::string, std::string> irregular;               // "took" -> "take"
+  std::set<std::string> particles;                            // "up" of "pick up"
 };
 
 namespace {
@@ -54,6 +57,7 @@ KeywordSpec read_spec(const std::string& path) {
   for (auto& w : string_list(root, "pronouns", path)) spec.pronouns.insert(w);
   for (auto& w : string_list(root, "plural_pronouns", path)) spec.plural_pronouns.insert(w);
   for (auto& p : string_list(root, "transient", path, false)) spec.transient.insert(p);
+  for (auto& p : string_list(root, "particles", path)) spec.particles.insert(p);
   for (const char* key : {"suffixes", "irregular"})
     if (!root[key] || !root[key].IsMap())
       throw InputError(path, root.Mark().line + 1, std::string("'") + key + "' must be a mapping");
@@ -82,22 +86,33 @@ KeywordSpec read_spec(const std::string& path) {
 }
 
 // One role span or action word, in order of the text. A span does not continue across lines.
+// "top of / the / desk" tagged B I O B is one name: a span ending in "of", an ignored word and
+// a new span of the same role on the same line join.
 std::vector<Keyword> keywords_of(const std::vector<std::string>& words,
-                                 const std::vector<Label>& labels, const std::vector<int>& lines) {
+                                 const std::vector<Label>& labels, const std::vector<int>& lines,
+                                 const std::set<std::string>& ignored) {
   std::vector<Keyword> out;
-  bool open = false;
-  for (std::size_t i = 0; i < words.size() && i < labels.size(); ++i) {
+  bool open = false, join = false;
+  const std::size_t n = std::min(words.size(), labels.size());
+  for (std::size_t i = 0; i < n; ++i) {
     const std::string label = to_string(labels[i]);
     const int line = i < lines.size() ? lines[i] : 0;
     if (label == "O") {
-      open = false;
+      join = open && ignored.count(lower(words[i])) && out.back().text.ends_with(" of") &&
+             i + 1 < n && labels[i + 1] != Label::O && labels[i + 1] != Label::BAction &&
+             to_string(labels[i + 1]).substr(2) == out.back().role &&
+             (i + 1 >= lines.size() || lines[i + 1] == line);
+      if (join) out.back().text += " " + words[i];
+      open = join;
       continue;
     }
     const std::string role = label.substr(2);
-    if (label[0] == 'I' && open && out.back().role == role && out.back().line == line) {
+    const bool continues = label[0] == 'I' || join;
+    join = false;
+    if (continues && open && out.back().role == role && out.back().line == line) {
       out.back().text += " " + words[i];
     } else {
-      out.push_back({words[i], role, line});
+      out.push_back({words[i], role, line, i, false});
       open = role != "Action";  // an action is one word; I- after it starts nothing new
     }
   }
@@ -107,6 +122,8 @@ std::vector<Keyword> keywords_of(const std::vector<std::string>& words,
 struct StepKeywords {
   std::string verb;
   int line = 0;
+  bool inferred = false;  // its action word was found by missed_actions
+  std::size_t word = 0;   // index of its action word
   std::map<std::string, std::vector<std::string>> spans;  // role (lower case) -> phrases
 };
 
@@ -126,12 +143,76 @@ std::vector<std::string> verb_forms(const std::string& word, const KeywordSpec& 
   return forms;
 }
 
+// Whether a word is (an inflection of) one of the spec's action words.
+bool is_action_word(const std::string& word, const KeywordSpec& spec) {
+  const auto forms = verb_forms(lower(word), spec);
+  return std::any_of(spec.actions.begin(), spec.actions.end(), [&](const auto& entry) {
+    return std::any_of(forms.begin(), forms.end(), [&](const auto& f) {
+      return std::find(entry.second.begin(), entry.second.end(), f) != entry.second.end();
+    });
+  });
+}
+
+// Every word of the map's ids, names, colors, shapes and categories, lower-cased.
+std::set<std::string> map_words(const map::SemanticMap& map) {
+  std::set<std::string> words;
+  auto add = [&](const std::string& text) {
+    for (auto& w : basic_tokenize(text)) words.insert(std::move(w));
+  };
+  for (const auto& o : map.objects) {
+    for (const std::string* t : {&o.id, &o.name, &o.color, &o.shape}) add(*t);
+    if (o.category) add(*o.category);
+  }
+  for (const auto& l : map.locations)
+    for (const std::string* t : {&l.id, &l.name}) add(*t);
+  return words;
+}
+
 std::string describe(const StepKeywords& step, std::size_t n) {
   return (step.line > 0 ? "line " + std::to_string(step.line) : "step " + std::to_string(n + 1)) +
          " (" + step.verb + ")";
 }
 
 }  // namespace
+
+// The words after an action word up to the end of its clause, without particles ("up") and
+// ignored words ("the"): what a step names when the tagger found no name in it.
+std::string KeywordParser::untagged_object(const std::vector<std::string>& words,
+                                           const std::vector<int>& lines, std::size_t verb) const {
+  std::string out;
+  for (std::size_t i = verb + 1; i < words.size(); ++i) {
+    if (i < lines.size() && lines[i] != lines[verb]) break;
+    const std::string w = lower(words[i]);
+    if (std::none_of(w.begin(), w.end(), [](unsigned char c) { return std::isalnum(c); })) break;
+    if (spec_->words.ignored.count(w) || (out.empty() && spec_->particles.count(w))) continue;
+    out += (out.empty() ? "" : " ") + words[i];
+  }
+  return out;
+}
+
+// The action words the tagger missed: where a name on a line has no action
+// before it, the nearest action word of the spec before it on that line is one
+// ("Step two: fetch the candy" with only "candy" tagged). Names with no action word before
+// them stay what they were: part of an explanation.
+std::vector<bool> KeywordParser::missed_actions(const std::vector<std::string>& words,
+                                                const std::vector<Label>& labels,
+                                                const std::vector<int>& lines) const {
+  std::vector<bool> missed(words.size(), false);
+  auto line_of = [&](std::size_t i) { return i < lines.size() ? lines[i] : 0; };
+  bool action_on_line = false;
+  for (std::size_t i = 0; i < words.size() && i < labels.size(); ++i) {
+    if (i > 0 && line_of(i) != line_of(i - 1)) action_on_line = false;
+    if (labels[i] == Label::BAction) action_on_line = true;
+    if (labels[i] == Label::O || labels[i] == Label::BAction || action_on_line) continue;
+    for (std::size_t j = i; j-- > 0 && line_of(j) == line_of(i);)
+      if (labels[j] == Label::O && is_action_word(words[j], *spec_)) {
+        missed[j] = true;
+        action_on_line = true;
+        break;
+      }
+  }
+  return missed;
+}
 
 KeywordParser::KeywordParser(const std::string& spec_path)
     : spec_(std::make_unique<KeywordSpec>(read_spec(spec_path))) {}
@@ -143,16 +224,38 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
                                  const std::vector<Label>& labels, const map::SemanticMap& map,
                                  const atl::Library& library, const std::vector<int>& lines) const {
   ParseResult result;
-  result.keywords = keywords_of(words, labels, lines);
+  const std::vector<bool> missed = missed_actions(words, labels, lines);
+  std::vector<Label> with_missed = labels;
+  for (std::size_t i = 0; i < missed.size(); ++i)
+    if (missed[i]) with_missed[i] = Label::BAction;
+  result.keywords = keywords_of(words, with_missed, lines, spec_->words.ignored);
+  for (auto& k : result.keywords) k.inferred = missed[k.word];
 
+  const std::set<std::string> known_words = map_words(map);
+  // "the milk on" -> "the milk": relation and ignored words at a phrase's end belong to no name.
+  auto trimmed = [&](std::string phrase) {
+    for (std::size_t space; (space = phrase.rfind(' ')) != std::string::npos;) {
+      const std::string last = lower(phrase.substr(space + 1));
+      if (!spec_->words.relations.count(last) && !spec_->words.ignored.count(last)) break;
+      phrase.erase(space);
+    }
+    return phrase;
+  };
   std::vector<StepKeywords> steps;
   for (const Keyword& k : result.keywords) {
     if (k.role == "Action") {
-      steps.push_back({lower(k.text), k.line, {}});
+      steps.push_back({lower(k.text), k.line, k.inferred, k.word, {}});
     } else if (steps.empty() || steps.back().line != k.line) {
       continue;  // a name in an explanation ("the cup is on the table"), not a step
     } else {
-      steps.back().spans[lower(k.role)].push_back(k.text);
+      // A further phrase of a role that has not one word of the map's names is a word the
+      // tagger took for a name ("put it on layer 2 until it is steady"); the first phrase of
+      // a role always counts, so "grab the banana" is reported.
+      auto& phrases = steps.back().spans[lower(k.role)];
+      const auto words_of_phrase = basic_tokenize(k.text);
+      if (phrases.empty() || std::any_of(words_of_phrase.begin(), words_of_phrase.end(),
+                                         [&](const auto& w) { return known_words.count(w); }))
+        phrases.push_back(k.text);
     }
   }
 
@@ -160,37 +263,55 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
   std::vector<std::string> last_targets;  // of the last step that named a target
   bool last_unknown = false;              // ... and it named something the map lacks
   for (std::size_t n = 0; n < steps.size(); ++n) {
-    const StepKeywords& step = steps[n];
+    StepKeywords step = steps[n];
     const std::string where = describe(step, n);
     // Any later step ends a transient condition, even one that turns out faulty.
     std::erase_if(result.goals,
                   [&](const Goal& g) { return spec_->transient.count(g.condition.name); });
-    // An action word with nothing to act on is no step ("once it is holding it", a dash the
-    // tagger took for a verb).
-    if (step.spans.empty()) continue;
+    // An action word with nothing tagged after it: a known verb followed by words ("grab the
+    // banana", the tagger having no name for "banana") names what the map lacks; anything else
+    // ("once it is holding", a dash the tagger took for a verb) is no step.
+    if (step.spans.empty()) {
+      const std::string rest = untagged_object(words, lines, step.word);
+      if (!step.inferred && !rest.empty() && is_action_word(step.verb, *spec_))
+        result.errors.push_back(where + ": the map has nothing called '" + rest + "'");
+      continue;
+    }
     // The first lemma of the verb whose condition finds all its roles in the step.
     const atl::Atom* condition = nullptr;
     bool known = false;
     const std::vector<std::string> forms = verb_forms(step.verb, *spec_);
-    for (const auto& [lemma, verbs] : spec_->actions) {
-      if (std::none_of(forms.begin(), forms.end(), [&](const auto& f) {
-            return std::find(verbs.begin(), verbs.end(), f) != verbs.end();
-          }))
-        continue;
-      known = true;
-      const atl::Atom& c = spec_->conditions.at(lemma);
-      if (std::all_of(c.args.begin(), c.args.end(),
-                      [&](const auto& r) { return step.spans.count(r); })) {
-        condition = &c;
-        break;
+    // Destination and location are both places: a step that names one where its condition
+    // wants the other ("head to the kitchen" tagged as a destination) fills it with it.
+    for (int pass = 0; pass < 2 && !condition; ++pass)
+      for (const auto& [lemma, verbs] : spec_->actions) {
+        if (std::none_of(forms.begin(), forms.end(), [&](const auto& f) {
+              return std::find(verbs.begin(), verbs.end(), f) != verbs.end();
+            }))
+          continue;
+        known = true;
+        const atl::Atom& c = spec_->conditions.at(lemma);
+        if (pass == 1) {
+          for (const auto& [want, have] :
+               {std::pair{"destination", "location"}, {"location", "destination"}})
+            if (std::count(c.args.begin(), c.args.end(), want) && !step.spans.count(want) &&
+                step.spans.count(have))
+              step.spans[want] = step.spans.at(have);
+        }
+        if (std::all_of(c.args.begin(), c.args.end(),
+                        [&](const auto& r) { return step.spans.count(r); })) {
+          condition = &c;
+          break;
+        }
       }
-    }
     if (!known) {
       result.errors.push_back(where + ": unknown action '" + step.verb + "'");
       continue;
     }
     if (!condition) {
-      result.errors.push_back(where + ": its keywords do not fill any of its conditions");
+      // A verb we supplied that finds no condition was a word of an explanation after all.
+      if (!step.inferred)
+        result.errors.push_back(where + ": its keywords do not fill any of its conditions");
       continue;
     }
 
@@ -212,7 +333,14 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
         if (last_targets.empty() || spec_->plural_pronouns.count(word)) return last_targets;
         return {last_targets.back()};
       }
-      const auto ids = map::ground(map, phrase, spec_->words);
+      auto ids = map::ground(map, trimmed(phrase), spec_->words);
+      // "grasp the blue block on layer 3" tagged as target "blue block", location "layer 3":
+      // the step's location narrows an ambiguous target.
+      if (target && ids.size() > 1 && step.spans.count("location")) {
+        auto narrowed = map::ground(
+            map, trimmed(phrase) + " on " + step.spans.at("location").front(), spec_->words);
+        if (narrowed.size() == 1) ids = std::move(narrowed);
+      }
       if (ids.empty())
         result.errors.push_back(where + ": the map has nothing called '" + phrase + "'");
       else if (ids.size() > 1)

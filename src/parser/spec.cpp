@@ -259,6 +259,8 @@ CorpusSpec read_corpus_spec(const std::string& path, const std::string& data_dir
   spec.marker_openings = r.strings(r.get(composed, "openings"), "openings");
   spec.marker_closings = r.strings(r.get(composed, "closings"), "closings");
   spec.bullets = r.strings(r.get(composed, "bullets"), "bullets");
+  spec.number_words = r.strings(r.get(composed, "number_words"), "number_words");
+  spec.step_prefixes = r.strings(r.get(root, "step_prefixes"), "step_prefixes");
   const auto object_phrases = phrase_list(r, r.get(root, "object_phrases"), "object_phrases");
   std::map<std::string, std::vector<std::vector<Segment>>> location_phrases;
   for (const auto& entry : r.get(root, "location_phrases")) {

@@ -71,7 +71,8 @@ struct CorpusSpec {
   std::vector<ListMarker> markers;
   // Composed markers: an opening, the step number (digits, a letter or a roman numeral) and a
   // closing; or a bullet. None may spell a held-out marker.
-  std::vector<std::string> marker_openings, marker_closings, bullets;
+  std::vector<std::string> marker_openings, marker_closings, bullets, number_words;
+  std::vector<std::string> step_prefixes;  // between a marker and the step ("I'll")
   std::vector<ActionSpec> actions;
   int max_tasks = 1;
   std::vector<SceneSpec> scenes;

@@ -28,8 +28,10 @@ struct KeywordSpec;  // data/parser/keywords.yaml, read by load_keyword_spec
 
 struct Keyword {
   std::string text;
-  std::string role;  // "Action", "Target", "Destination", "Location"
-  int line = 0;      // 1-based line of the text; 0 when the words came without lines
+  std::string role;       // "Action", "Target", "Destination", "Location"
+  int line = 0;           // 1-based line of the text; 0 when the words came without lines
+  std::size_t word = 0;   // index of its first word
+  bool inferred = false;  // an action word the tagger missed, found from the spec's verbs
 };
 
 struct Goal {
@@ -59,6 +61,11 @@ class KeywordParser {
                     const std::vector<int>& lines = {}) const;
 
  private:
+  std::vector<bool> missed_actions(const std::vector<std::string>& words,
+                                   const std::vector<Label>& labels,
+                                   const std::vector<int>& lines) const;
+  std::string untagged_object(const std::vector<std::string>& words, const std::vector<int>& lines,
+                              std::size_t verb) const;
   void add_goal(Goal goal, const std::string& where, const map::SemanticMap& map,
                 const atl::Library& library, const std::vector<std::string>& never,
                 ParseResult& result) const;

@@ -33,7 +33,7 @@ struct Options {
   std::string out_dir = "data/models/parser";
   std::uint64_t seed = 1;
   int train = 6000, dev = 300, test = 300;
-  int epochs = 4, batch = 32, threads = 2;
+  int epochs = 3, batch = 32, threads = 2;
   double lr = 2e-3, warmup = 0.06, weight_decay = 0.01, dropout = 0.1;
   double unk_rate = 0.03;  // share of training pieces shown as [UNK]: words the corpus lacks
   int vocab_size = 3000, min_frequency = 2;
