@@ -86,8 +86,9 @@ KeywordSpec read_spec(const std::string& path) {
 }
 
 // One role span or action word, in order of the text. A span does not continue across lines.
-// "top of / the / desk" tagged B I O B is one name: a span ending in "of", an ignored word and
-// a new span of the same role on the same line join.
+// "top of / the / desk" tagged B I O B and "box / of / cookies" tagged B O B are one name: a
+// span, "of" or an ignored word after a span ending in "of", and a new span of the same role on
+// the same line join.
 std::vector<Keyword> keywords_of(const std::vector<std::string>& words,
                                  const std::vector<Label>& labels, const std::vector<int>& lines,
                                  const std::set<std::string>& ignored) {
@@ -98,7 +99,8 @@ std::vector<Keyword> keywords_of(const std::vector<std::string>& words,
     const std::string label = to_string(labels[i]);
     const int line = i < lines.size() ? lines[i] : 0;
     if (label == "O") {
-      join = open && ignored.count(lower(words[i])) && out.back().text.ends_with(" of") &&
+      const std::string w = lower(words[i]);
+      join = open && (w == "of" || (ignored.count(w) && out.back().text.ends_with(" of"))) &&
              i + 1 < n && labels[i + 1] != Label::O && labels[i + 1] != Label::BAction &&
              to_string(labels[i + 1]).substr(2) == out.back().role &&
              (i + 1 >= lines.size() || lines[i + 1] == line);
@@ -179,11 +181,18 @@ std::string describe(const StepKeywords& step, std::size_t n) {
 // ignored words ("the"): what a step names when the tagger found no name in it.
 std::string KeywordParser::untagged_object(const std::vector<std::string>& words,
                                            const std::vector<int>& lines, std::size_t verb) const {
+  auto same_line = [&](std::size_t i) { return i >= lines.size() || lines[i] == lines[verb]; };
+  auto is_word = [](const std::string& w) {
+    return std::any_of(w.begin(), w.end(), [](unsigned char c) { return std::isalnum(c); });
+  };
+  // Only a verb that opens its clause: at the line's start (after a list marker) or after
+  // punctuation, not one inside a sentence ("the ball goes up to the shelf").
+  if (verb > 0 && same_line(verb - 1) && is_word(words[verb - 1])) return "";
   std::string out;
   for (std::size_t i = verb + 1; i < words.size(); ++i) {
-    if (i < lines.size() && lines[i] != lines[verb]) break;
+    if (!same_line(i)) break;
     const std::string w = lower(words[i]);
-    if (std::none_of(w.begin(), w.end(), [](unsigned char c) { return std::isalnum(c); })) break;
+    if (!is_word(w) || w == "to" || spec_->words.relations.count(w)) break;
     if (spec_->words.ignored.count(w) || (out.empty() && spec_->particles.count(w))) continue;
     out += (out.empty() ? "" : " ") + words[i];
   }
@@ -251,7 +260,11 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
       // A further phrase of a role that has not one word of the map's names is a word the
       // tagger took for a name ("put it on layer 2 until it is steady"); the first phrase of
       // a role always counts, so "grab the banana" is reported.
-      auto& phrases = steps.back().spans[lower(k.role)];
+      // A name after the step's place ("put it on layer 2, next to the nut") says where, not
+      // what: the thing a step acts on comes before its place.
+      auto& spans = steps.back().spans;
+      if (k.role == "Target" && (spans.count("destination") || spans.count("location"))) continue;
+      auto& phrases = spans[lower(k.role)];
       const auto words_of_phrase = basic_tokenize(k.text);
       if (phrases.empty() || std::any_of(words_of_phrase.begin(), words_of_phrase.end(),
                                          [&](const auto& w) { return known_words.count(w); }))
