@@ -87,7 +87,7 @@ TEST_F(ParserCli, RunRefusesStepsWithProblems) {
 }
 
 // A guard on the shipped model's figures (eval-parser): the generated test split nearly all
-// right, and the hand-written lists at least where this model stands (75%; the bar
+// right, and the hand-written lists at least near where this model stands (83%; the bar
 // of 95% is not reached yet).
 TEST_F(ParserCli, EvalParserFiguresDoNotFallBelowTheShippedModel) {
   const auto r = run("eval-parser --json");
@@ -99,7 +99,7 @@ TEST_F(ParserCli, EvalParserFiguresDoNotFallBelowTheShippedModel) {
     all += set["lists"].get<int>();
   }
   EXPECT_GE(all, 40);
-  EXPECT_GE(right, 0.70 * all) << r.out;
+  EXPECT_GE(right, 0.80 * all) << r.out;
   EXPECT_GE(j["test_split"]["exact"].get<int>(), 0.95 * j["test_split"]["answers"].get<int>());
   EXPECT_GT(j["test_split"]["labels"]["all"]["f1"].get<double>(), 0.95);
 }

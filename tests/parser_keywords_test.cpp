@@ -139,6 +139,28 @@ TEST(Keywords, NamesOutsideStepsAndNoiseAroundThem) {
   EXPECT_EQ(goals_of(r), Texts{"On(milk, desk)"});
 }
 
+TEST(Keywords, SpanEdgesTheTaggerMissedAreJoined) {
+  // B O B across "of", an untagged rest after "of", a number after a span.
+  EXPECT_EQ(goals_of(parse("household_service",
+                           "Lift/A the box/T of cookies/T . | Put/A it/T on top/D of the desk .")),
+            Texts{"On(cookie_box, desk_top)"});
+  EXPECT_EQ(goals_of(parse("cargo_sorting",
+                           "Take/A the ball/T from position/L 3 . | "
+                           "Set/A it/T on position/D 1/D of layer 3 .")),
+            Texts{"On(object_3, position_31)"});
+}
+
+TEST(Keywords, NarrationThatDoesNotWorkOutIsNoStepButAnUnknownVerbIsAnError) {
+  // "holding" is "hold" in another form: the robot describing, not a step to report.
+  const ParseResult told = parse(
+      "cargo_sorting", "Once it is holding/A the ball/T , put/A the red/T ball/t on layer/D 2/d .");
+  EXPECT_TRUE(told.errors.empty()) << told.errors.front();
+  EXPECT_EQ(goals_of(told), Texts{"On(object_9, layer_2)"});
+  const ParseResult wipe = parse("cargo_sorting", "Wipe/A the red/T ball/t .");
+  ASSERT_EQ(wipe.errors.size(), 1u);
+  EXPECT_NE(wipe.errors[0].find("unknown action 'wipe'"), std::string::npos);
+}
+
 TEST(Keywords, AFaultyStepStillEndsNear) {
   const ParseResult r =
       parse("household_service", "Go/A to the kitchen/L . | Juggle/A the milk/T .");

@@ -85,33 +85,38 @@ KeywordSpec read_spec(const std::string& path) {
   return spec;
 }
 
-// One role span or action word, in order of the text. A span does not continue across lines.
-// "top of / the / desk" tagged B I O B and "box / of / cookies" tagged B O B are one name: a
-// span, "of" or an ignored word after a span ending in "of", and a new span of the same role on
-// the same line join.
+// One role span or action word, in order of the text; a span does not continue across lines.
+// The tagger's span edges are its weakest point, so spans also join where a name plainly goes on:
+//   "box / of / cookies" (B O B): "of" after a span, then a span of the same role;
+//   "top of / the desk ," (B I O O): after a span ending in "of", the words up to punctuation;
+//   "position / 2" (B B or B O): a number right after a span.
 std::vector<Keyword> keywords_of(const std::vector<std::string>& words,
-                                 const std::vector<Label>& labels, const std::vector<int>& lines,
-                                 const std::set<std::string>& ignored) {
+                                 const std::vector<Label>& labels, const std::vector<int>& lines) {
   std::vector<Keyword> out;
-  bool open = false, join = false;
+  bool open = false;       // the last keyword is a span the previous word belongs to
+  bool absorbing = false;  // ... and it ends in "of": it takes what follows
   const std::size_t n = std::min(words.size(), labels.size());
   for (std::size_t i = 0; i < n; ++i) {
     const std::string label = to_string(labels[i]);
     const int line = i < lines.size() ? lines[i] : 0;
+    const std::string w = lower(words[i]);
+    const bool is_word =
+        std::any_of(w.begin(), w.end(), [](unsigned char c) { return std::isalnum(c); });
+    if (open && out.back().line != line) open = absorbing = false;
+    const bool number =
+        std::all_of(w.begin(), w.end(), [](unsigned char c) { return std::isdigit(c); });
     if (label == "O") {
-      const std::string w = lower(words[i]);
-      join = open && (w == "of" || (ignored.count(w) && out.back().text.ends_with(" of"))) &&
-             i + 1 < n && labels[i + 1] != Label::O && labels[i + 1] != Label::BAction &&
-             to_string(labels[i + 1]).substr(2) == out.back().role &&
-             (i + 1 >= lines.size() || lines[i + 1] == line);
-      if (join) out.back().text += " " + words[i];
-      open = join;
+      absorbing =
+          open && is_word && (absorbing || number || w == "of" || out.back().text.ends_with(" of"));
+      if (absorbing) out.back().text += " " + words[i];
+      open = absorbing;
       continue;
     }
     const std::string role = label.substr(2);
-    const bool continues = label[0] == 'I' || join;
-    join = false;
-    if (continues && open && out.back().role == role && out.back().line == line) {
+    const bool continues = open && role != "Action" &&
+                           (absorbing || (out.back().role == role && (label[0] == 'I' || number)));
+    absorbing = false;
+    if (continues) {
       out.back().text += " " + words[i];
     } else {
       out.push_back({words[i], role, line, i, false});
@@ -237,7 +242,7 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
   std::vector<Label> with_missed = labels;
   for (std::size_t i = 0; i < missed.size(); ++i)
     if (missed[i]) with_missed[i] = Label::BAction;
-  result.keywords = keywords_of(words, with_missed, lines, spec_->words.ignored);
+  result.keywords = keywords_of(words, with_missed, lines);
   for (auto& k : result.keywords) k.inferred = missed[k.word];
 
   const std::set<std::string> known_words = map_words(map);
@@ -275,9 +280,8 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
   const std::vector<std::string> never = library.unachievable_predicates();
   std::vector<std::string> last_targets;  // of the last step that named a target
   bool last_unknown = false;              // ... and it named something the map lacks
-  for (std::size_t n = 0; n < steps.size(); ++n) {
-    StepKeywords step = steps[n];
-    const std::string where = describe(step, n);
+  // One step: its goals, or the errors that say why it gives none.
+  auto parse_step = [&](StepKeywords& step, const std::string& where) {
     // Any later step ends a transient condition, even one that turns out faulty.
     std::erase_if(result.goals,
                   [&](const Goal& g) { return spec_->transient.count(g.condition.name); });
@@ -288,7 +292,7 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
       const std::string rest = untagged_object(words, lines, step.word);
       if (!step.inferred && !rest.empty() && is_action_word(step.verb, *spec_))
         result.errors.push_back(where + ": the map has nothing called '" + rest + "'");
-      continue;
+      return;
     }
     // The first lemma of the verb whose condition finds all its roles in the step.
     const atl::Atom* condition = nullptr;
@@ -319,13 +323,13 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
       }
     if (!known) {
       result.errors.push_back(where + ": unknown action '" + step.verb + "'");
-      continue;
+      return;
     }
     if (!condition) {
       // A verb we supplied that finds no condition was a word of an explanation after all.
       if (!step.inferred)
         result.errors.push_back(where + ": its keywords do not fill any of its conditions");
-      continue;
+      return;
     }
 
     // One id per phrase; a pronoun stands for the last target(s).
@@ -397,7 +401,7 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
       else
         others[role] = ids.front();
     }
-    if (!grounded) continue;
+    if (!grounded) return;
 
     for (const std::string& target : targets) {
       Goal goal{{condition->name, {}}, {}, {}, {}};
@@ -409,6 +413,27 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
                                  : goal.location) = id;
       }
       add_goal(std::move(goal), where, map, library, never, result);
+    }
+  };
+  for (std::size_t n = 0; n < steps.size(); ++n) {
+    StepKeywords step = steps[n];
+    const std::size_t errors_before = result.errors.size();
+    const auto targets_before = last_targets;
+    const bool unknown_before = last_unknown;
+    parse_step(step, describe(step, n));
+    // A verb in another form than the spec's ("once it is holding the ball", "the robot got
+    // the juice") narrates instead of asking: when such a step does not work out, it is no
+    // step, not an error.
+    const std::string verb = step.verb;
+    const bool narrates =
+        is_action_word(verb, *spec_) &&
+        std::none_of(spec_->actions.begin(), spec_->actions.end(), [&](const auto& a) {
+          return std::find(a.second.begin(), a.second.end(), verb) != a.second.end();
+        });
+    if (narrates && result.errors.size() > errors_before) {
+      result.errors.resize(errors_before);
+      last_targets = targets_before;
+      last_unknown = unknown_before;
     }
   }
   return result;
