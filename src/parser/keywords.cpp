@@ -113,9 +113,10 @@ std::vector<Keyword> keywords_of(const std::vector<std::string>& words,
       continue;
     }
     const std::string role = label.substr(2);
-    const bool continues = open && role != "Action" &&
-                           (absorbing || (out.back().role == role && (label[0] == 'I' || number)));
-    absorbing = false;
+    const bool continues =
+        open && role != "Action" &&
+        (absorbing || number || w == "of" || (out.back().role == role && label[0] == 'I'));
+    absorbing = continues && w == "of";  // "position 1 of" goes on
     if (continues) {
       out.back().text += " " + words[i];
     } else {
@@ -204,6 +205,48 @@ std::string KeywordParser::untagged_object(const std::vector<std::string>& words
   return out;
 }
 
+// List items that ask for an action no spec verb means: a line that opens with a list marker,
+// has no action word, and whose first word is a capitalised word that is no verb of the spec,
+// followed by something the map has ("4. Close the fridge.", "- Polish it with the brush.").
+std::vector<std::string> KeywordParser::unknown_imperatives(const std::vector<std::string>& words,
+                                                            const std::vector<Label>& labels,
+                                                            const std::vector<int>& lines,
+                                                            const map::SemanticMap& map) const {
+  std::vector<std::string> errors;
+  auto is_word = [](const std::string& w) {
+    return std::isalpha(static_cast<unsigned char>(w[0])) != 0;
+  };
+  for (std::size_t first = 0; first < words.size() && !lines.empty();) {
+    std::size_t end = first;
+    while (end < words.size() && lines[end] == lines[first]) ++end;
+    std::size_t verb = first;
+    while (verb < end && !is_word(words[verb])) ++verb;
+    // "Step 2 —", "Task 3:": a word, a number and punctuation are a marker too.
+    if (verb + 3 < end && std::isdigit(static_cast<unsigned char>(words[verb + 1][0])) &&
+        !is_word(words[verb + 2]) && !std::isdigit(static_cast<unsigned char>(words[verb + 2][0])))
+      verb += 3;
+    const bool marked = verb > first;  // "4 .", "-", "*", "•", "(b)" before the first word
+    const bool any_action = std::any_of(labels.begin() + static_cast<long>(first),
+                                        labels.begin() + static_cast<long>(end),
+                                        [](Label l) { return l == Label::BAction; });
+    if (marked && !any_action && verb + 1 < end &&
+        std::isupper(static_cast<unsigned char>(words[verb][0])) &&
+        !spec_->words.ignored.count(lower(words[verb])) && !is_action_word(words[verb], *spec_)) {
+      std::string rest;  // what follows, up to the clause's end
+      for (std::size_t i = verb + 1; i < end && is_word(words[i]); ++i) rest += " " + words[i];
+      const std::string first_rest = lower(words[verb + 1]);
+      const bool names = spec_->pronouns.count(first_rest) ||
+                         spec_->plural_pronouns.count(first_rest) ||
+                         map::ground(map, rest, spec_->words).size() == 1;
+      if (names)
+        errors.push_back("line " + std::to_string(lines[first]) + " (" + lower(words[verb]) +
+                         "): unknown action '" + lower(words[verb]) + "'");
+    }
+    first = end;
+  }
+  return errors;
+}
+
 // The action words the tagger missed: where a name on a line has no action
 // before it, the nearest action word of the spec before it on that line is one
 // ("Step two: fetch the candy" with only "candy" tagged). Names with no action word before
@@ -269,8 +312,13 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
       // what: the thing a step acts on comes before its place.
       auto& spans = steps.back().spans;
       if (k.role == "Target" && (spans.count("destination") || spans.count("location"))) continue;
-      auto& phrases = spans[lower(k.role)];
       const auto words_of_phrase = basic_tokenize(k.text);
+      // "on", "the": words that name nothing are no phrase at all.
+      if (std::all_of(words_of_phrase.begin(), words_of_phrase.end(), [&](const auto& w) {
+            return spec_->words.relations.count(w) || spec_->words.ignored.count(w);
+          }))
+        continue;
+      auto& phrases = spans[lower(k.role)];
       if (phrases.empty() || std::any_of(words_of_phrase.begin(), words_of_phrase.end(),
                                          [&](const auto& w) { return known_words.count(w); }))
         phrases.push_back(k.text);
@@ -294,6 +342,13 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
         result.errors.push_back(where + ": the map has nothing called '" + rest + "'");
       return;
     }
+    // No target tagged: "set it down" with "it" untagged names its pronoun; other words after
+    // the verb ("grab the pizza that ...") are what the map lacks, if the verb wants a target.
+    const std::string untagged =
+        step.spans.count("target") ? "" : untagged_object(words, lines, step.word);
+    const std::string untagged_first = lower(untagged.substr(0, untagged.find(' ')));
+    if (spec_->pronouns.count(untagged_first) || spec_->plural_pronouns.count(untagged_first))
+      step.spans["target"] = {untagged_first};
     // The first lemma of the verb whose condition finds all its roles in the step.
     const atl::Atom* condition = nullptr;
     bool known = false;
@@ -327,8 +382,13 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
     }
     if (!condition) {
       // A verb we supplied that finds no condition was a word of an explanation after all.
-      if (!step.inferred)
+      if (step.inferred) return;
+      if (!untagged.empty() && !step.spans.count("target")) {
+        result.errors.push_back(where + ": the map has nothing called '" + untagged + "'");
+        last_unknown = true;
+      } else {
         result.errors.push_back(where + ": its keywords do not fill any of its conditions");
+      }
       return;
     }
 
@@ -353,9 +413,16 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
       auto ids = map::ground(map, trimmed(phrase), spec_->words);
       // "grasp the blue block on layer 3" tagged as target "blue block", location "layer 3":
       // the step's location narrows an ambiguous target.
-      if (target && ids.size() > 1 && step.spans.count("location")) {
-        auto narrowed = map::ground(
-            map, trimmed(phrase) + " on " + step.spans.at("location").front(), spec_->words);
+      // A place the condition does not use (a pick's "on layer 3", tagged either way) narrows
+      // it the same way.
+      const bool uses_destination =
+          std::count(condition->args.begin(), condition->args.end(), "destination") > 0;
+      for (const char* role : {"location", "destination"}) {
+        if (!target || ids.size() <= 1 || !step.spans.count(role) ||
+            (role == std::string("destination") && uses_destination))
+          continue;
+        auto narrowed =
+            map::ground(map, trimmed(phrase) + " on " + step.spans.at(role).front(), spec_->words);
         if (narrowed.size() == 1) ids = std::move(narrowed);
       }
       if (ids.empty())
@@ -436,6 +503,7 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
       last_unknown = unknown_before;
     }
   }
+  for (auto& e : unknown_imperatives(words, with_missed, lines, map)) result.errors.push_back(e);
   return result;
 }
 

@@ -66,6 +66,10 @@ class KeywordParser {
                                    const std::vector<int>& lines) const;
   std::string untagged_object(const std::vector<std::string>& words, const std::vector<int>& lines,
                               std::size_t verb) const;
+  std::vector<std::string> unknown_imperatives(const std::vector<std::string>& words,
+                                               const std::vector<Label>& labels,
+                                               const std::vector<int>& lines,
+                                               const map::SemanticMap& map) const;
   void add_goal(Goal goal, const std::string& where, const map::SemanticMap& map,
                 const atl::Library& library, const std::vector<std::string>& never,
                 ParseResult& result) const;
