@@ -161,6 +161,29 @@ TEST(Keywords, NarrationThatDoesNotWorkOutIsNoStepButAnUnknownVerbIsAnError) {
   EXPECT_NE(wipe.errors[0].find("unknown action 'wipe'"), std::string::npos);
 }
 
+TEST(Keywords, WhatTheTaggerMissedAroundAVerb) {
+  // An untagged pronoun after the verb is its target.
+  EXPECT_EQ(
+      goals_of(parse("household_service", "Grab/A the milk/T . | Set/A it down on the desk/D .")),
+      Texts{"On(milk, desk)"});
+  // Untagged words after a verb that wants a target: what the map lacks, and "it" after it too.
+  const ParseResult pizza = parse("household_service",
+                                  "Grab/A the pizza that is on the counter/L . | "
+                                  "Bring/A it/T to the desk/D .");
+  EXPECT_TRUE(pizza.goals.empty());
+  ASSERT_EQ(pizza.errors.size(), 2u);
+  EXPECT_NE(pizza.errors[0].find("nothing called 'pizza"), std::string::npos) << pizza.errors[0];
+  EXPECT_NE(pizza.errors[1].find("refers to what the map lacks"), std::string::npos);
+  // A list item that opens with a verb no spec verb means, on something the map has.
+  const ParseResult close =
+      parse("household_service", "4 . Close the fridge . | - Open/A the fridge/T .");
+  ASSERT_EQ(close.errors.size(), 1u);
+  EXPECT_NE(close.errors[0].find("line 1 (close): unknown action 'close'"), std::string::npos)
+      << close.errors[0];
+  // ... but not a closing line without a marker.
+  EXPECT_TRUE(parse("household_service", "Enjoy your milk !").errors.empty());
+}
+
 TEST(Keywords, AFaultyStepStillEndsNear) {
   const ParseResult r =
       parse("household_service", "Go/A to the kitchen/L . | Juggle/A the milk/T .");
