@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <stdexcept>
+#include <unsupported/Eigen/SpecialFunctions>
 
 #include "../common/read_file.hpp"
 #include "llmbt/error.hpp"
@@ -22,7 +23,9 @@ using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMa
 using Row = Eigen::RowVectorXf;
 
 struct Linear {
-  Matrix weight_t;  // [in, out]: the stored [out, in] weight, transposed once at load
+  // [in, out], column-major: the stored row-major [out, in] weight as it is, which Eigen's
+  // product packs fastest.
+  Eigen::MatrixXf weight_t;
   Row bias;
   Matrix operator()(const Matrix& x) const { return (x * weight_t).rowwise() + bias; }
 };
@@ -189,8 +192,10 @@ class TensorSource {
   std::string path_;
 };
 
-Matrix gelu(Matrix x) {
-  return x.unaryExpr([](float v) { return 0.5f * v * (1.0f + std::erf(v * 0.70710678f)); });
+// GELU with the exact erf, as torch's default: Eigen's vectorised erf (std::erf per element
+// was half the time of a sentence).
+Matrix gelu(const Matrix& x) {
+  return (0.5f * x.array() * (1.0f + (x.array() * 0.70710678f).erf())).matrix();
 }
 
 void softmax_rows(Matrix& x) {
