@@ -87,8 +87,8 @@ TEST_F(ParserCli, RunRefusesStepsWithProblems) {
 }
 
 // A guard on the shipped model's figures (eval-parser): the generated test split nearly all
-// right, and the hand-written lists at least near where this model stands (83%; the bar
-// of 95% is not reached yet).
+// right, and the hand-written lists (sets A and B) at least near where this model stands (88%; the
+// issue's bar of 95% is not reached yet).
 TEST_F(ParserCli, EvalParserFiguresDoNotFallBelowTheShippedModel) {
   const auto r = run("eval-parser --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;

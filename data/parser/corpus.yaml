@@ -11,9 +11,15 @@ plural_pronouns: [them]
 # Between two targets of one step: "the red ball and the blue block".
 conjunctions: [and]
 # Between two steps written on one line: "Pick up the ball, then place it on layer 2."
-step_joiners: [", then", " and", ", and then", "; then", " and then"]
+step_joiners: [", then", " and", ", and then", "; then", " and then", ";", ", after that"]
 # Before a step when an answer is written as prose instead of a list.
-prose_connectors: ["First,", "Next,", "Then", "After that,", "Finally,", "Afterwards,", "Now"]
+prose_connectors: ["First,", "Next,", "Then", "After that,", "Finally,", "Afterwards,", "Now", "Firstly,", "Secondly,", "Lastly,", "To begin,", "Once that is done,"]
+# Prose in gerunds ("Start by picking up the ball, then placing it on layer 2."): words before
+# each step; the verb takes its -ing form.
+gerund_openers: ["Start by", "Begin by", "Continue by", "Finish by"]
+gerund_connectors: ["then", "and then", "before", "followed by", "after that"]
+# A header line above each step ("### Step 2" then the step on the next line); {n}: the number.
+header_markers: ["### Step {n}", "**Step {n}**", "#### {n}.", "Step {n}", "**{n}.**"]
 
 preambles:
   - "Sure! Here are the steps:"

@@ -3,6 +3,7 @@
 #include "llmbt/parser/corpus.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <random>
 #include <set>
@@ -60,7 +61,8 @@ class Writer {
 
   void text(std::string_view text, Label label = Label::O) {
     std::string shown(text);
-    if (capitalize_ && !shown.empty()) {
+    // The first letter written after capitalize_next(); "**" before it waits.
+    if (capitalize_ && !shown.empty() && std::isalpha(static_cast<unsigned char>(shown[0]))) {
       if (shown[0] >= 'a' && shown[0] <= 'z') shown[0] = static_cast<char>(shown[0] - 'a' + 'A');
       capitalize_ = false;
     }
@@ -105,7 +107,27 @@ struct Context {
   std::vector<std::string> held;          // the object(s) picked last
   std::vector<std::string> last_targets;  // for pronouns
   bool particle_verb = false;  // "put down it" is not English: no pronoun after "put down"
+  bool bold_verbs = false;     // "**Pick up** the ball"
+  bool gerunds = false;        // "Start by picking up the ball"
 };
+
+// "picking up" for "pick up": the -ing form of a verb phrase's first word (place -> placing,
+// put -> putting, carry -> carrying).
+std::string gerund_of(const std::string& verb_phrase) {
+  const std::size_t space = verb_phrase.find(' ');
+  std::string verb = verb_phrase.substr(0, space);
+  const std::string rest = space == std::string::npos ? "" : verb_phrase.substr(space);
+  auto vowel = [](char c) { return std::string_view("aeiou").find(c) != std::string_view::npos; };
+  const std::size_t n = verb.size();
+  if (n > 2 && verb.back() == 'e' && verb[n - 2] != 'e') {
+    verb.pop_back();
+  } else if (n >= 3 && !vowel(verb[n - 1]) && vowel(verb[n - 2]) && !vowel(verb[n - 3]) &&
+             std::string_view("wxy").find(verb[n - 1]) == std::string_view::npos &&
+             (n == 3 || (n == 4 && !vowel(verb[0])))) {
+    verb += verb.back();  // one syllable: put -> putt, drop -> dropp (not open -> openn)
+  }
+  return verb + "ing" + rest;
+}
 
 template <class T>
 std::vector<const T*> allowed(const std::vector<T>& items, bool train) {
@@ -152,14 +174,23 @@ class Generator {
                   std::vector<Step>& steps) {
     const auto markers = allowed(spec_.markers, context.train);
     const ListMarker& marker = *markers.at(rng_.below(markers.size()));
+    context.bold_verbs = rng_.one_in(6);
+    const std::vector<Segment>* header =
+        rng_.one_in(8) ? &rng_.pick(spec_.header_markers) : nullptr;
     const bool compose = rng_.one_in(2);
     const Composition composition{rng_.pick(spec_.marker_openings),
                                   rng_.pick(spec_.marker_closings), rng_.pick(spec_.bullets),
                                   rng_.below(5)};
     for (std::size_t i = 0; i < plan.size(); ++i) {
-      writer.text(compose ? composed_marker(composition, static_cast<int>(i) + 1)
-                          : render(marker, static_cast<int>(i) + 1));
-      writer.text(" ");
+      if (header) {  // "### Step 2" on a line of its own, the step below it without a marker
+        for (const auto& segment : *header)
+          writer.text(segment.placeholder ? std::to_string(i + 1) : segment.text);
+        writer.text("\n");
+      } else {
+        writer.text(compose ? composed_marker(composition, static_cast<int>(i) + 1)
+                            : render(marker, static_cast<int>(i) + 1));
+        writer.text(" ");
+      }
       writer.capitalize_next();
       const bool prefixed = rng_.one_in(5);  // "I'll grab ...": a template that opens with the verb
       if (prefixed) writer.text(rng_.pick(spec_.step_prefixes) + " ");
@@ -210,7 +241,16 @@ class Generator {
 
   void write_prose(Writer& writer, const std::vector<const ActionSpec*>& plan, Context& context,
                    std::vector<Step>& steps) {
+    context.gerunds = rng_.one_in(3);
     for (std::size_t i = 0; i < plan.size(); ++i) {
+      if (context.gerunds) {  // "Start by picking ..., then placing ..."; three steps a sentence
+        const bool opens = i % 3 == 0;
+        writer.text(i == 0 ? "" : opens ? ". " : ", ");
+        if (opens) writer.capitalize_next();
+        writer.text(rng_.pick(opens ? spec_.gerund_openers : spec_.gerund_connectors) + " ");
+        steps.push_back(step(writer, *plan[i], context, true));
+        continue;
+      }
       if (i > 0) writer.text(rng_.one_in(4) ? "\n" : " ");
       writer.capitalize_next();
       if (rng_.one_in(2)) writer.text(rng_.pick(spec_.connectors) + " ");
@@ -219,7 +259,7 @@ class Generator {
       if (rng_.one_in(6)) writer.text(rng_.pick(spec_.step_endings));
       writer.text(".");
     }
-    writer.text("\n");
+    writer.text(context.gerunds ? ".\n" : "\n");
   }
 
   // A line that asks nothing of the robot, naming random objects and locations: all O.
@@ -274,7 +314,9 @@ class Generator {
       } else if (segment.text == "verb") {
         const std::string& verb = rng_.pick(action.verbs);
         context.particle_verb = verb.find(' ') != std::string::npos;
-        writer.verb(verb);
+        if (context.bold_verbs) writer.text("**");
+        writer.verb(context.gerunds ? gerund_of(verb) : verb);
+        if (context.bold_verbs) writer.text("**");
       } else {
         fill(writer, action, *role_from_string(segment.text), context, step);
       }

@@ -261,6 +261,10 @@ CorpusSpec read_corpus_spec(const std::string& path, const std::string& data_dir
   spec.bullets = r.strings(r.get(composed, "bullets"), "bullets");
   spec.number_words = r.strings(r.get(composed, "number_words"), "number_words");
   spec.step_prefixes = r.strings(r.get(root, "step_prefixes"), "step_prefixes");
+  spec.gerund_openers = r.strings(r.get(root, "gerund_openers"), "gerund_openers");
+  spec.gerund_connectors = r.strings(r.get(root, "gerund_connectors"), "gerund_connectors");
+  for (const auto& item : r.get(root, "header_markers"))
+    spec.header_markers.push_back(r.segments(item, {"n"}, "a header marker"));
   const auto object_phrases = phrase_list(r, r.get(root, "object_phrases"), "object_phrases");
   std::map<std::string, std::vector<std::vector<Segment>>> location_phrases;
   for (const auto& entry : r.get(root, "location_phrases")) {

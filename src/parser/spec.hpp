@@ -72,7 +72,10 @@ struct CorpusSpec {
   // Composed markers: an opening, the step number (digits, a letter or a roman numeral) and a
   // closing; or a bullet. None may spell a held-out marker.
   std::vector<std::string> marker_openings, marker_closings, bullets, number_words;
-  std::vector<std::string> step_prefixes;  // between a marker and the step ("I'll")
+  std::vector<std::string> step_prefixes;            // between a marker and the step ("I'll")
+  std::vector<std::string> gerund_openers;           // prose in gerunds: "Start by picking ...",
+  std::vector<std::string> gerund_connectors;        // "... then placing ..."
+  std::vector<std::vector<Segment>> header_markers;  // a line above each step, over {n}
   std::vector<ActionSpec> actions;
   int max_tasks = 1;
   std::vector<SceneSpec> scenes;
