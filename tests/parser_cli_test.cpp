@@ -69,6 +69,16 @@ TEST_F(ParserCli, BadInputIsExitTwoWithOneLine) {
   }
 }
 
+TEST_F(ParserCli, AMalformedTrainingRecordIsBadInput) {
+  const fs::path model = dir_ / "model";
+  fs::copy(data("models/parser"), model);
+  file("model/training.json", R"({"seed": "one", "corpus": {"train": 10}})");
+  const auto r = run("eval-parser --model " + model.string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("training.json: seed and corpus"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
 TEST_F(ParserCli, RunFromStepsFinishesTheTaskInSimulation) {
   const auto r = run("run --scene household_service --json --disturb random --seed 3 --steps -",
                      "1. Go to the kitchen.\n2. Open the fridge.\n3. Take the juice.\n"

@@ -37,6 +37,27 @@ std::string lower(std::string s) {
   return s;
 }
 
+// A word with a letter or digit in it (not punctuation or a list marker's symbol).
+bool has_alnum(const std::string& w) {
+  return std::any_of(w.begin(), w.end(), [](unsigned char c) { return std::isalnum(c); });
+}
+
+bool starts_with_letter(const std::string& w) {
+  return !w.empty() && std::isalpha(static_cast<unsigned char>(w[0]));
+}
+
+// The first word of a phrase, lower-cased.
+std::string first_word(const std::string& phrase) {
+  return lower(phrase.substr(0, phrase.find(' ')));
+}
+
+// Whether one of the forms is among the verbs of a lemma.
+bool any_form_in(const std::vector<std::string>& forms, const std::vector<std::string>& verbs) {
+  return std::any_of(forms.begin(), forms.end(), [&](const auto& f) {
+    return std::find(verbs.begin(), verbs.end(), f) != verbs.end();
+  });
+}
+
 std::vector<std::string> string_list(const YAML::Node& node, const std::string& key,
                                      const std::string& source, bool lower_case = true) {
   const YAML::Node list = node[key];
@@ -100,14 +121,12 @@ std::vector<Keyword> keywords_of(const std::vector<std::string>& words,
     const std::string label = to_string(labels[i]);
     const int line = i < lines.size() ? lines[i] : 0;
     const std::string w = lower(words[i]);
-    const bool is_word =
-        std::any_of(w.begin(), w.end(), [](unsigned char c) { return std::isalnum(c); });
     if (open && out.back().line != line) open = absorbing = false;
     const bool number =
         std::all_of(w.begin(), w.end(), [](unsigned char c) { return std::isdigit(c); });
     if (label == "O") {
-      absorbing =
-          open && is_word && (absorbing || number || w == "of" || out.back().text.ends_with(" of"));
+      absorbing = open && has_alnum(w) &&
+                  (absorbing || number || w == "of" || out.back().text.ends_with(" of"));
       if (absorbing) out.back().text += " " + words[i];
       open = absorbing;
       continue;
@@ -154,11 +173,14 @@ std::vector<std::string> verb_forms(const std::string& word, const KeywordSpec& 
 // Whether a word is (an inflection of) one of the spec's action words.
 bool is_action_word(const std::string& word, const KeywordSpec& spec) {
   const auto forms = verb_forms(lower(word), spec);
-  return std::any_of(spec.actions.begin(), spec.actions.end(), [&](const auto& entry) {
-    return std::any_of(forms.begin(), forms.end(), [&](const auto& f) {
-      return std::find(entry.second.begin(), entry.second.end(), f) != entry.second.end();
-    });
-  });
+  return std::any_of(spec.actions.begin(), spec.actions.end(),
+                     [&](const auto& entry) { return any_form_in(forms, entry.second); });
+}
+
+// Whether the word is a verb of the spec as written, not only an inflection of one.
+bool is_listed_verb(const std::string& word, const KeywordSpec& spec) {
+  return std::any_of(spec.actions.begin(), spec.actions.end(),
+                     [&](const auto& entry) { return any_form_in({word}, entry.second); });
 }
 
 // Every word of the map's ids, names, colors, shapes and categories, lower-cased.
@@ -188,17 +210,14 @@ std::string describe(const StepKeywords& step, std::size_t n) {
 std::string KeywordParser::untagged_object(const std::vector<std::string>& words,
                                            const std::vector<int>& lines, std::size_t verb) const {
   auto same_line = [&](std::size_t i) { return i >= lines.size() || lines[i] == lines[verb]; };
-  auto is_word = [](const std::string& w) {
-    return std::any_of(w.begin(), w.end(), [](unsigned char c) { return std::isalnum(c); });
-  };
   // Only a verb that opens its clause: at the line's start (after a list marker) or after
   // punctuation, not one inside a sentence ("the ball goes up to the shelf").
-  if (verb > 0 && same_line(verb - 1) && is_word(words[verb - 1])) return "";
+  if (verb > 0 && same_line(verb - 1) && has_alnum(words[verb - 1])) return "";
   std::string out;
   for (std::size_t i = verb + 1; i < words.size(); ++i) {
     if (!same_line(i)) break;
     const std::string w = lower(words[i]);
-    if (!is_word(w) || w == "to" || spec_->words.relations.count(w)) break;
+    if (!has_alnum(w) || w == "to" || spec_->words.relations.count(w)) break;
     if (spec_->words.ignored.count(w) || (out.empty() && spec_->particles.count(w))) continue;
     out += (out.empty() ? "" : " ") + words[i];
   }
@@ -213,17 +232,15 @@ std::vector<std::string> KeywordParser::unknown_imperatives(const std::vector<st
                                                             const std::vector<int>& lines,
                                                             const map::SemanticMap& map) const {
   std::vector<std::string> errors;
-  auto is_word = [](const std::string& w) {
-    return std::isalpha(static_cast<unsigned char>(w[0])) != 0;
-  };
   for (std::size_t first = 0; first < words.size() && !lines.empty();) {
     std::size_t end = first;
     while (end < words.size() && lines[end] == lines[first]) ++end;
     std::size_t verb = first;
-    while (verb < end && !is_word(words[verb])) ++verb;
+    while (verb < end && !starts_with_letter(words[verb])) ++verb;
     // "Step 2 —", "Task 3:": a word, a number and punctuation are a marker too.
     if (verb + 3 < end && std::isdigit(static_cast<unsigned char>(words[verb + 1][0])) &&
-        !is_word(words[verb + 2]) && !std::isdigit(static_cast<unsigned char>(words[verb + 2][0])))
+        !starts_with_letter(words[verb + 2]) &&
+        !std::isdigit(static_cast<unsigned char>(words[verb + 2][0])))
       verb += 3;
     const bool marked = verb > first;  // "4 .", "-", "*", "•", "(b)" before the first word
     const bool any_action = std::any_of(labels.begin() + static_cast<long>(first),
@@ -233,11 +250,10 @@ std::vector<std::string> KeywordParser::unknown_imperatives(const std::vector<st
         std::isupper(static_cast<unsigned char>(words[verb][0])) &&
         !spec_->words.ignored.count(lower(words[verb])) && !is_action_word(words[verb], *spec_)) {
       std::string rest;  // what follows, up to the clause's end
-      for (std::size_t i = verb + 1; i < end && is_word(words[i]); ++i) rest += " " + words[i];
-      const std::string first_rest = lower(words[verb + 1]);
-      const bool names = spec_->pronouns.count(first_rest) ||
-                         spec_->plural_pronouns.count(first_rest) ||
-                         map::ground(map, rest, spec_->words).size() == 1;
+      for (std::size_t i = verb + 1; i < end && starts_with_letter(words[i]); ++i)
+        rest += " " + words[i];
+      const bool names =
+          is_pronoun(lower(words[verb + 1])) || map::ground(map, rest, spec_->words).size() == 1;
       if (names)
         errors.push_back("line " + std::to_string(lines[first]) + " (" + lower(words[verb]) +
                          "): unknown action '" + lower(words[verb]) + "'");
@@ -269,6 +285,10 @@ std::vector<bool> KeywordParser::missed_actions(const std::vector<std::string>& 
       }
   }
   return missed;
+}
+
+bool KeywordParser::is_pronoun(const std::string& word) const {
+  return spec_->pronouns.count(word) > 0 || spec_->plural_pronouns.count(word) > 0;
 }
 
 KeywordParser::KeywordParser(const std::string& spec_path)
@@ -305,9 +325,6 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
     } else if (steps.empty() || steps.back().line != k.line) {
       continue;  // a name in an explanation ("the cup is on the table"), not a step
     } else {
-      // A further phrase of a role that has not one word of the map's names is a word the
-      // tagger took for a name ("put it on layer 2 until it is steady"); the first phrase of
-      // a role always counts, so "grab the banana" is reported.
       // A name after the step's place ("put it on layer 2, next to the nut") says where, not
       // what: the thing a step acts on comes before its place.
       auto& spans = steps.back().spans;
@@ -318,6 +335,9 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
             return spec_->words.relations.count(w) || spec_->words.ignored.count(w);
           }))
         continue;
+      // A further phrase of a role that has not one word of the map's names is a word the
+      // tagger took for a name ("put it on layer 2 until it is steady"); the first phrase of
+      // a role always counts, so "grab the banana" is reported.
       auto& phrases = spans[lower(k.role)];
       if (phrases.empty() || std::any_of(words_of_phrase.begin(), words_of_phrase.end(),
                                          [&](const auto& w) { return known_words.count(w); }))
@@ -346,9 +366,7 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
     // the verb ("grab the pizza that ...") are what the map lacks, if the verb wants a target.
     const std::string untagged =
         step.spans.count("target") ? "" : untagged_object(words, lines, step.word);
-    const std::string untagged_first = lower(untagged.substr(0, untagged.find(' ')));
-    if (spec_->pronouns.count(untagged_first) || spec_->plural_pronouns.count(untagged_first))
-      step.spans["target"] = {untagged_first};
+    if (is_pronoun(first_word(untagged))) step.spans["target"] = {first_word(untagged)};
     // The first lemma of the verb whose condition finds all its roles in the step.
     const atl::Atom* condition = nullptr;
     bool known = false;
@@ -357,10 +375,7 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
     // wants the other ("head to the kitchen" tagged as a destination) fills it with it.
     for (int pass = 0; pass < 2 && !condition; ++pass)
       for (const auto& [lemma, verbs] : spec_->actions) {
-        if (std::none_of(forms.begin(), forms.end(), [&](const auto& f) {
-              return std::find(verbs.begin(), verbs.end(), f) != verbs.end();
-            }))
-          continue;
+        if (!any_form_in(forms, verbs)) continue;
         known = true;
         const atl::Atom& c = spec_->conditions.at(lemma);
         if (pass == 1) {
@@ -395,12 +410,11 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
     // One id per phrase; a pronoun stands for the last target(s).
     auto ground = [&](const std::string& phrase, bool target) -> std::vector<std::string> {
       // "it flat", "them down": a pronoun and words that name nothing is the pronoun.
-      const std::string first = lower(phrase.substr(0, phrase.find(' ')));
-      const bool pronoun_first =
-          spec_->pronouns.count(first) || spec_->plural_pronouns.count(first);
       const std::string word =
-          pronoun_first && map::ground(map, phrase, spec_->words).empty() ? first : lower(phrase);
-      if (target && (spec_->pronouns.count(word) || spec_->plural_pronouns.count(word))) {
+          is_pronoun(first_word(phrase)) && map::ground(map, phrase, spec_->words).empty()
+              ? first_word(phrase)
+              : lower(phrase);
+      if (target && is_pronoun(word)) {
         if (last_unknown) {
           result.errors.push_back(where + ": '" + phrase + "' refers to what the map lacks");
           return {};
@@ -411,10 +425,8 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
         return {last_targets.back()};
       }
       auto ids = map::ground(map, trimmed(phrase), spec_->words);
-      // "grasp the blue block on layer 3" tagged as target "blue block", location "layer 3":
-      // the step's location narrows an ambiguous target.
-      // A place the condition does not use (a pick's "on layer 3", tagged either way) narrows
-      // it the same way.
+      // A place the condition does not use narrows an ambiguous target: "grasp the blue block
+      // on layer 3" tagged as target "blue block" and location (or destination) "layer 3".
       const bool uses_destination =
           std::count(condition->args.begin(), condition->args.end(), "destination") > 0;
       for (const char* role : {"location", "destination"}) {
@@ -439,9 +451,7 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
       const auto& phrases = step.spans.at("target");
       for (std::size_t i = 0; i < phrases.size(); ++i) {
         // "grab the cup and hold it": a pronoun after a name of the same step is that name.
-        const std::string first = lower(phrases[i].substr(0, phrases[i].find(' ')));
-        if (i > 0 && (spec_->pronouns.count(first) || spec_->plural_pronouns.count(first)))
-          continue;
+        if (i > 0 && is_pronoun(first_word(phrases[i]))) continue;
         // "take the juice out of the fridge": a further target of another kind (a place after
         // an object) is a place the tagger took for a target, not a second thing to act on.
         if (i > 0 && !targets.empty()) {
@@ -491,12 +501,7 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
     // A verb in another form than the spec's ("once it is holding the ball", "the robot got
     // the juice") narrates instead of asking: when such a step does not work out, it is no
     // step, not an error.
-    const std::string verb = step.verb;
-    const bool narrates =
-        is_action_word(verb, *spec_) &&
-        std::none_of(spec_->actions.begin(), spec_->actions.end(), [&](const auto& a) {
-          return std::find(a.second.begin(), a.second.end(), verb) != a.second.end();
-        });
+    const bool narrates = is_action_word(step.verb, *spec_) && !is_listed_verb(step.verb, *spec_);
     if (narrates && result.errors.size() > errors_before) {
       result.errors.resize(errors_before);
       last_targets = targets_before;

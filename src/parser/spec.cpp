@@ -234,37 +234,43 @@ CorpusSpec read_corpus_spec(const std::string& path, const std::string& data_dir
   if (!root.IsMap()) throw InputError(path, 0, "expected a mapping at the top");
   const Reader r(path);
   CorpusSpec spec;
-  spec.determiners = r.strings(r.get(root, "determiners"), "determiners");
-  spec.pronouns = r.strings(r.get(root, "pronouns"), "pronouns");
-  spec.plural_pronouns = r.strings(r.get(root, "plural_pronouns"), "plural_pronouns");
-  spec.conjunctions = r.strings(r.get(root, "conjunctions"), "conjunctions");
-  spec.joiners = r.strings(r.get(root, "step_joiners"), "step_joiners");
-  spec.connectors = r.strings(r.get(root, "prose_connectors"), "prose_connectors");
-  for (const auto& item : r.get(root, "asides"))
-    spec.asides.push_back(r.segments(item, {"object"}, "an aside"));
-  for (const auto& item : r.get(root, "explanations"))
-    spec.explanations.push_back(r.segments(item, {"object", "location"}, "an explanation"));
-  spec.subjects = r.strings(r.get(root, "prose_subjects"), "prose_subjects");
-  spec.step_endings = r.strings(r.get(root, "step_endings"), "step_endings");
-  spec.unknown_verbs = r.strings(r.get(root, "unknown_verbs"), "unknown_verbs");
-  spec.unknown_objects = r.strings(r.get(root, "unknown_objects"), "unknown_objects");
-  spec.preambles = r.strings(r.get(root, "preambles"), "preambles");
-  spec.closings = r.strings(r.get(root, "closings"), "closings");
+  auto words = [&](const YAML::Node& node, const char* key) {
+    return r.strings(r.get(node, key), key);
+  };
+  auto templates = [&](const char* key, const std::set<std::string>& names,
+                       const std::string& what) {
+    std::vector<std::vector<Segment>> out;
+    for (const auto& item : r.get(root, key)) out.push_back(r.segments(item, names, what));
+    return out;
+  };
+  spec.determiners = words(root, "determiners");
+  spec.pronouns = words(root, "pronouns");
+  spec.plural_pronouns = words(root, "plural_pronouns");
+  spec.conjunctions = words(root, "conjunctions");
+  spec.joiners = words(root, "step_joiners");
+  spec.connectors = words(root, "prose_connectors");
+  spec.asides = templates("asides", {"object"}, "an aside");
+  spec.explanations = templates("explanations", {"object", "location"}, "an explanation");
+  spec.subjects = words(root, "prose_subjects");
+  spec.step_endings = words(root, "step_endings");
+  spec.unknown_verbs = words(root, "unknown_verbs");
+  spec.unknown_objects = words(root, "unknown_objects");
+  spec.preambles = words(root, "preambles");
+  spec.closings = words(root, "closings");
   for (const auto& item : r.get(root, "list_markers")) {
     const YAML::Node text_node = r.get(item, "text");
     spec.markers.push_back({r.scalar(text_node, "a list marker"),
                             r.segments(text_node, {"n"}, "a list marker"), r.held_out(item)});
   }
   const YAML::Node composed = r.get(root, "composed_markers");
-  spec.marker_openings = r.strings(r.get(composed, "openings"), "openings");
-  spec.marker_closings = r.strings(r.get(composed, "closings"), "closings");
-  spec.bullets = r.strings(r.get(composed, "bullets"), "bullets");
-  spec.number_words = r.strings(r.get(composed, "number_words"), "number_words");
-  spec.step_prefixes = r.strings(r.get(root, "step_prefixes"), "step_prefixes");
-  spec.gerund_openers = r.strings(r.get(root, "gerund_openers"), "gerund_openers");
-  spec.gerund_connectors = r.strings(r.get(root, "gerund_connectors"), "gerund_connectors");
-  for (const auto& item : r.get(root, "header_markers"))
-    spec.header_markers.push_back(r.segments(item, {"n"}, "a header marker"));
+  spec.marker_openings = words(composed, "openings");
+  spec.marker_closings = words(composed, "closings");
+  spec.bullets = words(composed, "bullets");
+  spec.number_words = words(composed, "number_words");
+  spec.step_prefixes = words(root, "step_prefixes");
+  spec.gerund_openers = words(root, "gerund_openers");
+  spec.gerund_connectors = words(root, "gerund_connectors");
+  spec.header_markers = templates("header_markers", {"n"}, "a header marker");
   const auto object_phrases = phrase_list(r, r.get(root, "object_phrases"), "object_phrases");
   std::map<std::string, std::vector<std::vector<Segment>>> location_phrases;
   for (const auto& entry : r.get(root, "location_phrases")) {

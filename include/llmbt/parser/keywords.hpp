@@ -64,6 +64,7 @@ class KeywordParser {
   std::vector<bool> missed_actions(const std::vector<std::string>& words,
                                    const std::vector<Label>& labels,
                                    const std::vector<int>& lines) const;
+  bool is_pronoun(const std::string& word) const;  // "it" or "them" (lower case)
   std::string untagged_object(const std::vector<std::string>& words, const std::vector<int>& lines,
                               std::size_t verb) const;
   std::vector<std::string> unknown_imperatives(const std::vector<std::string>& words,
