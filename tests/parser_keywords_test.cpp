@@ -221,6 +221,61 @@ TEST(Keywords, WhatTheMapLacksIsAnErrorNeverAGoal) {
   EXPECT_NE(wrong.errors[0].find("is not a place"), std::string::npos) << wrong.errors[0];
 }
 
+TEST(Keywords, ANameFollowedByANumberIsNoVerb) {
+  // "Position" and "layer" before a number name slots, even when the tagger took them for verbs;
+  // and no action is supplied from them for the names after them.
+  const ParseResult r = parse("cargo_sorting",
+                              "Grab/A object/T 2/t . | Position/A 12/T is free . | "
+                              "Layer/A 1/T holds the rest . | Put/A it/T on position/D 12/d .");
+  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+  EXPECT_EQ(goals_of(r), Texts{"On(object_2, position_12)"});
+  // The same word before anything else is the verb it is.
+  EXPECT_EQ(goals_of(parse("cargo_sorting",
+                           "Grab/A object/T 2/t . Position/A it/T on position/D "
+                           "12/d .")),
+            Texts{"On(object_2, position_12)"});
+}
+
+TEST(Keywords, AStepEndsWithItsSentence) {
+  // "end" after the full stop belongs to no step; "on" at a place's start to no name.
+  const ParseResult r = parse("cargo_sorting",
+                              "Grab/A object/T 2/t and set/A it/T down on/D position/d 12/d . "
+                              "In the end/D layer/T 3/t is full .");
+  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+  EXPECT_EQ(goals_of(r), Texts{"On(object_2, position_12)"});
+}
+
+TEST(Keywords, APlaceTaggedAsASecondTargetIsWhereItGoes) {
+  EXPECT_EQ(goals_of(parse("cargo_sorting",
+                           "Lift/A object/T 2/t and drop/A it/T onto position/T 12/t .")),
+            Texts{"On(object_2, position_12)"});
+  // Two objects stay two targets.
+  EXPECT_EQ(goals_of(parse("cargo_sorting", "Lift/A object/T 2/t and object/T 3/t .")),
+            (Texts{"Holding(object_2)", "Holding(object_3)"}));
+}
+
+TEST(Keywords, AStateToldIsNoUnknownAction) {
+  // A verb of state, or an unknown verb after a subject, tells what is; it asks for nothing.
+  const ParseResult r = parse("cargo_sorting",
+                              "The table is empty/A . | Object/T 1/t sits/A at the end . | "
+                              "it sits/A on the shelf/T . | They are/A on layer/T 2/t .");
+  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+  // An unknown verb that asks is still reported, after "should" too.
+  const ParseResult wipe = parse("cargo_sorting", "The robot should wipe/A object/T 1/t .");
+  ASSERT_EQ(wipe.errors.size(), 1u);
+  EXPECT_NE(wipe.errors[0].find("unknown action 'wipe'"), std::string::npos);
+}
+
+TEST(Keywords, AnUnknownListVerbIsFoundBeforeWordsThatNameNothing) {
+  // "Push the brown box aside": the words up to "box" name one thing, the rest nothing.
+  const ParseResult r =
+      parse("household_service", "2 . Push the brown box aside . | 3 . Grasp/A the milk/T .");
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_NE(r.errors[0].find("line 1 (push): unknown action 'push'"), std::string::npos)
+      << r.errors[0];
+  EXPECT_EQ(goals_of(r), Texts{"Holding(milk)"});
+}
+
 TEST(Keywords, GoldLabelsOfTheGeneratedTestSplitGiveExactlyTheIntendedGoals) {
   const CorpusGenerator generator(data("parser/corpus.yaml"), LLMBT_DATA);
   const Corpus corpus = generator.generate({7, 0, 0, 300});

@@ -28,6 +28,9 @@ struct KeywordSpec {
   std::vector<std::pair<std::string, std::string>> suffixes;  // "ing" -> "": placing -> place
   std::map<std::string, std::string> irregular;               // "took" -> "take"
   std::set<std::string> particles;                            // "up" of "pick up"
+  std::set<std::string> sentence_ends;                        // ".", "!", "?"
+  std::set<std::string> states;    // "is", "are": a verb of state, never an action
+  std::set<std::string> subjects;  // "it", "there": a word after one narrates ("it sits")
 };
 
 namespace {
@@ -79,6 +82,9 @@ KeywordSpec read_spec(const std::string& path) {
   for (auto& w : string_list(root, "plural_pronouns", path)) spec.plural_pronouns.insert(w);
   for (auto& p : string_list(root, "transient", path, false)) spec.transient.insert(p);
   for (auto& p : string_list(root, "particles", path)) spec.particles.insert(p);
+  for (auto& w : string_list(root, "states", path)) spec.states.insert(w);
+  for (auto& w : string_list(root, "sentence_ends", path)) spec.sentence_ends.insert(w);
+  for (auto& w : string_list(root, "subjects", path)) spec.subjects.insert(w);
   for (const char* key : {"suffixes", "irregular"})
     if (!root[key] || !root[key].IsMap())
       throw InputError(path, root.Mark().line + 1, std::string("'") + key + "' must be a mapping");
@@ -249,11 +255,14 @@ std::vector<std::string> KeywordParser::unknown_imperatives(const std::vector<st
     if (marked && !any_action && verb + 1 < end &&
         std::isupper(static_cast<unsigned char>(words[verb][0])) &&
         !spec_->words.ignored.count(lower(words[verb])) && !is_action_word(words[verb], *spec_)) {
-      std::string rest;  // what follows, up to the clause's end
-      for (std::size_t i = verb + 1; i < end && starts_with_letter(words[i]); ++i)
+      // What follows names one thing of the map: "it", or the words up to some point of the
+      // clause ("Push the brown box aside", "Swap the green ball and the yellow cylinder").
+      bool names = is_pronoun(lower(words[verb + 1]));
+      std::string rest;
+      for (std::size_t i = verb + 1; i < end && starts_with_letter(words[i]) && !names; ++i) {
         rest += " " + words[i];
-      const bool names =
-          is_pronoun(lower(words[verb + 1])) || map::ground(map, rest, spec_->words).size() == 1;
+        names = map::ground(map, rest, spec_->words).size() == 1;
+      }
       if (names)
         errors.push_back("line " + std::to_string(lines[first]) + " (" + lower(words[verb]) +
                          "): unknown action '" + lower(words[verb]) + "'");
@@ -269,7 +278,8 @@ std::vector<std::string> KeywordParser::unknown_imperatives(const std::vector<st
 // them stay what they were: part of an explanation.
 std::vector<bool> KeywordParser::missed_actions(const std::vector<std::string>& words,
                                                 const std::vector<Label>& labels,
-                                                const std::vector<int>& lines) const {
+                                                const std::vector<int>& lines,
+                                                const std::vector<bool>& names) const {
   std::vector<bool> missed(words.size(), false);
   auto line_of = [&](std::size_t i) { return i < lines.size() ? lines[i] : 0; };
   bool action_on_line = false;
@@ -278,7 +288,7 @@ std::vector<bool> KeywordParser::missed_actions(const std::vector<std::string>& 
     if (labels[i] == Label::BAction) action_on_line = true;
     if (labels[i] == Label::O || labels[i] == Label::BAction || action_on_line) continue;
     for (std::size_t j = i; j-- > 0 && line_of(j) == line_of(i);)
-      if (labels[j] == Label::O && is_action_word(words[j], *spec_)) {
+      if (labels[j] == Label::O && !names[j] && is_action_word(words[j], *spec_)) {
         missed[j] = true;
         action_on_line = true;
         break;
@@ -301,28 +311,48 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
                                  const std::vector<Label>& labels, const map::SemanticMap& map,
                                  const atl::Library& library, const std::vector<int>& lines) const {
   ParseResult result;
-  const std::vector<bool> missed = missed_actions(words, labels, lines);
+  const std::set<std::string> known_words = map_words(map);
+  // A word of the map's names followed by a number is that name, whatever the tagger says:
+  // "position" in "position 2 is free", "layer" in "layer 1 holds the rest".
+  std::vector<bool> names(words.size(), false);
+  for (std::size_t i = 0; i + 1 < words.size(); ++i) {
+    const auto forms = verb_forms(lower(words[i]), *spec_);
+    names[i] = std::isdigit(static_cast<unsigned char>(words[i + 1].front())) &&
+               std::any_of(forms.begin(), forms.end(),
+                           [&](const auto& f) { return known_words.count(f) > 0; });
+  }
   std::vector<Label> with_missed = labels;
+  for (std::size_t i = 0; i < names.size() && i < labels.size(); ++i)
+    if (names[i] && labels[i] == Label::BAction) with_missed[i] = Label::O;
+  const std::vector<bool> missed = missed_actions(words, with_missed, lines, names);
   for (std::size_t i = 0; i < missed.size(); ++i)
     if (missed[i]) with_missed[i] = Label::BAction;
   result.keywords = keywords_of(words, with_missed, lines);
   for (auto& k : result.keywords) k.inferred = missed[k.word];
 
-  const std::set<std::string> known_words = map_words(map);
-  // "the milk on" -> "the milk": relation and ignored words at a phrase's end belong to no name.
+  // "the milk on" -> "the milk", "on position 1" -> "position 1": a relation at a phrase's
+  // edge, or an ignored word at its end, belongs to no name.
   auto trimmed = [&](std::string phrase) {
     for (std::size_t space; (space = phrase.rfind(' ')) != std::string::npos;) {
       const std::string last = lower(phrase.substr(space + 1));
       if (!spec_->words.relations.count(last) && !spec_->words.ignored.count(last)) break;
       phrase.erase(space);
     }
+    for (std::size_t space; (space = phrase.find(' ')) != std::string::npos &&
+                            spec_->words.relations.count(lower(phrase.substr(0, space)));)
+      phrase.erase(0, space + 1);
     return phrase;
   };
+  // A step ends with its sentence: "drop it on position 5. At the end the table is empty."
+  std::vector<int> sentence(words.size(), 0);
+  for (std::size_t i = 1; i < words.size(); ++i)
+    sentence[i] = sentence[i - 1] + (spec_->sentence_ends.count(words[i - 1]) ? 1 : 0);
   std::vector<StepKeywords> steps;
   for (const Keyword& k : result.keywords) {
     if (k.role == "Action") {
       steps.push_back({lower(k.text), k.line, k.inferred, k.word, {}});
-    } else if (steps.empty() || steps.back().line != k.line) {
+    } else if (steps.empty() || steps.back().line != k.line ||
+               sentence[steps.back().word] != sentence[k.word]) {
       continue;  // a name in an explanation ("the cup is on the table"), not a step
     } else {
       // A name after the step's place ("put it on layer 2, next to the nut") says where, not
@@ -384,6 +414,18 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
             if (std::count(c.args.begin(), c.args.end(), want) && !step.spans.count(want) &&
                 step.spans.count(have))
               step.spans[want] = step.spans.at(have);
+          // "drop it onto position 5" with the place tagged as a second target.
+          auto& targets = step.spans["target"];
+          for (const char* want : {"destination", "location"})
+            for (std::size_t i = 1; i < targets.size() && !step.spans.count(want); ++i) {
+              const auto ids = map::ground(map, trimmed(targets[i]), spec_->words);
+              if (std::count(c.args.begin(), c.args.end(), want) && ids.size() == 1 &&
+                  !map.find_object(ids.front())) {
+                step.spans[want] = {targets[i]};
+                targets.erase(targets.begin() + static_cast<long>(i));
+              }
+            }
+          if (targets.empty()) step.spans.erase("target");
         }
         if (std::all_of(c.args.begin(), c.args.end(),
                         [&](const auto& r) { return step.spans.count(r); })) {
@@ -392,7 +434,12 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
         }
       }
     if (!known) {
-      result.errors.push_back(where + ": unknown action '" + step.verb + "'");
+      // "the table is empty", "it sits at the end": a state told, not an action asked for.
+      const bool tells = spec_->states.count(step.verb) ||
+                         (step.word > 0 && (lines.empty() || lines[step.word - 1] == step.line) &&
+                          (spec_->states.count(lower(words[step.word - 1])) ||
+                           spec_->subjects.count(lower(words[step.word - 1]))));
+      if (!tells) result.errors.push_back(where + ": unknown action '" + step.verb + "'");
       return;
     }
     if (!condition) {

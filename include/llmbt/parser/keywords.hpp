@@ -12,7 +12,7 @@
 //                    On(x, d)), a later condition on the same object replaces an earlier one,
 //                    and transient ones (Near) last only until the next step
 //
-// The model that labels the words is issue 4's next part; this works on any labels.
+// Works on any labels: the tagger's (parser.hpp) or a corpus's gold ones.
 
 #include <optional>
 #include <string>
@@ -62,8 +62,8 @@ class KeywordParser {
 
  private:
   std::vector<bool> missed_actions(const std::vector<std::string>& words,
-                                   const std::vector<Label>& labels,
-                                   const std::vector<int>& lines) const;
+                                   const std::vector<Label>& labels, const std::vector<int>& lines,
+                                   const std::vector<bool>& names) const;
   bool is_pronoun(const std::string& word) const;  // "it" or "them" (lower case)
   std::string untagged_object(const std::vector<std::string>& words, const std::vector<int>& lines,
                               std::size_t verb) const;
