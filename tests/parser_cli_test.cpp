@@ -96,9 +96,8 @@ TEST_F(ParserCli, RunRefusesStepsWithProblems) {
   EXPECT_EQ(r.out.find("verdict"), std::string::npos) << "it ran anyway:\n" << r.out;
 }
 
-// A guard on the shipped model's figures (eval-parser): the generated test split nearly all
-// right, and the hand-written lists (sets A and B) at least near where this model stands (88%; the
-// issue's bar of 95% is not reached yet).
+// A guard on the parser's figures (eval-parser): the generated test split nearly all right, and
+// the hand-written development sets (A-D, 210 lists) not below where the parser stands (96.7%).
 TEST_F(ParserCli, EvalParserFiguresDoNotFallBelowTheShippedModel) {
   const auto r = run("eval-parser --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -108,8 +107,8 @@ TEST_F(ParserCli, EvalParserFiguresDoNotFallBelowTheShippedModel) {
     right += set["exact"].get<int>();
     all += set["lists"].get<int>();
   }
-  EXPECT_GE(all, 40);
-  EXPECT_GE(right, 0.80 * all) << r.out;
+  EXPECT_GE(all, 200);
+  EXPECT_GE(right, 0.95 * all) << r.out;
   EXPECT_GE(j["test_split"]["exact"].get<int>(), 0.95 * j["test_split"]["answers"].get<int>());
   EXPECT_GT(j["test_split"]["labels"]["all"]["f1"].get<double>(), 0.95);
 }

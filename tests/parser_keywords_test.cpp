@@ -245,6 +245,13 @@ TEST(Keywords, AStepEndsWithItsSentence) {
   EXPECT_EQ(goals_of(r), Texts{"On(object_2, position_12)"});
 }
 
+TEST(Keywords, ATableCellEndsAName) {
+  const ParseResult r =
+      parse("household_service", "| 2 | Pick/A up the tea/T |/t Position/t 3/t of/t the bar/t |");
+  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+  EXPECT_EQ(goals_of(r), Texts{"Holding(tea)"});
+}
+
 TEST(Keywords, APlaceTaggedAsASecondTargetIsWhereItGoes) {
   EXPECT_EQ(goals_of(parse("cargo_sorting",
                            "Lift/A object/T 2/t and drop/A it/T onto position/T 12/t .")),
@@ -260,6 +267,8 @@ TEST(Keywords, AStateToldIsNoUnknownAction) {
                               "The table is empty/A . | Object/T 1/t sits/A at the end . | "
                               "it sits/A on the shelf/T . | They are/A on layer/T 2/t .");
   EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+  // After a determiner it is a noun: "the top layer".
+  EXPECT_TRUE(parse("cargo_sorting", "Then the top/A layer/T is full .").errors.empty());
   // An unknown verb that asks is still reported, after "should" too.
   const ParseResult wipe = parse("cargo_sorting", "The robot should wipe/A object/T 1/t .");
   ASSERT_EQ(wipe.errors.size(), 1u);

@@ -314,16 +314,28 @@ TEST(Tagger, EveryWordGetsALabelEvenOnLinesLongerThanTheModel) {
   std::string long_line;
   for (int i = 0; i < 150; ++i) long_line += "pick up the red ball and ";
   const std::string text =
-      "1. Pick up the red ball.\n\n" + long_line + "\n" + std::string(400, 'x') + " done";
+      "1. Pick up the red ball.\n\n" + long_line + ".\n" + std::string(400, 'x') + " done";
   const TaggedText t = tagger.tag(text);
   ASSERT_EQ(t.words.size(), t.labels.size());
   ASSERT_EQ(t.words.size(), t.lines.size());
-  EXPECT_EQ(t.words.size(), 8u + 150u * 6u + 2u);
+  EXPECT_EQ(t.words.size(), 8u + 150u * 6u + 1u + 2u);
   EXPECT_EQ(t.lines.front(), 1);
   EXPECT_EQ(t.lines.back(), 4);
   EXPECT_EQ(t.labels[2], Label::BAction);  // "Pick"
   EXPECT_EQ(t.labels[5], Label::BTarget);  // "red"
   EXPECT_EQ(t.labels[6], Label::ITarget);  // "ball"
+}
+
+TEST(Tagger, AParagraphWrappedMidSentenceIsOneLine) {
+  const Tagger tagger = Tagger::load(kModel);
+  // The second line opens in lower case after a line that ends no sentence: it continues it.
+  const TaggedText wrapped =
+      tagger.tag("The robot will grab the red ball and put it\ndown on layer 2.");
+  ASSERT_FALSE(wrapped.lines.empty());
+  EXPECT_EQ(wrapped.lines.back(), 1);
+  // A full stop, or a next line in upper case (a list item), ends the line as written.
+  EXPECT_EQ(tagger.tag("Grab the red ball.\nthen put it down.").lines.back(), 2);
+  EXPECT_EQ(tagger.tag("1. Grab the red ball\n2. Put it on layer 2").lines.back(), 2);
 }
 
 TEST(Tagger, ClassesThatAreNotParserLabelsAreRefusedAtLoad) {

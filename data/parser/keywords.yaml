@@ -5,8 +5,9 @@
 ignored: [the, a, an, my, your, this, that, these, those]
 # Words of a verb phrase after the verb ("pick up"): not part of what it names.
 particles: [up, down, out, off, over, back, away]
-# A step ends at the end of its sentence (and of its line): names after it are no part of it.
-sentence_ends: [".", "!", "?"]
+# A step ends at the end of its sentence (and of its line): names after it are no part of it,
+# and no name runs across one (a table cell's "|" too).
+sentence_ends: [".", "!", "?", "|"]
 # Verbs of state: never an action, and an unknown word after one is a state ("is empty").
 states: [is, are, was, were, be, been, being, am, stays, remains]
 # An unknown verb after one of these tells what is, it asks for nothing ("it sits at the end").

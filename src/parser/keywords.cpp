@@ -117,8 +117,10 @@ KeywordSpec read_spec(const std::string& path) {
 //   "box / of / cookies" (B O B): "of" after a span, then a span of the same role;
 //   "top of / the desk ," (B I O O): after a span ending in "of", the words up to punctuation;
 //   "position / 2" (B B or B O): a number right after a span.
+// `sentence_ends` (".", "|") end any span, whatever their label.
 std::vector<Keyword> keywords_of(const std::vector<std::string>& words,
-                                 const std::vector<Label>& labels, const std::vector<int>& lines) {
+                                 const std::vector<Label>& labels, const std::vector<int>& lines,
+                                 const std::set<std::string>& sentence_ends) {
   std::vector<Keyword> out;
   bool open = false;       // the last keyword is a span the previous word belongs to
   bool absorbing = false;  // ... and it ends in "of": it takes what follows
@@ -130,6 +132,10 @@ std::vector<Keyword> keywords_of(const std::vector<std::string>& words,
     if (open && out.back().line != line) open = absorbing = false;
     const bool number =
         std::all_of(w.begin(), w.end(), [](unsigned char c) { return std::isdigit(c); });
+    if (sentence_ends.count(w)) {
+      open = absorbing = false;
+      continue;
+    }
     if (label == "O") {
       absorbing = open && has_alnum(w) &&
                   (absorbing || number || w == "of" || out.back().text.ends_with(" of"));
@@ -327,7 +333,7 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
   const std::vector<bool> missed = missed_actions(words, with_missed, lines, names);
   for (std::size_t i = 0; i < missed.size(); ++i)
     if (missed[i]) with_missed[i] = Label::BAction;
-  result.keywords = keywords_of(words, with_missed, lines);
+  result.keywords = keywords_of(words, with_missed, lines, spec_->sentence_ends);
   for (auto& k : result.keywords) k.inferred = missed[k.word];
 
   // "the milk on" -> "the milk", "on position 1" -> "position 1": a relation at a phrase's
@@ -435,10 +441,13 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
       }
     if (!known) {
       // "the table is empty", "it sits at the end": a state told, not an action asked for.
-      const bool tells = spec_->states.count(step.verb) ||
-                         (step.word > 0 && (lines.empty() || lines[step.word - 1] == step.line) &&
-                          (spec_->states.count(lower(words[step.word - 1])) ||
-                           spec_->subjects.count(lower(words[step.word - 1]))));
+      // After "the" it is no verb at all ("the top layer").
+      const std::string before =
+          step.word > 0 && (lines.empty() || lines[step.word - 1] == step.line)
+              ? lower(words[step.word - 1])
+              : "";
+      const bool tells = spec_->states.count(step.verb) || spec_->states.count(before) ||
+                         spec_->subjects.count(before) || spec_->words.ignored.count(before);
       if (!tells) result.errors.push_back(where + ": unknown action '" + step.verb + "'");
       return;
     }

@@ -1,6 +1,7 @@
 #include "llmbt/parser/tagger.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <stdexcept>
 
 #include "llmbt/error.hpp"
@@ -46,14 +47,28 @@ Tagger::Tagger(WordPiece tokenizer, TokenClassifier model)
 }
 
 TaggedText Tagger::tag(std::string_view text) const {
-  TaggedText out;
-  int line = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
+  std::vector<std::string_view> lines;
+  for (std::size_t pos = 0; pos < text.size();) {
     const std::size_t end = std::min(text.find('\n', pos), text.size());
-    ++line;
-    std::vector<std::string> words = basic_tokenize(text.substr(pos, end - pos), false);
+    lines.push_back(text.substr(pos, end - pos));
     pos = end + 1;
+  }
+  // A paragraph wrapped in the middle of a sentence ("then put it\ndown on layer 3") is one
+  // line: a line that does not end a sentence continues on a next line that opens in lower case.
+  auto continues = [&](std::size_t i) {
+    const auto first = lines[i].find_first_not_of(" \t");
+    return first != std::string_view::npos &&
+           std::islower(static_cast<unsigned char>(lines[i][first])) != 0;
+  };
+  TaggedText out;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::vector<std::string> words = basic_tokenize(lines[i], false);
+    const int line = static_cast<int>(i) + 1;
+    while (!words.empty() && std::string_view(".!?:").find(words.back()) == std::string::npos &&
+           i + 1 < lines.size() && continues(i + 1)) {
+      auto more = basic_tokenize(lines[++i], false);
+      std::move(more.begin(), more.end(), std::back_inserter(words));
+    }
     if (words.empty()) continue;
     std::vector<Label> labels;
     tag_line(words, labels);
