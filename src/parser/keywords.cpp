@@ -303,6 +303,11 @@ std::vector<bool> KeywordParser::missed_actions(const std::vector<std::string>& 
   return missed;
 }
 
+bool KeywordParser::means_an_action(const std::string& word) const {
+  return is_action_word(word, *spec_);
+}
+const map::GroundingWords& KeywordParser::grounding_words() const { return spec_->words; }
+
 bool KeywordParser::is_pronoun(const std::string& word) const {
   return spec_->pronouns.count(word) > 0 || spec_->plural_pronouns.count(word) > 0;
 }

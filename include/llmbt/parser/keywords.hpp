@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "llmbt/atl/atl.hpp"
+#include "llmbt/map/grounding.hpp"
 #include "llmbt/map/semantic_map.hpp"
 #include "llmbt/parser/corpus.hpp"
 
@@ -59,6 +60,12 @@ class KeywordParser {
   ParseResult parse(const std::vector<std::string>& words, const std::vector<Label>& labels,
                     const map::SemanticMap& map, const atl::Library& library,
                     const std::vector<int>& lines = {}) const;
+
+  // Whether a word (any case, any inflection: "grabbing") is an action word of the spec; the
+  // text filter uses it to find steps in prose.
+  bool means_an_action(const std::string& word) const;
+  // The spec's ignored and relation words, for grounding phrases outside a parse.
+  const map::GroundingWords& grounding_words() const;
 
  private:
   std::vector<bool> missed_actions(const std::vector<std::string>& words,

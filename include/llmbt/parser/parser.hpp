@@ -28,6 +28,7 @@ class Parser {
   }
 
   const Tagger& tagger() const { return tagger_; }
+  const KeywordParser& keywords() const { return keywords_; }
 
  private:
   Tagger tagger_;
