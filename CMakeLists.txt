@@ -38,6 +38,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CURL REQUIRED)
 
 # --- the library: every module; dependencies stay private to it -------------------------------
 add_library(llmbt SHARED
@@ -70,13 +71,19 @@ add_library(llmbt SHARED
   src/parser/model.cpp
   src/parser/tagger.cpp
   src/parser/evaluation.cpp
+  src/reasoning/text_filter.cpp
+  src/reasoning/openai_client.cpp
+  src/reasoning/record_replay.cpp
+  src/reasoning/prompts.cpp
+  src/reasoning/reasoner.cpp
+  src/reasoning/offline_writer.cpp
 )
 add_library(llmbt::llmbt ALIAS llmbt)
 target_include_directories(llmbt PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(llmbt PRIVATE tinyxml2::tinyxml2 yaml-cpp nlohmann_json::nlohmann_json PkgConfig::GVC
-                      Eigen3::Eigen $<BUILD_INTERFACE:llmbt_warnings>)
+                      Eigen3::Eigen CURL::libcurl $<BUILD_INTERFACE:llmbt_warnings>)
 set_target_properties(llmbt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # --- the command line ---------------------------------------------------------------------------
@@ -89,6 +96,7 @@ add_executable(llmbt_cli
   src/app/atl_commands.cpp
   src/app/run_command.cpp
   src/app/parse_commands.cpp
+  src/app/reason_command.cpp
 )
 set_target_properties(llmbt_cli PROPERTIES OUTPUT_NAME llmbt)
 target_compile_definitions(llmbt_cli PRIVATE LLMBT_VERSION="${PROJECT_VERSION}")

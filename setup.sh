@@ -9,6 +9,8 @@ packages=(
   libtinyxml2-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libgraphviz-dev fonts-dejavu-core
   libeigen3-dev
+  # the reasoning module's language-model client; the tests' mock server (cpp-httplib)
+  libcurl4-openssl-dev libcpp-httplib-dev libssl-dev
   # the parser's trainer only (llmbt-train-parser); OpenBLAS, else torch runs ~20x slower
   libtorch-dev libopenblas0-openmp
 )

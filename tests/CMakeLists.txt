@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# The tests' mock language-model server (tests/mock_llm_server.hpp).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_executable(llmbt_tests
   bt_tree_test.cpp
@@ -17,8 +19,11 @@ add_executable(llmbt_tests
   parser_keywords_test.cpp
   parser_model_test.cpp
   parser_cli_test.cpp
+  reasoning_test.cpp
+  reasoning_cli_test.cpp
 )
-target_link_libraries(llmbt_tests PRIVATE llmbt tinyxml2::tinyxml2 nlohmann_json::nlohmann_json GTest::gtest_main
+target_link_libraries(llmbt_tests PRIVATE llmbt tinyxml2::tinyxml2 nlohmann_json::nlohmann_json yaml-cpp
+                      PkgConfig::HTTPLIB GTest::gtest_main
                       llmbt_warnings)
 target_compile_definitions(llmbt_tests PRIVATE
   LLMBT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

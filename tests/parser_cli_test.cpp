@@ -60,7 +60,7 @@ TEST_F(ParserCli, BadInputIsExitTwoWithOneLine) {
            {"parse --map " + file("bad.xml", "<semantic_map") + " --steps -", "bad.xml:1"},
            {"parse --map " + scene("cargo_sorting") + " --steps - --model " + dir_.string(),
             "config.json: no such file"},
-           {"run --scene cargo_sorting", "give the task as --goals or --steps"},
+           {"run --scene cargo_sorting", "give the task as --request, --steps or --goals"},
        }) {
     const auto r = run(args, "1. Pick up the red ball.\n");
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "llmbt/parser/parser.hpp"
+#include "llmbt/reasoning/reasoner.hpp"
 
 namespace llmbt::app {
 
@@ -21,6 +22,20 @@ void add_bt_commands(CLI::App& app);
 void add_map_commands(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_parse_commands(CLI::App& app);
+void add_reason_command(CLI::App& app);
+
+// The Reasoning options of `reason` and `run --request`.
+struct ReasoningArgs {
+  std::string request, llm = "auto", record, replay;
+  double timeout_seconds = 60;
+  bool no_ask = false;
+};
+void add_reasoning_options(CLI::App* cmd, ReasoningArgs& args);
+// The steps for args.request, checked with the parser against the map and the ATL. A model
+// fault ends the command (one line, TaskFailed{1}); an unclear request or steps that stay bad
+// come back as `failure`.
+reasoning::Reasoning reason_steps(const ReasoningArgs& args, const map::SemanticMap& map,
+                                  const atl::Library& library, const parser::Parser& parser);
 
 // The Parser with the model in `model_dir` and data/parser/keywords.yaml.
 parser::Parser load_parser(const std::string& model_dir);

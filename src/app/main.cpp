@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   llmbt::app::add_run_command(app);
   llmbt::app::add_parse_commands(app);
+  llmbt::app::add_reason_command(app);
   llmbt::app::add_atl_commands(app);
   llmbt::app::add_bt_commands(app);
   llmbt::app::add_map_commands(app);

@@ -1,5 +1,6 @@
-// `llmbt run --scene S --goals "On(object_1, position_12); ..."`: BTs Update in simulation,
-// with a live progress line, the tree after each update and a verdict.
+// `llmbt run --scene S --request "..." | --steps FILE | --goals "On(object_1, position_12)"`:
+// the pipeline from where the task is given to BTs Update in simulation, with a live progress
+// line, the tree after each update and a verdict.
 #include <unistd.h>
 
 #include <filesystem>
@@ -25,6 +26,7 @@ namespace fs = std::filesystem;
 
 struct RunArgs {
   std::string scene, goals, steps, model, atl, disturb, out, sim_config;
+  ReasoningArgs reasoning;  // --request and how its steps are written
   std::uint64_t seed = 1;
   bool json = false;
   update::Bounds bounds;
@@ -85,16 +87,41 @@ std::vector<atl::Atom> read_goals(const RunArgs& args, const atl::Library& lib,
   return goals;
 }
 
+// reasoning.json in the run's folder: who wrote the steps, every answer, what was asked.
+void save_reasoning(const std::string& out, const reasoning::Reasoning& r) {
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  nlohmann::ordered_json j;
+  j["answers"] = r.answers;
+  j["notes"] = r.notes;
+  j["steps"] = r.steps;
+  j["failure"] = r.failure ? nlohmann::ordered_json(*r.failure) : nlohmann::ordered_json(nullptr);
+  write_file_atomically((fs::path(out) / "reasoning.json").string(), j.dump(2) + "\n");
+}
+
 int run(const RunArgs& args) {
   const std::string scene = scene_path(args.scene);
   const map::SemanticMap map = map::read_map_file(scene);
   const std::string atl_path = !args.atl.empty() ? args.atl : default_atl_path(map);
   const atl::Library library = atl::load_library(atl_path);
   std::vector<atl::Atom> goals;
-  if (!args.steps.empty()) {
-    const parser::ParseResult parsed =
-        load_parser(args.model.empty() ? default_model_dir() : args.model)
-            .parse(read_steps(args.steps), map, library);
+  if (!args.steps.empty() || !args.reasoning.request.empty()) {
+    const parser::Parser parser =
+        load_parser(args.model.empty() ? default_model_dir() : args.model);
+    std::string steps;
+    if (!args.reasoning.request.empty()) {
+      const reasoning::Reasoning r = reason_steps(args.reasoning, map, library, parser);
+      if (!args.out.empty()) save_reasoning(args.out, r);
+      if (r.failure) {
+        std::cerr << "llmbt: " << *r.failure << "\n";
+        return 1;
+      }
+      steps = reasoning::numbered(r.steps);
+      if (!args.json) std::cout << "steps:\n" << steps;
+    } else {
+      steps = read_steps(args.steps);
+    }
+    const parser::ParseResult parsed = parser.parse(steps, map, library);
     if (!args.json) std::cout << describe_parse(parsed);
     if (!parsed.errors.empty() || parsed.goals.empty()) {
       std::cerr << "llmbt: the steps cannot become a task: "
@@ -186,8 +213,12 @@ void add_run_command(CLI::App& app) {
                                        "goal conditions: \"On(OBJECT, PLACE); Near(TARGET); ...\"");
   CLI::Option* steps = cmd->add_option("--steps", args->steps,
                                        "descriptive steps to parse into the goals (a file, or -)");
-  goals->excludes(steps);
-  steps->excludes(goals);
+  CLI::Option* request = cmd->add_option("--request", args->reasoning.request,
+                                         "what the user asks, in plain language");
+  goals->excludes(steps)->excludes(request);
+  steps->excludes(goals)->excludes(request);
+  request->excludes(goals)->excludes(steps);
+  add_reasoning_options(cmd, args->reasoning);
   cmd->add_option("--model", args->model, "parser model directory (default: data/models/parser)");
   cmd->add_option("--atl", args->atl, "ATL file (default: data/atl/<robot kind>.yaml)");
   cmd->add_option("--disturb", args->disturb,
@@ -204,8 +235,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--max-seconds", args->bounds.max_seconds, "wall-time bound")
       ->capture_default_str();
   cmd->callback([args] {
-    if (args->goals.empty() && args->steps.empty())
-      throw InputError("run", 0, "give the task as --goals or --steps");
+    if (args->goals.empty() && args->steps.empty() && args->reasoning.request.empty())
+      throw InputError("run", 0, "give the task as --request, --steps or --goals");
     const int code = run(*args);
     if (code != 0) throw TaskFailed{code};
   });

@@ -1,0 +1,41 @@
+#pragma once
+// The prompts of the Reasoning module, read from data/prompts/ (never strings in code):
+//
+//   system.md      what the model is and how it must answer (numbered steps, or "QUESTION:")
+//   map.yaml       how the semantic map is shown to it: one line per place and object
+//   examples.yaml  few-shot user/assistant turns put before the real request
+//   turns.yaml     the user's turns: the request with the map, a repair after bad steps, the
+//                  user's answer to a question
+//
+//   Prompts prompts = load_prompts(data + "/prompts");
+//   Chat chat = prompts.first_chat(map, "put the red block on layer 2");
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "llmbt/map/semantic_map.hpp"
+#include "llmbt/reasoning/language_model.hpp"
+
+namespace llmbt::reasoning {
+
+struct Prompts {
+  std::string system;
+  std::vector<Message> examples;
+  std::map<std::string, std::string> map_text;  // the keys of map.yaml (location_open flattened)
+  std::string request, repair, answer;          // turns.yaml
+
+  // The semantic map as the model reads it.
+  std::string render_map(const map::SemanticMap& map) const;
+  // System prompt, examples, then the map and the request.
+  Chat first_chat(const map::SemanticMap& map, const std::string& request) const;
+};
+
+// InputError (file:line) for a missing file, a missing key or a placeholder no template knows.
+Prompts load_prompts(const std::string& dir);
+
+// "{name} on {on}" with {{"name","milk"},{"on","bar"}} -> "milk on bar". A placeholder without a
+// value is left as written.
+std::string fill(std::string text, const std::map<std::string, std::string>& values);
+
+}  // namespace llmbt::reasoning

@@ -1,0 +1,90 @@
+#include "llmbt/reasoning/record_replay.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "../common/read_file.hpp"
+#include "llmbt/error.hpp"
+
+namespace llmbt::reasoning {
+namespace {
+
+nlohmann::ordered_json chat_json(const Chat& chat) {
+  nlohmann::ordered_json j;
+  j["model"] = chat.model;
+  j["messages"] = nlohmann::ordered_json::array();
+  for (const auto& m : chat.messages)
+    j["messages"].push_back({{"role", m.role}, {"content", m.content}});
+  j["temperature"] = chat.temperature;
+  return j;
+}
+
+}  // namespace
+
+std::string chat_key(const Chat& chat) {
+  // FNV-1a, 64 bits, over the chat's canonical JSON: stable across runs and machines.
+  std::uint64_t h = 14695981039346656037ull;
+  for (const unsigned char c : chat_json(chat).dump()) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+RecordingModel::RecordingModel(LanguageModel& inner, std::string path)
+    : inner_(inner), path_(std::move(path)) {
+  if (!std::ofstream(path_, std::ios::app))
+    throw ModelError("cannot write the record file " + path_);
+}
+
+std::string RecordingModel::reply(const Chat& chat) {
+  std::string answer = inner_.reply(chat);
+  nlohmann::ordered_json line;
+  line["key"] = chat_key(chat);
+  line["chat"] = chat_json(chat);
+  line["reply"] = answer;
+  std::ofstream out(path_, std::ios::app);
+  out << line.dump() << "\n";
+  if (!out) throw ModelError("cannot write the record file " + path_);
+  return answer;
+}
+
+std::string RecordingModel::describe() const {
+  return inner_.describe() + ", recorded to " + path_;
+}
+
+ReplayModel::ReplayModel(const std::string& path) : path_(path) {
+  const std::string text = detail::read_text_file(path);
+  int line_number = 0;
+  for (std::size_t pos = 0; pos < text.size();) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    const std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    try {
+      const auto j = nlohmann::json::parse(line);
+      replies_[j.at("key").get<std::string>()] = j.at("reply").get<std::string>();
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(path, line_number,
+                       "not a recorded exchange (JSON with \"key\" and \"reply\")");
+    }
+  }
+}
+
+std::string ReplayModel::reply(const Chat& chat) {
+  const std::string key = chat_key(chat);
+  const auto it = replies_.find(key);
+  if (it == replies_.end())
+    throw ModelError("the replay file " + path_ + " has no reply for this chat (key " + key +
+                     "): the prompt, map or request differs from the recorded run");
+  return it->second;
+}
+
+std::string ReplayModel::describe() const { return "replay of " + path_; }
+
+}  // namespace llmbt::reasoning

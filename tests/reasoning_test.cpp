@@ -1,0 +1,446 @@
+// Reasoning: the text filter on answer shapes, the OpenAI-compatible client against a mock
+// server on 127.0.0.1 (normal, 429, 500s, timeout, malformed, wrong key, 404, refused),
+// record/replay, prompts, the offline step writer, and the repair/question loop.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "llmbt/atl/atl.hpp"
+#include "llmbt/error.hpp"
+#include "llmbt/map/map_xml.hpp"
+#include "llmbt/parser/keywords.hpp"
+#include "llmbt/reasoning/offline_writer.hpp"
+#include "llmbt/reasoning/openai_client.hpp"
+#include "llmbt/reasoning/reasoner.hpp"
+#include "llmbt/reasoning/record_replay.hpp"
+#include "mock_llm_server.hpp"
+
+namespace llmbt::reasoning {
+namespace {
+namespace fs = std::filesystem;
+using llmbt_test::MockLlmServer;
+using Strings = std::vector<std::string>;
+
+std::string data(const std::string& rel) { return std::string(LLMBT_DATA) + "/" + rel; }
+
+const parser::KeywordParser& keywords() {
+  static const parser::KeywordParser k(data("parser/keywords.yaml"));
+  return k;
+}
+TextFilter make_filter() {
+  return TextFilter(data("reasoning/filter.yaml"),
+                    [](const std::string& w) { return keywords().means_an_action(w); });
+}
+const map::SemanticMap& scene(const std::string& name) {
+  static std::map<std::string, map::SemanticMap> maps;
+  if (!maps.count(name)) maps[name] = map::read_map_file(data("scenes/" + name + ".xml"));
+  return maps[name];
+}
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("llmbt_reasoning_" + name);
+  fs::remove(p);
+  return p;
+}
+
+// --- text filter ---------------------------------------------------------------------------
+
+TEST(TextFilter, KeepsTheStepsOfEveryAnswerShape) {
+  const TextFilter filter = make_filter();
+  const YAML::Node shapes =
+      YAML::LoadFile(std::string(LLMBT_TEST_DATA) + "/reasoning/filter_answers.yaml");
+  ASSERT_GE(shapes.size(), 20u);
+  for (const auto& shape : shapes) {
+    const std::string id = shape["id"].as<std::string>();
+    const FilteredAnswer got = filter.filter(shape["answer"].as<std::string>());
+    if (shape["question"]) {
+      EXPECT_EQ(got.question.value_or("(none)"), shape["question"].as<std::string>()) << id;
+      EXPECT_TRUE(got.steps.empty()) << id;
+    } else {
+      EXPECT_EQ(got.steps, shape["steps"].as<Strings>()) << id;
+      EXPECT_FALSE(got.question) << id << ": " << *got.question;
+    }
+  }
+}
+
+TEST(TextFilter, NumberedIsWhatTheParserReads) {
+  EXPECT_EQ(numbered({"Grab the milk.", "Put it on the desk."}),
+            "1. Grab the milk.\n2. Put it on the desk.\n");
+}
+
+TEST(TextFilter, ABadWordFileIsAnInputError) {
+  const fs::path p = scratch("filter.yaml");
+  std::ofstream(p) << "marker_words: step\n";
+  EXPECT_THROW(TextFilter(p.string(), [](const std::string&) { return false; }), InputError);
+}
+
+// --- the client against a mock server ------------------------------------------------------
+
+ClientSettings settings_for(const MockLlmServer& server, std::vector<long>* waits = nullptr) {
+  ClientSettings s;
+  s.base_url = server.url();
+  s.model = "test-model";
+  s.key = "sk-secret-123";
+  s.timeout_seconds = 5;
+  s.attempts = 3;
+  s.backoff_seconds = 0.25;
+  s.sleep = [waits](std::chrono::milliseconds ms) {
+    if (waits) waits->push_back(ms.count());
+  };
+  return s;
+}
+Chat hello() { return Chat{"", {{"user", "Put the milk on the desk."}}, 0}; }
+
+std::string error_of(OpenAIClient& client) {
+  try {
+    client.reply(hello());
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(OpenAIClient, SendsTheChatAndReturnsTheAnswer) {
+  nlohmann::json seen;
+  std::string auth;
+  MockLlmServer server([&](const httplib::Request& req, httplib::Response& res) {
+    seen = nlohmann::json::parse(req.body);
+    auth = req.get_header_value("Authorization");
+    res.set_content(MockLlmServer::completion("1. Pick up the milk."), "application/json");
+  });
+  OpenAIClient client(settings_for(server));
+  EXPECT_EQ(client.reply(hello()), "1. Pick up the milk.");
+  EXPECT_EQ(seen["model"], "test-model");
+  EXPECT_EQ(seen["messages"][0]["role"], "user");
+  EXPECT_EQ(seen["messages"][0]["content"], "Put the milk on the desk.");
+  EXPECT_EQ(seen["temperature"], 0);
+  EXPECT_EQ(auth, "Bearer sk-secret-123");
+  EXPECT_EQ(client.describe().find("sk-secret"), std::string::npos);
+}
+
+TEST(OpenAIClient, RetriesA429AfterItsRetryAfter) {
+  MockLlmServer server([&](const httplib::Request&, httplib::Response& res) {
+    if (server.requests() == 1) {
+      res.status = 429;
+      res.set_header("Retry-After", "2");
+      res.set_content(R"({"error":{"message":"rate limited"}})", "application/json");
+    } else {
+      res.set_content(MockLlmServer::completion("ok"), "application/json");
+    }
+  });
+  std::vector<long> waits;
+  OpenAIClient client(settings_for(server, &waits));
+  EXPECT_EQ(client.reply(hello()), "ok");
+  EXPECT_EQ(server.requests(), 2);
+  EXPECT_EQ(waits, std::vector<long>{2000});
+}
+
+TEST(OpenAIClient, GivesUpAfterThree500sWithBackoff) {
+  MockLlmServer server([](const httplib::Request&, httplib::Response& res) {
+    res.status = 500;
+    res.set_content(R"({"error":{"message":"model crashed"}})", "application/json");
+  });
+  std::vector<long> waits;
+  OpenAIClient client(settings_for(server, &waits));
+  const std::string e = error_of(client);
+  EXPECT_NE(e.find("500 (model crashed) 3 times"), std::string::npos) << e;
+  EXPECT_EQ(server.requests(), 3);
+  EXPECT_EQ(waits, (std::vector<long>{250, 500}));
+}
+
+TEST(OpenAIClient, AWaitPastTheOverallBoundEndsAtOnce) {
+  MockLlmServer server([](const httplib::Request&, httplib::Response& res) {
+    res.status = 503;
+    res.set_header("Retry-After", "20");
+  });
+  std::vector<long> waits;
+  ClientSettings s = settings_for(server, &waits);
+  s.deadline_seconds = 5;
+  OpenAIClient client(s);
+  const std::string e = error_of(client);
+  EXPECT_NE(e.find("overall bound"), std::string::npos) << e;
+  EXPECT_TRUE(waits.empty());
+}
+
+TEST(OpenAIClient, ATimeoutIsAClearError) {
+  MockLlmServer server([&](const httplib::Request&, httplib::Response& res) {
+    server.hold();  // answers only after the client has given up
+    res.set_content(MockLlmServer::completion("late"), "application/json");
+  });
+  ClientSettings s = settings_for(server);
+  s.timeout_seconds = 0.3;
+  OpenAIClient client(s);
+  const std::string e = error_of(client);
+  server.release();
+  EXPECT_NE(e.find("no reply from " + server.url() + "/chat/completions within 0.3"),
+            std::string::npos)
+      << e;
+}
+
+TEST(OpenAIClient, AMalformedBodyIsAClearError) {
+  for (const std::string body : {"<html>busy</html>", R"({"choices":[]})",
+                                 R"({"choices":[{"message":{"content":null}}]})"}) {
+    MockLlmServer server([&](const httplib::Request&, httplib::Response& res) {
+      res.set_content(body, "application/json");
+    });
+    OpenAIClient client(settings_for(server));
+    EXPECT_NE(error_of(client).find("malformed reply"), std::string::npos) << body;
+  }
+}
+
+TEST(OpenAIClient, AWrongKeyIsNamedButNeverShown) {
+  MockLlmServer server([](const httplib::Request& req, httplib::Response& res) {
+    res.status = 401;
+    res.set_content(R"({"error":{"message":"Incorrect API key provided: )" +
+                        req.get_header_value("Authorization").substr(7) + "\"}}",
+                    "application/json");
+  });
+  OpenAIClient client(settings_for(server));
+  const std::string e = error_of(client);
+  EXPECT_NE(e.find("refused the key (401)"), std::string::npos) << e;
+  EXPECT_NE(e.find("OPENAI_API_KEY"), std::string::npos) << e;
+  EXPECT_EQ(e.find("sk-secret-123"), std::string::npos) << e;
+  EXPECT_EQ(server.requests(), 1);  // no retry on a refused key
+}
+
+TEST(OpenAIClient, NotFoundNamesTheUrlAndModel) {
+  MockLlmServer server([](const httplib::Request&, httplib::Response& res) {
+    res.status = 404;
+    res.set_content(R"({"error":"model 'test-model' not found"})", "application/json");
+  });
+  OpenAIClient client(settings_for(server));
+  const std::string e = error_of(client);
+  EXPECT_NE(e.find("not found (404)"), std::string::npos) << e;
+  EXPECT_NE(e.find("'test-model'"), std::string::npos) << e;
+}
+
+TEST(OpenAIClient, NoServerIsAClearError) {
+  std::string url;
+  {
+    MockLlmServer gone([](const httplib::Request&, httplib::Response&) {});
+    url = gone.url();
+  }
+  ClientSettings s;
+  s.base_url = url;
+  s.model = "m";
+  OpenAIClient client(s);
+  const std::string e = error_of(client);
+  EXPECT_NE(e.find("cannot reach"), std::string::npos) << e;
+}
+
+TEST(OpenAIClient, SettingsComeFromTheEnvironment) {
+  unsetenv("LLMBT_LLM_URL");
+  try {
+    settings_from_environment();
+    ADD_FAILURE() << "no error without LLMBT_LLM_URL";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("LLMBT_LLM_URL"), std::string::npos);
+  }
+  setenv("LLMBT_LLM_URL", "http://127.0.0.1:9/v1", 1);
+  setenv("LLMBT_LLM_MODEL", "llama3", 1);
+  setenv("OPENAI_API_KEY", "sk-a", 1);
+  setenv("LLMBT_LLM_KEY", "sk-b", 1);
+  const ClientSettings s = settings_from_environment();
+  EXPECT_EQ(s.model, "llama3");
+  EXPECT_EQ(s.key, "sk-b");  // llmbt's own variable wins
+  for (const char* v : {"LLMBT_LLM_URL", "LLMBT_LLM_MODEL", "OPENAI_API_KEY", "LLMBT_LLM_KEY"})
+    unsetenv(v);
+}
+
+// --- record and replay ---------------------------------------------------------------------
+
+TEST(RecordReplay, AReplayAnswersWhatWasRecordedWithoutTheServer) {
+  const fs::path file = scratch("record.jsonl");
+  {
+    MockLlmServer server([](const httplib::Request& req, httplib::Response& res) {
+      const auto j = nlohmann::json::parse(req.body);
+      res.set_content(
+          MockLlmServer::completion("answer to " + j["messages"][0]["content"].get<std::string>()),
+          "application/json");
+    });
+    OpenAIClient client(settings_for(server));
+    RecordingModel recording(client, file.string());
+    EXPECT_EQ(recording.reply(hello()), "answer to Put the milk on the desk.");
+  }
+  std::ifstream in(file);
+  const std::string recorded((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(recorded.find("sk-secret"), std::string::npos) << recorded;
+  EXPECT_EQ(recorded.find("127.0.0.1"), std::string::npos) << recorded;
+
+  ReplayModel replay(file.string());
+  EXPECT_EQ(replay.reply(hello()), "answer to Put the milk on the desk.");
+  Chat other = hello();
+  other.messages[0].content = "Something else.";
+  try {
+    replay.reply(other);
+    ADD_FAILURE() << "a chat that was never recorded was answered";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no reply for this chat"), std::string::npos);
+  }
+}
+
+TEST(RecordReplay, TheKeyDependsOnTheChatOnly) {
+  Chat a = hello(), b = hello();
+  EXPECT_EQ(chat_key(a), chat_key(b));
+  EXPECT_EQ(chat_key(a).size(), 16u);
+  b.temperature = 0.7;
+  EXPECT_NE(chat_key(a), chat_key(b));
+}
+
+TEST(RecordReplay, AMalformedFileNamesItsLine) {
+  const fs::path file = scratch("bad.jsonl");
+  std::ofstream(file) << R"({"key":"a","reply":"x"})"
+                      << "\n\nnot json\n";
+  try {
+    ReplayModel replay(file.string());
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
+  }
+}
+
+// --- prompts -------------------------------------------------------------------------------
+
+TEST(Prompts, TheMapShownToTheModelHasEveryIdAndTheRequestComesLast) {
+  const Prompts prompts = load_prompts(data("prompts"));
+  const map::SemanticMap& map = scene("household_service");
+  const Chat chat = prompts.first_chat(map, "bring me the milk");
+  ASSERT_GE(chat.messages.size(), 2u);
+  EXPECT_EQ(chat.messages.front().role, "system");
+  const std::string& last = chat.messages.back().content;
+  for (const auto& o : map.objects) EXPECT_NE(last.find("(id " + o.id), std::string::npos) << o.id;
+  for (const auto& l : map.locations)
+    EXPECT_NE(last.find("(id " + l.id + ","), std::string::npos) << l.id;
+  EXPECT_NE(last.find("fridge (id fridge, container, part of kitchen, closed)"), std::string::npos);
+  EXPECT_NE(last.find("Request: bring me the milk"), std::string::npos);
+  EXPECT_EQ(last.find('{'), std::string::npos) << "a placeholder was left unfilled";
+}
+
+TEST(Prompts, AnUnknownPlaceholderIsCaughtAtLoad) {
+  const fs::path dir = fs::temp_directory_path() / "llmbt_reasoning_prompts";
+  fs::remove_all(dir);
+  fs::copy(data("prompts"), dir);
+  std::ofstream(dir / "turns.yaml") << "request: \"{map} {reqest}\"\nrepair: x\nanswer: y\n";
+  try {
+    load_prompts(dir.string());
+    ADD_FAILURE() << "accepted {reqest}";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown placeholder {reqest}"), std::string::npos);
+  }
+}
+
+// --- the offline step writer ---------------------------------------------------------------
+
+std::string offline(const std::string& scene_name, const std::string& request) {
+  OfflineStepWriter writer(data("reasoning/offline.yaml"), keywords().grounding_words());
+  return writer.answer({request, {}}, scene(scene_name));
+}
+
+TEST(OfflineStepWriter, WritesTheStepsOfDirectRequests) {
+  EXPECT_EQ(offline("cargo_sorting", "Please put the red block on layer 2."),
+            "1. Pick up the red block.\n2. Place it on layer 2.\n");
+  EXPECT_EQ(offline("cargo_sorting", "move object 1 to position 12"),
+            "1. Pick up the green block.\n2. Place it on position 2 of layer 1.\n");
+  EXPECT_EQ(offline("household_service", "bring me the milk"),
+            "1. Pick up the milk.\n2. Place it on the top of the desk.\n");
+  EXPECT_EQ(offline("household_service", "could you open the fridge"), "1. Open the fridge.\n");
+  EXPECT_EQ(offline("household_service", "go to the kitchen"), "1. Go to the kitchen.\n");
+  EXPECT_EQ(offline("household_service", "take the coke"), "1. Pick up the coke.\n");
+}
+
+TEST(OfflineStepWriter, AsksWhatItCannotTell) {
+  EXPECT_NE(offline("household_service", "I am hungry").find("QUESTION: Without a language model"),
+            std::string::npos);
+  EXPECT_NE(offline("cargo_sorting", "put the block on layer 2").find("QUESTION: Which one"),
+            std::string::npos);
+  EXPECT_NE(offline("household_service", "bring me the banana").find("nothing called 'the banana'"),
+            std::string::npos);
+  // "bring me" has no place in a scene without a user place: where to is asked.
+  EXPECT_NE(offline("cargo_sorting", "bring me object 3").find("QUESTION: Where should"),
+            std::string::npos);
+}
+
+// --- the loop: filter, check, repair once, ask once ----------------------------------------
+
+// A model that answers from a script and keeps what it was sent.
+class ScriptedModel : public LanguageModel {
+ public:
+  explicit ScriptedModel(Strings answers) : answers_(std::move(answers)) {}
+  std::string reply(const Chat& chat) override {
+    chats.push_back(chat);
+    if (chats.size() > answers_.size()) throw ModelError("script ran out");
+    return answers_[chats.size() - 1];
+  }
+  std::string describe() const override { return "scripted"; }
+  std::vector<Chat> chats;
+
+ private:
+  Strings answers_;
+};
+
+// Steps with "banana" in them have a problem.
+ReasonHooks hooks(std::optional<std::string> user_answer = std::nullopt) {
+  ReasonHooks h;
+  h.check = [](const std::string& steps) -> std::optional<std::string> {
+    if (steps.find("banana") != std::string::npos) return "the map has nothing called 'banana'";
+    return std::nullopt;
+  };
+  h.ask = [user_answer](const std::string&) { return user_answer; };
+  return h;
+}
+
+TEST(Reasoner, ChatterIsFilteredAway) {
+  ScriptedModel model(
+      {"Of course! Here you go:\n1. Grab the milk.\n2. Put it on the desk.\nEnjoy!"});
+  ModelStepWriter writer(model, load_prompts(data("prompts")));
+  const Reasoning r =
+      reason(writer, make_filter(), "milk please", scene("household_service"), hooks());
+  EXPECT_FALSE(r.failure);
+  EXPECT_EQ(r.steps, (Strings{"Grab the milk.", "Put it on the desk."}));
+}
+
+TEST(Reasoner, BadStepsAreReAskedOnceWithTheProblem) {
+  ScriptedModel model({"1. Grab the banana.", "1. Grab the milk."});
+  ModelStepWriter writer(model, load_prompts(data("prompts")));
+  const Reasoning r = reason(writer, make_filter(), "snack", scene("household_service"), hooks());
+  EXPECT_EQ(r.steps, Strings{"Grab the milk."});
+  ASSERT_EQ(model.chats.size(), 2u);
+  const auto& second = model.chats[1].messages;
+  EXPECT_EQ(second[second.size() - 2].content, "1. Grab the banana.");
+  EXPECT_NE(second.back().content.find("nothing called 'banana'"), std::string::npos);
+
+  ScriptedModel stubborn({"1. Grab the banana.", "1. Take the banana."});
+  ModelStepWriter again(stubborn, load_prompts(data("prompts")));
+  const Reasoning failed =
+      reason(again, make_filter(), "snack", scene("household_service"), hooks());
+  ASSERT_TRUE(failed.failure);
+  EXPECT_NE(failed.failure->find("after one repair"), std::string::npos);
+  EXPECT_EQ(stubborn.chats.size(), 2u);
+}
+
+TEST(Reasoner, AnUnclearRequestAsksTheUserOnceOrFailsWithTheQuestion) {
+  ScriptedModel model({"QUESTION: Which snack would you like?", "1. Grab the candy."});
+  ModelStepWriter writer(model, load_prompts(data("prompts")));
+  const Reasoning r =
+      reason(writer, make_filter(), "I am hungry", scene("household_service"), hooks("the candy"));
+  EXPECT_EQ(r.steps, Strings{"Grab the candy."});
+  EXPECT_EQ(model.chats[1].messages.back().content, "the candy");
+
+  ScriptedModel asks({"QUESTION: Which snack would you like?"});
+  ModelStepWriter no_one(asks, load_prompts(data("prompts")));
+  const Reasoning failed =
+      reason(no_one, make_filter(), "I am hungry", scene("household_service"), hooks(std::nullopt));
+  ASSERT_TRUE(failed.failure);
+  EXPECT_EQ(*failed.failure, "the request is unclear: Which snack would you like?");
+}
+
+TEST(Reasoner, TheOfflineWriterTakesTheUsersAnswerAsTheRequest) {
+  OfflineStepWriter writer(data("reasoning/offline.yaml"), keywords().grounding_words());
+  const Reasoning r = reason(writer, make_filter(), "I am hungry", scene("household_service"),
+                             hooks("bring me the chocolate"));
+  EXPECT_EQ(r.steps, (Strings{"Pick up the chocolate.", "Place it on the top of the desk."}));
+}
+
+}  // namespace
+}  // namespace llmbt::reasoning
