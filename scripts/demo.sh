@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# The main demo: builds llmbt, runs the paper's hard case in the simulated cargo scene, then
-# parses a language model's descriptive steps into goals and runs them in the household scene.
+# The main demo: builds llmbt, runs the paper's hard case in the simulated cargo scene, parses a
+# language model's descriptive steps into goals and runs them in the household scene, then goes
+# from a spoken request to a finished task (the offline step writer: no model, no network; set
+# LLMBT_LLM_URL and LLMBT_LLM_MODEL and pass --llm openai to use a real one).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
@@ -11,3 +13,6 @@ echo "trace and trees (XML, SVG): out/hard_case/"
 build/llmbt run --scene household_service --steps data/examples/steps_fetch_juice.txt \
   --disturb random --seed 2 --out out/fetch_juice
 echo "trace and trees (XML, SVG): out/fetch_juice/"
+build/llmbt run --scene household_service --request "Please bring me the milk." --llm offline \
+  --disturb random --seed 5 --out out/bring_milk
+echo "steps, trace and trees: out/bring_milk/ (reasoning.json holds what the writer answered)"

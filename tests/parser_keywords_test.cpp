@@ -221,35 +221,36 @@ TEST(Keywords, WhatTheMapLacksIsAnErrorNeverAGoal) {
   EXPECT_NE(wrong.errors[0].find("is not a place"), std::string::npos) << wrong.errors[0];
 }
 
+// Parses without errors into exactly `goals`.
+void expect_goals(const std::string& scene_name, const std::string& tagged, const Texts& goals) {
+  const ParseResult r = parse(scene_name, tagged);
+  EXPECT_TRUE(r.errors.empty()) << tagged << "\n" << (r.errors.empty() ? "" : r.errors.front());
+  EXPECT_EQ(goals_of(r), goals) << tagged;
+}
+
 TEST(Keywords, ANameFollowedByANumberIsNoVerb) {
   // "Position" and "layer" before a number name slots, even when the tagger took them for verbs;
   // and no action is supplied from them for the names after them.
-  const ParseResult r = parse("cargo_sorting",
-                              "Grab/A object/T 2/t . | Position/A 12/T is free . | "
-                              "Layer/A 1/T holds the rest . | Put/A it/T on position/D 12/d .");
-  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
-  EXPECT_EQ(goals_of(r), Texts{"On(object_2, position_12)"});
+  expect_goals("cargo_sorting",
+               "Grab/A object/T 2/t . | Position/A 12/T is free . | "
+               "Layer/A 1/T holds the rest . | Put/A it/T on position/D 12/d .",
+               {"On(object_2, position_12)"});
   // The same word before anything else is the verb it is.
-  EXPECT_EQ(goals_of(parse("cargo_sorting",
-                           "Grab/A object/T 2/t . Position/A it/T on position/D "
-                           "12/d .")),
-            Texts{"On(object_2, position_12)"});
+  expect_goals("cargo_sorting", "Grab/A object/T 2/t . Position/A it/T on position/D 12/d .",
+               {"On(object_2, position_12)"});
 }
 
 TEST(Keywords, AStepEndsWithItsSentence) {
   // "end" after the full stop belongs to no step; "on" at a place's start to no name.
-  const ParseResult r = parse("cargo_sorting",
-                              "Grab/A object/T 2/t and set/A it/T down on/D position/d 12/d . "
-                              "In the end/D layer/T 3/t is full .");
-  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
-  EXPECT_EQ(goals_of(r), Texts{"On(object_2, position_12)"});
+  expect_goals("cargo_sorting",
+               "Grab/A object/T 2/t and set/A it/T down on/D position/d 12/d . "
+               "In the end/D layer/T 3/t is full .",
+               {"On(object_2, position_12)"});
 }
 
 TEST(Keywords, ATableCellEndsAName) {
-  const ParseResult r =
-      parse("household_service", "| 2 | Pick/A up the tea/T |/t Position/t 3/t of/t the bar/t |");
-  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
-  EXPECT_EQ(goals_of(r), Texts{"Holding(tea)"});
+  expect_goals("household_service", "| 2 | Pick/A up the tea/T |/t Position/t 3/t of/t the bar/t |",
+               {"Holding(tea)"});
 }
 
 TEST(Keywords, APlaceTaggedAsASecondTargetIsWhereItGoes) {

@@ -52,8 +52,8 @@ bool opens_with_any(std::string_view text, const std::vector<std::string>& phras
 std::string strip_markdown(std::string_view raw) {
   std::string s = trim(raw);
   // "> quoted", "### Header" (a "#" before a space or another "#"), but "#2" is a marker.
-  while (!s.empty() && (s.front() == '>' ||
-                        (s.front() == '#' && s.size() > 1 && (s[1] == '#' || s[1] == ' '))))
+  while (!s.empty() &&
+         (s.front() == '>' || (s.front() == '#' && s.size() > 1 && (s[1] == '#' || s[1] == ' '))))
     s = trim(s.substr(1));
   const bool bullet = s.size() > 1 && s[0] == '*' && s[1] == ' ';
   std::string out;
