@@ -51,8 +51,8 @@ parser::ModelConfig distilbert_size() {
   c.num_heads = 12;
   c.intermediate_size = 3072;
   c.max_positions = 512;
-  c.labels = {"O",          "B-Action",  "B-Target", "I-Target", "B-Destination", "I-Destination",
-              "B-Location", "I-Location"};
+  for (int i = 0; i <= static_cast<int>(parser::Label::ILocation); ++i)
+    c.labels.push_back(parser::to_string(static_cast<parser::Label>(i)));
   return c;
 }
 

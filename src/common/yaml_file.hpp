@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
 #include "read_file.hpp"
 
@@ -17,6 +18,17 @@ inline YAML::Node read_yaml_file(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw InputError(path, e.mark.line + 1, "malformed YAML: " + e.msg);
   }
+}
+
+// node[key] as a list of strings; InputError (file:line of `node`) when it is missing or no list.
+inline std::vector<std::string> read_strings(const YAML::Node& node, const std::string& key,
+                                             const std::string& path) {
+  const YAML::Node list = node[key];
+  if (!list || !list.IsSequence())
+    throw InputError(path, node.Mark().line + 1, "'" + key + "' must be a list");
+  std::vector<std::string> out;
+  for (const auto& item : list) out.push_back(item.as<std::string>());
+  return out;
 }
 
 }  // namespace llmbt::detail

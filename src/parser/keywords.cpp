@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "../common/text.hpp"
 #include "../common/yaml_file.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/grounding.hpp"
@@ -35,10 +36,7 @@ struct KeywordSpec {
 
 namespace {
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
+using detail::lower;
 
 // A word with a letter or digit in it (not punctuation or a list marker's symbol).
 bool has_alnum(const std::string& w) {
@@ -63,12 +61,9 @@ bool any_form_in(const std::vector<std::string>& forms, const std::vector<std::s
 
 std::vector<std::string> string_list(const YAML::Node& node, const std::string& key,
                                      const std::string& source, bool lower_case = true) {
-  const YAML::Node list = node[key];
-  if (!list || !list.IsSequence())
-    throw InputError(source, node.Mark().line + 1, "'" + key + "' must be a list");
-  std::vector<std::string> out;
-  for (const auto& item : list)
-    out.push_back(lower_case ? lower(item.as<std::string>()) : item.as<std::string>());
+  std::vector<std::string> out = detail::read_strings(node, key, source);
+  if (lower_case)
+    for (auto& w : out) w = lower(std::move(w));
   return out;
 }
 

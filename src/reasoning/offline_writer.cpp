@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <map>
 #include <sstream>
-#include <variant>
 
 #include "../common/yaml_file.hpp"
 #include "llmbt/error.hpp"
@@ -48,7 +47,10 @@ std::size_t match(const std::vector<std::string>& words, std::size_t at,
   return std::equal(p.begin(), p.end(), words.begin() + static_cast<long>(at)) ? p.size() : 0;
 }
 
-using Grounded = std::variant<std::string, std::string>;  // index 0: an id, 1: a question
+// What a phrase names: one id, or (id empty) the question to ask about it.
+struct Grounded {
+  std::string id, question;
+};
 
 }  // namespace
 
@@ -60,8 +62,7 @@ OfflineStepWriter::OfflineStepWriter(const std::string& words_path, map::Groundi
   };
   if (!root.IsMap()) fail(root, "must be a mapping");
   auto list = [&](const YAML::Node& node, const std::string& key) {
-    if (!node[key] || !node[key].IsSequence()) fail(node, "'" + key + "' must be a list");
-    return node[key].as<std::vector<std::string>>();
+    return detail::read_strings(node, key, words_path);
   };
   auto mapping = [&](const std::string& key, const std::vector<std::string>& required) {
     if (!root[key] || !root[key].IsMap()) fail(root, "'" + key + "' must be a mapping");
@@ -98,16 +99,15 @@ std::string OfflineStepWriter::answer(const Conversation& conversation,
   auto ground = [&](const std::string& phrase, bool objects) -> Grounded {
     std::vector<std::string> ids = map::ground(map, phrase, grounding_);
     std::erase_if(ids, [&](const auto& id) { return (map.find_object(id) != nullptr) != objects; });
-    if (ids.size() == 1) return Grounded(std::in_place_index<0>, ids.front());
-    if (ids.empty())
-      return Grounded(std::in_place_index<1>, question("missing", {{"phrase", phrase}}));
+    if (ids.size() == 1) return {ids.front(), ""};
+    if (ids.empty()) return {"", question("missing", {{"phrase", phrase}})};
     std::string options;
     for (const auto& id : ids) {
       const auto* o = map.find_object(id);
       const std::string name = o ? o->color + " " + o->name : map.find_location(id)->name;
       options += (options.empty() ? "" : ", ") + name + " (" + id + ")";
     }
-    return Grounded(std::in_place_index<1>, question("ambiguous", {{"options", options}}));
+    return {"", question("ambiguous", {{"options", options}})};
   };
   // A name that grounds to exactly `id` again, for the parser to read back.
   auto name_of = [&](const std::string& id) {
@@ -132,9 +132,13 @@ std::string OfflineStepWriter::answer(const Conversation& conversation,
                  "\n";
         return out;
       };
-  // "the red block on layer 2": the object, then where it goes, split at a destination word.
-  auto place = [&](std::size_t from,
-                   const std::optional<std::string>& default_place) -> std::optional<std::string> {
+  auto pick_and_place = [&](const std::string& target, const std::string& destination) {
+    return steps({{"pick", {{"target", name_of(target)}}},
+                  {"place", {{"destination", name_of(destination)}}}});
+  };
+  // "the red block on layer 2": the object, then where it goes, split at a destination word;
+  // nothing when no split names a place.
+  auto split_place = [&](std::size_t from) -> std::optional<std::string> {
     std::optional<std::string> first_question;
     for (std::size_t i = from + 1; i + 1 < words.size(); ++i) {
       if (std::find(w.destination_words.begin(), w.destination_words.end(), words[i]) ==
@@ -142,18 +146,12 @@ std::string OfflineStepWriter::answer(const Conversation& conversation,
         continue;
       const Grounded target = ground(joined(words, from, i), true);
       const Grounded destination = ground(joined(words, i + 1, words.size()), false);
-      if (target.index() == 0 && destination.index() == 0)
-        return steps({{"pick", {{"target", name_of(std::get<0>(target))}}},
-                      {"place", {{"destination", name_of(std::get<0>(destination))}}}});
+      if (!target.id.empty() && !destination.id.empty())
+        return pick_and_place(target.id, destination.id);
       if (!first_question)
-        first_question = target.index() == 1 ? std::get<1>(target) : std::get<1>(destination);
+        first_question = target.id.empty() ? target.question : destination.question;
     }
-    if (first_question) return first_question;
-    if (!default_place) return std::nullopt;  // no place named: maybe a pick ("take the milk")
-    const Grounded target = ground(joined(words, from, words.size()), true);
-    if (target.index() == 1) return std::get<1>(target);
-    return steps({{"pick", {{"target", name_of(std::get<0>(target))}}},
-                  {"place", {{"destination", name_of(*default_place)}}}});
+    return first_question;
   };
 
   std::size_t at = 0;
@@ -172,22 +170,20 @@ std::string OfflineStepWriter::answer(const Conversation& conversation,
       const std::size_t n = match(words, at, phrase);
       if (n == 0 || at + n >= words.size()) continue;
       const std::size_t from = at + n;
+      const Grounded whole =
+          ground(joined(words, from, words.size()), kind != "go" && kind != "open");
       if (kind == "deliver" || kind == "place") {
+        if (auto out = split_place(from)) return *out;
         const auto user = w.user_place.find(map.scene);
-        const bool to_user = kind == "deliver" && user != w.user_place.end();
-        if (auto out = place(from, to_user ? std::optional(user->second) : std::nullopt))
-          return *out;
-        if (!nowhere) {
-          const Grounded target = ground(joined(words, from, words.size()), true);
-          nowhere = target.index() == 1
-                        ? std::get<1>(target)
-                        : question("nowhere", {{"target", name_of(std::get<0>(target))}});
-        }
+        if (kind == "deliver" && user != w.user_place.end())
+          return whole.id.empty() ? whole.question : pick_and_place(whole.id, user->second);
+        // No place named: a pick may fit ("take the milk"); else where to is asked.
+        if (!nowhere)
+          nowhere = whole.id.empty() ? whole.question
+                                     : question("nowhere", {{"target", name_of(whole.id)}});
       } else {
-        const Grounded g = ground(joined(words, from, words.size()), kind == "pick");
-        if (g.index() == 1) return std::get<1>(g);
-        const char* role = kind == "go" ? "location" : "target";
-        return steps({{kind, {{role, name_of(std::get<0>(g))}}}});
+        if (whole.id.empty()) return whole.question;
+        return steps({{kind, {{kind == "go" ? "location" : "target", name_of(whole.id)}}}});
       }
     }
   return nowhere ? *nowhere : question("unclear", {});

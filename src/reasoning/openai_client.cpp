@@ -12,6 +12,8 @@
 #include <sstream>
 #include <thread>
 
+#include "../common/text.hpp"
+
 namespace llmbt::reasoning {
 namespace {
 
@@ -43,10 +45,7 @@ std::size_t on_body(char* data, std::size_t size, std::size_t n, void* user) {
 std::size_t on_header(char* data, std::size_t size, std::size_t n, void* user) {
   const std::string line(data, size * n);
   const std::string name = "retry-after:";
-  std::string lowered = line.substr(0, std::min(line.size(), name.size()));
-  std::transform(lowered.begin(), lowered.end(), lowered.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (lowered == name) {
+  if (detail::lower(line.substr(0, std::min(line.size(), name.size()))) == name) {
     char* end = nullptr;
     const double seconds = std::strtod(line.c_str() + name.size(), &end);
     // An HTTP date instead of seconds is not parsed: the client's own backoff applies.

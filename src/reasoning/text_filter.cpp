@@ -4,6 +4,7 @@
 #include <cctype>
 #include <set>
 
+#include "../common/text.hpp"
 #include "../common/yaml_file.hpp"
 #include "llmbt/error.hpp"
 
@@ -16,20 +17,12 @@ struct FilterWords {
 
 namespace {
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
+using detail::lower;
+using detail::trim;
 
 bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
 bool is_letter(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; }
 bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
-
-std::string trim(std::string_view s) {
-  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
-  return std::string(s);
-}
 
 // Whether `text` opens with `phrase` as whole words (case-insensitive).
 bool opens_with(std::string_view text, std::string_view phrase) {
@@ -90,15 +83,7 @@ TextFilter::TextFilter(const std::string& words_path,
                        std::function<bool(const std::string&)> is_action_word)
     : words_(std::make_unique<FilterWords>()), is_action_word_(std::move(is_action_word)) {
   const YAML::Node root = detail::read_yaml_file(words_path);
-  auto list = [&](const char* key) {
-    const YAML::Node node = root[key];
-    if (!node || !node.IsSequence())
-      throw InputError(words_path, root.Mark().line + 1,
-                       std::string("'") + key + "' must be a list of words");
-    std::vector<std::string> out;
-    for (const auto& item : node) out.push_back(item.as<std::string>());
-    return out;
-  };
+  auto list = [&](const char* key) { return detail::read_strings(root, key, words_path); };
   for (auto& w : list("marker_words")) words_->marker_words.insert(lower(w));
   for (auto& w : list("number_words")) words_->number_words.insert(lower(w));
   words_->bullets = list("bullets");
@@ -113,29 +98,27 @@ TextFilter& TextFilter::operator=(TextFilter&&) noexcept = default;
 
 namespace {
 
-// The text of a list item after its marker ("" for a marker alone, as "### Step 1" over its
-// step), or nothing when the line is no list item.
-std::optional<std::string> list_item(const std::string& s, const FilterWords& w) {
-  for (const auto& b : w.bullets)
-    if (s.starts_with(b + " ")) return trim(std::string_view(s).substr(b.size()));
-  auto word_end = [&](std::size_t from) {
-    while (from < s.size() && (is_letter(s[from]) || is_digit(s[from]))) ++from;
-    return from;
-  };
-  // "Step 1:", "Task two ->"
-  if (const std::size_t end = word_end(0);
-      end > 0 && w.marker_words.count(lower(s.substr(0, end)))) {
-    std::size_t n = end;
-    while (n < s.size() && is_space(s[n])) ++n;
-    const std::size_t number_end = word_end(n);
-    const std::string number = lower(s.substr(n, number_end - n));
-    if (!number.empty() && (is_digit(number[0]) || w.number_words.count(number)))
-      return trim(std::string_view(s).substr(skip_marker_end(s, number_end)));
-    return std::nullopt;
-  }
-  // "(1)", "[1]", "#1", "1.", "1)", "1.2", "a)", "iv."
+std::size_t word_end(const std::string& s, std::size_t from) {
+  while (from < s.size() && (is_letter(s[from]) || is_digit(s[from]))) ++from;
+  return from;
+}
+
+// Where the text after "Step 1:" / "Task two ->" starts, `end` being the end of the marker
+// word; nothing when no number follows it.
+std::optional<std::size_t> after_step_number(const std::string& s, std::size_t end,
+                                             const FilterWords& w) {
+  while (end < s.size() && is_space(s[end])) ++end;
+  const std::size_t number_end = word_end(s, end);
+  const std::string number = lower(s.substr(end, number_end - end));
+  if (number.empty() || !(is_digit(number[0]) || w.number_words.count(number))) return std::nullopt;
+  return skip_marker_end(s, number_end);
+}
+
+// Where the text after "(1)", "[1]", "#1", "1.", "1)", "1.2", "a)", "iv." starts.
+std::optional<std::size_t> after_numeral(const std::string& s) {
   const char open = !s.empty() && (s[0] == '(' || s[0] == '[' || s[0] == '#') ? s[0] : '\0';
-  std::size_t i = open ? 1 : 0, end = i;
+  const std::size_t i = open ? 1 : 0;
+  std::size_t end = i;
   bool digits = false, inner_dot = false;
   if (end < s.size() && is_digit(s[end])) {
     digits = true;
@@ -167,7 +150,21 @@ std::optional<std::string> list_item(const std::string& s, const FilterWords& w)
       !(end + 1 < s.size() && std::isupper(static_cast<unsigned char>(s[end + 1]))))
     return std::nullopt;
   if (end < s.size() && !is_space(s[end])) return std::nullopt;  // "I'll", "3.5kg", "a.m."
-  return trim(std::string_view(s).substr(end));
+  return end;
+}
+
+// The text of a list item after its marker ("" for a marker alone, as "### Step 1" over its
+// step), or nothing when the line is no list item.
+std::optional<std::string> list_item(const std::string& s, const FilterWords& w) {
+  for (const auto& b : w.bullets)
+    if (s.starts_with(b + " ")) return trim(std::string_view(s).substr(b.size()));
+  // A line opening with a marker word is a "Step 1:" item or no item at all.
+  const std::size_t first = word_end(s, 0);
+  const std::optional<std::size_t> start = w.marker_words.count(lower(s.substr(0, first)))
+                                               ? after_step_number(s, first, w)
+                                               : after_numeral(s);
+  if (!start) return std::nullopt;
+  return trim(std::string_view(s).substr(*start));
 }
 
 // The cells of a markdown table row that say something ("| 2 | Grab the milk | bar |" -> "Grab
@@ -282,13 +279,12 @@ FilteredAnswer TextFilter::filter(std::string_view answer) const {
         steps.push_back(std::move(s));
     return steps;
   };
-  // A correction takes back what came before it, if steps follow it.
+  // A correction takes back what came before it, if steps follow it (from the end, so each
+  // unit is looked at once).
+  bool steps_after = false;
   for (std::size_t k = units.size(); k-- > 0;) {
-    if (units[k].item || !opens_with_any(units[k].text, w.corrections)) continue;
-    const bool steps_after =
-        std::any_of(units.begin() + static_cast<long>(k), units.end(),
-                    [&](const Unit& u) { return u.item || !prose_steps(u.text).empty(); });
-    if (!steps_after) continue;
+    steps_after = steps_after || units[k].item || !prose_steps(units[k].text).empty();
+    if (units[k].item || !steps_after || !opens_with_any(units[k].text, w.corrections)) continue;
     units.erase(units.begin(), units.begin() + static_cast<long>(k));
     // "Wait - instead, put it on layer 2.": the words after the correction may be a step.
     const std::size_t cut = units[0].text.find_first_of(",:—-");
