@@ -39,6 +39,11 @@ find_package(nlohmann_json REQUIRED)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CURL REQUIRED)
+# Recognition. Debian 12's PCL config pulls in VTK, whose targets need MPI's C part found first
+# (and FindMPI needs the C language for it).
+enable_language(C)
+find_package(MPI COMPONENTS C QUIET)
+find_package(PCL 1.12 REQUIRED COMPONENTS common filters segmentation sample_consensus search kdtree)
 
 # --- the library: every module; dependencies stay private to it -------------------------------
 add_library(llmbt SHARED
@@ -77,13 +82,23 @@ add_library(llmbt SHARED
   src/reasoning/prompts.cpp
   src/reasoning/reasoner.cpp
   src/reasoning/offline_writer.cpp
+  src/perception/point_cloud.cpp
+  src/perception/catalog.cpp
+  src/perception/camera.cpp
+  src/perception/recognizer.cpp
+  src/perception/scene_sampler.cpp
+  src/perception/evaluation.cpp
 )
 add_library(llmbt::llmbt ALIAS llmbt)
 target_include_directories(llmbt PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(llmbt PRIVATE tinyxml2::tinyxml2 yaml-cpp nlohmann_json::nlohmann_json PkgConfig::GVC
-                      Eigen3::Eigen CURL::libcurl $<BUILD_INTERFACE:llmbt_warnings>)
+                      Eigen3::Eigen CURL::libcurl $<BUILD_INTERFACE:llmbt_warnings>
+                      pcl_common pcl_filters pcl_segmentation pcl_sample_consensus pcl_search pcl_kdtree)
+# PCL's headers are not warning-clean: read them as system headers.
+target_include_directories(llmbt SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(llmbt PRIVATE ${PCL_DEFINITIONS})
 set_target_properties(llmbt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # --- the command line ---------------------------------------------------------------------------
@@ -97,6 +112,7 @@ add_executable(llmbt_cli
   src/app/run_command.cpp
   src/app/parse_commands.cpp
   src/app/reason_command.cpp
+  src/app/perception_commands.cpp
 )
 set_target_properties(llmbt_cli PROPERTIES OUTPUT_NAME llmbt)
 target_compile_definitions(llmbt_cli PRIVATE LLMBT_VERSION="${PROJECT_VERSION}")

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "llmbt/parser/parser.hpp"
+#include "llmbt/perception/camera.hpp"
+#include "llmbt/perception/recognizer.hpp"
 #include "llmbt/reasoning/reasoner.hpp"
 
 namespace llmbt::app {
@@ -23,6 +25,14 @@ void add_map_commands(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_parse_commands(CLI::App& app);
 void add_reason_command(CLI::App& app);
+void add_perception_commands(CLI::App& app);
+
+// The simulated camera and the recognizer with the settings and catalog in data/perception/.
+struct Perception {
+  perception::Camera camera;
+  perception::Recognizer recognizer;
+};
+Perception load_perception();
 
 // The Reasoning options of `reason` and `run --request`.
 struct ReasoningArgs {

@@ -407,6 +407,11 @@ std::vector<const Location*> SemanticMap::children(std::string_view location_id)
   return out;
 }
 
+double support_height(const Location& l) {
+  const bool has_top = l.kind == LocationKind::Furniture || l.kind == LocationKind::Container;
+  return has_top && l.size ? l.position.z + l.size->z : l.position.z;
+}
+
 bool is_valid_id(std::string_view id) {
   if (id.empty()) return false;
   return std::all_of(id.begin(), id.end(), [](char c) {

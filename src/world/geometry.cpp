@@ -116,12 +116,6 @@ const Location* Geometry::location(std::string_view id) const {
   return i ? &m_.locations[*i] : nullptr;
 }
 
-double Geometry::support_height(const Location& l) const {
-  const bool has_top =
-      l.kind == map::LocationKind::Furniture || l.kind == map::LocationKind::Container;
-  return has_top && l.size ? l.position.z + l.size->z : l.position.z;
-}
-
 bool Geometry::rests_on(const Object& o, const Location& l) const {
   if (o.holder) return false;
   if (!l.size) return o.on == l.id;

@@ -21,6 +21,7 @@ namespace llmbt::world::detail {
 using map::Location;
 using map::Object;
 using map::SemanticMap;
+using map::support_height;
 using map::Vec3;
 
 // An axis-aligned box.
@@ -87,8 +88,6 @@ class Geometry {
   bool mobile() const { return m_.robot.kind == map::RobotKind::MobileManipulator; }
 
   // --- support and placement
-  // slot, surface, layer, room: z; furniture and container: their top when they have a size.
-  double support_height(const Location& l) const;
   // The object is not held, its bottom is at l's support height and its centre over l's
   // footprint (l without a size: its `on` is l).
   bool rests_on(const Object& o, const Location& l) const;

@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <stdexcept>
 
+#include "../common/config_reader.hpp"
 #include "../common/yaml_file.hpp"
 #include "geometry.hpp"
 #include "llmbt/error.hpp"
@@ -40,55 +41,7 @@ constexpr std::array<std::pair<std::string_view, std::string ObstacleLook::*>, 4
     {"category", &ObstacleLook::category},
 }};
 
-// Reads values of one file, throwing InputError(path, line of the node, reason).
-class ConfigReader {
- public:
-  explicit ConfigReader(std::string path) : path_(std::move(path)) {}
-
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& why) const {
-    throw InputError(path_, n.Mark().line >= 0 ? n.Mark().line + 1 : 0, why);
-  }
-
-  const YAML::Node& mapping(const YAML::Node& n, std::string_view what) const {
-    if (!n.IsMap()) fail(n, std::string(what) + ": expected a mapping");
-    return n;
-  }
-
-  std::string key(const YAML::Node& k) const {
-    if (!k.IsScalar()) fail(k, "expected a name as key");
-    return k.Scalar();
-  }
-
-  double positive(const YAML::Node& n, std::string_view what) const {
-    double v = 0;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v) || v <= 0)
-      fail(n, std::string(what) + ": expected a positive number");
-    return v;
-  }
-
-  int positive_int(const YAML::Node& n, std::string_view what) const {
-    int v = 0;
-    if (!n.IsScalar() || !YAML::convert<int>::decode(n, v) || v <= 0)
-      fail(n, std::string(what) + ": expected a positive whole number");
-    return v;
-  }
-
-  std::string text(const YAML::Node& n, std::string_view what) const {
-    if (!n.IsScalar() || n.Scalar().empty()) fail(n, std::string(what) + ": expected a text");
-    return n.Scalar();
-  }
-
-  std::vector<double> lengths(const YAML::Node& n, std::string_view what, std::size_t count) const {
-    if (!n.IsSequence() || n.size() != count)
-      fail(n, std::string(what) + ": expected a list of " + std::to_string(count) + " numbers");
-    std::vector<double> out;
-    for (const auto& v : n) out.push_back(positive(v, what));
-    return out;
-  }
-
- private:
-  std::string path_;
-};
+using ConfigReader = llmbt::detail::ConfigReader;
 
 void read_skill_ticks(const ConfigReader& r, const YAML::Node& n, SimulatorConfig& c) {
   const std::vector<std::string> skills = KinematicSimulator::skill_names();

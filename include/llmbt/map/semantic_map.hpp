@@ -122,6 +122,10 @@ class SemanticMap {
 // `[a-z0-9_]+`
 bool is_valid_id(std::string_view id);
 
+// The height where the bottom of an object resting on l is: a slot, surface, layer or room:
+// its z; furniture and a container with a size: their top (z + size_z).
+double support_height(const Location& l);
+
 // Checks the rules that concern the model as a whole: id syntax, one id space without
 // duplicates, non-empty names, finite coordinates and positive sizes, references (`parent`,
 // `on`, `at` name locations, `holder` names the robot), no parent cycles, not both `on` and

@@ -1,0 +1,70 @@
+#pragma once
+// A simulated RGB-D camera: a pinhole camera that ray-casts a semantic map's things into a
+// colored, organized point cloud with depth noise, occlusion and a range limit.
+//
+//   What it draws: objects as boxes, upright cylinders or spheres (by the catalog's shape
+//   words; held objects are in the gripper and left out), furniture and containers with a size
+//   as solid boxes, or, when they have layers (a shelf) or are open, as boards, two side panels
+//   and a back panel away from the robot; and a floor under the lowest furniture. Slots,
+//   surfaces and layers are places, not things.
+//
+//   CameraSettings s = load_camera_settings("data/perception/camera.yaml");
+//   Camera camera(s, catalog);
+//   PointCloud c = camera.capture(scene, camera.pose_for(scene), seed);
+//
+// The same scene, pose and seed give the same cloud.
+
+#include <cstdint>
+#include <string>
+
+#include "llmbt/map/semantic_map.hpp"
+#include "llmbt/perception/catalog.hpp"
+#include "llmbt/perception/point_cloud.hpp"
+
+namespace llmbt::perception {
+
+struct CameraPose {
+  map::Vec3 position;
+  map::Vec3 look_at;
+};
+
+// Every number of the camera; the defaults equal data/perception/camera.yaml.
+struct CameraSettings {
+  int width = 320;
+  int height = 240;
+  double fov_y_deg = 55;    // vertical field of view; square pixels
+  double min_range = 0.15;  // metres
+  double max_range = 3.5;
+  double depth_noise = 0.001;     // sigma of the range at 1 m; it grows with the range squared
+  double color_noise = 3;         // sigma per channel, 0..255
+  double shading = 0.25;          // a face seen edge-on is this much darker than one seen head-on
+  double board_thickness = 0.02;  // shelf boards and panels
+  std::array<std::uint8_t, 3> furniture_rgb{170, 140, 100};
+  std::array<std::uint8_t, 3> floor_rgb{90, 90, 95};
+  // Where the camera stands: a fixed manipulator's camera at base + position, looking at
+  // base + look_at; a mobile manipulator's at the base raised by mobile_height, looking at the
+  // centre of the location it is at (ahead along +x when that is a room).
+  CameraPose fixed_mount{{-0.45, 0, 1.0}, {0.45, 0, 0.42}};
+  double mobile_height = 1.3;
+};
+
+// Throws InputError(path, line, reason). Keys left out keep their defaults.
+CameraSettings load_camera_settings(const std::string& path);
+
+class Camera {
+ public:
+  Camera(CameraSettings settings, Catalog catalog);
+
+  CameraPose pose_for(const map::SemanticMap& scene) const;
+  // Throws InputError(source, line of the object) for an object whose color the catalog
+  // cannot paint.
+  PointCloud capture(const map::SemanticMap& scene, const CameraPose& pose, std::uint64_t seed,
+                     const std::string& source = "the scene") const;
+  const CameraSettings& settings() const { return settings_; }
+
+ private:
+  CameraSettings settings_;
+  Catalog catalog_;
+};
+
+}  // namespace llmbt::perception

@@ -1,0 +1,456 @@
+#include "llmbt/perception/point_cloud.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+#include "../common/read_file.hpp"
+#include "../common/text.hpp"
+#include "llmbt/error.hpp"
+
+namespace llmbt::perception {
+namespace {
+
+// Splits text into its lines (without the line end) and tells where the bytes after line n
+// begin, for the binary payload that follows a text header.
+class Lines {
+ public:
+  explicit Lines(const std::string& bytes) : bytes_(bytes) {}
+  // The next line, nullopt at the end. `number()` is its 1-based line number.
+  bool next(std::string& line) {
+    if (pos_ >= bytes_.size()) return false;
+    const std::size_t end = bytes_.find('\n', pos_);
+    const std::size_t stop = end == std::string::npos ? bytes_.size() : end;
+    line.assign(bytes_, pos_, stop - pos_);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    pos_ = end == std::string::npos ? bytes_.size() : end + 1;
+    ++number_;
+    return true;
+  }
+  int number() const { return number_; }
+  std::size_t offset() const { return pos_; }
+
+ private:
+  const std::string& bytes_;
+  std::size_t pos_ = 0;
+  int number_ = 0;
+};
+
+std::vector<std::string> words(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+double number(const std::string& word, const std::string& source, int line) {
+  char* end = nullptr;
+  const double v = std::strtod(word.c_str(), &end);
+  if (word.empty() || end != word.c_str() + word.size())
+    throw InputError(source, line, "not a number: '" + word + "'");
+  return v;
+}
+
+std::uint64_t count(const std::string& word, const std::string& source, int line,
+                    const std::string& what) {
+  const double v = number(word, source, line);
+  if (v < 0 || v != std::floor(v) || v > 1e9)
+    throw InputError(source, line, what + " must be a whole number, not '" + word + "'");
+  return static_cast<std::uint64_t>(v);
+}
+
+// One scalar field of a record: where it is and how to read it.
+struct Field {
+  std::string name;
+  char type = 'F';  // F float, U unsigned, I signed
+  int size = 4;     // bytes
+  int count = 1;
+  std::size_t offset = 0;  // in a binary record
+  std::size_t column = 0;  // in an ascii line
+};
+
+double read_binary(const char* p, const Field& f) {
+  auto get = [p]<typename T>(T) {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    return static_cast<double>(v);
+  };
+  switch (f.type) {
+    case 'F':
+      return f.size == 8 ? get(double{}) : get(float{});
+    case 'U':
+      return f.size == 1   ? get(std::uint8_t{})
+             : f.size == 2 ? get(std::uint16_t{})
+                           : get(std::uint32_t{});
+    default:
+      return f.size == 1   ? get(std::int8_t{})
+             : f.size == 2 ? get(std::int16_t{})
+                           : get(std::int32_t{});
+  }
+}
+
+// PCL packs a color into the 32 bits of a float or uint32 field: 0x00RRGGBB (alpha on top).
+void unpack_rgb(std::uint32_t packed, Point& p) {
+  p.r = static_cast<std::uint8_t>(packed >> 16);
+  p.g = static_cast<std::uint8_t>(packed >> 8);
+  p.b = static_cast<std::uint8_t>(packed);
+}
+
+std::uint8_t to_byte(double v, bool unit_range) {
+  if (unit_range) v *= 255.0;
+  return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+}
+
+const Field* find(const std::vector<Field>& fields, std::string_view name) {
+  for (const Field& f : fields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+void require_xyz(const std::vector<Field>& fields, const std::string& source, int line) {
+  for (const char* axis : {"x", "y", "z"}) {
+    const Field* f = find(fields, axis);
+    if (!f) throw InputError(source, line, std::string("the cloud has no field '") + axis + "'");
+    if (f->type != 'F' || f->count != 1)
+      throw InputError(source, line, std::string("field '") + axis + "' must be one float");
+  }
+}
+
+bool has_extension(const std::string& path, std::string_view ext) {
+  return path.size() >= ext.size() && detail::lower(path.substr(path.size() - ext.size())) == ext;
+}
+
+}  // namespace
+
+std::size_t PointCloud::valid_points() const {
+  return static_cast<std::size_t>(
+      std::count_if(points.begin(), points.end(), [](const Point& p) { return p.valid(); }));
+}
+
+// --- PCD ----------------------------------------------------------------------------------------
+
+PointCloud parse_pcd(const std::string& bytes, const std::string& source) {
+  Lines lines(bytes);
+  std::vector<Field> fields;
+  PointCloud cloud;
+  std::uint64_t points = 0;
+  bool has_points = false, has_width = false;
+  std::string line, data;
+  int fields_line = 0;
+  while (data.empty() && lines.next(line)) {
+    const std::vector<std::string> w = words(line);
+    if (w.empty() || w[0][0] == '#') continue;
+    const std::string& key = w[0];
+    const int n = lines.number();
+    auto values = [&](std::size_t want) {
+      if (want && w.size() - 1 != want)
+        throw InputError(source, n,
+                         key + " has " + std::to_string(w.size() - 1) + " values, the FIELDS " +
+                             std::to_string(want));
+    };
+    if (key == "VERSION") {
+      continue;
+    } else if (key == "FIELDS") {
+      fields_line = n;
+      for (std::size_t i = 1; i < w.size(); ++i) fields.push_back({w[i]});
+      if (fields.empty()) throw InputError(source, n, "FIELDS names no field");
+    } else if (key == "SIZE" || key == "TYPE" || key == "COUNT") {
+      if (fields.empty()) throw InputError(source, n, key + " before FIELDS");
+      values(fields.size());
+      for (std::size_t i = 0; i < fields.size(); ++i) {
+        if (key == "TYPE") {
+          if (w[i + 1] != "F" && w[i + 1] != "U" && w[i + 1] != "I")
+            throw InputError(source, n, "unknown TYPE '" + w[i + 1] + "' (F, U or I)");
+          fields[i].type = w[i + 1][0];
+        } else {
+          const auto v = static_cast<int>(count(w[i + 1], source, n, key));
+          if (key == "SIZE" && v != 1 && v != 2 && v != 4 && v != 8)
+            throw InputError(source, n, "SIZE must be 1, 2, 4 or 8, not " + w[i + 1]);
+          if (key == "COUNT" && v < 1) throw InputError(source, n, "COUNT must be at least 1");
+          (key == "SIZE" ? fields[i].size : fields[i].count) = v;
+        }
+      }
+    } else if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
+      values(1);
+      const std::uint64_t v = count(w[1], source, n, key);
+      if (key == "WIDTH") cloud.width = static_cast<std::uint32_t>(v), has_width = true;
+      if (key == "HEIGHT") cloud.height = static_cast<std::uint32_t>(v);
+      if (key == "POINTS") points = v, has_points = true;
+    } else if (key == "VIEWPOINT") {
+      if (w.size() != 8)
+        throw InputError(source, n, "VIEWPOINT needs 7 values: tx ty tz qw qx qy qz");
+      cloud.origin = {number(w[1], source, n), number(w[2], source, n), number(w[3], source, n)};
+      for (int i = 0; i < 4; ++i) cloud.orientation[i] = number(w[4 + i], source, n);
+    } else if (key == "DATA") {
+      values(1);
+      data = w[1];
+      if (data != "ascii" && data != "binary")
+        throw InputError(
+            source, n,
+            "DATA " + data +
+                " is not read (ascii or binary; convert with pcl_convert_pcd_ascii_binary)");
+    } else {
+      throw InputError(source, n, "unknown PCD header line '" + key + "'");
+    }
+  }
+  if (data.empty()) throw InputError(source, lines.number(), "not a PCD file: no DATA line");
+  if (fields.empty()) throw InputError(source, lines.number(), "the header has no FIELDS");
+  if (!has_width) throw InputError(source, lines.number(), "the header has no WIDTH");
+  if (!has_points) points = std::uint64_t{cloud.width} * cloud.height;
+  if (points != std::uint64_t{cloud.width} * cloud.height)
+    throw InputError(source, lines.number(),
+                     "POINTS " + std::to_string(points) + " is not WIDTH x HEIGHT");
+  require_xyz(fields, source, fields_line);
+  std::size_t record = 0, column = 0;
+  for (Field& f : fields) {
+    f.offset = record;
+    f.column = column;
+    record += static_cast<std::size_t>(f.size) * f.count;
+    column += static_cast<std::size_t>(f.count);
+  }
+  const Field* x = find(fields, "x");
+  const Field* y = find(fields, "y");
+  const Field* z = find(fields, "z");
+  const Field* rgb = find(fields, "rgb");
+  if (!rgb) rgb = find(fields, "rgba");
+  if (rgb && (rgb->size != 4 || rgb->count != 1))
+    throw InputError(source, fields_line, "field '" + rgb->name + "' must be 4 bytes");
+
+  cloud.points.resize(points);
+  if (data == "binary") {
+    const std::size_t begin = lines.offset();
+    if (bytes.size() - begin < points * record)
+      throw InputError(source, lines.number(),
+                       "the binary data holds " + std::to_string((bytes.size() - begin) / record) +
+                           " of " + std::to_string(points) + " points");
+    for (std::size_t i = 0; i < points; ++i) {
+      const char* r = bytes.data() + begin + i * record;
+      Point& p = cloud.points[i];
+      p.x = static_cast<float>(read_binary(r + x->offset, *x));
+      p.y = static_cast<float>(read_binary(r + y->offset, *y));
+      p.z = static_cast<float>(read_binary(r + z->offset, *z));
+      if (rgb) {
+        std::uint32_t packed;
+        std::memcpy(&packed, r + rgb->offset, 4);
+        unpack_rgb(packed, p);
+      }
+    }
+    return cloud;
+  }
+  for (std::size_t i = 0; i < points; ++i) {
+    if (!lines.next(line))
+      throw InputError(
+          source, lines.number(),
+          "the data ends after " + std::to_string(i) + " of " + std::to_string(points) + " points");
+    const std::vector<std::string> v = words(line);
+    if (v.size() != column)
+      throw InputError(source, lines.number(),
+                       "a point has " + std::to_string(v.size()) + " values, the FIELDS " +
+                           std::to_string(column));
+    auto value = [&](const Field& f) {
+      const std::string& s = v[f.column];
+      if (s == "nan" || s == "NaN") return std::numeric_limits<double>::quiet_NaN();
+      return number(s, source, lines.number());
+    };
+    Point& p = cloud.points[i];
+    p.x = static_cast<float>(value(*x));
+    p.y = static_cast<float>(value(*y));
+    p.z = static_cast<float>(value(*z));
+    if (rgb) {
+      // ascii rgb is the float (F) or integer (U) whose bits hold the packed color
+      const double c = value(*rgb);
+      std::uint32_t packed;
+      if (rgb->type == 'F') {
+        const auto f = static_cast<float>(c);
+        std::memcpy(&packed, &f, 4);
+      } else {
+        packed = static_cast<std::uint32_t>(c);
+      }
+      unpack_rgb(packed, p);
+    }
+  }
+  return cloud;
+}
+
+std::string format_pcd(const PointCloud& cloud) {
+  std::ostringstream out;
+  out.precision(9);
+  const double* q = cloud.orientation;
+  out << "# .PCD v0.7 - Point Cloud Data file format (written by llmbt)\nVERSION 0.7\n"
+      << "FIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\n"
+      << "WIDTH " << cloud.width << "\nHEIGHT " << cloud.height << "\nVIEWPOINT " << cloud.origin.x
+      << ' ' << cloud.origin.y << ' ' << cloud.origin.z << ' ' << q[0] << ' ' << q[1] << ' ' << q[2]
+      << ' ' << q[3] << "\nPOINTS " << cloud.points.size() << "\nDATA binary\n";
+  std::string bytes = out.str();
+  for (const Point& p : cloud.points) {
+    const std::uint32_t packed = (std::uint32_t{p.r} << 16) | (std::uint32_t{p.g} << 8) | p.b;
+    char record[16];
+    std::memcpy(record, &p.x, 4);
+    std::memcpy(record + 4, &p.y, 4);
+    std::memcpy(record + 8, &p.z, 4);
+    std::memcpy(record + 12, &packed, 4);
+    bytes.append(record, sizeof record);
+  }
+  return bytes;
+}
+
+// --- PLY ----------------------------------------------------------------------------------------
+
+PointCloud parse_ply(const std::string& bytes, const std::string& source) {
+  Lines lines(bytes);
+  std::string line;
+  if (!lines.next(line) || detail::trim(line) != "ply")
+    throw InputError(source, 1, "not a PLY file: it does not begin with 'ply'");
+  std::string format;
+  std::vector<Field> fields;  // the vertex element's properties
+  std::uint64_t vertices = 0;
+  bool in_vertex = false, seen_vertex = false, element_before_vertex = false;
+  int header_end = 0;
+  while (lines.next(line)) {
+    const std::vector<std::string> w = words(line);
+    const int n = lines.number();
+    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
+    if (w[0] == "end_header") {
+      header_end = n;
+      break;
+    }
+    if (w[0] == "format") {
+      if (w.size() < 2) throw InputError(source, n, "format names no encoding");
+      format = w[1];
+      if (format != "ascii" && format != "binary_little_endian")
+        throw InputError(source, n,
+                         "format " + format + " is not read (ascii or binary_little_endian)");
+    } else if (w[0] == "element") {
+      if (w.size() != 3) throw InputError(source, n, "element needs a name and a count");
+      in_vertex = w[1] == "vertex";
+      if (in_vertex) {
+        vertices = count(w[2], source, n, "the vertex count");
+        seen_vertex = true;
+      } else if (!seen_vertex) {
+        element_before_vertex = true;
+      }
+    } else if (w[0] == "property") {
+      if (!in_vertex) continue;
+      if (w.size() >= 2 && w[1] == "list")
+        throw InputError(source, n, "a list property of the vertex element is not read");
+      if (w.size() != 3) throw InputError(source, n, "property needs a type and a name");
+      static const std::vector<std::pair<std::string, std::pair<char, int>>> types{
+          {"char", {'I', 1}},  {"int8", {'I', 1}},    {"uchar", {'U', 1}},  {"uint8", {'U', 1}},
+          {"short", {'I', 2}}, {"int16", {'I', 2}},   {"ushort", {'U', 2}}, {"uint16", {'U', 2}},
+          {"int", {'I', 4}},   {"int32", {'I', 4}},   {"uint", {'U', 4}},   {"uint32", {'U', 4}},
+          {"float", {'F', 4}}, {"float32", {'F', 4}}, {"double", {'F', 8}}, {"float64", {'F', 8}}};
+      auto t =
+          std::find_if(types.begin(), types.end(), [&](const auto& e) { return e.first == w[1]; });
+      if (t == types.end()) throw InputError(source, n, "unknown property type '" + w[1] + "'");
+      fields.push_back({w[2], t->second.first, t->second.second});
+    } else {
+      throw InputError(source, n, "unknown PLY header line '" + w[0] + "'");
+    }
+  }
+  if (!header_end) throw InputError(source, lines.number(), "the PLY header has no end_header");
+  if (format.empty()) throw InputError(source, header_end, "the PLY header has no format line");
+  if (!seen_vertex) throw InputError(source, header_end, "the PLY file has no vertex element");
+  if (element_before_vertex && format != "ascii")
+    throw InputError(source, header_end, "the vertex element must come first in a binary PLY");
+  require_xyz(fields, source, header_end);
+  std::size_t record = 0, column = 0;
+  for (Field& f : fields) {
+    f.offset = record;
+    f.column = column++;
+    record += static_cast<std::size_t>(f.size);
+  }
+  const Field* x = find(fields, "x");
+  const Field* y = find(fields, "y");
+  const Field* z = find(fields, "z");
+  const Field* color[3] = {find(fields, "red"), find(fields, "green"), find(fields, "blue")};
+  const bool has_color = color[0] && color[1] && color[2];
+
+  PointCloud cloud;
+  cloud.width = static_cast<std::uint32_t>(vertices);
+  cloud.points.resize(vertices);
+  auto set = [&](Point& p, auto&& value) {
+    p.x = static_cast<float>(value(*x));
+    p.y = static_cast<float>(value(*y));
+    p.z = static_cast<float>(value(*z));
+    if (!has_color) return;
+    std::uint8_t* out[3] = {&p.r, &p.g, &p.b};
+    for (int c = 0; c < 3; ++c) *out[c] = to_byte(value(*color[c]), color[c]->type == 'F');
+  };
+  if (format == "binary_little_endian") {
+    const std::size_t begin = lines.offset();
+    if (bytes.size() - begin < vertices * record)
+      throw InputError(source, header_end,
+                       "the binary data holds " + std::to_string((bytes.size() - begin) / record) +
+                           " of " + std::to_string(vertices) + " vertices");
+    for (std::size_t i = 0; i < vertices; ++i) {
+      const char* r = bytes.data() + begin + i * record;
+      set(cloud.points[i], [r](const Field& f) { return read_binary(r + f.offset, f); });
+    }
+    return cloud;
+  }
+  if (element_before_vertex)
+    throw InputError(source, header_end, "the vertex element must come first in this reader");
+  for (std::size_t i = 0; i < vertices; ++i) {
+    if (!lines.next(line))
+      throw InputError(source, lines.number(),
+                       "the data ends after " + std::to_string(i) + " of " +
+                           std::to_string(vertices) + " vertices");
+    const std::vector<std::string> v = words(line);
+    if (v.size() != fields.size())
+      throw InputError(source, lines.number(),
+                       "a vertex has " + std::to_string(v.size()) + " values, the header " +
+                           std::to_string(fields.size()));
+    const int n = lines.number();
+    set(cloud.points[i], [&](const Field& f) { return number(v[f.column], source, n); });
+  }
+  return cloud;
+}
+
+std::string format_ply(const PointCloud& cloud) {
+  std::size_t n = cloud.valid_points();
+  std::ostringstream out;
+  out << "ply\nformat binary_little_endian 1.0\ncomment written by llmbt; world frame, metres\n"
+      << "element vertex " << n << "\nproperty float x\nproperty float y\nproperty float z\n"
+      << "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  std::string bytes = out.str();
+  for (const Point& p : cloud.points) {
+    if (!p.valid()) continue;  // PLY has no organized form: pixels without a return are left out
+    char record[15];
+    std::memcpy(record, &p.x, 4);
+    std::memcpy(record + 4, &p.y, 4);
+    std::memcpy(record + 8, &p.z, 4);
+    record[12] = static_cast<char>(p.r);
+    record[13] = static_cast<char>(p.g);
+    record[14] = static_cast<char>(p.b);
+    bytes.append(record, sizeof record);
+  }
+  return bytes;
+}
+
+// --- files --------------------------------------------------------------------------------------
+
+PointCloud read_cloud(const std::string& path) {
+  const bool pcd = has_extension(path, ".pcd");
+  if (!pcd && !has_extension(path, ".ply"))
+    throw InputError(path, 0, "a point cloud file must end in .pcd or .ply");
+  const std::string bytes = detail::read_text_file(path);
+  if (bytes.empty()) throw InputError(path, 0, "the file is empty");
+  PointCloud cloud = pcd ? parse_pcd(bytes, path) : parse_ply(bytes, path);
+  if (cloud.valid_points() == 0) throw InputError(path, 0, "the cloud has no valid point");
+  return cloud;
+}
+
+void write_cloud(const PointCloud& cloud, const std::string& path) {
+  const bool pcd = has_extension(path, ".pcd");
+  if (!pcd && !has_extension(path, ".ply"))
+    throw InputError(path, 0, "a point cloud file must end in .pcd or .ply");
+  const std::string bytes = pcd ? format_pcd(cloud) : format_ply(cloud);
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(path, 0, "cannot write the file");
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out) throw InputError(path, 0, "cannot write the file");
+}
+
+}  // namespace llmbt::perception

@@ -1,0 +1,621 @@
+#include "llmbt/perception/recognizer.hpp"
+
+#include <pcl/console/print.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/conditional_euclidean_clustering.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "../common/config_reader.hpp"
+#include "../common/yaml_file.hpp"
+#include "geometry.hpp"
+
+namespace llmbt::perception {
+namespace {
+
+using map::Location;
+using map::LocationKind;
+using map::SemanticMap;
+using map::Vec3;
+using Cloud = pcl::PointCloud<pcl::PointXYZRGB>;
+
+// A place an object can rest on: a height and the footprint over it.
+struct Support {
+  const Location* location;
+  double height;
+  double x0, x1, y0, y1;
+  double free;  // how high objects on it can be
+  int depth;    // nesting: a slot is deeper than its layer
+  bool covers(double x, double y, double margin = 0) const {
+    return x >= x0 - margin && x <= x1 + margin && y >= y0 - margin && y <= y1 + margin;
+  }
+};
+
+// The box of a shelf or an open container, whose walls the crop leaves out.
+struct Walls {
+  double x0, x1, y0, y1, z0, z1;
+};
+
+bool has_layers(const SemanticMap& m, const Location& l) {
+  for (const Location& c : m.locations)
+    if (c.kind == LocationKind::Layer && c.parent == l.id) return true;
+  return false;
+}
+
+std::vector<Support> supports_of(const SemanticMap& places, const RecognizerSettings& s) {
+  std::vector<Support> out;
+  for (const Location& l : places.locations) {
+    if (l.kind == LocationKind::Room) continue;
+    // The footprint: its own, else the nearest ancestor's.
+    const Location* sized = nullptr;
+    int depth = 0;
+    for (const Location* p = &l; p; p = p->parent ? places.find_location(*p->parent) : nullptr) {
+      if (!sized && p->size) sized = p;
+      ++depth;
+    }
+    if (!sized) continue;
+    const bool top = l.kind == LocationKind::Furniture || l.kind == LocationKind::Container;
+    const double free = !top && l.size ? l.size->z : s.max_object_height;
+    out.push_back({&l, map::support_height(l), sized->position.x - sized->size->x / 2,
+                   sized->position.x + sized->size->x / 2, sized->position.y - sized->size->y / 2,
+                   sized->position.y + sized->size->y / 2, free, depth});
+  }
+  return out;
+}
+
+std::vector<Walls> walls_of(const SemanticMap& places) {
+  std::vector<Walls> out;
+  for (const Location& l : places.locations) {
+    const bool cabinet = (l.kind == LocationKind::Furniture && has_layers(places, l)) ||
+                         (l.kind == LocationKind::Container && l.open.value_or(false));
+    if (!cabinet || !l.size) continue;
+    out.push_back({l.position.x - l.size->x / 2, l.position.x + l.size->x / 2,
+                   l.position.y - l.size->y / 2, l.position.y + l.size->y / 2, l.position.z,
+                   l.position.z + l.size->z});
+  }
+  return out;
+}
+
+bool in_wall(const Walls& w, const pcl::PointXYZRGB& p, double margin) {
+  const bool inside =
+      p.x >= w.x0 && p.x <= w.x1 && p.y >= w.y0 && p.y <= w.y1 && p.z >= w.z0 && p.z <= w.z1;
+  return inside &&
+         (p.x < w.x0 + margin || p.x > w.x1 - margin || p.y < w.y0 + margin || p.y > w.y1 - margin);
+}
+
+class Stopwatch {
+ public:
+  double lap() {  // milliseconds since the last lap
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+    return ms;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+// Chromaticity and brightness of a point, for the clustering condition.
+struct Tint {
+  float r, g, b, sum;
+};
+Tint tint_of(const pcl::PointXYZRGB& p) {
+  const float sum = static_cast<float>(p.r) + p.g + p.b + 1.0f;
+  return {p.r / sum, p.g / sum, p.b / sum, sum};
+}
+
+// Reorders v (nth_element).
+double percentile(std::vector<double>& v, double q) {
+  if (v.empty()) return 0;
+  const auto k = static_cast<std::ptrdiff_t>(std::lround(q * static_cast<double>(v.size() - 1)));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[static_cast<std::size_t>(k)];
+}
+
+// What one cluster's points say before its support is known.
+struct Blob {
+  Cloud::Ptr points{new Cloud};
+  double min_z = 0, top = 0;
+  Vec3 low, high;  // bounding box
+  Vec3 mean;
+};
+
+Blob measure(Cloud::Ptr points) {
+  Blob b;
+  b.points = std::move(points);
+  std::vector<double> z;
+  b.low = {1e9, 1e9, 1e9};
+  b.high = {-1e9, -1e9, -1e9};
+  for (const auto& p : *b.points) {
+    b.low = {std::min<double>(b.low.x, p.x), std::min<double>(b.low.y, p.y),
+             std::min<double>(b.low.z, p.z)};
+    b.high = {std::max<double>(b.high.x, p.x), std::max<double>(b.high.y, p.y),
+              std::max<double>(b.high.z, p.z)};
+    b.mean = detail::add(b.mean, {p.x, p.y, p.z});
+    z.push_back(p.z);
+  }
+  b.mean = detail::scale(b.mean, 1.0 / static_cast<double>(b.points->size()));
+  b.min_z = percentile(z, 0.02);
+  // The top face: the median of the points in the highest 8 mm (noise pushes the maximum up).
+  std::vector<double> top;
+  for (double v : z)
+    if (v >= b.high.z - 0.008) top.push_back(v);
+  b.top = percentile(top, 0.5);
+  return b;
+}
+
+// RANSAC on a cluster; the share of its points the model explains, and the coefficients.
+double fit(const Cloud::Ptr& points, int model, const RecognizerSettings& s,
+           pcl::ModelCoefficients& coefficients) {
+  pcl::SACSegmentation<pcl::PointXYZRGB> sac;
+  sac.setModelType(model);
+  sac.setMethodType(pcl::SAC_RANSAC);
+  sac.setDistanceThreshold(s.fit_distance);
+  sac.setRadiusLimits(s.min_radius, s.max_radius);
+  sac.setMaxIterations(200);
+  sac.setInputCloud(points);
+  pcl::PointIndices inliers;
+  sac.segment(inliers, coefficients);
+  if (points->empty() || coefficients.values.empty()) return 0;
+  return static_cast<double>(inliers.indices.size()) / static_cast<double>(points->size());
+}
+
+// The smallest rectangle around the footprint (1 degree steps), robust to stray points.
+struct Rectangle {
+  double cx, cy, length, width, yaw_deg;
+};
+
+Rectangle footprint(const Cloud& points) {
+  Rectangle best{0, 0, 0, 0, 0};
+  double best_area = 1e18;
+  std::vector<double> a, b;
+  a.reserve(points.size());
+  b.reserve(points.size());
+  for (int deg = -45; deg < 45; ++deg) {
+    const double t = deg * std::numbers::pi / 180, c = std::cos(t), s = std::sin(t);
+    a.clear();
+    b.clear();
+    for (const auto& p : points) {
+      a.push_back(c * p.x + s * p.y);
+      b.push_back(-s * p.x + c * p.y);
+    }
+    const double a0 = percentile(a, 0.01), a1 = percentile(a, 0.99);
+    const double b0 = percentile(b, 0.01), b1 = percentile(b, 0.99);
+    const double area = (a1 - a0) * (b1 - b0);
+    if (area < best_area - 1e-12) {
+      best_area = area;
+      const double ma = (a0 + a1) / 2, mb = (b0 + b1) / 2;
+      best = {c * ma - s * mb, s * ma + c * mb, a1 - a0, b1 - b0, static_cast<double>(deg)};
+    }
+  }
+  return best;
+}
+
+std::array<std::uint8_t, 3> mean_color(const Cloud& points) {
+  double sum[3] = {0, 0, 0};
+  for (const auto& p : points) sum[0] += p.r, sum[1] += p.g, sum[2] += p.b;
+  const auto n = static_cast<double>(points.size());
+  return {static_cast<std::uint8_t>(std::lround(sum[0] / n)),
+          static_cast<std::uint8_t>(std::lround(sum[1] / n)),
+          static_cast<std::uint8_t>(std::lround(sum[2] / n))};
+}
+
+// The support under a blob: the highest one at or below its lowest point whose footprint holds
+// its centre, the most deeply nested on a tie.
+const Support* support_under(const std::vector<Support>& supports, const Vec3& centre,
+                             double lowest, double tolerance) {
+  const Support* best = nullptr;
+  for (const Support& s : supports) {
+    if (!s.covers(centre.x, centre.y) || s.height > lowest + 0.005 || s.height < lowest - tolerance)
+      continue;
+    if (!best || s.height > best->height + 1e-6 ||
+        (std::abs(s.height - best->height) <= 1e-6 && s.depth > best->depth))
+      best = &s;
+  }
+  return best;
+}
+
+// A cluster's shape, centre and size, its bottom being at `bottom`.
+struct Shape {
+  ShapeClass kind = ShapeClass::Box;
+  Vec3 centre, size;
+  double yaw_deg = 0;
+};
+
+// The share of points within `d` of an upright cylinder's side or top.
+double on_cylinder(const Cloud& points, double cx, double cy, double r, double top, double d) {
+  int n = 0;
+  for (const auto& p : points) {
+    const double radial = std::hypot(p.x - cx, p.y - cy);
+    n += (std::abs(radial - r) <= d && p.z <= top + d) ||
+         (std::abs(p.z - top) <= d && radial <= r + d);
+  }
+  return static_cast<double>(n) / static_cast<double>(points.size());
+}
+
+// The share of points within `d` of a box's sides or top (footprint r, top at `top`).
+double on_box(const Cloud& points, const Rectangle& r, double top, double d) {
+  const double t = r.yaw_deg * std::numbers::pi / 180, c = std::cos(t), s = std::sin(t);
+  int n = 0;
+  for (const auto& p : points) {
+    const double a = std::abs(c * (p.x - r.cx) + s * (p.y - r.cy)) - r.length / 2;
+    const double b = std::abs(-s * (p.x - r.cx) + c * (p.y - r.cy)) - r.width / 2;
+    const bool side = (std::abs(a) <= d && b <= d) || (std::abs(b) <= d && a <= d);
+    n += side || (std::abs(p.z - top) <= d && a <= d && b <= d);
+  }
+  return static_cast<double>(n) / static_cast<double>(points.size());
+}
+
+// Model selection: a sphere (RANSAC), an upright cylinder (a circle fitted to the side by
+// RANSAC, the top from the points) and a box (the minimal footprint rectangle) are each fitted,
+// and the one that explains the most points wins; a sphere must also rest on `bottom`. A box
+// seen only from the front (its footprint much shallower along the line of sight than wide)
+// is taken to be as deep as it is wide: its back is out of sight.
+Shape fit_shape(const Blob& b, double bottom, const Vec3& eye, const RecognizerSettings& s) {
+  const Vec3 extent = detail::sub(b.high, b.low);
+  const double width = std::max(extent.x, extent.y), height = b.top - bottom;
+  const double d = s.fit_distance;
+
+  pcl::ModelCoefficients sphere;
+  double sphere_share = fit(b.points, pcl::SACMODEL_SPHERE, s, sphere);
+  if (sphere_share > 0 && std::abs(sphere.values[2] - sphere.values[3] - bottom) > 0.015)
+    sphere_share = 0;
+
+  Cloud::Ptr side(new Cloud);
+  for (const auto& p : *b.points)
+    if (p.z < b.top - 2 * d) side->push_back(pcl::PointXYZRGB(p.x, p.y, 0, 0, 0, 0));
+  pcl::ModelCoefficients circle;
+  double cylinder_share = 0;
+  if (side->size() >= 10 && fit(side, pcl::SACMODEL_CIRCLE2D, s, circle) > 0 &&
+      std::abs(2 * circle.values[2] - width) <= 0.25 * width)
+    cylinder_share =
+        on_cylinder(*b.points, circle.values[0], circle.values[1], circle.values[2], b.top, d);
+
+  Rectangle rect = footprint(*b.points);
+  const double box_share = on_box(*b.points, rect, b.top, d);
+
+  if (sphere_share > box_share && sphere_share > cylinder_share) {
+    const double r = sphere.values[3];
+    return {ShapeClass::Sphere,
+            {sphere.values[0], sphere.values[1], bottom + r},
+            {2 * r, 2 * r, 2 * r}};
+  }
+  if (cylinder_share > box_share) {
+    const double diameter = 2 * circle.values[2];
+    return {ShapeClass::Cylinder,
+            {circle.values[0], circle.values[1], bottom + height / 2},
+            {diameter, diameter, height}};
+  }
+  // The footprint axis nearer the line of sight, and how far the far side may lie behind.
+  const double t = rect.yaw_deg * std::numbers::pi / 180;
+  Vec3 along{std::cos(t), std::sin(t), 0};
+  double& depth = std::abs(along.x * (rect.cx - eye.x) + along.y * (rect.cy - eye.y)) >=
+                          std::abs(-along.y * (rect.cx - eye.x) + along.x * (rect.cy - eye.y))
+                      ? rect.length
+                      : (along = {-along.y, along.x, 0}, rect.width);
+  const double across = &depth == &rect.length ? rect.width : rect.length;
+  if (depth < 0.6 * across) {
+    const double sign = along.x * (rect.cx - eye.x) + along.y * (rect.cy - eye.y) >= 0 ? 1 : -1;
+    rect.cx += sign * along.x * (across - depth) / 2;
+    rect.cy += sign * along.y * (across - depth) / 2;
+    depth = across;
+  }
+  return {ShapeClass::Box,
+          {rect.cx, rect.cy, bottom + height / 2},
+          {rect.length, rect.width, height},
+          rect.yaw_deg};
+}
+
+// Clustering can cut one object in two where the camera sees a face edge-on (the rows of a top
+// face seen from just above it lie far apart): fragments of one tint whose boxes nearly touch
+// are joined.
+std::vector<Blob> join_fragments(std::vector<Blob> blobs, const RecognizerSettings& s) {
+  auto tint = [](const Blob& b) {
+    double sum[3] = {0, 0, 0};
+    for (const auto& p : *b.points) sum[0] += p.r, sum[1] += p.g, sum[2] += p.b;
+    const double total = sum[0] + sum[1] + sum[2] + 1;
+    return std::array<double, 4>{sum[0] / total, sum[1] / total, sum[2] / total,
+                                 total / static_cast<double>(b.points->size())};
+  };
+  auto gap = [](const Blob& a, const Blob& b) {
+    const double dx = std::max({a.low.x - b.high.x, b.low.x - a.high.x, 0.0});
+    const double dy = std::max({a.low.y - b.high.y, b.low.y - a.high.y, 0.0});
+    const double dz = std::max({a.low.z - b.high.z, b.low.z - a.high.z, 0.0});
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+  };
+  for (bool joined = true; joined;) {  // ends: every join removes a blob
+    joined = false;
+    for (std::size_t i = 0; i < blobs.size() && !joined; ++i)
+      for (std::size_t j = i + 1; j < blobs.size() && !joined; ++j) {
+        const auto a = tint(blobs[i]), b = tint(blobs[j]);
+        const double chroma = std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+        if (chroma > s.chromaticity_distance ||
+            std::min(a[3], b[3]) / std::max(a[3], b[3]) < s.brightness_ratio ||
+            gap(blobs[i], blobs[j]) > s.fragment_gap)
+          continue;
+        *blobs[i].points += *blobs[j].points;
+        blobs[i] = measure(blobs[i].points);
+        blobs.erase(blobs.begin() + static_cast<std::ptrdiff_t>(j));
+        joined = true;
+      }
+  }
+  return blobs;
+}
+
+}  // namespace
+
+RecognizerSettings load_recognizer_settings(const std::string& path) {
+  const YAML::Node root = llmbt::detail::read_yaml_file(path);
+  RecognizerSettings s;
+  if (root.IsNull()) return s;
+  const llmbt::detail::ConfigReader r(path);
+  const std::vector<std::pair<std::string_view, double RecognizerSettings::*>> lengths{
+      {"voxel_leaf", &RecognizerSettings::voxel_leaf},
+      {"support_band", &RecognizerSettings::support_band},
+      {"wall_margin", &RecognizerSettings::wall_margin},
+      {"max_object_height", &RecognizerSettings::max_object_height},
+      {"plane_distance", &RecognizerSettings::plane_distance},
+      {"plane_angle_deg", &RecognizerSettings::plane_angle_deg},
+      {"cluster_tolerance", &RecognizerSettings::cluster_tolerance},
+      {"chromaticity_distance", &RecognizerSettings::chromaticity_distance},
+      {"brightness_ratio", &RecognizerSettings::brightness_ratio},
+      {"max_object_size", &RecognizerSettings::max_object_size},
+      {"support_tolerance", &RecognizerSettings::support_tolerance},
+      {"stack_tolerance", &RecognizerSettings::stack_tolerance},
+      {"fragment_gap", &RecognizerSettings::fragment_gap},
+      {"min_object_height", &RecognizerSettings::min_object_height},
+      {"fit_distance", &RecognizerSettings::fit_distance},
+      {"min_inlier_share", &RecognizerSettings::min_inlier_share},
+      {"min_radius", &RecognizerSettings::min_radius},
+      {"max_radius", &RecognizerSettings::max_radius},
+  };
+  for (const auto& entry : r.mapping(root, "the recognizer settings")) {
+    const std::string key = r.key(entry.first);
+    auto it = std::find_if(lengths.begin(), lengths.end(), [&](auto& k) { return k.first == key; });
+    if (it != lengths.end()) {
+      s.*(it->second) = r.positive(entry.second, key);
+    } else if (key == "plane_min_points") {
+      s.plane_min_points = r.positive_int(entry.second, key);
+    } else if (key == "cluster_min_points") {
+      s.cluster_min_points = r.positive_int(entry.second, key);
+    } else {
+      r.fail(entry.first, "unknown recognizer setting '" + key + "'");
+    }
+  }
+  if (s.min_inlier_share > 1) r.fail(root["min_inlier_share"], "min_inlier_share: at most 1");
+  if (s.brightness_ratio > 1) r.fail(root["brightness_ratio"], "brightness_ratio: at most 1");
+  if (s.min_radius >= s.max_radius) r.fail(root, "min_radius must be below max_radius");
+  return s;
+}
+
+Recognizer::Recognizer(RecognizerSettings settings, Catalog catalog)
+    : settings_(settings), catalog_(std::move(catalog)) {
+  // PCL reports a model it cannot fit (too few points) on stderr; here that is an answer.
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+}
+
+Recognition Recognizer::recognize(const PointCloud& input, const SemanticMap& places) const {
+  const RecognizerSettings& s = settings_;
+  Recognition out;
+  Stopwatch clock;
+
+  // --- crop: above a support, within its free height, not in a wall
+  const std::vector<Support> supports = supports_of(places, s);
+  const std::vector<Walls> walls = walls_of(places);
+  Cloud::Ptr cropped(new Cloud);
+  cropped->reserve(input.points.size() / 2);
+  for (const Point& q : input.points) {
+    if (!q.valid()) continue;
+    ++out.input_points;
+    pcl::PointXYZRGB p(q.r, q.g, q.b);
+    p.x = q.x, p.y = q.y, p.z = q.z;
+    const bool over = std::any_of(supports.begin(), supports.end(), [&](const Support& u) {
+      return u.covers(p.x, p.y) && p.z >= u.height - s.support_band && p.z <= u.height + u.free;
+    });
+    if (!over) continue;
+    if (std::any_of(walls.begin(), walls.end(),
+                    [&](const Walls& w) { return in_wall(w, p, s.wall_margin); }))
+      continue;
+    cropped->push_back(p);
+  }
+  out.times.crop = clock.lap();
+
+  // --- voxel
+  Cloud::Ptr cloud(new Cloud);
+  pcl::VoxelGrid<pcl::PointXYZRGB> grid;
+  grid.setInputCloud(cropped);
+  const auto leaf = static_cast<float>(s.voxel_leaf);
+  grid.setLeafSize(leaf, leaf, leaf);
+  grid.filter(*cloud);
+  out.times.voxel = clock.lap();
+
+  // --- planes: one per distinct support height
+  std::vector<double> heights;
+  for (const Support& u : supports)
+    if (std::none_of(heights.begin(), heights.end(),
+                     [&](double h) { return std::abs(h - u.height) < 0.005; }))
+      heights.push_back(u.height);
+  std::vector<bool> removed(cloud->size(), false);
+  for (double h : heights) {
+    auto at_height = [&](const pcl::PointXYZRGB& p) {
+      return std::any_of(supports.begin(), supports.end(), [&](const Support& u) {
+        return std::abs(u.height - h) < 0.005 && u.covers(p.x, p.y);
+      });
+    };
+    Cloud::Ptr band(new Cloud);
+    std::vector<std::size_t> band_index;
+    for (std::size_t i = 0; i < cloud->size(); ++i) {
+      const auto& p = (*cloud)[i];
+      if (!removed[i] && std::abs(p.z - h) <= s.support_band && at_height(p)) {
+        band->push_back(p);
+        band_index.push_back(i);
+      }
+    }
+    double plane = h;
+    if (static_cast<int>(band->size()) >= s.plane_min_points) {
+      pcl::SACSegmentation<pcl::PointXYZRGB> sac;
+      sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+      sac.setMethodType(pcl::SAC_RANSAC);
+      sac.setAxis(Eigen::Vector3f(0, 0, 1));
+      sac.setEpsAngle(s.plane_angle_deg * std::numbers::pi / 180);
+      sac.setDistanceThreshold(s.plane_distance);
+      sac.setMaxIterations(100);
+      sac.setInputCloud(band);
+      pcl::PointIndices inliers;
+      pcl::ModelCoefficients c;
+      sac.segment(inliers, c);
+      if (static_cast<int>(inliers.indices.size()) >= s.plane_min_points && c.values.size() == 4 &&
+          std::abs(c.values[2]) > 1e-6) {
+        const double fitted = -c.values[3] / c.values[2];
+        if (std::abs(fitted - h) <= s.support_band) {
+          plane = fitted;
+          ++out.support_planes;
+        }
+      }
+    }
+    // The plane and the board edge under it.
+    for (std::size_t k = 0; k < band->size(); ++k)
+      if ((*band)[k].z <= plane + s.plane_distance) removed[band_index[k]] = true;
+  }
+  Cloud::Ptr objects(new Cloud);
+  for (std::size_t i = 0; i < cloud->size(); ++i)
+    if (!removed[i]) objects->push_back((*cloud)[i]);
+  out.kept_points = objects->size();
+  out.times.planes = clock.lap();
+
+  // --- clusters
+  std::vector<pcl::PointIndices> clusters;
+  if (!objects->empty()) {
+    const double chroma2 = s.chromaticity_distance * s.chromaticity_distance;
+    const double ratio = s.brightness_ratio;
+    pcl::ConditionalEuclideanClustering<pcl::PointXYZRGB> cec;
+    cec.setInputCloud(objects);
+    cec.setConditionFunction(
+        [chroma2, ratio](const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b, float) {
+          const Tint ta = tint_of(a), tb = tint_of(b);
+          const double dr = ta.r - tb.r, dg = ta.g - tb.g, db = ta.b - tb.b;
+          const double light = std::min(ta.sum, tb.sum) / std::max(ta.sum, tb.sum);
+          return dr * dr + dg * dg + db * db <= chroma2 && light >= ratio;
+        });
+    cec.setClusterTolerance(static_cast<float>(s.cluster_tolerance));
+    cec.setMinClusterSize(s.cluster_min_points);
+    cec.segment(clusters);
+  }
+  out.times.clusters = clock.lap();
+
+  // --- fitting
+  std::vector<Blob> fragments;
+  for (const auto& c : clusters) {
+    Cloud::Ptr points(new Cloud);
+    for (int i : c.indices) points->push_back((*objects)[static_cast<std::size_t>(i)]);
+    fragments.push_back(measure(points));
+  }
+  std::vector<Blob> blobs;
+  for (Blob& b : join_fragments(std::move(fragments), s)) {
+    const Vec3 extent = detail::sub(b.high, b.low);
+    // Too large to be an object, or so flat that it is a face's edge seen alone.
+    if (std::max({extent.x, extent.y, extent.z}) > s.max_object_size ||
+        extent.z < s.min_object_height) {
+      ++out.structure_clusters;
+      continue;
+    }
+    blobs.push_back(std::move(b));
+  }
+  // Lowest first, so that what a blob stands on is already placed.
+  std::sort(blobs.begin(), blobs.end(),
+            [](const Blob& a, const Blob& b) { return a.min_z < b.min_z; });
+  for (const Blob& b : blobs) {
+    Detection d;
+    d.points = b.points->size();
+    const Support* under = support_under(supports, b.mean, b.min_z, s.support_tolerance);
+    // Stacked: another's top is just under this one's lowest point, and their footprints meet.
+    for (std::size_t i = 0; i < out.objects.size(); ++i) {
+      const Detection& o = out.objects[i];
+      const double top = o.centre.z + o.size.z / 2;
+      const bool meets = std::abs(b.mean.x - o.centre.x) < o.size.x / 2 + 0.01 &&
+                         std::abs(b.mean.y - o.centre.y) < o.size.y / 2 + 0.01;
+      if (meets && std::abs(b.min_z - top) <= s.stack_tolerance &&
+          (!under || top > under->height + s.stack_tolerance))
+        d.on = i;
+    }
+    if (!under && !d.on) continue;  // floating: not on anything the place knows
+    const double bottom =
+        d.on ? out.objects[*d.on].centre.z + out.objects[*d.on].size.z / 2 : under->height;
+    d.support = d.on ? out.objects[*d.on].support : under->location->id;
+
+    const Shape shape = fit_shape(b, bottom, input.origin, s);
+    d.shape_class = shape.kind;
+    d.centre = shape.centre;
+    d.size = shape.size;
+    d.yaw_deg = shape.yaw_deg;
+    d.color = catalog_.color_name(mean_color(*b.points));
+    const KnownObject* known = catalog_.identify(d.shape_class, d.color, d.size);
+    d.name = known ? known->name : "unknown";
+    d.shape = known ? known->shape : to_string(d.shape_class);
+    if (known) d.category = known->category;
+    out.objects.push_back(std::move(d));
+  }
+  // Report order: the places' support order, then x, then y (stable across frames).
+  std::vector<std::size_t> order(out.objects.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto rank = [&](const Detection& d) {
+    for (std::size_t i = 0; i < places.locations.size(); ++i)
+      if (places.locations[i].id == d.support) return i;
+    return places.locations.size();
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const Detection &da = out.objects[a], &db = out.objects[b];
+    if (rank(da) != rank(db)) return rank(da) < rank(db);
+    if (std::abs(da.centre.z - db.centre.z) > 1e-6) return da.centre.z < db.centre.z;
+    if (std::abs(da.centre.x - db.centre.x) > 1e-6) return da.centre.x < db.centre.x;
+    return da.centre.y < db.centre.y;
+  });
+  std::vector<std::size_t> where(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) where[order[k]] = k;
+  std::vector<Detection> sorted;
+  for (std::size_t k : order) {
+    sorted.push_back(out.objects[k]);
+    if (sorted.back().on) sorted.back().on = where[*sorted.back().on];
+  }
+  out.objects = std::move(sorted);
+  out.times.fitting = clock.lap();
+  return out;
+}
+
+std::string fresh_id(const SemanticMap& m, const Detection& d) {
+  const std::string prefix = d.category == "obstacle" ? "obstacle_" : "object_";
+  for (int n = 1;; ++n)  // ends: the map holds finitely many ids
+    if (!m.contains_id(prefix + std::to_string(n))) return prefix + std::to_string(n);
+}
+
+map::Object to_object(const Detection& d, std::string id) {
+  map::Object o;
+  o.id = std::move(id);
+  o.name = d.name;
+  o.color = d.color;
+  o.shape = d.shape;
+  o.category = d.category;
+  o.position = d.centre;
+  o.size = d.size;
+  o.on = d.support;
+  return o;
+}
+
+map::SemanticMap to_semantic_map(const Recognition& r, const SemanticMap& places) {
+  SemanticMap m = places;
+  m.objects.clear();
+  for (const Detection& d : r.objects) m.objects.push_back(to_object(d, fresh_id(m, d)));
+  return m;
+}
+
+}  // namespace llmbt::perception
