@@ -88,6 +88,8 @@ add_library(llmbt SHARED
   src/perception/recognizer.cpp
   src/perception/scene_sampler.cpp
   src/perception/evaluation.cpp
+  src/perception/tracker.cpp
+  src/perception/perceiving_world.cpp
 )
 add_library(llmbt::llmbt ALIAS llmbt)
 target_include_directories(llmbt PUBLIC

@@ -3,22 +3,32 @@
 movable objects and places of both shipped scenes) with one random disturbance each, run
 through `llmbt run --json`; prints every run that does not end in success and a summary.
 
-    scripts/soak_random.py SEED RUNS      # e.g. scripts/soak_random.py 1 300
+    scripts/soak_random.py SEED RUNS [--scene cargo_sorting] [-- EXTRA LLMBT RUN OPTIONS]
+    scripts/soak_random.py 1 300
+    scripts/soak_random.py 1 100 --scene cargo_sorting -- --perception camera
 """
-import json, os, random, re, subprocess, sys
+import argparse, json, os, random, re, subprocess, sys
+
+cli = argparse.ArgumentParser()
+cli.add_argument('seed', type=int, nargs='?', default=0)
+cli.add_argument('runs', type=int, nargs='?', default=200)
+cli.add_argument('--scene', choices=['cargo_sorting', 'household_service'], action='append')
+argv = sys.argv[1:]
+extra = argv[argv.index('--') + 1:] if '--' in argv else []  # more `llmbt run` options
+args = cli.parse_args(argv[:argv.index('--')] if '--' in argv else argv)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = os.path.join(ROOT, 'data')
 LLMBT = os.path.join(ROOT, 'build', 'llmbt')
-random.seed(int(sys.argv[1]) if len(sys.argv)>1 else 0)
+random.seed(args.seed)
 scenes = {}
-for sc in ['cargo_sorting','household_service']:
+for sc in args.scene or ['cargo_sorting','household_service']:
     x=open(os.path.join(DATA, 'scenes', sc + '.xml')).read()
     objs=re.findall(r'<object id="([a-z0-9_]+)"[^>]*category="(\w+)"',x)
     locs=re.findall(r'<location id="([a-z0-9_]+)"[^>]*kind="(\w+)"',x)
     scenes[sc]=(objs,locs)
 fails=0; n=0; kinds={}
-for i in range(int(sys.argv[2]) if len(sys.argv)>2 else 200):
+for i in range(args.runs):
     sc=random.choice(list(scenes))
     objs,locs=scenes[sc]
     movable=[o for o,c in objs if c!='obstacle']
@@ -28,7 +38,7 @@ for i in range(int(sys.argv[2]) if len(sys.argv)>2 else 200):
     dests=random.sample(places,k)
     goals='; '.join(f'On({o}, {d})' for o,d in zip(chosen,dests))
     seed=random.randint(1,10**6)
-    r=subprocess.run([LLMBT,'run','--scene',sc,'--goals',goals,'--disturb','random','--seed',str(seed),'--json'],capture_output=True,text=True)
+    r=subprocess.run([LLMBT,'run','--scene',sc,'--goals',goals,'--disturb','random','--seed',str(seed),'--json']+extra,capture_output=True,text=True)
     n+=1
     try: j=json.loads(r.stdout)
     except Exception:

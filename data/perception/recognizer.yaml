@@ -17,6 +17,7 @@ brightness_ratio: 0.55       # ... or one is less than this share as bright as t
 max_object_size: 0.4       # a larger cluster is structure, not an object
 support_tolerance: 0.03    # a cluster's lowest point may be this far above its support
 stack_tolerance: 0.012     # its lowest point this close to another's top: it stands on it
+stack_gap: 0.02            # ... or this far above it: the top of the one below is hidden
 fit_distance: 0.003        # sphere and circle fits: RANSAC inlier distance
 min_inlier_share: 0.75     # the share of points a shape model must explain
 min_radius: 0.008

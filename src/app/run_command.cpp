@@ -3,11 +3,14 @@
 // line, the tree after each update and a verdict.
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.hpp"
 #include "data_dir.hpp"
@@ -16,6 +19,7 @@
 #include "llmbt/bt/xml.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
+#include "llmbt/perception/perceiving_world.hpp"
 #include "llmbt/update/update_loop.hpp"
 #include "llmbt/world/disturbance.hpp"
 #include "llmbt/world/simulator.hpp"
@@ -26,6 +30,8 @@ namespace fs = std::filesystem;
 
 struct RunArgs {
   std::string scene, goals, steps, model, atl, disturb, out, sim_config;
+  std::string perception = "ground-truth";  // or "camera"
+  int perceive_every = 5;
   ReasoningArgs reasoning;  // --request and how its steps are written
   std::uint64_t seed = 1;
   bool json = false;
@@ -99,9 +105,40 @@ void save_reasoning(const std::string& out, const reasoning::Reasoning& r) {
   write_file_atomically((fs::path(out) / "reasoning.json").string(), j.dump(2) + "\n");
 }
 
+nlohmann::ordered_json perception_json(const perception::LoopStats& stats) {
+  std::vector<double> ms = stats.recognition_ms;
+  std::sort(ms.begin(), ms.end());
+  const double median = ms.empty() ? 0 : ms[ms.size() / 2];
+  return {{"frames", stats.frames},
+          {"median_ms", std::round(median * 100) / 100},
+          {"objects_last_frame", stats.last_objects}};
+}
+
+// With --perception camera, the goals are checked in the world too: a task done on the belief
+// alone is not done.
+std::string unmet_in_world(const perception::PerceivingWorld& eyes, const world::World& world,
+                           const std::vector<atl::Atom>& goals) {
+  for (const auto& g : goals)
+    if (!world.holds(eyes.in_world(g)))
+      return eyes.in_world(g).text() + " does not hold in the world, though the camera says " +
+             g.text() + " does";
+  return {};
+}
+
 int run(const RunArgs& args) {
   const std::string scene = scene_path(args.scene);
-  const map::SemanticMap map = map::read_map_file(scene);
+  const map::SemanticMap scene_map = map::read_map_file(scene);
+  if (args.perception != "ground-truth" && args.perception != "camera")
+    throw InputError("--perception", 0,
+                     "'" + args.perception + "' is not a perception (ground-truth or camera)");
+  if (args.perceive_every < 1 || args.perceive_every > 1000)
+    throw InputError("--perceive-every", 0, "expected 1 to 1000 ticks");
+  // What the task is parsed against: the scene as given, or what the camera makes of it.
+  std::optional<Perception> eyes;
+  if (args.perception == "camera") eyes.emplace(load_perception());
+  const map::SemanticMap map =
+      eyes ? perception::first_look(eyes->camera, eyes->recognizer, scene_map, args.seed)
+           : scene_map;
   const std::string atl_path = !args.atl.empty() ? args.atl : default_atl_path(map);
   const atl::Library library = atl::load_library(atl_path);
   std::vector<atl::Atom> goals;
@@ -137,14 +174,20 @@ int run(const RunArgs& args) {
 
   std::vector<world::Disturbance> disturbances;
   if (args.disturb == "random")
-    disturbances.push_back(world::random_disturbance(map, goals, args.seed));
+    disturbances.push_back(world::random_disturbance(scene_map, goals, args.seed));
   else if (!args.disturb.empty())
     disturbances = world::parse_disturbances(args.disturb, "--disturb");
   const std::string config_path =
       !args.sim_config.empty() ? args.sim_config
                                : (fs::path(data_dir()) / "world" / "simulator.yaml").string();
-  world::KinematicSimulator sim(map, world::load_simulator_config(config_path), disturbances,
-                                args.seed);
+  const world::SimulatorConfig rules = world::load_simulator_config(config_path);
+  world::KinematicSimulator sim(scene_map, rules, disturbances, args.seed);
+  std::unique_ptr<perception::PerceivingWorld> seeing;
+  if (eyes)
+    seeing = std::make_unique<perception::PerceivingWorld>(
+        sim, eyes->camera, eyes->recognizer, map, rules,
+        perception::LoopSettings{args.perceive_every, args.seed});
+  world::World& acting = seeing ? static_cast<world::World&>(*seeing) : sim;
 
   std::ofstream trace_file;
   if (!args.out.empty()) {
@@ -165,9 +208,14 @@ int run(const RunArgs& args) {
     std::cout << "\ninitial tree:\n" << bt::to_text(tree);
   }
   display.save(tree);
-  const update::Result result =
-      update::run(tree, sim, update::Task{library, goals}, args.bounds, &trace, &display);
+  update::Result result =
+      update::run(tree, acting, update::Task{library, goals}, args.bounds, &trace, &display);
   display.clear_line();
+  if (seeing && result.verdict == update::Verdict::Success)
+    if (std::string unmet = unmet_in_world(*seeing, sim, goals); !unmet.empty()) {
+      result.verdict = update::Verdict::Unachievable;
+      result.reason = "the camera misled the robot: " + unmet;
+    }
   if (!args.out.empty()) {
     const std::string dot = bt::to_dot(tree);
     for (const char* format : {"svg", "png"})
@@ -175,6 +223,9 @@ int run(const RunArgs& args) {
                             bt::render_graphviz(dot, format));
     write_file_atomically((fs::path(args.out) / "final_map.xml").string(),
                           map::write_map(sim.observe()));
+    if (seeing)
+      write_file_atomically((fs::path(args.out) / "perceived_map.xml").string(),
+                            map::write_map(seeing->observe()));
   }
 
   const bool ok = result.verdict == update::Verdict::Success;
@@ -191,12 +242,18 @@ int run(const RunArgs& args) {
     j["disturbances"] = nlohmann::ordered_json::array();
     for (const auto& d : disturbances) j["disturbances"].push_back(world::to_string(d));
     j["not_applied"] = sim.pending_disturbances();
+    if (seeing) j["perception"] = perception_json(seeing->stats());
     std::cout << j.dump() << "\n";
   } else {
     std::cout << "verdict: " << update::to_string(result.verdict) << ": " << result.reason << " ("
               << result.ticks << " ticks, " << result.expansions << " expansions, max "
               << result.max_nodes << " nodes)\n";
     for (const auto& p : sim.pending_disturbances()) std::cout << "not applied: " << p << "\n";
+    if (seeing) {
+      const nlohmann::ordered_json j = perception_json(seeing->stats());
+      std::cout << "perception: camera, " << j["frames"] << " frames, recognition median "
+                << j["median_ms"] << " ms\n";
+    }
   }
   if (!ok) std::cerr << "llmbt: task failed: " << result.reason << "\n";
   return ok ? 0 : 1;
@@ -227,6 +284,14 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "print a machine-readable verdict only");
   cmd->add_option("--out", args->out,
                   "folder for the trace, each tree as XML and SVG, the final map");
+  cmd->add_option("--perception", args->perception,
+                  "what conditions are judged on: ground-truth (the simulator's map) or camera "
+                  "(the simulated camera and the recognizer)")
+      ->capture_default_str();
+  cmd->add_option(
+         "--perceive-every", args->perceive_every,
+         "with --perception camera: a frame at least every N ticks (and after each action)")
+      ->capture_default_str();
   cmd->add_option("--sim-config", args->sim_config,
                   "simulator settings (default: data/world/simulator.yaml)");
   cmd->add_option("--max-ticks", args->bounds.max_ticks, "tick bound")->capture_default_str();

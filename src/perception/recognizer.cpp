@@ -373,6 +373,7 @@ RecognizerSettings load_recognizer_settings(const std::string& path) {
       {"support_tolerance", &RecognizerSettings::support_tolerance},
       {"stack_tolerance", &RecognizerSettings::stack_tolerance},
       {"fragment_gap", &RecognizerSettings::fragment_gap},
+      {"stack_gap", &RecognizerSettings::stack_gap},
       {"min_object_height", &RecognizerSettings::min_object_height},
       {"fit_distance", &RecognizerSettings::fit_distance},
       {"min_inlier_share", &RecognizerSettings::min_inlier_share},
@@ -538,15 +539,24 @@ Recognition Recognizer::recognize(const PointCloud& input, const SemanticMap& pl
     Detection d;
     d.points = b.points->size();
     const Support* under = support_under(supports, b.mean, b.min_z, s.support_tolerance);
-    // Stacked: another's top is just under this one's lowest point, and their footprints meet.
+    // Stacked: another's top is just under this one's lowest point (or a little lower, its top
+    // being hidden under this one), and their footprints meet.
     for (std::size_t i = 0; i < out.objects.size(); ++i) {
       const Detection& o = out.objects[i];
       const double top = o.centre.z + o.size.z / 2;
       const bool meets = std::abs(b.mean.x - o.centre.x) < o.size.x / 2 + 0.01 &&
                          std::abs(b.mean.y - o.centre.y) < o.size.y / 2 + 0.01;
-      if (meets && std::abs(b.min_z - top) <= s.stack_tolerance &&
+      const double gap = b.min_z - top;
+      if (meets && gap >= -s.stack_tolerance && gap <= s.stack_gap &&
           (!under || top > under->height + s.stack_tolerance))
         d.on = i;
+    }
+    if (d.on && out.objects[*d.on].shape_class != ShapeClass::Sphere) {
+      // The one below reaches up to where this one begins.
+      Detection& below = out.objects[*d.on];
+      const double bottom_of_below = below.centre.z - below.size.z / 2;
+      below.size.z = b.min_z - bottom_of_below;
+      below.centre.z = bottom_of_below + below.size.z / 2;
     }
     if (!under && !d.on) continue;  // floating: not on anything the place knows
     const double bottom =

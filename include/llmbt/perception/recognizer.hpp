@@ -48,6 +48,7 @@ struct RecognizerSettings {
   double max_object_size = 0.4;         // larger clusters are structure, not objects
   double support_tolerance = 0.03;  // a cluster's lowest point may be this far above its support
   double stack_tolerance = 0.012;   // its lowest point this close to another's top: stacked
+  double stack_gap = 0.02;          // ... or this far above it (the top hidden under it)
   double fit_distance = 0.003;      // RANSAC inlier distance of the sphere and circle fits
   double min_inlier_share = 0.75;   // the share of points a shape model must explain
   double min_radius = 0.008, max_radius = 0.15;

@@ -1,0 +1,92 @@
+#pragma once
+// PerceivingWorld: BTs Update acting on what the robot sees. It wraps the World that does the
+// acting (a simulator) and answers every condition from a belief built by the camera and the
+// recognizer, not from the simulator's ground truth:
+//
+//   advance(tick)   the world's own disturbances, then a new frame every `every_ticks` ticks
+//                   and whenever the gripper's state changed unasked
+//   holds(c)        c evaluated on the belief (the simulator's geometry rules on the perceived
+//                   map), so a dropped object is known dropped only once the camera shows it
+//   start/resume    the action with each object id turned into the world's object at the place
+//                   the belief gives (what a robot reaching there would grasp); a frame follows
+//                   every action that ends
+//   observe()       the belief
+//
+//   PerceivingWorld eyes(sim, camera, recognizer, scene_file_map, {5, seed});
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "llmbt/perception/camera.hpp"
+#include "llmbt/perception/recognizer.hpp"
+#include "llmbt/perception/tracker.hpp"
+#include "llmbt/world/simulator.hpp"
+#include "llmbt/world/world.hpp"
+
+namespace llmbt::perception {
+
+using atl::Atom;
+
+struct LoopSettings {
+  int every_ticks = 5;           // a frame at least this often
+  std::uint64_t seed = 1;        // of the camera's noise; frame k uses seed + k
+  double match_distance = 0.05;  // an action's object: the world's object this near the belief's
+};
+
+// What the loop did, for the run's report.
+struct LoopStats {
+  int frames = 0;
+  std::vector<double> recognition_ms;  // one per frame
+  std::size_t last_objects = 0;        // objects in the latest frame
+};
+
+// The belief after one frame of `scene`, starting from `scene` itself as the prior: the map a
+// task is parsed against when the robot looks before it acts.
+map::SemanticMap first_look(const Camera& camera, const Recognizer& recognizer,
+                            const map::SemanticMap& scene, std::uint64_t seed);
+
+class PerceivingWorld : public world::World {
+ public:
+  // `prior` is the belief before the first frame (the scene file); the first frame is taken
+  // here. `world` must outlive this object.
+  PerceivingWorld(world::World& world, const Camera& camera, const Recognizer& recognizer,
+                  map::SemanticMap prior, world::SimulatorConfig rules, LoopSettings settings);
+  ~PerceivingWorld() override;
+
+  bool holds(const Atom& condition) const override;
+  bt::Status start(const Atom& action) override;
+  bt::Status resume(const Atom& action) override;
+  void halt(const Atom& action) override;
+  std::string failure_reason() const override { return world_.failure_reason(); }
+  std::vector<world::WorldEvent> advance(std::uint64_t tick) override;
+  map::SemanticMap observe() const override { return tracker_.belief(); }
+
+  // The world's own id of a believed object (the last one an action reached for), or the id.
+  std::string world_id(const std::string& id) const;
+  // An atom with its object ids turned into the world's.
+  Atom in_world(const Atom& atom) const;
+  const LoopStats& stats() const { return stats_; }
+
+ private:
+  void perceive();
+  void feel_gripper();
+  bt::Status after(bt::Status status);
+  Atom reach(const Atom& action);
+
+  world::World& world_;
+  const Camera& camera_;
+  const Recognizer& recognizer_;
+  world::SimulatorConfig rules_;
+  LoopSettings settings_;
+  Tracker tracker_;
+  std::unique_ptr<world::KinematicSimulator> belief_;         // the belief with the world's rules
+  std::map<std::string, std::string, std::less<>> world_id_;  // believed id -> world id
+  std::string held_;  // the world id the gripper holds, empty when none
+  std::uint64_t last_frame_tick_ = 0;
+  LoopStats stats_;
+};
+
+}  // namespace llmbt::perception

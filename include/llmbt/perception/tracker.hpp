@@ -1,0 +1,53 @@
+#pragma once
+// Keeps a belief (a semantic map) across camera frames, so that object ids stay the same while
+// objects move, and the tree's `Pick(object_3)` still means the thing it meant.
+//
+// update() matches each believed object to the nearest detection of the same color and shape
+// class within a gate (greedily, closest pairs first; an object whose place is unknown, because
+// the hand let it go, matches at any distance). A match moves the object to where it was seen
+// and keeps its id, name and category. A detection left over is a new object (a fresh id). A
+// believed object left over stays where it was believed when the camera could not have seen it
+// (out of view, or something nearer stands in the line of sight), and is dropped when the
+// camera saw past the place it should be.
+//
+// Held objects are not seen (the camera leaves the hand out): the gripper says which object is
+// held (set_held), and where the hand is.
+
+#include <optional>
+#include <set>
+#include <string>
+
+#include "llmbt/map/semantic_map.hpp"
+#include "llmbt/perception/catalog.hpp"
+#include "llmbt/perception/point_cloud.hpp"
+#include "llmbt/perception/recognizer.hpp"
+
+namespace llmbt::perception {
+
+class Tracker {
+ public:
+  // `prior`: what the robot believes before the first frame (a scene file, or a former map).
+  Tracker(map::SemanticMap prior, Catalog catalog, double gate = 0.3);
+
+  // Folds one frame into the belief.
+  void update(const Recognition& seen, const PointCloud& cloud);
+  // The gripper holds `id` (a believed object) at `position`, or nothing (nullopt). An object
+  // the hand lets go is at an unknown place until a frame shows it.
+  void set_held(const std::optional<std::string>& id, const map::Vec3& position = {});
+
+  // The robot (its base: odometry) and the locations (doors: their sensors) as the world
+  // reports them; the camera tells only where the objects are.
+  void set_places(const map::SemanticMap& world);
+
+  const map::SemanticMap& belief() const { return belief_; }
+
+ private:
+  bool seen_through(const map::Object& o, const PointCloud& cloud) const;
+
+  map::SemanticMap belief_;
+  Catalog catalog_;
+  double gate_;
+  std::set<std::string> lost_;  // released by the hand, not seen since
+};
+
+}  // namespace llmbt::perception

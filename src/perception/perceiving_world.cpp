@@ -1,0 +1,136 @@
+#include "llmbt/perception/perceiving_world.hpp"
+
+#include <chrono>
+#include <limits>
+
+#include "geometry.hpp"
+
+namespace llmbt::perception {
+
+map::SemanticMap first_look(const Camera& camera, const Recognizer& recognizer,
+                            const map::SemanticMap& scene, std::uint64_t seed) {
+  Tracker tracker(scene, recognizer.catalog());
+  const PointCloud cloud = camera.capture(scene, camera.pose_for(scene), seed, "the scene");
+  tracker.update(recognizer.recognize(cloud, scene), cloud);
+  return tracker.belief();
+}
+
+PerceivingWorld::PerceivingWorld(world::World& world, const Camera& camera,
+                                 const Recognizer& recognizer, map::SemanticMap prior,
+                                 world::SimulatorConfig rules, LoopSettings settings)
+    : world_(world),
+      camera_(camera),
+      recognizer_(recognizer),
+      rules_(std::move(rules)),
+      settings_(settings),
+      tracker_(std::move(prior), recognizer.catalog()) {
+  for (const map::Object& o : tracker_.belief().objects) world_id_[o.id] = o.id;
+  feel_gripper();
+  perceive();
+}
+
+PerceivingWorld::~PerceivingWorld() = default;
+
+void PerceivingWorld::perceive() {
+  const map::SemanticMap truth = world_.observe();
+  tracker_.set_places(truth);
+  const PointCloud cloud =
+      camera_.capture(truth, camera_.pose_for(truth),
+                      settings_.seed + static_cast<std::uint64_t>(stats_.frames), "the world");
+  const Recognition seen = recognizer_.recognize(cloud, tracker_.belief());
+  tracker_.update(seen, cloud);
+  ++stats_.frames;
+  stats_.recognition_ms.push_back(seen.times.total());
+  stats_.last_objects = seen.objects.size();
+  belief_ = std::make_unique<world::KinematicSimulator>(tracker_.belief(), rules_);
+}
+
+// Which object the hand holds, from the gripper; the belief follows. Returns nothing: a change
+// nobody asked for (a drop) is seen by comparing held_ before and after.
+void PerceivingWorld::feel_gripper() {
+  const map::SemanticMap truth = world_.observe();
+  const std::vector<const map::Object*> held = truth.held_objects();
+  held_ = held.empty() ? "" : held.front()->id;
+  if (held_.empty()) {
+    tracker_.set_held(std::nullopt);
+    return;
+  }
+  // The believed object that stands for it: the one last reached for, else the nearest.
+  std::string id;
+  for (const auto& [believed, in_world] : world_id_)
+    if (in_world == held_ && tracker_.belief().find_object(believed)) id = believed;
+  if (id.empty()) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const map::Object& o : tracker_.belief().objects) {
+      const double d = detail::distance(o.position, held.front()->position);
+      if (d < best) best = d, id = o.id;
+    }
+  }
+  if (!id.empty()) {
+    world_id_[id] = held_;
+    tracker_.set_held(id, held.front()->position);
+  }
+}
+
+std::string PerceivingWorld::world_id(const std::string& id) const {
+  auto it = world_id_.find(id);
+  return it == world_id_.end() ? id : it->second;
+}
+
+Atom PerceivingWorld::in_world(const Atom& atom) const {
+  Atom out = atom;
+  for (std::string& arg : out.args) arg = world_id(arg);
+  return out;
+}
+
+// The action's objects are the world's objects where the belief puts them.
+Atom PerceivingWorld::reach(const Atom& action) {
+  const map::SemanticMap truth = world_.observe();
+  for (const std::string& arg : action.args) {
+    const map::Object* believed = tracker_.belief().find_object(arg);
+    if (!believed) continue;
+    const map::Object* nearest = nullptr;
+    double best = settings_.match_distance;
+    for (const map::Object& o : truth.objects) {
+      if (o.holder.has_value() != believed->holder.has_value()) continue;
+      const double d = detail::distance(o.position, believed->position);
+      if (d <= best) best = d, nearest = &o;
+    }
+    if (nearest) world_id_[arg] = nearest->id;
+  }
+  return in_world(action);
+}
+
+bt::Status PerceivingWorld::after(bt::Status status) {
+  feel_gripper();
+  if (status != bt::Status::Running) perceive();
+  return status;
+}
+
+bt::Status PerceivingWorld::start(const Atom& action) { return after(world_.start(reach(action))); }
+
+bt::Status PerceivingWorld::resume(const Atom& action) {
+  return after(world_.resume(in_world(action)));
+}
+
+void PerceivingWorld::halt(const Atom& action) {
+  world_.halt(in_world(action));
+  feel_gripper();
+  perceive();
+}
+
+bool PerceivingWorld::holds(const Atom& condition) const { return belief_->holds(condition); }
+
+std::vector<world::WorldEvent> PerceivingWorld::advance(std::uint64_t tick) {
+  std::vector<world::WorldEvent> events = world_.advance(tick);
+  const std::string before = held_;
+  feel_gripper();
+  if (held_ != before ||
+      tick >= last_frame_tick_ + static_cast<std::uint64_t>(settings_.every_ticks)) {
+    last_frame_tick_ = tick;
+    perceive();
+  }
+  return events;
+}
+
+}  // namespace llmbt::perception

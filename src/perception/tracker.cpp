@@ -1,0 +1,154 @@
+#include "llmbt/perception/tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+#include "geometry.hpp"
+
+namespace llmbt::perception {
+
+namespace {
+
+constexpr double kStill = 0.05;  // an object that did not move is seen this near its place
+
+// The boxes of a believed object and a detection share more than a third of the smaller.
+bool overlap(const map::Object& o, const Detection& d) {
+  const map::Vec3 a = o.size.value_or(map::Vec3{}), b = d.size;
+  auto shared = [](double ca, double sa, double cb, double sb) {
+    return std::max(0.0, std::min(ca + sa / 2, cb + sb / 2) - std::max(ca - sa / 2, cb - sb / 2));
+  };
+  const double v = shared(o.position.x, a.x, d.centre.x, b.x) *
+                   shared(o.position.y, a.y, d.centre.y, b.y) *
+                   shared(o.position.z, a.z, d.centre.z, b.z);
+  return v > std::min(a.x * a.y * a.z, b.x * b.y * b.z) / 3;
+}
+
+}  // namespace
+
+Tracker::Tracker(map::SemanticMap prior, Catalog catalog, double gate)
+    : belief_(std::move(prior)), catalog_(std::move(catalog)), gate_(gate) {}
+
+// The camera looked past where o should be: the returns around the line of sight to its centre
+// lie well beyond it. No return there (out of view or range) says nothing.
+bool Tracker::seen_through(const map::Object& o, const PointCloud& cloud) const {
+  const map::Vec3 to = detail::sub(o.position, cloud.origin);
+  const double range = detail::norm(to);
+  if (range < 1e-6) return false;
+  const map::Vec3 dir = detail::scale(to, 1 / range);
+  const double half = o.size ? std::min({o.size->x, o.size->y, o.size->z}) / 2 : 0.01;
+  const double cos_cone = std::cos(std::atan2(std::max(half / 2, 0.004), range));
+  int nearer = 0, beyond = 0;
+  for (const Point& p : cloud.points) {
+    if (!p.valid()) continue;
+    const map::Vec3 v = detail::sub({p.x, p.y, p.z}, cloud.origin);
+    const double r = detail::norm(v);
+    if (r < 1e-6 || detail::dot(v, dir) / r < cos_cone) continue;
+    // Were o there, every return in the cone would come from its near side.
+    (r > range + 0.01 ? beyond : nearer) += 1;
+  }
+  return beyond > 0 && beyond > 3 * nearer;
+}
+
+void Tracker::update(const Recognition& seen, const PointCloud& cloud) {
+  std::vector<std::size_t> free;  // believed objects a detection may match
+  for (std::size_t i = 0; i < belief_.objects.size(); ++i)
+    if (!belief_.objects[i].holder) free.push_back(i);
+  std::vector<bool> belief_used(belief_.objects.size()), seen_used(seen.objects.size());
+  std::vector<std::optional<std::size_t>> match_of(seen.objects.size());
+  // Pairs within `gate`, closest first; `any_shape`: the shape class need not agree.
+  auto match = [&](const std::vector<std::size_t>& candidates, double gate, bool any_shape) {
+    std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;  // distance, belief, seen
+    for (std::size_t b : candidates) {
+      const map::Object& o = belief_.objects[b];
+      const std::optional<ShapeClass> shape = catalog_.shape_class(o.shape);
+      for (std::size_t s = 0; s < seen.objects.size(); ++s) {
+        const Detection& d = seen.objects[s];
+        if (seen_used[s] || d.color != o.color || (!any_shape && shape && *shape != d.shape_class))
+          continue;
+        const double distance = detail::distance(o.position, d.centre);
+        if (distance <= gate) pairs.emplace_back(distance, b, s);
+      }
+    }
+    std::sort(pairs.begin(), pairs.end());
+    for (const auto& [distance, b, s] : pairs) {
+      if (belief_used[b] || seen_used[s]) continue;
+      belief_used[b] = seen_used[s] = true;
+      match_of[s] = b;
+    }
+  };
+  // First the objects that stayed put (by color alone: a half-hidden object may fit another
+  // shape for a frame); then the one the hand let go (near where the hand was, or where it
+  // fell), wherever it is; then objects that moved a little; last the objects whose place was
+  // seen empty (moved away), wherever they are.
+  const double anywhere = std::numeric_limits<double>::infinity();
+  std::vector<std::size_t> settled, lost, gone;
+  for (std::size_t b : free) (lost_.count(belief_.objects[b].id) ? lost : settled).push_back(b);
+  match(settled, kStill, true);
+  match(lost, anywhere, false);
+  match(settled, gate_, false);
+  for (std::size_t b : settled)
+    if (!belief_used[b] && seen_through(belief_.objects[b], cloud)) gone.push_back(b);
+  match(gone, anywhere, false);
+
+  map::SemanticMap next = belief_;
+  next.objects.clear();
+  for (std::size_t i = 0; i < belief_.objects.size(); ++i) {
+    const map::Object& o = belief_.objects[i];
+    if (belief_used[i]) continue;  // comes with its detection below
+    // Held, or lost and still not seen: as believed. Otherwise kept unless seen to be gone or
+    // standing where a seen object stands (two things cannot share a place).
+    const bool crowded = std::any_of(seen.objects.begin(), seen.objects.end(),
+                                     [&](const Detection& d) { return overlap(o, d); });
+    if (o.holder || lost_.count(o.id) || (!seen_through(o, cloud) && !crowded))
+      next.objects.push_back(o);
+  }
+  std::vector<const Detection*> fresh;
+  for (std::size_t s = 0; s < seen.objects.size(); ++s) {
+    const Detection& d = seen.objects[s];
+    if (!match_of[s]) {
+      fresh.push_back(&d);
+      continue;
+    }
+    map::Object o = belief_.objects[*match_of[s]];
+    o.position = d.centre;
+    o.size = d.size;
+    o.on = d.support;
+    lost_.erase(o.id);
+    next.objects.push_back(std::move(o));
+  }
+  // New ids last, past every id in use now or a moment ago.
+  for (const Detection* d : fresh) {
+    map::SemanticMap both = next;
+    both.objects.insert(both.objects.end(), belief_.objects.begin(), belief_.objects.end());
+    next.objects.push_back(to_object(*d, fresh_id(both, *d)));
+  }
+  belief_ = std::move(next);
+}
+
+void Tracker::set_held(const std::optional<std::string>& id, const map::Vec3& position) {
+  for (map::Object& o : belief_.objects) {
+    const bool held = id && o.id == *id;
+    if (held) {
+      o.holder = belief_.robot.id;
+      o.on.reset();
+      o.position = position;
+      lost_.erase(o.id);
+    } else if (o.holder) {
+      o.holder.reset();  // let go: where it came to rest is for the camera to tell
+      lost_.insert(o.id);
+    }
+  }
+}
+
+}  // namespace llmbt::perception
+
+namespace llmbt::perception {
+
+void Tracker::set_places(const map::SemanticMap& world) {
+  belief_.robot = world.robot;
+  belief_.locations = world.locations;
+}
+
+}  // namespace llmbt::perception
