@@ -11,6 +11,8 @@ packages=(
   libeigen3-dev
   # the reasoning module's language-model client; the tests' mock server (cpp-httplib)
   libcurl4-openssl-dev libcpp-httplib-dev libssl-dev
+  # recognition (the perception module): PCL 1.13
+  libpcl-dev
   # the parser's trainer only (llmbt-train-parser); OpenBLAS, else torch runs ~20x slower
   libtorch-dev libopenblas0-openmp
 )

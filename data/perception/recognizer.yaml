@@ -11,7 +11,7 @@ plane_min_points: 50
 cluster_tolerance: 0.015   # neighbours closer than this join a cluster ...
 cluster_min_points: 12
 fragment_gap: 0.03         # clusters of one tint this close are one object seen edge-on in parts
-min_object_height: 0.008   # a flatter cluster is a face's edge seen alone, not an object
+min_object_height: 0.008   # a flatter cluster is a top face whose sides are hidden
 chromaticity_distance: 0.07  # ... unless their (r, g, b) / (r + g + b) differ more
 brightness_ratio: 0.55       # ... or one is less than this share as bright as the other
 max_object_size: 0.4       # a larger cluster is structure, not an object

@@ -524,9 +524,7 @@ Recognition Recognizer::recognize(const PointCloud& input, const SemanticMap& pl
   std::vector<Blob> blobs;
   for (Blob& b : join_fragments(std::move(fragments), s)) {
     const Vec3 extent = detail::sub(b.high, b.low);
-    // Too large to be an object, or so flat that it is a face's edge seen alone.
-    if (std::max({extent.x, extent.y, extent.z}) > s.max_object_size ||
-        extent.z < s.min_object_height) {
+    if (std::max({extent.x, extent.y, extent.z}) > s.max_object_size) {
       ++out.structure_clusters;
       continue;
     }
@@ -538,7 +536,10 @@ Recognition Recognizer::recognize(const PointCloud& input, const SemanticMap& pl
   for (const Blob& b : blobs) {
     Detection d;
     d.points = b.points->size();
-    const Support* under = support_under(supports, b.mean, b.min_z, s.support_tolerance);
+    // A flat cluster is a top face whose sides are hidden: its support is whatever is below.
+    const bool flat = b.high.z - b.low.z < s.min_object_height;
+    const Support* under =
+        support_under(supports, b.mean, b.min_z, flat ? s.max_object_height : s.support_tolerance);
     // Stacked: another's top is just under this one's lowest point (or a little lower, its top
     // being hidden under this one), and their footprints meet.
     for (std::size_t i = 0; i < out.objects.size(); ++i) {
@@ -550,6 +551,10 @@ Recognition Recognizer::recognize(const PointCloud& input, const SemanticMap& pl
       if (meets && gap >= -s.stack_tolerance && gap <= s.stack_gap &&
           (!under || top > under->height + s.stack_tolerance))
         d.on = i;
+    }
+    if (flat && d.on && out.objects[*d.on].color == catalog_.color_name(mean_color(*b.points))) {
+      ++out.structure_clusters;  // the top face of the one below, seen apart
+      continue;
     }
     if (d.on && out.objects[*d.on].shape_class != ShapeClass::Sphere) {
       // The one below reaches up to where this one begins.

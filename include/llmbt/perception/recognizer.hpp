@@ -42,7 +42,7 @@ struct RecognizerSettings {
   double cluster_tolerance = 0.015;  // neighbours closer than this join a cluster
   int cluster_min_points = 12;
   double fragment_gap = 0.03;           // clusters of one tint this close are one object
-  double min_object_height = 0.008;     // flatter clusters are a face's edge, not an object
+  double min_object_height = 0.008;     // a flatter cluster is a top face with its sides hidden
   double chromaticity_distance = 0.07;  // neighbours farther apart in (r, g, b) / sum split
   double brightness_ratio = 0.55;       // and so do neighbours whose brightness differs more
   double max_object_size = 0.4;         // larger clusters are structure, not objects
@@ -80,7 +80,7 @@ struct Recognition {
   std::vector<Detection> objects;  // in the order of the places' supports, then x, then y
   StageTimes times;
   int support_planes = 0;      // planes RANSAC found at a support height
-  int structure_clusters = 0;  // clusters too large or too flat to be an object
+  int structure_clusters = 0;  // clusters too large to be an object, or a face of another
   std::size_t input_points = 0, kept_points = 0;
 };
 

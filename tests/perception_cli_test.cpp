@@ -1,0 +1,118 @@
+// `llmbt camera`, `llmbt recognize`, `llmbt eval-recognition` and `llmbt run --perception
+// camera`: files written and read back, bad clouds as one line with exit 2, the issue's bar on
+// random cargo scenes, and cargo tasks with disturbances done from what the camera sees.
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "cli_fixture.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class PerceptionCli : public llmbt_test::CliTest {
+ protected:
+  void expect_bad_input(const llmbt_test::Outcome& r, const std::string& says) {
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+  }
+};
+
+TEST_F(PerceptionCli, CameraThenRecognizeGivesTheSceneBack) {
+  for (const char* ext : {".pcd", ".ply"}) {
+    const std::string cloud = (dir_ / (std::string("cargo") + ext)).string();
+    const auto shot = run("camera --scene cargo_sorting -o " + cloud);
+    ASSERT_EQ(shot.exit_code, 0) << shot.err;
+    EXPECT_NE(shot.out.find("320x240"), std::string::npos);
+    const std::string map = (dir_ / "seen.xml").string();
+    const auto seen = run("recognize " + cloud + " --places cargo_sorting -o " + map);
+    ASSERT_EQ(seen.exit_code, 0) << seen.err;
+    EXPECT_NE(seen.out.find("10 objects"), std::string::npos) << seen.out;
+    const auto check = run("map check " + map);
+    EXPECT_EQ(check.exit_code, 0) << check.err;
+    const auto json = run("recognize " + cloud + " --places cargo_sorting --json");
+    ASSERT_EQ(json.exit_code, 0) << json.err;
+    const auto j = nlohmann::json::parse(json.out);
+    ASSERT_EQ(j["objects"].size(), 10u);
+    EXPECT_EQ(j["objects"][0]["name"], "block");
+    EXPECT_EQ(j["objects"][0]["color"], "green");
+    EXPECT_GT(j["ms"]["total"].get<double>(), 0.0);
+  }
+}
+
+TEST_F(PerceptionCli, BadCloudsAreOneLineAndExitTwo) {
+  expect_bad_input(run("recognize " + file("empty.pcd", "") + " --places cargo_sorting"),
+                   "empty.pcd: the file is empty");
+  expect_bad_input(run("recognize " +
+                       file("trunc.pcd",
+                            "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                            "WIDTH 3\nHEIGHT 1\nDATA ascii\n1 2 3\n") +
+                       " --places cargo_sorting"),
+                   "trunc.pcd:8: the data ends after 1 of 3 points");
+  expect_bad_input(run("recognize " + file("c.xyz", "1 2 3\n") + " --places cargo_sorting"),
+                   "must end in .pcd or .ply");
+  expect_bad_input(run("recognize " +
+                       file("nan.pcd",
+                            "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                            "WIDTH 1\nHEIGHT 1\nDATA ascii\nnan nan nan\n") +
+                       " --places cargo_sorting"),
+                   "the cloud has no valid point");
+  expect_bad_input(run("recognize " + (dir_ / "none.pcd").string() + " --places cargo_sorting"),
+                   "no such file");
+  expect_bad_input(run("camera --scene cargo_sorting -o " + (dir_ / "x.png").string()),
+                   "must end in .pcd or .ply");
+  expect_bad_input(run("run --scene cargo_sorting --goals \"On(object_1, position_12)\" "
+                       "--perception radar"),
+                   "'radar' is not a perception");
+}
+
+// The issue's bar: on random cargo scenes at 320x240, at least 98% of objects found with the
+// right color and shape, centres within 1 cm at p95, no false objects. (Its speed, under 30 ms
+// a frame, is measured by `llmbt eval-recognition`, not asserted here.)
+TEST_F(PerceptionCli, RandomCargoScenesMeetTheBar) {
+  const auto r = run("eval-recognition --frames 40 --seed 1000 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const double objects = j["objects"].get<double>();
+  ASSERT_GT(objects, 200);
+  EXPECT_GE(j["found_color_and_shape"].get<double>() / objects, 0.98) << j["misses"].dump(1);
+  EXPECT_LE(j["centre_error_m"]["p95"].get<double>(), 0.01);
+  EXPECT_EQ(j["false_objects"], 0) << j["misses"].dump(1);
+  EXPECT_GE(j["right_support"].get<double>() / objects, 0.98);
+}
+
+TEST_F(PerceptionCli, CargoTasksWithDisturbancesFinishFromWhatTheCameraSees) {
+  const struct {
+    std::string goals, disturb;
+  } cases[] = {
+      {"On(object_1, position_12)", "obstacle_on:position_12@start:Pick,drop@start:Place"},
+      {"On(object_3, position_15)", "cover:object_3@tick:1"},
+      {"On(object_2, position_22)", "block:object_2@tick:1"},
+      {"On(object_7, position_3); On(object_4, position_25)", "move:object_4@done:Place"},
+  };
+  for (const auto& c : cases) {
+    const std::string out = (dir_ / "run").string();
+    const auto r = run("run --scene cargo_sorting --goals \"" + c.goals + "\" --disturb \"" +
+                       c.disturb + "\" --perception camera --json --out " + out);
+    ASSERT_EQ(r.exit_code, 0) << c.goals << " / " << c.disturb << ": " << r.out << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["status"], "success") << r.out;
+    EXPECT_TRUE(j["not_applied"].empty()) << r.out;  // the disturbance happened
+    EXPECT_GT(j["perception"]["frames"].get<int>(), 1);
+    EXPECT_TRUE(fs::exists(dir_ / "run" / "perceived_map.xml"));
+  }
+}
+
+TEST_F(PerceptionCli, RandomDisturbancesAreRecoveredFromThroughTheCamera) {
+  for (int seed = 1; seed <= 6; ++seed) {
+    const auto r =
+        run("run --scene cargo_sorting --goals \"On(object_5, position_2); "
+            "On(object_9, position_14)\" --disturb random --perception camera --json "
+            "--seed " +
+            std::to_string(seed));
+    EXPECT_EQ(r.exit_code, 0) << "seed " << seed << ": " << r.out << r.err;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,376 @@
+// The perception module: cloud files, the simulated camera, the recognizer on clouds of known
+// scenes (touching objects, a half-hidden object, a stack, an empty table), the tracker.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "llmbt/error.hpp"
+#include "llmbt/map/map_xml.hpp"
+#include "llmbt/perception/camera.hpp"
+#include "llmbt/perception/recognizer.hpp"
+#include "llmbt/perception/tracker.hpp"
+
+namespace {
+
+using namespace llmbt;
+using namespace llmbt::perception;
+
+std::string data(const std::string& rel) { return std::string(LLMBT_DATA) + "/" + rel; }
+
+const Catalog& catalog() {
+  static const Catalog c = load_catalog(data("perception/catalog.yaml"));
+  return c;
+}
+const Camera& camera() {
+  static const Camera c(load_camera_settings(data("perception/camera.yaml")), catalog());
+  return c;
+}
+const Recognizer& recognizer() {
+  static const Recognizer r(load_recognizer_settings(data("perception/recognizer.yaml")),
+                            catalog());
+  return r;
+}
+
+map::SemanticMap cargo() { return map::read_map_file(data("scenes/cargo_sorting.xml")); }
+
+Recognition look(const map::SemanticMap& scene, std::uint64_t seed = 1) {
+  return recognizer().recognize(camera().capture(scene, camera().pose_for(scene), seed), scene);
+}
+
+double distance(const map::Vec3& a, const map::Vec3& b) {
+  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
+                   (a.z - b.z) * (a.z - b.z));
+}
+
+// The detection nearest to `o`'s centre, nullptr when none is within 2 cm.
+const Detection* seen_as(const Recognition& r, const map::Object& o) {
+  const Detection* best = nullptr;
+  for (const Detection& d : r.objects)
+    if (distance(d.centre, o.position) < 0.02 &&
+        (!best || distance(d.centre, o.position) < distance(best->centre, o.position)))
+      best = &d;
+  return best;
+}
+
+map::Object cube(std::string id, std::string color, map::Vec3 centre, double side, std::string on) {
+  map::Object o;
+  o.id = std::move(id);
+  o.name = "block";
+  o.color = std::move(color);
+  o.shape = "cube";
+  o.position = centre;
+  o.size = map::Vec3{side, side, side};
+  o.on = std::move(on);
+  return o;
+}
+
+// --- cloud files --------------------------------------------------------------------------------
+
+TEST(CloudFiles, PcdAndPlyRoundTripThePoints) {
+  PointCloud c;
+  c.width = 2;
+  c.height = 2;
+  c.origin = {-0.4, 0.1, 1.0};
+  c.orientation[0] = 0.5, c.orientation[1] = -0.5, c.orientation[2] = 0.5, c.orientation[3] = -0.5;
+  c.points = {{0.1f, 0.2f, 0.3f, 255, 0, 7}, {}, {1.5f, -2.25f, 0.125f, 1, 2, 3}, {}};
+  const float nan = std::nanf("");
+  c.points[1].x = c.points[1].y = c.points[1].z = nan;
+  c.points[3] = {-1, -1, -1, 200, 100, 50};
+
+  const PointCloud pcd = parse_pcd(format_pcd(c), "t.pcd");
+  ASSERT_EQ(pcd.points.size(), 4u);
+  EXPECT_EQ(pcd.width, 2u);
+  EXPECT_EQ(pcd.height, 2u);
+  EXPECT_FALSE(pcd.points[1].valid());
+  EXPECT_FLOAT_EQ(pcd.points[2].y, -2.25f);
+  EXPECT_EQ(pcd.points[3].g, 100);
+  EXPECT_EQ(pcd.points[0].b, 7);
+  EXPECT_DOUBLE_EQ(pcd.origin.x, -0.4);
+  EXPECT_DOUBLE_EQ(pcd.orientation[3], -0.5);
+
+  const PointCloud ply = parse_ply(format_ply(c), "t.ply");
+  ASSERT_EQ(ply.points.size(), 3u);  // PLY leaves out the pixels without a return
+  EXPECT_FLOAT_EQ(ply.points[1].x, 1.5f);
+  EXPECT_EQ(ply.points[2].r, 200);
+}
+
+TEST(CloudFiles, AsciiPcdAndPlyAsOtherToolsWriteThem) {
+  // PCL writes rgb as the float whose bits are 0x00RRGGBB, here (64, 64, 64).
+  const std::uint32_t packed = 0x404040;
+  float rgb;
+  std::memcpy(&rgb, &packed, 4);
+  char value[32];
+  std::snprintf(value, sizeof value, "%.9g", static_cast<double>(rgb));
+  const PointCloud pcd = parse_pcd(
+      "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\n"
+      "WIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n"
+      "0.5 0.25 1 " +
+          std::string(value) + "\nnan nan nan 0\n",
+      "a.pcd");
+  ASSERT_EQ(pcd.points.size(), 2u);
+  EXPECT_FLOAT_EQ(pcd.points[0].y, 0.25f);
+  EXPECT_EQ(pcd.points[0].r, 64);
+  EXPECT_FALSE(pcd.points[1].valid());
+
+  const PointCloud ply = parse_ply(
+      "ply\nformat ascii 1.0\ncomment by hand\nelement vertex 2\nproperty float x\n"
+      "property float y\nproperty float z\nproperty float nx\nproperty uchar red\n"
+      "property uchar green\nproperty uchar blue\nelement face 0\n"
+      "property list uchar int vertex_indices\nend_header\n1 2 3 0 10 20 30\n4 5 6 0 40 50 60\n",
+      "a.ply");
+  ASSERT_EQ(ply.points.size(), 2u);
+  EXPECT_FLOAT_EQ(ply.points[1].z, 6.0f);
+  EXPECT_EQ(ply.points[1].b, 60);
+}
+
+TEST(CloudFiles, MalformedFilesNameTheLine) {
+  const std::string head =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n";
+  const struct {
+    std::string text;
+    int line;
+    std::string says;
+  } pcd_cases[] = {
+      {"VERSION 0.7\nFIELDS x y z\n", 2, "no DATA"},
+      {"VERSION 0.7\nFIELDS x y\nSIZE 4 4\nTYPE F F\nWIDTH 1\nDATA ascii\n1 2\n", 2,
+       "no field 'z'"},
+      {"VERSION 0.7\nFIELDS x y z\nSIZE 4 4\n", 3, "SIZE has 2 values"},
+      {"VERSION 0.7\nFIELDS x y z\nTYPE F F Q\n", 3, "unknown TYPE 'Q'"},
+      {"VERSION 0.7\nWIDTH many\n", 2, "not a number: 'many'"},
+      {"VERSION 0.7\nCOLOR red\n", 2, "unknown PCD header line 'COLOR'"},
+      {head + "POINTS 3\nDATA ascii\n", 9, "POINTS 3 is not WIDTH x HEIGHT"},
+      {head + "DATA binary_compressed\n", 8, "binary_compressed is not read"},
+      {head + "DATA ascii\n1 2 3\n", 9, "ends after 1 of 2 points"},
+      {head + "DATA ascii\n1 2 3\n1 2\n", 10, "a point has 2 values"},
+      {head + "DATA ascii\n1 2 3\n1 x 3\n", 10, "not a number: 'x'"},
+      {head + "DATA binary\n0123456789", 8, "holds 0 of 2 points"},
+  };
+  for (const auto& c : pcd_cases) {
+    try {
+      parse_pcd(c.text, "bad.pcd");
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_NE(e.reason().find(c.says), std::string::npos) << e.what();
+    }
+  }
+  const struct {
+    std::string text;
+    int line;
+    std::string says;
+  } ply_cases[] = {
+      {"solid cube\n", 1, "does not begin with 'ply'"},
+      {"ply\nformat binary_big_endian 1.0\n", 2, "binary_big_endian is not read"},
+      {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", 4, "no end_header"},
+      {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+       "property float z\nend_header\n1 2\n",
+       8, "a vertex has 2 values"},
+      {"ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\n", 4, "unknown property type"},
+  };
+  for (const auto& c : ply_cases) {
+    try {
+      parse_ply(c.text, "bad.ply");
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_NE(e.reason().find(c.says), std::string::npos) << e.what();
+    }
+  }
+}
+
+// --- camera -------------------------------------------------------------------------------------
+
+TEST(Camera, TheSameSeedGivesTheSameCloudAndAnotherSeedOtherNoise) {
+  const map::SemanticMap scene = cargo();
+  const PointCloud a = camera().capture(scene, camera().pose_for(scene), 7);
+  const PointCloud b = camera().capture(scene, camera().pose_for(scene), 7);
+  const PointCloud c = camera().capture(scene, camera().pose_for(scene), 8);
+  EXPECT_EQ(format_pcd(a), format_pcd(b));
+  EXPECT_NE(format_pcd(a), format_pcd(c));
+  EXPECT_EQ(a.width, 320u);
+  EXPECT_EQ(a.height, 240u);
+  EXPECT_GT(a.valid_points(), a.points.size() / 2);
+}
+
+TEST(Camera, TheRangeLimitDropsFarReturns) {
+  CameraSettings s = load_camera_settings(data("perception/camera.yaml"));
+  s.max_range = 0.9;  // the table is nearer than that, the shelf and floor farther
+  const Camera near(s, catalog());
+  const map::SemanticMap scene = cargo();
+  const PointCloud cloud = near.capture(scene, near.pose_for(scene), 1);
+  for (const Point& p : cloud.points) {
+    if (!p.valid()) continue;
+    const double r = std::sqrt((p.x - cloud.origin.x) * (p.x - cloud.origin.x) +
+                               (p.y - cloud.origin.y) * (p.y - cloud.origin.y) +
+                               (p.z - cloud.origin.z) * (p.z - cloud.origin.z));
+    ASSERT_LE(r, 0.9 + 0.01);
+  }
+  EXPECT_LT(cloud.valid_points(), camera().capture(scene, near.pose_for(scene), 1).valid_points());
+}
+
+TEST(Camera, AHeldObjectAndAnUnpaintableColor) {
+  map::SemanticMap scene = cargo();
+  const std::size_t all = look(scene).objects.size();
+  scene.objects[0].on.reset();
+  scene.objects[0].holder = "robot";  // in the gripper: not drawn
+  EXPECT_EQ(look(scene).objects.size(), all - 1);
+  scene.objects[1].color = "chartreuse";
+  try {
+    camera().capture(scene, camera().pose_for(scene), 1, "s.xml");
+    ADD_FAILURE() << "painted an unknown color";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "s.xml");
+    EXPECT_NE(e.reason().find("chartreuse"), std::string::npos);
+  }
+}
+
+// --- recognizer ---------------------------------------------------------------------------------
+
+TEST(Recognizer, TheCargoSceneIsSeenAsItIs) {
+  const map::SemanticMap scene = cargo();
+  const Recognition r = look(scene);
+  ASSERT_EQ(r.objects.size(), scene.objects.size());
+  for (const map::Object& o : scene.objects) {
+    const Detection* d = seen_as(r, o);
+    ASSERT_NE(d, nullptr) << o.id;
+    EXPECT_LT(distance(d->centre, o.position), 0.01) << o.id;
+    EXPECT_EQ(d->color, o.color) << o.id;
+    EXPECT_EQ(catalog().shape_class(o.shape), d->shape_class) << o.id;
+    EXPECT_EQ(d->support, *o.on) << o.id;
+    EXPECT_EQ(d->name, o.name) << o.id;
+  }
+  EXPECT_EQ(r.support_planes, 5);  // the table top, three layers and the shelf top
+}
+
+TEST(Recognizer, TouchingObjectsOfTwoColorsComeApart) {
+  map::SemanticMap scene = cargo();
+  scene.objects.clear();
+  scene.objects.push_back(cube("object_1", "red", {0.3, 0.025, 0.025}, 0.05, "position_2"));
+  scene.objects.push_back(cube("object_2", "blue", {0.3, -0.025, 0.025}, 0.05, "position_2"));
+  const Recognition r = look(scene);
+  ASSERT_EQ(r.objects.size(), 2u);
+  for (const map::Object& o : scene.objects) {
+    const Detection* d = seen_as(r, o);
+    ASSERT_NE(d, nullptr) << o.id;
+    EXPECT_EQ(d->color, o.color);
+    EXPECT_EQ(d->shape_class, ShapeClass::Box);
+    EXPECT_LT(distance(d->centre, o.position), 0.01);
+  }
+}
+
+TEST(Recognizer, AnObjectHalfHiddenBehindATallerOneIsStillFound) {
+  map::SemanticMap scene = cargo();
+  scene.objects.clear();
+  // The camera looks along +x: the tall cylinder at x 0.25 hides the front of the cube.
+  map::Object front = cube("object_1", "yellow", {0.25, 0.0, 0.06}, 0.05, "position_2");
+  front.shape = "cylinder";
+  front.size = map::Vec3{0.05, 0.05, 0.12};
+  scene.objects.push_back(front);
+  scene.objects.push_back(cube("object_2", "green", {0.33, 0.0, 0.025}, 0.05, "position_2"));
+  const Recognition r = look(scene);
+  ASSERT_EQ(r.objects.size(), 2u);
+  const Detection* hidden = nullptr;
+  for (const Detection& d : r.objects)
+    if (d.color == "green") hidden = &d;
+  ASSERT_NE(hidden, nullptr);
+  EXPECT_EQ(hidden->shape_class, ShapeClass::Box);
+  EXPECT_LT(distance(hidden->centre, scene.objects[1].position), 0.02);
+}
+
+TEST(Recognizer, AnEmptyTableHoldsNothing) {
+  map::SemanticMap scene = cargo();
+  scene.objects.clear();
+  const Recognition r = look(scene);
+  EXPECT_TRUE(r.objects.empty());
+  EXPECT_EQ(r.support_planes, 5);
+}
+
+TEST(Recognizer, AnObstacleOnTopStandsOnTheObjectBelow) {
+  map::SemanticMap scene = cargo();
+  map::Object lid = cube("obstacle_1", "grey", {0.3, 0.1, 0.08}, 0.06, "position_1");
+  lid.name = "obstacle";
+  lid.shape = "cuboid";
+  scene.objects.push_back(lid);
+  const Recognition r = look(scene);
+  const Detection* top = nullptr;
+  for (const Detection& d : r.objects)
+    if (d.color == "grey") top = &d;
+  ASSERT_NE(top, nullptr);
+  EXPECT_EQ(top->name, "obstacle");
+  ASSERT_TRUE(top->on.has_value());
+  EXPECT_EQ(r.objects[*top->on].color, "green");  // object_1, the green block
+  // The map's rule: the obstacle's bottom is the block's top.
+  const Detection& below = r.objects[*top->on];
+  EXPECT_NEAR(top->centre.z - top->size.z / 2, below.centre.z + below.size.z / 2, 1e-9);
+  EXPECT_NEAR(top->centre.z, 0.08, 0.01);
+}
+
+TEST(Recognizer, TheSemanticMapIsValidSchemaV1) {
+  const map::SemanticMap scene = cargo();
+  const map::SemanticMap m = to_semantic_map(look(scene), scene);
+  EXPECT_NO_THROW(map::validate(m, "perceived"));
+  EXPECT_EQ(map::parse_map(map::write_map(m), "perceived").objects.size(), scene.objects.size());
+  EXPECT_EQ(m.objects.front().id, "object_1");
+}
+
+// --- catalog ------------------------------------------------------------------------------------
+
+TEST(Catalog, PaintedColorsAreNamedBackAndObjectsByShapeColorAndSize) {
+  for (const ColorEntry& c : catalog().colors) EXPECT_EQ(catalog().color_name(c.rgb), c.name);
+  const KnownObject* k = catalog().identify(ShapeClass::Box, "grey", {0.06, 0.06, 0.06});
+  ASSERT_NE(k, nullptr);
+  EXPECT_EQ(k->name, "obstacle");
+  EXPECT_EQ(catalog().identify(ShapeClass::Sphere, "red", {0.05, 0.05, 0.05})->name, "ball");
+  EXPECT_EQ(catalog().identify(ShapeClass::Cylinder, "red", {0.066, 0.066, 0.12})->name, "coke");
+  EXPECT_EQ(catalog().identify(ShapeClass::Sphere, "pink", {0.5, 0.5, 0.5}), nullptr);
+}
+
+// --- tracker ------------------------------------------------------------------------------------
+
+TEST(Tracker, IdsFollowObjectsThatMoveAndGoAway) {
+  map::SemanticMap scene = cargo();
+  Tracker tracker(scene, catalog());
+  map::SemanticMap moved = scene;
+  // object_3 (blue ball) to an empty slot far off; object_1 (green block) removed.
+  map::Object& ball = *moved.find_object("object_3");
+  ball.position = {0.6, 0.1, 0.325};
+  ball.on = "position_14";
+  moved.objects.erase(moved.objects.begin());
+  const PointCloud cloud = camera().capture(moved, camera().pose_for(moved), 3);
+  tracker.update(recognizer().recognize(cloud, scene), cloud);
+  const map::SemanticMap& b = tracker.belief();
+  ASSERT_NE(b.find_object("object_3"), nullptr);
+  EXPECT_EQ(*b.find_object("object_3")->on, "position_14");
+  EXPECT_EQ(b.find_object("object_1"), nullptr);  // its place was seen empty
+  EXPECT_EQ(b.objects.size(), scene.objects.size() - 1);
+}
+
+TEST(Tracker, AnObjectOutOfSightIsKeptAndAReleasedOneIsFoundAgain) {
+  map::SemanticMap scene = cargo();
+  Tracker tracker(scene, catalog());
+  tracker.set_held("object_2", {0.3, 0.0, 0.08});
+  EXPECT_EQ(tracker.belief().find_object("object_2")->holder, "robot");
+  // The hand sets it down on position_14; the camera sees it there. object_10 is outside a
+  // narrow camera's view and is kept as believed.
+  map::SemanticMap world = scene;
+  map::Object& cyl = *world.find_object("object_2");
+  cyl.position = {0.6, 0.1, 0.33};
+  cyl.on = "position_14";
+  tracker.set_held(std::nullopt);
+  CameraSettings s = load_camera_settings(data("perception/camera.yaml"));
+  s.fov_y_deg = 30;
+  const Camera narrow(s, catalog());
+  const PointCloud cloud = narrow.capture(world, narrow.pose_for(world), 4);
+  tracker.update(recognizer().recognize(cloud, scene), cloud);
+  const map::SemanticMap& b = tracker.belief();
+  ASSERT_NE(b.find_object("object_2"), nullptr);
+  EXPECT_FALSE(b.find_object("object_2")->holder.has_value());
+  EXPECT_EQ(*b.find_object("object_2")->on, "position_14");
+  ASSERT_NE(b.find_object("object_10"), nullptr);
+  EXPECT_EQ(b.objects.size(), scene.objects.size());
+}
+
+}  // namespace
