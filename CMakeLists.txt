@@ -29,6 +29,10 @@ if(LLMBT_SANITIZE)
   target_compile_options(llmbt_warnings INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
   target_link_options(llmbt_warnings INTERFACE -fsanitize=address,undefined)
+  # Under ASan, Eigen stops trusting malloc's alignment and over-allocates by hand; PCL's
+  # prebuilt library (no ASan) does not, and Eigen memory crossing between the two would be
+  # freed the wrong way. malloc is 16-byte aligned under ASan too, so say so.
+  target_compile_definitions(llmbt_warnings INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -115,10 +119,12 @@ add_executable(llmbt_cli
   src/app/parse_commands.cpp
   src/app/reason_command.cpp
   src/app/perception_commands.cpp
+  src/app/bench_command.cpp
+  src/app/report.cpp
 )
 set_target_properties(llmbt_cli PROPERTIES OUTPUT_NAME llmbt)
 target_compile_definitions(llmbt_cli PRIVATE LLMBT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(llmbt_cli PRIVATE llmbt CLI11::CLI11 llmbt_warnings)
+target_link_libraries(llmbt_cli PRIVATE llmbt CLI11::CLI11 yaml-cpp llmbt_warnings)
 target_include_directories(llmbt_cli PRIVATE src/app)
 
 # --- the parser's trainer: the only part that uses libtorch -----------------------------------

@@ -39,8 +39,14 @@ struct ReasoningArgs {
   std::string request, llm = "auto", record, replay;
   double timeout_seconds = 60;
   bool no_ask = false;
+  // A benchmark's run: nothing on stderr, and a model fault is this request's failure, not
+  // the command's.
+  bool quiet = false;
 };
 void add_reasoning_options(CLI::App* cmd, ReasoningArgs& args);
+// "offline step writer (...)", or the model and where its answers come from.
+std::string describe_writer(const ReasoningArgs& args, const parser::Parser& parser);
+void add_bench_command(CLI::App& app);
 // The steps for args.request, checked with the parser against the map and the ATL. A model
 // fault ends the command (one line, TaskFailed{1}); an unclear request or steps that stay bad
 // come back as `failure`.

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   llmbt::app::add_parse_commands(app);
   llmbt::app::add_reason_command(app);
   llmbt::app::add_perception_commands(app);
+  llmbt::app::add_bench_command(app);
   llmbt::app::add_atl_commands(app);
   llmbt::app::add_bt_commands(app);
   llmbt::app::add_map_commands(app);

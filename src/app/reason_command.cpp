@@ -96,14 +96,25 @@ Reasoning reason_steps(const ReasoningArgs& args, const map::SemanticMap& map,
   try {
     std::vector<std::unique_ptr<LanguageModel>> models;
     const std::unique_ptr<StepWriter> writer = make_writer(args, parser, models);
-    std::cerr << "steps by " << writer->describe() << "\n";
+    if (!args.quiet) std::cerr << "steps by " << writer->describe() << "\n";
     Reasoning r = reason(*writer, filter, args.request, map, hooks);
-    for (const auto& note : r.notes) std::cerr << "reasoning: " << note << "\n";
+    if (!args.quiet)
+      for (const auto& note : r.notes) std::cerr << "reasoning: " << note << "\n";
     return r;
   } catch (const ModelError& e) {
+    if (args.quiet) {
+      Reasoning r;
+      r.failure = std::string("language model: ") + e.what();
+      return r;
+    }
     std::cerr << "llmbt: language model: " << e.what() << "\n";
     throw TaskFailed{1};
   }
+}
+
+std::string describe_writer(const ReasoningArgs& args, const parser::Parser& parser) {
+  std::vector<std::unique_ptr<LanguageModel>> models;
+  return make_writer(args, parser, models)->describe();
 }
 
 void add_reason_command(CLI::App& app) {

@@ -11,6 +11,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 
 #include "commands.hpp"
 #include "data_dir.hpp"
@@ -23,6 +24,7 @@
 #include "llmbt/update/update_loop.hpp"
 #include "llmbt/world/disturbance.hpp"
 #include "llmbt/world/simulator.hpp"
+#include "report.hpp"
 
 namespace llmbt::app {
 namespace {
@@ -30,6 +32,7 @@ namespace fs = std::filesystem;
 
 struct RunArgs {
   std::string scene, goals, steps, model, atl, disturb, out, sim_config;
+  std::string report;                       // an HTML file
   std::string perception = "ground-truth";  // or "camera"
   int perceive_every = 5;
   ReasoningArgs reasoning;  // --request and how its steps are written
@@ -42,8 +45,21 @@ struct RunArgs {
 // (XML and SVG) in --out.
 class Display : public update::Observer {
  public:
-  Display(bool quiet, std::string out_dir) : quiet_(quiet), out_(std::move(out_dir)) {
+  Display(bool quiet, std::string out_dir, RunReport* report)
+      : quiet_(quiet), out_(std::move(out_dir)), report_(report) {
     live_ = !quiet && isatty(STDERR_FILENO);
+  }
+
+  // The picture of a tree for the report, with the nodes added since the last one outlined.
+  std::string picture(const bt::Tree& tree) {
+    std::set<bt::NodeId> now;
+    tree.visit([&](const bt::Node& n, int) { now.insert(n.id()); });
+    bt::RenderOptions options;
+    if (!seen_.empty())
+      options.highlight = [this](const bt::Node& n) { return seen_.count(n.id()) == 0; };
+    std::string svg = bt::render_graphviz(bt::to_dot(tree, options), "svg");
+    seen_ = std::move(now);
+    return svg;
   }
 
   void on_tick(std::uint64_t tick, const bt::Tree& tree, const std::string& action) override {
@@ -52,6 +68,7 @@ class Display : public update::Observer {
               << tree.size() << " nodes │ " << updates_ << " updates" << std::flush;
   }
   void on_event(std::uint64_t tick, const world::WorldEvent& e) override {
+    if (report_) report_->events.push_back({tick, e.kind, e.text});
     clear_line();
     if (!quiet_)
       std::cout << "tick " << tick << ": disturbance " << e.kind << ": " << e.text << "\n";
@@ -59,6 +76,7 @@ class Display : public update::Observer {
   void on_update(std::uint64_t tick, const bt::Tree& tree, const std::string& what) override {
     ++updates_;
     save(tree);
+    if (report_) report_->updates.push_back({tick, what, picture(tree)});
     if (quiet_) return;
     clear_line();
     bt::RenderOptions options;
@@ -82,6 +100,8 @@ class Display : public update::Observer {
   bool quiet_;
   bool live_ = false;
   std::string out_;
+  RunReport* report_;
+  std::set<bt::NodeId> seen_;  // the nodes of the last tree pictured
   int updates_ = 0;
 };
 
@@ -142,6 +162,9 @@ int run(const RunArgs& args) {
   const std::string atl_path = !args.atl.empty() ? args.atl : default_atl_path(map);
   const atl::Library library = atl::load_library(atl_path);
   std::vector<atl::Atom> goals;
+  RunReport report;
+  report.scene = scene;
+  report.request = args.reasoning.request;
   if (!args.steps.empty() || !args.reasoning.request.empty()) {
     const parser::Parser parser =
         load_parser(args.model.empty() ? default_model_dir() : args.model);
@@ -149,6 +172,9 @@ int run(const RunArgs& args) {
     if (!args.reasoning.request.empty()) {
       const reasoning::Reasoning r = reason_steps(args.reasoning, map, library, parser);
       if (!args.out.empty()) save_reasoning(args.out, r);
+      report.answers = r.answers;
+      report.steps = r.steps;
+      if (!args.report.empty()) report.writer = describe_writer(args.reasoning, parser);
       if (r.failure) {
         std::cerr << "llmbt: " << *r.failure << "\n";
         return 1;
@@ -159,6 +185,7 @@ int run(const RunArgs& args) {
       steps = read_steps(args.steps);
     }
     const parser::ParseResult parsed = parser.parse(steps, map, library);
+    report.keywords = parsed.keywords;
     if (!args.json) std::cout << describe_parse(parsed);
     if (!parsed.errors.empty() || parsed.goals.empty()) {
       std::cerr << "llmbt: the steps cannot become a task: "
@@ -198,9 +225,11 @@ int run(const RunArgs& args) {
     if (!trace_file) throw InputError(args.out, 0, "cannot write trace.jsonl there");
   }
   update::Trace trace(trace_file.is_open() ? &trace_file : nullptr);
-  Display display(args.json, args.out);
+  Display display(args.json, args.out, args.report.empty() ? nullptr : &report);
 
   bt::Tree tree = update::initial_tree(library, goals);
+  for (const auto& g : goals) report.goals.push_back(g.text());
+  if (!args.report.empty()) report.initial_svg = display.picture(tree);
   if (!args.json) {
     std::cout << "scene " << scene << ", " << goals.size()
               << (goals.size() == 1 ? " goal" : " goals");
@@ -228,6 +257,18 @@ int run(const RunArgs& args) {
                             map::write_map(seeing->observe()));
   }
 
+  if (!args.report.empty()) {
+    report.verdict = update::to_string(result.verdict);
+    report.reason = result.reason;
+    report.ticks = result.ticks;
+    report.expansions = result.expansions;
+    report.max_nodes = result.max_nodes;
+    report.final_svg = display.picture(tree);
+    if (seeing)
+      report.perception = "conditions judged on the camera's view, " +
+                          std::to_string(seeing->stats().frames) + " frames";
+    write_file_atomically(args.report, run_report_html(report));
+  }
   const bool ok = result.verdict == update::Verdict::Success;
   if (args.json) {
     nlohmann::ordered_json j;
@@ -284,6 +325,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "print a machine-readable verdict only");
   cmd->add_option("--out", args->out,
                   "folder for the trace, each tree as XML and SVG, the final map");
+  cmd->add_option("--report", args->report,
+                  "write a self-contained HTML report of the run to this file");
   cmd->add_option("--perception", args->perception,
                   "what conditions are judged on: ground-truth (the simulator's map) or camera "
                   "(the simulated camera and the recognizer)")

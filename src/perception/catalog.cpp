@@ -176,7 +176,8 @@ Catalog load_catalog(const std::string& path) {
   const YAML::Node colors = root["colors"];
   if (!colors.IsSequence() || colors.size() == 0) r.fail(colors, "colors: expected a list");
   for (const auto& n : colors) c.colors.push_back(read_color(r, n));
-  for (const auto& entry : r.mapping(root["shapes"], "shapes")) {
+  const YAML::Node shapes = root["shapes"];
+  for (const auto& entry : r.mapping(shapes, "shapes")) {
     const ShapeClass k = read_class(r, entry.first);
     if (!entry.second.IsSequence()) r.fail(entry.second, "shapes: expected a list of words");
     for (const auto& w : entry.second) c.shapes.emplace_back(r.text(w, "shape"), k);

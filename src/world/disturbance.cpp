@@ -364,7 +364,7 @@ std::vector<Disturbance> parse_disturbances(std::string_view spec, const std::st
 }
 
 Disturbance random_disturbance(const map::SemanticMap& map, const std::vector<atl::Atom>& goals,
-                               std::uint64_t seed) {
+                               std::uint64_t seed, const std::vector<DisturbanceKind>& kinds) {
   const KinematicSimulator sim(map);
   std::vector<Disturbance> choices;
   auto offer = [&](const std::vector<Disturbance>& ds) {
@@ -377,7 +377,11 @@ Disturbance random_disturbance(const map::SemanticMap& map, const std::vector<at
     offer(door_disturbances(sim, goals[i]));
   }
   if (choices.empty()) return make(DisturbanceKind::Drop, "", kFirstTick);
-  return choices[detail::seeded_hash(seed, "random_disturbance") % choices.size()];
+  std::vector<Disturbance> wanted;
+  for (const Disturbance& d : choices)
+    if (std::find(kinds.begin(), kinds.end(), d.kind) != kinds.end()) wanted.push_back(d);
+  const std::vector<Disturbance>& from = wanted.empty() ? choices : wanted;
+  return from[detail::seeded_hash(seed, "random_disturbance") % from.size()];
 }
 
 }  // namespace llmbt::world

@@ -63,8 +63,9 @@ std::vector<Disturbance> parse_disturbances(std::string_view spec, const std::st
 // is picked, a move of a goal object after it was placed (when a later goal still needs work),
 // or, for a mobile robot, the closing of a container a goal needs. Never `remove`. Only what can
 // apply in this scene (checked against a simulator with the default configuration);
-// `drop@tick:1` when the goals offer nothing.
+// `drop@tick:1` when the goals offer nothing. `kinds`, when given, are the kinds to draw from;
+// when none of them can apply, any kind is drawn.
 Disturbance random_disturbance(const map::SemanticMap& map, const std::vector<atl::Atom>& goals,
-                               std::uint64_t seed);
+                               std::uint64_t seed, const std::vector<DisturbanceKind>& kinds = {});
 
 }  // namespace llmbt::world
