@@ -18,6 +18,7 @@ namespace llmbt::app {
 struct BenchRequest {
   std::string text;
   std::vector<std::set<std::string>> goal_sets;  // each acceptable; atoms as text
+  std::vector<atl::Atom> first_goals;            // the first set, in the file's order
   int line = 0;
 };
 
@@ -45,6 +46,11 @@ struct BenchRun {
   std::vector<parser::Keyword> keywords;
   std::string disturbance;
   bool reasoning_ok = false, parser_ok = false, update_ok = false;
+  // BTs Update on the request's expected goals, whatever Reasoning and the Parser did: the
+  // paper's count of solvable runs.
+  bool expected_ok = false;
+  bool expected_disturbed = false;  // its disturbance happened
+  std::string expected_cause, expected_disturbance;
   std::string stage;  // where it ended: reasoning, parser, update
   std::string cause;  // why it failed there; empty on success
   std::string verdict;

@@ -117,8 +117,12 @@ std::string first_unmentioned(const std::string& steps, const map::SemanticMap& 
 
 // --- the table ----------------------------------------------------------------------------------
 
+constexpr const char* kExpectedNote =
+    "* BTs Update on the expected goals of every request, each with its own random "
+    "disturbance: the paper's solvable runs, whatever Reasoning and the Parser did.";
+
 struct Tally {
-  int runs = 0, reasoning = 0, parser = 0, update = 0;
+  int runs = 0, reasoning = 0, parser = 0, update = 0, expected = 0, disturbed = 0;
   double expansions = 0, ms = 0;
   std::size_t max_nodes = 0;
   void add(const BenchRun& r) {
@@ -126,6 +130,8 @@ struct Tally {
     reasoning += r.reasoning_ok;
     parser += r.parser_ok;
     update += r.update_ok;
+    expected += r.expected_ok;
+    disturbed += r.expected_disturbed;
     expansions += r.expansions;
     ms += r.ms;
     max_nodes = std::max(max_nodes, r.max_nodes);
@@ -139,7 +145,8 @@ void print_table(std::ostream& out, const BenchReport& report) {
   const int w = 20;
   out << std::left << std::setw(w) << "case" << std::right << std::setw(9) << "Overall"
       << std::setw(11) << "Reasoning" << std::setw(9) << "Parser" << std::setw(12) << "BTs Update"
-      << std::setw(12) << "expansions" << std::setw(11) << "max nodes" << std::setw(10) << "ms/run"
+      << std::setw(13) << "BTs Update*" << std::setw(12) << "expansions" << std::setw(11)
+      << "max nodes" << std::setw(10) << "ms/run"
       << "\n";
   Tally all;
   auto row = [&](const std::string& name, const Tally& t) {
@@ -147,8 +154,9 @@ void print_table(std::ostream& out, const BenchReport& report) {
     out << std::left << std::setw(w) << name.substr(0, w - 1) << std::right << std::setw(9)
         << fraction(t.update, t.runs) << std::setw(11) << fraction(t.reasoning, t.runs)
         << std::setw(9) << fraction(t.parser, t.reasoning) << std::setw(12)
-        << fraction(t.update, t.parser) << std::fixed << std::setprecision(1) << std::setw(12)
-        << t.expansions / n << std::setw(11) << t.max_nodes << std::setw(10) << t.ms / n << "\n";
+        << fraction(t.update, t.parser) << std::setw(13) << fraction(t.expected, t.runs)
+        << std::fixed << std::setprecision(1) << std::setw(12) << t.expansions / n << std::setw(11)
+        << t.max_nodes << std::setw(10) << t.ms / n << "\n";
   };
   for (const BenchCaseResult& c : report.cases) {
     Tally t;
@@ -159,14 +167,20 @@ void print_table(std::ostream& out, const BenchReport& report) {
     row(c.title, t);
   }
   row("all", all);
+  out << kExpectedNote << " The disturbance happened in " << all.disturbed << " of " << all.runs
+      << " of them.\n";
 }
 
 void print_failures(std::ostream& out, const BenchReport& report) {
   for (const BenchCaseResult& c : report.cases)
-    for (const BenchRun& r : c.runs)
+    for (const BenchRun& r : c.runs) {
       if (!r.update_ok)
         out << "  " << c.id << " #" << r.request + 1 << " \"" << r.text << "\": " << r.stage << ": "
             << r.cause << "\n";
+      if (!r.expected_ok)
+        out << "  " << c.id << " #" << r.request + 1 << " on the expected goals, "
+            << r.expected_disturbance << ": " << r.expected_cause << "\n";
+    }
 }
 
 nlohmann::ordered_json to_json(const BenchReport& report) {
@@ -190,6 +204,10 @@ nlohmann::ordered_json to_json(const BenchReport& report) {
                       {"reasoning", r.reasoning_ok},
                       {"parser", r.parser_ok},
                       {"update", r.update_ok},
+                      {"update_on_expected_goals", r.expected_ok},
+                      {"expected_disturbance", r.expected_disturbance},
+                      {"expected_cause", r.expected_cause},
+                      {"expected_disturbed", r.expected_disturbed},
                       {"stage", r.stage},
                       {"cause", r.cause},
                       {"verdict", r.verdict},
@@ -204,6 +222,7 @@ nlohmann::ordered_json to_json(const BenchReport& report) {
                           {"reasoning", {{"s", t.reasoning}, {"all", t.runs}}},
                           {"parser", {{"s", t.parser}, {"all", t.reasoning}}},
                           {"update", {{"s", t.update}, {"all", t.parser}}},
+                          {"update_on_expected_goals", {{"s", t.expected}, {"all", t.runs}}},
                           {"runs", runs}});
   }
   return j;
@@ -218,14 +237,15 @@ std::string csv_field(const std::string& s) {
 std::string to_csv(const std::vector<BenchReport>& reports) {
   std::ostringstream out;
   out << "suite,case,request,text,seed,reasoning,parser,update,stage,cause,disturbance,"
-         "expansions,max_nodes,ticks,ms\n";
+         "expansions,max_nodes,ticks,ms,update_on_expected_goals,expected_disturbance\n";
   for (const BenchReport& report : reports)
     for (const BenchCaseResult& c : report.cases)
       for (const BenchRun& r : c.runs)
         out << report.suite << "," << c.id << "," << r.request + 1 << "," << csv_field(r.text)
             << "," << r.seed << "," << r.reasoning_ok << "," << r.parser_ok << "," << r.update_ok
             << "," << r.stage << "," << csv_field(r.cause) << "," << csv_field(r.disturbance) << ","
-            << r.expansions << "," << r.max_nodes << "," << r.ticks << "," << r.ms << "\n";
+            << r.expansions << "," << r.max_nodes << "," << r.ticks << "," << r.ms << ","
+            << r.expected_ok << "," << csv_field(r.expected_disturbance) << "\n";
   return out.str();
 }
 
@@ -259,8 +279,27 @@ class Progress {
   bool live_;
 };
 
-BenchRun run_request(const BenchSuite& suite, const BenchCase& c, std::size_t index,
-                     std::uint64_t seed, const BenchContext& ctx) {
+struct Simulated {
+  std::string disturbance;
+  update::Result result;
+  bool disturbed = false;  // the disturbance happened (its trigger came and it could apply)
+};
+
+// BTs Update in simulation on `goals` with one random disturbance of the case's kinds.
+Simulated simulate(const BenchSuite& suite, const BenchCase& c, const std::vector<atl::Atom>& goals,
+                   std::uint64_t seed, const BenchContext& ctx) {
+  const world::Disturbance d = world::random_disturbance(suite.map, goals, seed, c.kinds);
+  world::KinematicSimulator sim(suite.map, ctx.rules, {d}, seed);
+  bt::Tree tree = update::initial_tree(ctx.library, goals);
+  Simulated out{world::to_string(d), update::run(tree, sim, update::Task{ctx.library, goals},
+                                                 update::Bounds{}, nullptr, nullptr)};
+  out.disturbed = sim.pending_disturbances().empty();
+  return out;
+}
+
+// Reasoning, the Parser and BTs Update on the request, each judged when the one before passed.
+BenchRun run_stages(const BenchSuite& suite, const BenchCase& c, std::size_t index,
+                    std::uint64_t seed, const BenchContext& ctx) {
   const auto started = std::chrono::steady_clock::now();
   const BenchRequest& q = c.requests[index];
   BenchRun r;
@@ -308,38 +347,49 @@ BenchRun run_request(const BenchSuite& suite, const BenchCase& c, std::size_t in
   }
   r.parser_ok = true;
 
-  const world::Disturbance d = world::random_disturbance(suite.map, goals, seed, c.kinds);
-  r.disturbance = world::to_string(d);
-  world::KinematicSimulator sim(suite.map, ctx.rules, {d}, seed);
-  bt::Tree tree = update::initial_tree(ctx.library, goals);
-  const update::Result result =
-      update::run(tree, sim, update::Task{ctx.library, goals}, update::Bounds{}, nullptr, nullptr);
-  r.verdict = update::to_string(result.verdict);
-  r.expansions = result.expansions;
-  r.max_nodes = result.max_nodes;
-  r.ticks = result.ticks;
-  r.update_ok = result.verdict == update::Verdict::Success;
-  return done("update", r.update_ok ? "" : result.reason);
+  const Simulated run = simulate(suite, c, goals, seed, ctx);
+  r.disturbance = run.disturbance;
+  r.verdict = update::to_string(run.result.verdict);
+  r.expansions = run.result.expansions;
+  r.max_nodes = run.result.max_nodes;
+  r.ticks = run.result.ticks;
+  r.update_ok = run.result.verdict == update::Verdict::Success;
+  return done("update", r.update_ok ? "" : run.result.reason);
+}
+
+BenchRun run_request(const BenchSuite& suite, const BenchCase& c, std::size_t index,
+                     std::uint64_t seed, const BenchContext& ctx) {
+  BenchRun r = run_stages(suite, c, index, seed, ctx);
+  const Simulated expected = simulate(suite, c, c.requests[index].first_goals, seed, ctx);
+  r.expected_disturbance = expected.disturbance;
+  r.expected_ok = expected.result.verdict == update::Verdict::Success;
+  r.expected_disturbed = expected.disturbed;
+  if (!r.expected_ok) r.expected_cause = expected.result.reason;
+  return r;
 }
 
 int bench(const BenchArgs& args) {
   if (args.runs < 1 || args.runs > 100) throw InputError("--runs", 0, "expected 1 to 100");
-  std::vector<std::string> names;
+  // A suite is a name in data/bench/ or a file of the same form.
+  std::vector<std::string> paths;
+  const fs::path bench_dir = fs::path(data_dir()) / "bench";
   if (args.suite == "all")
-    names = {"cargo", "household"};
+    paths = {(bench_dir / "cargo.yaml").string(), (bench_dir / "household.yaml").string()};
   else if (args.suite == "cargo" || args.suite == "household")
-    names = {args.suite};
+    paths = {(bench_dir / (args.suite + ".yaml")).string()};
+  else if (args.suite.ends_with(".yaml"))
+    paths = {args.suite};
   else
-    throw InputError("--suite", 0, "'" + args.suite + "' is no suite (cargo, household, all)");
+    throw InputError("--suite", 0,
+                     "'" + args.suite + "' is no suite (cargo, household, all or a .yaml file)");
 
   const parser::Parser parser = load_parser(args.model.empty() ? default_model_dir() : args.model);
   const world::SimulatorConfig rules =
       world::load_simulator_config((fs::path(data_dir()) / "world" / "simulator.yaml").string());
   std::vector<BenchSuite> suites;
   int total = 0;
-  for (const std::string& name : names) {
-    suites.push_back(
-        load_bench_suite((fs::path(data_dir()) / "bench" / (name + ".yaml")).string()));
+  for (const std::string& path : paths) {
+    suites.push_back(load_bench_suite(path));
     for (const BenchCase& c : suites.back().cases)
       total += static_cast<int>(c.requests.size()) * args.runs;
   }
@@ -354,8 +404,10 @@ int bench(const BenchArgs& args) {
     report.scene = suite.map.scene;
     report.writer = writer;
     report.seed = args.seed;
-    report.title = std::string(suite.name == "cargo" ? "Table II" : "Table III") + ": " +
-                   suite.map.scene + ", Reasoning by " + writer +
+    const std::string table = suite.map.robot.kind == map::RobotKind::FixedManipulator
+                                  ? "Table II"
+                                  : "Table III";  // the paper's: cargo, household
+    report.title = table + ": " + suite.map.scene + ", Reasoning by " + writer +
                    ", one random disturbance per run, seed " + std::to_string(args.seed);
     for (const BenchCase& c : suite.cases) {
       BenchCaseResult result{c.id, c.title, {}};
@@ -398,7 +450,8 @@ std::string bench_report_html(const std::vector<BenchReport>& reports) {
           "disturbance. A stage is judged only when the one before it succeeded.</p>";
   for (const BenchReport& report : reports) {
     body << "<h2>" << escape_html(report.title) << "</h2><table><tr><th>case</th><th>Overall</th>"
-         << "<th>Reasoning</th><th>Parser</th><th>BTs Update</th><th>expansions</th>"
+         << "<th>Reasoning</th><th>Parser</th><th>BTs Update</th><th>BTs Update*</th>"
+         << "<th>expansions</th>"
          << "<th>max nodes</th><th>ms/run</th></tr>";
     std::vector<std::string> labels;
     std::vector<std::vector<double>> shares;
@@ -408,8 +461,9 @@ std::string bench_report_html(const std::vector<BenchReport>& reports) {
       body << "<tr><td>" << escape_html(name) << "</td><td>" << fraction(t.update, t.runs)
            << "</td><td>" << fraction(t.reasoning, t.runs) << "</td><td>"
            << fraction(t.parser, t.reasoning) << "</td><td>" << fraction(t.update, t.parser)
-           << "</td><td>" << std::fixed << std::setprecision(1) << t.expansions / n << "</td><td>"
-           << t.max_nodes << "</td><td>" << t.ms / n << "</td></tr>";
+           << "</td><td>" << fraction(t.expected, t.runs) << "</td><td>" << std::fixed
+           << std::setprecision(1) << t.expansions / n << "</td><td>" << t.max_nodes << "</td><td>"
+           << t.ms / n << "</td></tr>";
     };
     for (const BenchCaseResult& c : report.cases) {
       Tally t;
@@ -421,7 +475,7 @@ std::string bench_report_html(const std::vector<BenchReport>& reports) {
                         share(t.parser, t.reasoning), share(t.update, t.parser)});
     }
     row("all", all);
-    body << "</table><p>Success per case:</p>"
+    body << "</table><p class=\"sub\">" << kExpectedNote << "</p><p>Success per case:</p>"
          << bar_chart(labels, shares, {"Overall", "Reasoning", "Parser", "BTs Update"});
     body << "<h3>Runs</h3>";
     for (const BenchCaseResult& c : report.cases)
@@ -467,6 +521,7 @@ BenchSuite load_bench_suite(const std::string& path) {
       for (const std::string& g : detail::read_strings(rn, "goals", path)) {
         const std::vector<atl::Atom> atoms = atl::parse_atoms(g, path, line_of(rn["goals"]));
         for (const auto& a : atoms) library.check_goal(a, &s.map, path, line_of(rn["goals"]));
+        if (q.goal_sets.empty()) q.first_goals = atoms;
         q.goal_sets.push_back(goal_set(atoms));
       }
       if (q.goal_sets.empty()) throw InputError(path, q.line, "a request needs a goal set");
@@ -481,7 +536,9 @@ void add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand(
       "bench", "The paper's Tables II and III: every request of data/bench/ through the pipeline");
-  cmd->add_option("--suite", args->suite, "cargo, household or all")->capture_default_str();
+  cmd->add_option("--suite", args->suite,
+                  "cargo, household, all (data/bench/), or a cases file of the same form")
+      ->capture_default_str();
   add_reasoning_options(cmd, args->reasoning);
   cmd->add_option("--seed", args->seed, "seed of the disturbances")->capture_default_str();
   cmd->add_option("--runs", args->runs, "runs per request, each with its own disturbance")

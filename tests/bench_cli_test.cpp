@@ -1,0 +1,106 @@
+// `llmbt bench` and `llmbt run --report`: the paper's tables from data/bench/ with the offline
+// step writer, each stage judged in turn, the BTs Update column on the expected goals, bad
+// case files as one line, and the HTML reports.
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "cli_fixture.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class BenchCli : public llmbt_test::CliTest {};
+
+TEST_F(BenchCli, BothTablesWithTheOfflineWriter) {
+  const auto r = run("bench --suite all --llm offline");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* text : {"Table II: cargo_sorting", "Table III: household_service",
+                           "Reasoning by offline step writer", "BTs Update*", "Sort by color",
+                           "Go somewhere", "failures:"})
+    EXPECT_NE(r.out.find(text), std::string::npos) << text << "\n" << r.out;
+}
+
+// The stages are judged one after the other, and BTs Update on the expected goals of every
+// request is at least the paper's (87 of 88 solvable runs in cargo, 77 of 77 in household).
+TEST_F(BenchCli, StagesAreJudgedInTurnAndBtsUpdateSolvesTheExpectedGoals) {
+  for (const char* suite : {"cargo", "household"}) {
+    const auto r = run(std::string("bench --suite ") + suite + " --llm offline --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["cases"].size(), 5u);
+    int solved = 0, all = 0;
+    for (const auto& c : j["cases"]) {
+      EXPECT_EQ(c["reasoning"]["all"], 20);
+      EXPECT_EQ(c["parser"]["all"], c["reasoning"]["s"]);
+      EXPECT_EQ(c["update"]["all"], c["parser"]["s"]);
+      EXPECT_EQ(c["overall"]["s"], c["update"]["s"]);
+      solved += c["update_on_expected_goals"]["s"].get<int>();
+      all += c["update_on_expected_goals"]["all"].get<int>();
+      for (const auto& run : c["runs"]) {
+        if (!run["update"].get<bool>()) {
+          EXPECT_FALSE(run["cause"].get<std::string>().empty());
+        }
+        if (!run["reasoning"].get<bool>()) {
+          EXPECT_EQ(run["stage"], "reasoning");
+        }
+      }
+    }
+    EXPECT_EQ(all, 100);
+    EXPECT_GE(solved, 99) << suite;
+  }
+}
+
+TEST_F(BenchCli, CsvAndHtmlReport) {
+  const std::string csv = (dir_ / "runs.csv").string(), html = (dir_ / "bench.html").string();
+  const auto r = run("bench --suite household --llm offline --csv " + csv + " --report " + html);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string rows = llmbt_test::slurp(csv);
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 101);  // a header and 100 runs
+  const std::string page = llmbt_test::slurp(html);
+  for (const char* text : {"<!DOCTYPE html>", "Table III", "<table", "<svg", "Bring one item"})
+    EXPECT_NE(page.find(text), std::string::npos) << text;
+  EXPECT_EQ(page.find("http://"), page.find("http://www.w3.org/2000/svg"));  // nothing fetched
+  EXPECT_EQ(page.find("<script"), std::string::npos);
+}
+
+TEST_F(BenchCli, BadCaseFilesAreOneLine) {
+  const std::string bad = file("bad.yaml",
+                               "scene: cargo_sorting\ncases:\n  - id: x\n    title: X\n"
+                               "    disturbances: [drop]\n    requests:\n"
+                               "      - text: \"put it away\"\n"
+                               "        goals: [\"On(object_99, layer_1)\"]\n");
+  const auto r = run("bench --suite " + bad + " --llm offline");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("bad.yaml:8:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("object_99"), std::string::npos) << r.err;
+  const auto kind = run("bench --suite " +
+                        file("kind.yaml",
+                             "scene: cargo_sorting\ncases:\n  - id: x\n    title: X\n"
+                             "    disturbances: [earthquake]\n    requests: []\n") +
+                        " --llm offline");
+  EXPECT_EQ(kind.exit_code, 2);
+  EXPECT_NE(kind.err.find("unknown disturbance kind 'earthquake'"), std::string::npos) << kind.err;
+  EXPECT_EQ(run("bench --suite nowhere --llm offline").exit_code, 2);
+}
+
+TEST_F(BenchCli, RunReportShowsTheTaskTheUpdatesAndTheDisturbance) {
+  const std::string html = (dir_ / "run.html").string();
+  const auto r =
+      run("run --scene household_service --request \"Please bring me the milk.\" --llm offline "
+          "--disturb block:milk@tick:1 --report " +
+          html);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string page = llmbt_test::slurp(html);
+  for (const char* text :
+       {"Please bring me the milk.", "offline step writer", "Pick up the milk.", "kw-Action",
+        "On(milk, desk_top)", "Update 1 at tick", "block", "success", "class=\"timeline\""})
+    EXPECT_NE(page.find(text), std::string::npos) << text;
+  EXPECT_GE(std::count(page.begin(), page.end(), '<'), 100);
+  // Graphviz's pictures are inline, with the nodes an update added outlined.
+  EXPECT_NE(page.find("<svg"), std::string::npos);
+  EXPECT_EQ(page.find("<?xml"), std::string::npos);
+}
+
+}  // namespace
