@@ -13,6 +13,8 @@
 #include "llmbt/atl/atl.hpp"
 #include "llmbt/map/map_xml.hpp"
 #include "llmbt/parser/parser.hpp"
+#include "llmbt/update/update_loop.hpp"
+#include "llmbt/world/simulator.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -36,6 +38,43 @@ void BM_ShippedParseSentence(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(parser.parse(kSentence, map, library));
 }
 BENCHMARK(BM_ShippedParseSentence)->Unit(benchmark::kMicrosecond);
+
+// Steps to the first action: parse the fetch-the-juice steps, build the initial tree and run
+// BTs Update in the household simulator until the first action starts (the tick count found
+// once, untimed, by watching for it).
+class FirstAction : public update::Observer {
+ public:
+  void on_tick(std::uint64_t tick, const bt::Tree&, const std::string& action) override {
+    if (!action.empty() && !tick_) tick_ = tick;
+  }
+  std::uint64_t tick() const { return tick_; }
+
+ private:
+  std::uint64_t tick_ = 0;
+};
+
+void BM_StepsToFirstAction(benchmark::State& state) {
+  const parser::Parser parser(parser::Tagger::load(kModel),
+                              parser::KeywordParser(kData + "/parser/keywords.yaml"));
+  const map::SemanticMap map = map::read_map_file(kData + "/scenes/household_service.xml");
+  const atl::Library library = atl::load_library(kData + "/atl/mobile_manipulator.yaml");
+  std::ifstream in(kData + "/examples/steps_fetch_juice.txt");
+  const std::string steps((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto first_action = [&](update::Bounds bounds, update::Observer* watch) {
+    std::vector<atl::Atom> goals;
+    for (const auto& g : parser.parse(steps, map, library).goals) goals.push_back(g.condition);
+    bt::Tree tree = update::initial_tree(library, goals);
+    world::KinematicSimulator sim(map);
+    return update::run(tree, sim, update::Task{library, goals}, bounds, nullptr, watch);
+  };
+  FirstAction watch;
+  first_action({}, &watch);
+  update::Bounds until_first;
+  until_first.max_ticks = watch.tick();
+  for (auto _ : state) benchmark::DoNotOptimize(first_action(until_first, nullptr));
+  state.counters["ticks"] = static_cast<double>(watch.tick());
+}
+BENCHMARK(BM_StepsToFirstAction)->Unit(benchmark::kMillisecond);
 
 void BM_ShippedLoad(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(parser::Tagger::load(kModel));

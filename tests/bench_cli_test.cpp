@@ -85,6 +85,15 @@ TEST_F(BenchCli, BadCaseFilesAreOneLine) {
   EXPECT_EQ(run("bench --suite nowhere --llm offline").exit_code, 2);
 }
 
+// The speed suite runs the Google Benchmark targets built beside llmbt (times are not asserted).
+TEST_F(BenchCli, TheSpeedSuiteReportsMedians) {
+  const auto r = run("bench --speed --filter 'AllConditionsTrue/10$|ExpandInsert/1/10$'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("AllConditionsTrue/10 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("per_node="), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ExpandInsert/1/10 "), std::string::npos) << r.out;
+}
+
 TEST_F(BenchCli, RunReportShowsTheTaskTheUpdatesAndTheDisturbance) {
   const std::string html = (dir_ / "run.html").string();
   const auto r =

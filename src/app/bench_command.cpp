@@ -252,7 +252,8 @@ std::string to_csv(const std::vector<BenchReport>& reports) {
 // --- running ------------------------------------------------------------------------------------
 
 struct BenchArgs {
-  std::string suite = "all", out_json, csv, report, model;
+  std::string suite = "all", out_json, csv, report, model, filter;
+  bool speed = false;
   ReasoningArgs reasoning;
   std::uint64_t seed = 1;
   int runs = 1;
@@ -368,7 +369,65 @@ BenchRun run_request(const BenchSuite& suite, const BenchCase& c, std::size_t in
   return r;
 }
 
+// `--speed`: the Google Benchmark targets built beside this executable (bench/), each run with
+// three repetitions; their medians as one table.
+int speed(const BenchArgs& args) {
+  std::error_code ec;
+  const fs::path dir = fs::read_symlink("/proc/self/exe", ec).parent_path() / "bench";
+  const std::pair<const char*, const char*> suites[] = {
+      {"llmbt_bench_tick", "ticking a tree (ns per tick; per node: divide by the size)"},
+      {"llmbt_bench_update", "BTs Update: a whole run, and one Expand+Insert, by goals/objects"},
+      {"llmbt_bench_parser", "Parser per sentence, model load, steps to the first action"},
+      {"llmbt_bench_perception", "recognition and the simulated camera per 320x240 frame"}};
+  std::cout << std::left << std::setw(44) << "benchmark" << std::right << std::setw(14) << "median"
+            << "  counters\n";
+  for (const auto& [name, what] : suites) {
+    const fs::path exe = dir / name;
+    if (!fs::exists(exe))
+      throw InputError(exe.string(), 0,
+                       "not built: configure with -DLLMBT_BUILD_BENCHMARKS=ON (a build tree, not "
+                       "an install)");
+    std::string command = exe.string() +
+                          " --benchmark_format=json --benchmark_repetitions=3"
+                          " --benchmark_report_aggregates_only=true";
+    if (!args.filter.empty()) command += " --benchmark_filter='" + args.filter + "'";
+    FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
+    if (!pipe) throw InputError(exe.string(), 0, "cannot start it");
+    std::string out;
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+      out.append(buffer, n);
+    const int status = pclose(pipe);
+    const auto j = nlohmann::json::parse(out, nullptr, false);
+    const bool report = !j.is_discarded() && j.contains("benchmarks");
+    if (!report && !args.filter.empty()) continue;  // nothing in it matches the filter
+    if (status != 0 || !report)
+      throw InputError(exe.string(), 0, "it failed or gave no Google Benchmark JSON");
+    std::cout << "-- " << what << "\n";
+    for (const auto& b : j["benchmarks"]) {
+      if (b.value("aggregate_name", "") != "median") continue;
+      std::string counters;
+      for (const auto& [key, value] : b.items())
+        if (value.is_number() && key != "real_time" && key != "cpu_time" && key != "iterations" &&
+            key != "repetitions" && key != "repetition_index" && key != "threads" &&
+            key != "family_index" && key != "per_family_instance_index") {
+          std::ostringstream v;
+          v << std::setprecision(4) << value.get<double>();
+          counters += " " + key + "=" + v.str();
+        }
+      std::ostringstream t;
+      t << std::fixed << std::setprecision(2) << b["real_time"].get<double>() << " "
+        << b["time_unit"].get<std::string>();
+      std::string label = b["run_name"].get<std::string>();
+      std::cout << std::left << std::setw(44) << label << std::right << std::setw(14) << t.str()
+                << " " << counters << "\n";
+    }
+  }
+  return 0;
+}
+
 int bench(const BenchArgs& args) {
+  if (args.speed) return speed(args);
   if (args.runs < 1 || args.runs > 100) throw InputError("--runs", 0, "expected 1 to 100");
   // A suite is a name in data/bench/ or a file of the same form.
   std::vector<std::string> paths;
@@ -547,6 +606,10 @@ void add_bench_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "print every run and the tables as JSON");
   cmd->add_option("--csv", args->csv, "also write one row per run to this CSV file");
   cmd->add_option("--report", args->report, "also write a self-contained HTML report");
+  cmd->add_flag("--speed", args->speed,
+                "the speed suite instead: tick, Expand+Insert, update runs, parsing, recognition, "
+                "steps to the first action (Google Benchmark, medians of 3)");
+  cmd->add_option("--filter", args->filter, "with --speed: only benchmarks matching this regex");
   cmd->callback([args] {
     if (const int code = bench(*args); code != 0) throw TaskFailed{code};
   });
