@@ -13,6 +13,8 @@ packages=(
   libcurl4-openssl-dev libcpp-httplib-dev libssl-dev
   # recognition (the perception module): PCL 1.13
   libpcl-dev
+  # the tests that open the HTML reports in a headless browser
+  chromium
   # the parser's trainer only (llmbt-train-parser); OpenBLAS, else torch runs ~20x slower
   libtorch-dev libopenblas0-openmp
 )

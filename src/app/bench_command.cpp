@@ -531,11 +531,12 @@ std::string bench_report_html(const std::vector<BenchReport>& reports) {
       auto share = [](int s, int n) { return n ? static_cast<double>(s) / n : 0.0; };
       labels.push_back(c.title);
       shares.push_back({share(t.update, t.runs), share(t.reasoning, t.runs),
-                        share(t.parser, t.reasoning), share(t.update, t.parser)});
+                        share(t.parser, t.reasoning), share(t.update, t.parser),
+                        share(t.expected, t.runs)});
     }
     row("all", all);
     body << "</table><p class=\"sub\">" << kExpectedNote << "</p><p>Success per case:</p>"
-         << bar_chart(labels, shares, {"Overall", "Reasoning", "Parser", "BTs Update"});
+         << bar_chart(labels, shares, {"Overall", "Reasoning", "Parser", "BTs Update", "BTs Update*"});
     body << "<h3>Runs</h3>";
     for (const BenchCaseResult& c : report.cases)
       for (const BenchRun& r : c.runs) {

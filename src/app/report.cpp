@@ -22,9 +22,10 @@ th:first-child, td:first-child { text-align: left; } th { background: #f3f3f3; }
 .kw-Destination { background: #dff3d8; } .kw-Location { background: #efe0fb; }
 .tree { overflow-x: auto; border: 1px solid #eee; padding: .4em; margin: .4em 0 1.2em; }
 .tree svg { max-width: 100%; height: auto; }
-.timeline { position: relative; height: 46px; border-bottom: 2px solid #888; margin: 1.5em 0 2.2em; }
+.timeline { position: relative; height: 46px; border-bottom: 2px solid #888; margin: 1.5em 4em 3.2em 0; }
 .mark { position: absolute; bottom: -6px; width: 10px; height: 10px; border-radius: 5px; transform: translateX(-5px); }
-.mark span { position: absolute; top: 14px; left: -30px; width: 120px; font-size: .8em; }
+.mark span { position: absolute; top: 14px; left: -4px; white-space: nowrap; font-size: .8em; }
+.mark.low span { top: 30px; } .m-disturbance span { top: -22px; color: #c62828; }
 .m-update { background: #1565c0; } .m-disturbance { background: #c62828; } .m-end { background: #1a7f37; }
 pre { background: #f7f7f7; padding: .6em; white-space: pre-wrap; }
 details { margin: .3em 0; } summary { cursor: pointer; }
@@ -69,8 +70,8 @@ std::string inline_svg(const std::string& svg) {
 std::string bar_chart(const std::vector<std::string>& labels,
                       const std::vector<std::vector<double>>& shares,
                       const std::vector<std::string>& series) {
-  static const char* colors[] = {"#1565c0", "#8e24aa", "#ef6c00", "#1a7f37"};
-  const int bar = 14, gap = 4, group = static_cast<int>(series.size()) * (bar + gap) + 16;
+  static const char* colors[] = {"#1565c0", "#8e24aa", "#ef6c00", "#1a7f37", "#66bb6a"};
+  const int bar = 14, gap = 4, group = static_cast<int>(series.size()) * (bar + gap) + 40;
   const int height = 200, left = 40, width = left + group * static_cast<int>(labels.size()) + 20;
   std::ostringstream svg;
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\""
@@ -86,15 +87,15 @@ std::string bar_chart(const std::vector<std::string>& labels,
     for (std::size_t k = 0; k < series.size(); ++k) {
       const int h = static_cast<int>(height * shares[i][k]);
       svg << "<rect x=\"" << x0 + static_cast<int>(k) * (bar + gap) << "\" y=\"" << 10 + height - h
-          << "\" width=\"" << bar << "\" height=\"" << h << "\" fill=\"" << colors[k % 4]
+          << "\" width=\"" << bar << "\" height=\"" << h << "\" fill=\"" << colors[k % 5]
           << "\"><title>" << escape_html(labels[i] + ": " + series[k]) << "</title></rect>";
     }
     svg << "<text x=\"" << x0 << "\" y=\"" << height + 28 << "\" font-size=\"11\">"
-        << escape_html(labels[i].substr(0, 18)) << "</text>";
+        << escape_html(labels[i].substr(0, 16)) << "</text>";
   }
   for (std::size_t k = 0; k < series.size(); ++k)
     svg << "<rect x=\"" << left + 10 + 110 * static_cast<int>(k) << "\" y=\"" << height + 46
-        << "\" width=\"12\" height=\"12\" fill=\"" << colors[k % 4] << "\"/><text x=\""
+        << "\" width=\"12\" height=\"12\" fill=\"" << colors[k % 5] << "\"/><text x=\""
         << left + 26 + 110 * static_cast<int>(k) << "\" y=\"" << height + 57
         << "\" font-size=\"12\">" << escape_html(series[k]) << "</text>";
   svg << "</svg>";
@@ -121,8 +122,10 @@ std::string timeline(const RunReport& r) {
   const double end = static_cast<double>(std::max<std::uint64_t>(r.ticks, 1));
   std::ostringstream out;
   out << "<div class=\"timeline\">";
+  int n = 0;  // every other label lower, so that marks a tick apart stay readable
   auto mark = [&](std::uint64_t tick, const char* kind, const std::string& label) {
-    out << "<div class=\"mark m-" << kind << "\" style=\"left:" << 100.0 * tick / end
+    out << "<div class=\"mark m-" << kind << (n++ % 2 ? " low" : "") << "\" style=\"left:"
+        << 100.0 * tick / end
         << "%\" title=\"" << escape_html("tick " + std::to_string(tick) + ": " + label)
         << "\"><span>" << escape_html(label.substr(0, 22)) << "</span></div>";
   };
