@@ -180,7 +180,7 @@ std::string run_report_html(const RunReport& r) {
   for (std::size_t i = 0; i < r.updates.size(); ++i)
     b << "<p>Update " << i + 1 << " at tick " << r.updates[i].tick << ": <code>"
       << escape_html(r.updates[i].what)
-      << "</code> (the failed condition's expansion is outlined in blue)</p><div class=\"tree\">"
+      << "</code> (the failed condition and the subtree that expands it are outlined in blue)</p><div class=\"tree\">"
       << inline_svg(r.updates[i].svg) << "</div>";
   b << "<p>Final tree:</p><div class=\"tree\">" << inline_svg(r.final_svg) << "</div>";
   return html_page("llmbt run: " + r.scene, b.str());

@@ -50,13 +50,19 @@ class Display : public update::Observer {
     live_ = !quiet && isatty(STDERR_FILENO);
   }
 
-  // The picture of a tree for the report, with the nodes added since the last one outlined.
-  std::string picture(const bt::Tree& tree) {
+  // The picture of a tree for the report: the nodes added since the last picture outlined, and
+  // so is `failed`, the condition they expand, where it now stands under a new node.
+  std::string picture(const bt::Tree& tree, const std::string& failed = {}) {
     std::set<bt::NodeId> now;
     tree.visit([&](const bt::Node& n, int) { now.insert(n.id()); });
     bt::RenderOptions options;
     if (!seen_.empty())
-      options.highlight = [this](const bt::Node& n) { return seen_.count(n.id()) == 0; };
+      options.highlight = [this, &failed](const bt::Node& n) {
+        const bool added = seen_.count(n.id()) == 0;
+        const bool expanded = n.is_leaf() && n.parent() && seen_.count(n.parent()->id()) == 0 &&
+                              static_cast<const bt::Leaf&>(n).label() == failed;
+        return added || expanded;
+      };
     std::string svg = bt::render_graphviz(bt::to_dot(tree, options), "svg");
     seen_ = std::move(now);
     return svg;
@@ -76,7 +82,9 @@ class Display : public update::Observer {
   void on_update(std::uint64_t tick, const bt::Tree& tree, const std::string& what) override {
     ++updates_;
     save(tree);
-    if (report_) report_->updates.push_back({tick, what, picture(tree)});
+    // `what` reads "FAILED ← EXPANSION, how": the failed condition comes first.
+    if (report_)
+      report_->updates.push_back({tick, what, picture(tree, what.substr(0, what.find(" ←")))});
     if (quiet_) return;
     clear_line();
     bt::RenderOptions options;
