@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
@@ -126,59 +127,58 @@ TEST(CloudFiles, AsciiPcdAndPlyAsOtherToolsWriteThem) {
   EXPECT_EQ(ply.points[1].b, 60);
 }
 
+struct Malformed {
+  std::string text;
+  int line;
+  std::string says;
+};
+
+// Each case is refused with its line and a reason that says what is wrong.
+template <typename Parse>
+void expect_refused(const std::vector<Malformed>& cases, Parse parse) {
+  for (const auto& c : cases) {
+    try {
+      parse(c.text);
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_NE(e.reason().find(c.says), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(CloudFiles, MalformedFilesNameTheLine) {
   const std::string head =
       "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n";
-  const struct {
-    std::string text;
-    int line;
-    std::string says;
-  } pcd_cases[] = {
-      {"VERSION 0.7\nFIELDS x y z\n", 2, "no DATA"},
-      {"VERSION 0.7\nFIELDS x y\nSIZE 4 4\nTYPE F F\nWIDTH 1\nDATA ascii\n1 2\n", 2,
-       "no field 'z'"},
-      {"VERSION 0.7\nFIELDS x y z\nSIZE 4 4\n", 3, "SIZE has 2 values"},
-      {"VERSION 0.7\nFIELDS x y z\nTYPE F F Q\n", 3, "unknown TYPE 'Q'"},
-      {"VERSION 0.7\nWIDTH many\n", 2, "not a number: 'many'"},
-      {"VERSION 0.7\nCOLOR red\n", 2, "unknown PCD header line 'COLOR'"},
-      {head + "POINTS 3\nDATA ascii\n", 9, "POINTS 3 is not WIDTH x HEIGHT"},
-      {head + "DATA binary_compressed\n", 8, "binary_compressed is not read"},
-      {head + "DATA ascii\n1 2 3\n", 9, "ends after 1 of 2 points"},
-      {head + "DATA ascii\n1 2 3\n1 2\n", 10, "a point has 2 values"},
-      {head + "DATA ascii\n1 2 3\n1 x 3\n", 10, "not a number: 'x'"},
-      {head + "DATA binary\n0123456789", 8, "holds 0 of 2 points"},
-  };
-  for (const auto& c : pcd_cases) {
-    try {
-      parse_pcd(c.text, "bad.pcd");
-      ADD_FAILURE() << "accepted: " << c.text;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.line(), c.line) << e.what();
-      EXPECT_NE(e.reason().find(c.says), std::string::npos) << e.what();
-    }
-  }
-  const struct {
-    std::string text;
-    int line;
-    std::string says;
-  } ply_cases[] = {
-      {"solid cube\n", 1, "does not begin with 'ply'"},
-      {"ply\nformat binary_big_endian 1.0\n", 2, "binary_big_endian is not read"},
-      {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", 4, "no end_header"},
-      {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-       "property float z\nend_header\n1 2\n",
-       8, "a vertex has 2 values"},
-      {"ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\n", 4, "unknown property type"},
-  };
-  for (const auto& c : ply_cases) {
-    try {
-      parse_ply(c.text, "bad.ply");
-      ADD_FAILURE() << "accepted: " << c.text;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.line(), c.line) << e.what();
-      EXPECT_NE(e.reason().find(c.says), std::string::npos) << e.what();
-    }
-  }
+  expect_refused(
+      {
+          {"VERSION 0.7\nFIELDS x y z\n", 2, "no DATA"},
+          {"VERSION 0.7\nFIELDS x y\nSIZE 4 4\nTYPE F F\nWIDTH 1\nDATA ascii\n1 2\n", 2,
+           "no field 'z'"},
+          {"VERSION 0.7\nFIELDS x y z\nSIZE 4 4\n", 3, "SIZE has 2 values"},
+          {"VERSION 0.7\nFIELDS x y z\nTYPE F F Q\n", 3, "unknown TYPE 'Q'"},
+          {"VERSION 0.7\nWIDTH many\n", 2, "not a number: 'many'"},
+          {"VERSION 0.7\nCOLOR red\n", 2, "unknown PCD header line 'COLOR'"},
+          {head + "POINTS 3\nDATA ascii\n", 9, "POINTS 3 is not WIDTH x HEIGHT"},
+          {head + "DATA binary_compressed\n", 8, "binary_compressed is not read"},
+          {head + "DATA ascii\n1 2 3\n", 9, "ends after 1 of 2 points"},
+          {head + "DATA ascii\n1 2 3\n1 2\n", 10, "a point has 2 values"},
+          {head + "DATA ascii\n1 2 3\n1 x 3\n", 10, "not a number: 'x'"},
+          {head + "DATA binary\n0123456789", 8, "holds 0 of 2 points"},
+      },
+      [](const std::string& text) { parse_pcd(text, "bad.pcd"); });
+  expect_refused(
+      {
+          {"solid cube\n", 1, "does not begin with 'ply'"},
+          {"ply\nformat binary_big_endian 1.0\n", 2, "binary_big_endian is not read"},
+          {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", 4, "no end_header"},
+          {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+           "property float z\nend_header\n1 2\n",
+           8, "a vertex has 2 values"},
+          {"ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\n", 4,
+           "unknown property type"},
+      },
+      [](const std::string& text) { parse_ply(text, "bad.ply"); });
 }
 
 // --- camera -------------------------------------------------------------------------------------
