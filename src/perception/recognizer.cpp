@@ -556,8 +556,9 @@ Recognition Recognizer::recognize(const PointCloud& input, const SemanticMap& pl
       ++out.structure_clusters;  // the top face of the one below, seen apart
       continue;
     }
-    if (d.on && out.objects[*d.on].shape_class != ShapeClass::Sphere) {
-      // The one below reaches up to where this one begins.
+    if (d.on && out.objects[*d.on].shape_class != ShapeClass::Sphere &&
+        b.min_z > out.objects[*d.on].centre.z + out.objects[*d.on].size.z / 2) {
+      // The one below reaches up to where this one begins: its top was hidden under it.
       Detection& below = out.objects[*d.on];
       const double bottom_of_below = below.centre.z - below.size.z / 2;
       below.size.z = b.min_z - bottom_of_below;
@@ -569,6 +570,10 @@ Recognition Recognizer::recognize(const PointCloud& input, const SemanticMap& pl
     d.support = d.on ? out.objects[*d.on].support : under->location->id;
 
     const Shape shape = fit_shape(b, bottom, input.origin, s);
+    if (shape.size.z <= 0.001) {  // no height over its support: a piece of a surface left over
+      ++out.structure_clusters;
+      continue;
+    }
     d.shape_class = shape.kind;
     d.centre = shape.centre;
     d.size = shape.size;
