@@ -536,7 +536,8 @@ std::string bench_report_html(const std::vector<BenchReport>& reports) {
     }
     row("all", all);
     body << "</table><p class=\"sub\">" << kExpectedNote << "</p><p>Success per case:</p>"
-         << bar_chart(labels, shares, {"Overall", "Reasoning", "Parser", "BTs Update", "BTs Update*"});
+         << bar_chart(labels, shares,
+                      {"Overall", "Reasoning", "Parser", "BTs Update", "BTs Update*"});
     body << "<h3>Runs</h3>";
     for (const BenchCaseResult& c : report.cases)
       for (const BenchRun& r : c.runs) {

@@ -124,10 +124,10 @@ std::string timeline(const RunReport& r) {
   out << "<div class=\"timeline\">";
   int n = 0;  // every other label lower, so that marks a tick apart stay readable
   auto mark = [&](std::uint64_t tick, const char* kind, const std::string& label) {
-    out << "<div class=\"mark m-" << kind << (n++ % 2 ? " low" : "") << "\" style=\"left:"
-        << 100.0 * tick / end
-        << "%\" title=\"" << escape_html("tick " + std::to_string(tick) + ": " + label)
-        << "\"><span>" << escape_html(label.substr(0, 22)) << "</span></div>";
+    out << "<div class=\"mark m-" << kind << (n++ % 2 ? " low" : "")
+        << "\" style=\"left:" << 100.0 * tick / end << "%\" title=\""
+        << escape_html("tick " + std::to_string(tick) + ": " + label) << "\"><span>"
+        << escape_html(label.substr(0, 22)) << "</span></div>";
   };
   for (const auto& e : r.events) mark(e.tick, "disturbance", e.kind);
   for (std::size_t i = 0; i < r.updates.size(); ++i)
@@ -180,7 +180,8 @@ std::string run_report_html(const RunReport& r) {
   for (std::size_t i = 0; i < r.updates.size(); ++i)
     b << "<p>Update " << i + 1 << " at tick " << r.updates[i].tick << ": <code>"
       << escape_html(r.updates[i].what)
-      << "</code> (the failed condition and the subtree that expands it are outlined in blue)</p><div class=\"tree\">"
+      << "</code> (the failed condition and the subtree that expands it are outlined in "
+         "blue)</p><div class=\"tree\">"
       << inline_svg(r.updates[i].svg) << "</div>";
   b << "<p>Final tree:</p><div class=\"tree\">" << inline_svg(r.final_svg) << "</div>";
   return html_page("llmbt run: " + r.scene, b.str());
