@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "cli_fixture.hpp"
 
@@ -52,12 +51,14 @@ window.addEventListener('load', () => {
     const auto r =
         chromium("--window-size=1200,1600 --virtual-time-budget=3000 --dump-dom", probed);
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    std::smatch m;
-    if (!std::regex_search(r.out, m, std::regex("LAYOUT (\\{[^<]*\\})"))) {
+    // The measured line, not the script's own text (which has "LAYOUT ' + ...").
+    const std::size_t at = r.out.find("LAYOUT {");
+    const std::size_t end = at == std::string::npos ? at : r.out.find('}', at);
+    if (end == std::string::npos) {
       ADD_FAILURE() << "no layout measured: " << r.out.substr(0, 300);
       return {};
     }
-    return nlohmann::json::parse(m[1].str());
+    return nlohmann::json::parse(r.out.substr(at + 7, end - at - 6));
   }
 
   // `shows`: text the rendered page must hold.
