@@ -32,7 +32,8 @@ target_link_libraries(llmbt_tests PRIVATE llmbt tinyxml2::tinyxml2 nlohmann_json
 target_compile_definitions(llmbt_tests PRIVATE
   LLMBT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LLMBT_DATA="${PROJECT_SOURCE_DIR}/data"
-  LLMBT_EXE="$<TARGET_FILE:llmbt_cli>")
+  LLMBT_EXE="$<TARGET_FILE:llmbt_cli>"
+  LLMBT_HAVE_BENCHMARKS=$<BOOL:${LLMBT_BUILD_BENCHMARKS}>)
 add_dependencies(llmbt_tests llmbt_cli)
 include(GoogleTest)
 if(LLMBT_SANITIZE)

@@ -85,9 +85,16 @@ TEST_F(BenchCli, BadCaseFilesAreOneLine) {
   EXPECT_EQ(run("bench --suite nowhere --llm offline").exit_code, 2);
 }
 
-// The speed suite runs the Google Benchmark targets built beside llmbt (times are not asserted).
+// The speed suite runs the Google Benchmark targets built beside llmbt (times are not asserted);
+// a build without them says so in one line.
 TEST_F(BenchCli, TheSpeedSuiteReportsMedians) {
   const auto r = run("bench --speed --filter 'AllConditionsTrue/10$|ExpandInsert/1/10$'");
+#if !LLMBT_HAVE_BENCHMARKS
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not built: configure with -DLLMBT_BUILD_BENCHMARKS=ON"), std::string::npos)
+      << r.err;
+  return;
+#endif
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("AllConditionsTrue/10 "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("per_node="), std::string::npos) << r.out;
