@@ -317,6 +317,32 @@ TEST(Prompts, TheMapShownToTheModelHasEveryIdAndTheRequestComesLast) {
   EXPECT_EQ(last.find('{'), std::string::npos) << "a placeholder was left unfilled";
 }
 
+TEST(Prompts, TheModelIsToldWhereTheUserIsInTheirScene) {
+  Prompts prompts = load_prompts(data("prompts"));
+  const map::SemanticMap& map = scene("household_service");
+  EXPECT_EQ(prompts.first_chat(map, "x").messages.back().content.find("The user is at"),
+            std::string::npos);
+  prompts.user_places = load_user_places(data("scenes/users.yaml"));
+  EXPECT_NE(
+      prompts.first_chat(map, "x").messages.back().content.find("The user is at top of the desk."),
+      std::string::npos);
+  EXPECT_EQ(prompts.first_chat(scene("cargo_sorting"), "x")
+                .messages.back()
+                .content.find("The user is at"),
+            std::string::npos);
+}
+
+TEST(Prompts, AUserPlacesFileThatIsNotAMappingOfIdsIsRefusedWithItsLine) {
+  const fs::path file = fs::temp_directory_path() / "llmbt_users.yaml";
+  std::ofstream(file) << "household_service: desk_top\ncargo_sorting: [a, b]\n";
+  try {
+    load_user_places(file.string());
+    ADD_FAILURE() << "accepted a list";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":2:"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Prompts, AnUnknownPlaceholderIsCaughtAtLoad) {
   const fs::path dir = fs::temp_directory_path() / "llmbt_reasoning_prompts";
   fs::remove_all(dir);
@@ -333,7 +359,8 @@ TEST(Prompts, AnUnknownPlaceholderIsCaughtAtLoad) {
 // --- the offline step writer ---------------------------------------------------------------
 
 std::string offline(const std::string& scene_name, const std::string& request) {
-  OfflineStepWriter writer(data("reasoning/offline.yaml"), keywords().grounding_words());
+  OfflineStepWriter writer(data("reasoning/offline.yaml"), keywords().grounding_words(),
+                           load_user_places(data("scenes/users.yaml")));
   return writer.answer({request, {}}, scene(scene_name));
 }
 
@@ -436,7 +463,8 @@ TEST(Reasoner, AnUnclearRequestAsksTheUserOnceOrFailsWithTheQuestion) {
 }
 
 TEST(Reasoner, TheOfflineWriterTakesTheUsersAnswerAsTheRequest) {
-  OfflineStepWriter writer(data("reasoning/offline.yaml"), keywords().grounding_words());
+  OfflineStepWriter writer(data("reasoning/offline.yaml"), keywords().grounding_words(),
+                           load_user_places(data("scenes/users.yaml")));
   const Reasoning r = reason(writer, make_filter(), "I am hungry", scene("household_service"),
                              hooks("bring me the chocolate"));
   EXPECT_EQ(r.steps, (Strings{"Pick up the chocolate.", "Place it on the top of the desk."}));

@@ -1,12 +1,13 @@
 # How the semantic map is shown to the model (src/reasoning/README.md). Placeholders in braces
 # are filled from the map; every place and object gets one line.
 text: |
-  Semantic map of the scene "{scene}". The robot is a {robot}{robot_at}.
+  Semantic map of the scene "{scene}". The robot is a {robot}{robot_at}.{user_at}
   Places:
   {locations}
   Objects:
   {objects}
 robot_at: " in {at}"
+user_at: " The user is at {at}."
 location: "- {name} (id {id}, {kind}{parent}{open})"
 location_parent: ", part of {parent}"
 location_open: {"true": ", open", "false": ", closed"}

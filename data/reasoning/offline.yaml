@@ -6,7 +6,7 @@
 politeness: [please, "could you", "can you", "would you", "will you", kindly, robot, hey, "i want you to",
              "i would like you to", "i'd like you to"]
 # Request openings by what they ask, longest first within each. `deliver` brings the object to
-# where the user is (`user_place`), or to the place the request names.
+# where the user is (data/scenes/users.yaml), or to the place the request names.
 openings:
   deliver: ["bring me", "get me", "fetch me", "give me", "hand me", "i want", "i need",
             "i would like", "i'd like", "can i have", "could i have", "bring", "fetch"]
@@ -16,10 +16,6 @@ openings:
   go: ["go to", "drive to", "move to", "come to", "navigate to", "head to", "go"]
 # Words between an object and where it goes: "X on Y", "X to Y".
 destination_words: [on, onto, to, in, into, at]
-# Where the user is, by scene (the semantic map's `scene`): what "bring me" means there.
-user_place:
-  household_service: desk_top
-
 # What goes before a place's name in a step, by location kind ("the kitchen", "layer 2").
 articles: {room: "the ", furniture: "the ", surface: "the ", container: "the ", layer: "", slot: ""}
 

@@ -60,10 +60,11 @@ std::unique_ptr<StepWriter> make_writer(const ReasoningArgs& args, const parser:
       (args.llm == "offline" || (args.llm == "auto" && !std::getenv("LLMBT_LLM_URL")));
   if (offline && !args.record.empty())
     throw InputError("--record", 0, "the offline step writer uses no language model to record");
+  UserPlaces users = load_user_places((fs::path(data) / "scenes" / "users.yaml").string());
   if (offline)
     return std::make_unique<OfflineStepWriter>(
         (fs::path(data) / "reasoning" / "offline.yaml").string(),
-        parser.keywords().grounding_words());
+        parser.keywords().grounding_words(), std::move(users));
   if (!args.replay.empty()) {
     keep.push_back(std::make_unique<ReplayModel>(args.replay));
   } else {
@@ -74,8 +75,9 @@ std::unique_ptr<StepWriter> make_writer(const ReasoningArgs& args, const parser:
   }
   if (!args.record.empty())
     keep.push_back(std::make_unique<RecordingModel>(*keep.back(), args.record));
-  return std::make_unique<ModelStepWriter>(*keep.back(),
-                                           load_prompts((fs::path(data) / "prompts").string()));
+  Prompts prompts = load_prompts((fs::path(data) / "prompts").string());
+  prompts.user_places = std::move(users);
+  return std::make_unique<ModelStepWriter>(*keep.back(), std::move(prompts));
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ namespace llmbt::reasoning {
 struct OfflineWords {
   std::vector<std::string> politeness, destination_words;
   std::vector<std::pair<std::string, std::vector<std::string>>> openings;  // kind -> phrases
-  std::map<std::string, std::string> user_place, articles, steps, questions;
+  std::map<std::string, std::string> articles, steps, questions;
 };
 
 namespace {
@@ -54,8 +54,11 @@ struct Grounded {
 
 }  // namespace
 
-OfflineStepWriter::OfflineStepWriter(const std::string& words_path, map::GroundingWords grounding)
-    : words_(std::make_unique<OfflineWords>()), grounding_(std::move(grounding)) {
+OfflineStepWriter::OfflineStepWriter(const std::string& words_path, map::GroundingWords grounding,
+                                     UserPlaces user_places)
+    : words_(std::make_unique<OfflineWords>()),
+      grounding_(std::move(grounding)),
+      user_places_(std::move(user_places)) {
   const YAML::Node root = detail::read_yaml_file(words_path);
   auto fail = [&](const YAML::Node& at, const std::string& what) {
     throw InputError(words_path, at.Mark().line + 1, what);
@@ -75,7 +78,6 @@ OfflineStepWriter::OfflineStepWriter(const std::string& words_path, map::Groundi
   words_->destination_words = list(root, "destination_words");
   if (!root["openings"] || !root["openings"].IsMap()) fail(root, "'openings' must be a mapping");
   for (const auto& kind : kKinds) words_->openings.emplace_back(kind, list(root["openings"], kind));
-  words_->user_place = mapping("user_place", {});
   words_->articles = mapping("articles", {});
   words_->steps = mapping("steps", {"pick", "place", "open", "go"});
   words_->questions = mapping("questions", {"unclear", "ambiguous", "missing", "nowhere"});
@@ -174,8 +176,8 @@ std::string OfflineStepWriter::answer(const Conversation& conversation,
           ground(joined(words, from, words.size()), kind != "go" && kind != "open");
       if (kind == "deliver" || kind == "place") {
         if (auto out = split_place(from)) return *out;
-        const auto user = w.user_place.find(map.scene);
-        if (kind == "deliver" && user != w.user_place.end())
+        const auto user = user_places_.find(map.scene);
+        if (kind == "deliver" && user != user_places_.end())
           return whole.id.empty() ? whole.question : pick_and_place(whole.id, user->second);
         // No place named: a pick may fit ("take the milk"); else where to is asked.
         if (!nowhere)

@@ -50,6 +50,19 @@ std::string fill(std::string text, const std::map<std::string, std::string>& val
   return out;
 }
 
+UserPlaces load_user_places(const std::string& path) {
+  const YAML::Node root = detail::read_yaml_file(path);
+  UserPlaces places;
+  if (!root.IsMap()) throw InputError(path, root.Mark().line + 1, "must be a mapping");
+  for (const auto& entry : root) {
+    if (!entry.second.IsScalar() || entry.second.Scalar().empty())
+      throw InputError(path, entry.second.Mark().line + 1,
+                       "'" + entry.first.as<std::string>() + "' must name a location id");
+    places[entry.first.as<std::string>()] = entry.second.Scalar();
+  }
+  return places;
+}
+
 Prompts load_prompts(const std::string& dir) {
   Prompts p;
   const std::string system_file = (fs::path(dir) / "system.md").string();
@@ -59,8 +72,9 @@ Prompts load_prompts(const std::string& dir) {
   const YAML::Node map_yaml = detail::read_yaml_file(map_file);
   if (!map_yaml.IsMap()) throw InputError(map_file, 1, "must be a mapping");
   const std::map<std::string, std::set<std::string>> map_keys{
-      {"text", {"scene", "robot", "robot_at", "locations", "objects"}},
+      {"text", {"scene", "robot", "robot_at", "user_at", "locations", "objects"}},
       {"robot_at", {"at"}},
+      {"user_at", {"at"}},
       {"location", {"name", "id", "kind", "parent", "open"}},
       {"location_parent", {"parent"}},
       {"object", {"color", "shape", "name", "id", "category", "where"}},
@@ -133,6 +147,7 @@ std::string Prompts::render_map(const map::SemanticMap& map) const {
                                                                             {"where", where}});
   }
   const std::string kind = map::to_string(map.robot.kind);
+  const auto user = user_places.find(map.scene);
   const auto robot = map_text.find("robot_kinds." + kind);
   return fill(
       map_text.at("text"),
@@ -140,6 +155,9 @@ std::string Prompts::render_map(const map::SemanticMap& map) const {
        {"robot", robot != map_text.end() ? robot->second : kind},
        {"robot_at",
         map.robot.at ? fill(map_text.at("robot_at"), {{"at", name_of(*map.robot.at)}}) : ""},
+       {"user_at", user != user_places.end()
+                       ? fill(map_text.at("user_at"), {{"at", name_of(user->second)}})
+                       : ""},
        {"locations", locations},
        {"objects", objects}});
 }

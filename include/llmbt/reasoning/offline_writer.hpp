@@ -9,12 +9,14 @@
 // Anything else ("I am hungry"), a name the map lacks or one that fits several things gets a
 // "QUESTION: ..." answer, as a model would give; the user's answer to it is read as the request.
 // It reasons about nothing: a problem stated after its steps cannot make it write better ones.
-// Its words, step templates and questions are data/reasoning/offline.yaml.
+// Its words, step templates and questions are data/reasoning/offline.yaml; where the user is,
+// data/scenes/users.yaml.
 
 #include <memory>
 #include <string>
 
 #include "llmbt/map/grounding.hpp"
+#include "llmbt/reasoning/prompts.hpp"
 #include "llmbt/reasoning/reasoner.hpp"
 
 namespace llmbt::reasoning {
@@ -23,7 +25,8 @@ struct OfflineWords;
 
 class OfflineStepWriter : public StepWriter {
  public:
-  OfflineStepWriter(const std::string& words_path, map::GroundingWords grounding);
+  OfflineStepWriter(const std::string& words_path, map::GroundingWords grounding,
+                    UserPlaces user_places);
   ~OfflineStepWriter() override;
   std::string answer(const Conversation& conversation, const map::SemanticMap& map) override;
   std::string describe() const override {
@@ -33,6 +36,7 @@ class OfflineStepWriter : public StepWriter {
  private:
   std::unique_ptr<OfflineWords> words_;
   map::GroundingWords grounding_;
+  UserPlaces user_places_;
 };
 
 }  // namespace llmbt::reasoning

@@ -8,6 +8,7 @@
 //                  user's answer to a question
 //
 //   Prompts prompts = load_prompts(data + "/prompts");
+//   prompts.user_places = load_user_places(data + "/scenes/users.yaml");
 //   Chat chat = prompts.first_chat(map, "put the red block on layer 2");
 
 #include <map>
@@ -19,11 +20,18 @@
 
 namespace llmbt::reasoning {
 
+// Where the user is, by scene: scene name -> location id (data/scenes/users.yaml).
+using UserPlaces = std::map<std::string, std::string>;
+
+// InputError (file:line) for a file that is not a mapping of texts.
+UserPlaces load_user_places(const std::string& path);
+
 struct Prompts {
   std::string system;
   std::vector<Message> examples;
   std::map<std::string, std::string> map_text;  // the keys of map.yaml (location_open flattened)
   std::string request, repair, answer;          // turns.yaml
+  UserPlaces user_places;                       // told with the map of their scene; none by default
 
   // The semantic map as the model reads it.
   std::string render_map(const map::SemanticMap& map) const;
