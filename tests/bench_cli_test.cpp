@@ -2,9 +2,13 @@
 // step writer, each stage judged in turn, the BTs Update column on the expected goals, bad
 // case files as one line, and the HTML reports.
 #include <algorithm>
+#include <array>
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
+#include "llmbt/map/map_xml.hpp"
+#include "llmbt/reasoning/prompts.hpp"
+#include "llmbt/reasoning/record_replay.hpp"
 
 namespace {
 
@@ -83,6 +87,83 @@ TEST_F(BenchCli, BadCaseFilesAreOneLine) {
   EXPECT_EQ(kind.exit_code, 2);
   EXPECT_NE(kind.err.find("unknown disturbance kind 'earthquake'"), std::string::npos) << kind.err;
   EXPECT_EQ(run("bench --suite nowhere --llm offline").exit_code, 2);
+}
+
+// The shipped cassette (answers of a Claude agent, data/bench/README.md) still fits the prompts
+// and maps: every chat is answered from it, and the tables stay where they were recorded.
+TEST_F(BenchCli, TheShippedCassetteReplaysBothTables) {
+  const auto r =
+      run("bench --suite all --json --replay " + data("bench/cassette_claude_agent.jsonl"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("has no reply for this chat"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 2u);
+  for (const auto& table : j) {
+    EXPECT_NE(table["writer"].get<std::string>().find("replay of"), std::string::npos);
+    int overall = 0, update = 0, parsed = 0;
+    for (const auto& c : table["cases"]) {
+      overall += c["overall"]["s"].get<int>();
+      update += c["update"]["s"].get<int>();
+      parsed += c["update"]["all"].get<int>();
+    }
+    EXPECT_GE(overall, 95) << table["scene"];
+    EXPECT_EQ(update, parsed) << table["scene"] << ": BTs Update failed a run";
+  }
+}
+
+// How the Parser's goals are judged, on replies written here for a small case of the household
+// scene: a slot of the expected place is right, an opening the plan needs is right, any other
+// goal is wrong, and steps that name less than the expected place fail Reasoning.
+class BenchJudge : public BenchCli {
+ protected:
+  // A one-case suite of (request, expected goal) pairs, and a cassette answering each request.
+  std::string suite(const std::vector<std::array<std::string, 3>>& requests) {
+    const std::string scene = "household_service";
+    llmbt::reasoning::Prompts prompts = llmbt::reasoning::load_prompts(data("prompts"));
+    prompts.user_places = llmbt::reasoning::load_user_places(data("scenes/users.yaml"));
+    const llmbt::map::SemanticMap map = llmbt::map::read_map_file(data("scenes/" + scene + ".xml"));
+    std::string yaml = "scene: " + scene +
+                       "\ncases:\n  - id: judge\n    title: Judge\n    disturbances: [drop]\n"
+                       "    requests:\n";
+    std::string cassette;
+    for (const auto& [text, goal, reply] : requests) {
+      yaml += "      - text: \"" + text + "\"\n        goals: [\"" + goal + "\"]\n";
+      const nlohmann::json line = {
+          {"key", llmbt::reasoning::chat_key(prompts.first_chat(map, text))}, {"reply", reply}};
+      cassette += line.dump() + "\n";
+    }
+    cassette_ = file("judge.jsonl", cassette);
+    return file("judge.yaml", yaml);
+  }
+  std::string cassette_;
+};
+
+TEST_F(BenchJudge, ASlotOfTheExpectedPlaceAndANeededOpeningAreRightAnythingElseIsNot) {
+  const std::string cases = suite({
+      {"Put the candy on layer 2.", "On(candy, layer_2)",
+       "1. Pick up the candy.\n2. Place the candy on position 2 of layer 2."},
+      {"Bring me the juice.", "On(juice, desk_top)",
+       "1. Go to the kitchen.\n2. Open the fridge.\n3. Pick up the juice.\n4. Go to the living "
+       "room.\n5. Place the juice on the top of the desk."},
+      {"Put the candy on position 2 of layer 2.", "On(candy, position_22)",
+       "1. Pick up the candy.\n2. Place the candy on layer 2."},
+      {"Bring me the milk.", "On(milk, desk_top)",
+       "1. Go to the kitchen.\n2. Open the fridge.\n3. Pick up the milk.\n4. Go to the living "
+       "room.\n5. Place the milk on the top of the desk."},
+  });
+  const auto r = run("bench --suite " + cases + " --json --replay " + cassette_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto runs = nlohmann::json::parse(r.out)["cases"][0]["runs"];
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_TRUE(runs[0]["parser"].get<bool>()) << runs[0];
+  EXPECT_TRUE(runs[1]["parser"].get<bool>()) << runs[1];
+  // Less than the user asked: the steps do not name the slot.
+  EXPECT_EQ(runs[2]["stage"], "reasoning") << runs[2];
+  EXPECT_NE(runs[2]["cause"].get<std::string>().find("position_22"), std::string::npos);
+  // The milk is not in the fridge: opening it is a goal nobody asked for.
+  EXPECT_TRUE(runs[3]["reasoning"].get<bool>()) << runs[3];
+  EXPECT_FALSE(runs[3]["parser"].get<bool>()) << runs[3];
+  EXPECT_NE(runs[3]["cause"].get<std::string>().find("Open(fridge)"), std::string::npos);
 }
 
 // The speed suite runs the Google Benchmark targets built beside llmbt (times are not asserted);

@@ -3,7 +3,7 @@
 // disturbance, and each stage is judged as the paper does, one after the other:
 //
 //   Reasoning   the steps name every object and place of an expected goal set
-//   Parser      the initial tree's goals are an expected goal set
+//   Parser      the initial tree's goals meet an expected goal set (right_goals)
 //   BTs Update  the run in simulation ends in Success
 //
 // A stage is judged only when the one before it succeeded (its ALL is the one before's S), and
@@ -100,19 +100,68 @@ std::vector<std::string> names_of(const map::SemanticMap& m, const std::string& 
   return out;
 }
 
+// `place` is `area` or a part of it (a slot of a layer, the top of a desk, a layer of a shelf).
+bool inside(const map::SemanticMap& m, std::string place, const std::string& area) {
+  for (std::size_t hops = 0; hops <= m.locations.size(); ++hops) {  // a parent cycle ends too
+    if (place == area) return true;
+    const map::Location* l = m.find_location(place);
+    if (!l || !l->parent) return false;
+    place = *l->parent;
+  }
+  return false;
+}
+
+// The first object or place of `goals` the steps do not name. A place counts as named when one
+// of its parts is ("position 2 of layer 1" for the shelf): the steps chose where in it.
 std::string first_unmentioned(const std::string& steps, const map::SemanticMap& m,
                               const GoalSet& goals) {
   const std::string text = detail::lower(steps);
+  auto named = [&](const std::string& id) {
+    const auto names = names_of(m, id);
+    return std::any_of(names.begin(), names.end(),
+                       [&](const std::string& n) { return has_phrase(text, n); });
+  };
   for (const std::string& goal : goals) {
     const atl::Atom a = atl::parse_atom(goal, "goal", 0);
     for (const std::string& id : a.args) {
-      const auto names = names_of(m, id);
-      if (std::none_of(names.begin(), names.end(),
-                       [&](const std::string& n) { return has_phrase(text, n); }))
-        return id;
+      const bool part_named = std::any_of(
+          m.locations.begin(), m.locations.end(),
+          [&](const map::Location& l) { return l.id != id && inside(m, l.id, id) && named(l.id); });
+      if (!named(id) && !part_named) return id;
     }
   }
   return {};
+}
+
+// The Parser's goals are right for an expected set when each expected goal is met by one of
+// them — the same atom, or one with a part of the expected place ("layer 1" -> "position 2 of
+// layer 1": the steps chose the slot) — and any goal left over opens a container an expected
+// object comes out of or goes into: a step the plan needs anyway, which no action undoes.
+bool right_goals(const GoalSet& got, const GoalSet& expected, const map::SemanticMap& m) {
+  std::vector<atl::Atom> left;
+  for (const auto& g : got) left.push_back(atl::parse_atom(g, "goal", 0));
+  std::vector<atl::Atom> wanted;
+  for (const auto& g : expected) wanted.push_back(atl::parse_atom(g, "goal", 0));
+  auto meets = [&](const atl::Atom& a, const atl::Atom& want) {
+    if (a.name != want.name || a.args.size() != want.args.size() || a.args.empty()) return false;
+    return std::equal(a.args.begin(), a.args.end() - 1, want.args.begin()) &&
+           inside(m, a.args.back(), want.args.back());
+  };
+  for (const atl::Atom& want : wanted) {
+    const auto it =
+        std::find_if(left.begin(), left.end(), [&](const atl::Atom& a) { return meets(a, want); });
+    if (it == left.end()) return false;
+    left.erase(it);
+  }
+  auto needed_opening = [&](const atl::Atom& a) {
+    if (a.name != "Open" || a.args.size() != 1) return false;
+    return std::any_of(wanted.begin(), wanted.end(), [&](const atl::Atom& w) {
+      const map::Object* o = w.args.empty() ? nullptr : m.find_object(w.args.front());
+      return (w.args.size() == 2 && inside(m, w.args.back(), a.args.front())) ||
+             (o && o->on && inside(m, *o->on, a.args.front()));
+    });
+  };
+  return std::all_of(left.begin(), left.end(), needed_opening);
 }
 
 // --- the table ----------------------------------------------------------------------------------
@@ -338,7 +387,8 @@ BenchRun run_stages(const BenchSuite& suite, const BenchCase& c, std::size_t ind
   for (const auto& g : goals) r.goals.push_back(g.text());
   if (!parsed.errors.empty()) return done("parser", parsed.errors.front());
   const GoalSet got = goal_set(goals);
-  if (std::find(q.goal_sets.begin(), q.goal_sets.end(), got) == q.goal_sets.end()) {
+  if (std::none_of(q.goal_sets.begin(), q.goal_sets.end(),
+                   [&](const GoalSet& want) { return right_goals(got, want, suite.map); })) {
     std::string want;
     for (const auto& g : *q.goal_sets.begin()) want += (want.empty() ? "" : "; ") + g;
     std::string have;
