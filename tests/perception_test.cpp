@@ -2,6 +2,7 @@
 // scenes (touching objects, a half-hidden object, a stack, an empty table), the tracker.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -371,6 +372,84 @@ TEST(Tracker, AnObjectOutOfSightIsKeptAndAReleasedOneIsFoundAgain) {
   EXPECT_EQ(*b.find_object("object_2")->on, "position_14");
   ASSERT_NE(b.find_object("object_10"), nullptr);
   EXPECT_EQ(b.objects.size(), scene.objects.size());
+}
+
+// --- a mobile robot's look: several views at one moment -------------------------------------
+
+map::SemanticMap household_at(double x, double y, const std::string& room) {
+  map::SemanticMap scene = map::read_map_file(data("scenes/household_service.xml"));
+  scene.robot.position = {x, y, 0};
+  scene.robot.at = room;
+  return scene;
+}
+
+struct Look {
+  std::vector<PointCloud> clouds;
+  std::vector<Recognition> frames;
+};
+
+Look look_around(const map::SemanticMap& world, const map::SemanticMap& belief) {
+  Look l;
+  std::uint64_t seed = 11;
+  for (const CameraPose& view : camera().views_for(world)) {
+    l.clouds.push_back(camera().capture(world, view, seed++));
+    l.frames.push_back(recognizer().recognize(l.clouds.back(), belief));
+  }
+  return l;
+}
+
+TEST(MobileCamera, EveryLayerOfTheShelfBesideTheRobotIsLookedAtUnderTheBoardAbove) {
+  // Next to the shelf's end, a block set down on layer 1, under the board of layer 2.
+  map::SemanticMap world = household_at(-1.87, -0.78, "living_room");
+  world.objects.push_back(cube("obstacle_1", "grey", {-2.2, -1.0, 0.43}, 0.06, "position_14"));
+  const std::vector<CameraPose> views = camera().views_for(world);
+  ASSERT_GE(views.size(), 3u);
+  for (int layer = 0; layer < 3; ++layer) {  // the shelf is nearest: its levels come first
+    EXPECT_NEAR(views[layer].look_at.z, 0.4 * (layer + 1), 1e-9);
+    EXPECT_LT(views[layer].position.z, 0.4 * (layer + 2) - 0.02) << "above the board over it";
+  }
+  const Look l = look_around(world, world);
+  const map::Object& placed = world.objects.back();
+  bool found = false;
+  for (const Recognition& r : l.frames)
+    if (const Detection* d = seen_as(r, placed)) found = found || d->support == "position_14";
+  EXPECT_TRUE(found) << "the block under layer 2 was not seen on position_14";
+}
+
+TEST(MobileCamera, AnObjectMovedBetweenTwoViewsOfOneLookKeepsItsId) {
+  // In front of the shelf: object_3 (blue block) goes from layer 2 to layer 1. The view of
+  // layer 1 comes first; folded one frame at a time it would be a new object there and then
+  // gone from layer 2.
+  const map::SemanticMap before = household_at(-1.6, -1.2, "living_room");
+  map::SemanticMap world = before;
+  map::Object& block = *world.find_object("object_3");
+  block.position = {-2.2, -1.2, 0.425};
+  block.on = "position_13";
+  Tracker tracker(before, catalog());
+  const Look l = look_around(world, before);
+  tracker.update(l.frames, l.clouds);
+  const map::Object* seen = tracker.belief().find_object("object_3");
+  ASSERT_NE(seen, nullptr);
+  EXPECT_EQ(*seen->on, "position_13");
+  EXPECT_EQ(tracker.belief().objects.size(), before.objects.size()) << "a new id was made";
+}
+
+TEST(MobileCamera, AHalfHiddenObjectKeepsItsSize) {
+  // At the bar, a box set down just in front of the water hides part of the bottle.
+  map::SemanticMap world = household_at(3.105, -1.07, "kitchen");
+  map::Object box = cube("obstacle_1", "grey", {3.4, -1.3, 1.175}, 0.06, "bar_front_2");
+  box.size = map::Vec3{0.06, 0.06, 0.25};
+  world.objects.push_back(box);
+  const map::Object water = *world.find_object("water");
+  Tracker tracker(world, catalog());
+  const Look l = look_around(world, world);
+  double widest = 0;  // of the water's detections
+  for (const Recognition& r : l.frames)
+    if (const Detection* d = seen_as(r, water)) widest = std::max(widest, d->size.x);
+  ASSERT_GT(widest, 0) << "the water was not seen";
+  EXPECT_LT(widest, water.size->x - 0.01) << "the view was not partial; the test shows nothing";
+  tracker.update(l.frames, l.clouds);
+  EXPECT_EQ(tracker.belief().find_object("water")->size->x, water.size->x);
 }
 
 }  // namespace

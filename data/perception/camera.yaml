@@ -12,9 +12,15 @@ furniture_rgb: [170, 140, 100]
 floor_rgb: [90, 90, 95]
 
 # Where the camera stands. A fixed manipulator's: at base + position, looking at base + look_at
-# (over the cargo table and the shelf). A mobile manipulator's: mobile_height above its base,
-# looking at the centre of the location it is at.
+# (over the cargo table and the shelf). A mobile manipulator's: on a mast over its base, one
+# frame for each level things rest on (a table's top, every layer of a shelf) of the furniture
+# of its room within look_range: view_above that level (at most mobile_height up) and
+# view_distance out from it on the robot's side, as an arm-held camera would look.
 fixed_mount:
   position: [-0.45, 0, 1.0]
   look_at: [0.45, 0, 0.42]
 mobile_height: 1.3
+look_range: 2.5
+view_above: 0.25
+view_distance: 0.9
+max_views: 8

@@ -121,17 +121,29 @@ Primitive box(const Vec3& lo, const Vec3& hi, const std::array<std::uint8_t, 3>&
   return {Primitive::Kind::Box, lo, hi, {}, 0, rgb};
 }
 
-bool has_layers(const SemanticMap& m, const Location& furniture) {
-  for (const Location& l : m.locations) {
-    if (l.kind != LocationKind::Layer) continue;
-    for (const Location* p = &l; p && p->parent; p = m.find_location(*p->parent))
-      if (*p->parent == furniture.id) return true;
-  }
+// `l` is a part of the location `id` (a slot of one of its layers, its top).
+bool part_of(const SemanticMap& m, const Location& l, const std::string& id) {
+  for (const Location* p = &l; p && p->parent; p = m.find_location(*p->parent))
+    if (*p->parent == id) return true;
   return false;
+}
+
+bool has_layers(const SemanticMap& m, const Location& furniture) {
+  return std::any_of(m.locations.begin(), m.locations.end(), [&](const Location& l) {
+    return l.kind == LocationKind::Layer && part_of(m, l, furniture.id);
+  });
 }
 
 // A shelf or an open container: a board under every layer and on top, the two side panels and
 // the back panel away from the robot.
+// The way furniture faces: out of its long side (the x side when its footprint is square), on
+// the side the robot is on. A unit vector in the floor plane.
+Vec3 front_of(const Location& f, const Vec3& robot) {
+  auto side = [](double d) { return d < 0 ? -1.0 : 1.0; };
+  if (f.size->x <= f.size->y) return {side(robot.x - f.position.x), 0, 0};
+  return {0, side(robot.y - f.position.y), 0};
+}
+
 void add_cabinet(const SemanticMap& m, const Location& f, double t,
                  const std::array<std::uint8_t, 3>& rgb, std::vector<Primitive>& out) {
   const Vec3 lo{f.position.x - f.size->x / 2, f.position.y - f.size->y / 2, f.position.z};
@@ -142,15 +154,14 @@ void add_cabinet(const SemanticMap& m, const Location& f, double t,
     if (l.kind == LocationKind::Layer && l.parent == f.id) boards.push_back(l.position.z);
   if (f.kind == LocationKind::Container) boards.push_back(lo.z + t);
   for (double z : boards) out.push_back(box({lo.x, lo.y, z - t}, {hi.x, hi.y, z}, rgb));
-  // The front faces the robot along the axis where the robot is farther off.
-  const double dx = m.robot.position.x - f.position.x, dy = m.robot.position.y - f.position.y;
-  if (std::abs(dx) >= std::abs(dy)) {
-    const double back = dx > 0 ? lo.x : hi.x - t;
+  const Vec3 front = front_of(f, m.robot.position);
+  if (front.x != 0) {
+    const double back = front.x > 0 ? lo.x : hi.x - t;
     out.push_back(box({back, lo.y, lo.z}, {back + t, hi.y, hi.z}, rgb));
     out.push_back(box({lo.x, lo.y, lo.z}, {hi.x, lo.y + t, hi.z}, rgb));
     out.push_back(box({lo.x, hi.y - t, lo.z}, {hi.x, hi.y, hi.z}, rgb));
   } else {
-    const double back = dy > 0 ? lo.y : hi.y - t;
+    const double back = front.y > 0 ? lo.y : hi.y - t;
     out.push_back(box({lo.x, back, lo.z}, {hi.x, back + t, hi.z}, rgb));
     out.push_back(box({lo.x, lo.y, lo.z}, {lo.x + t, hi.y, hi.z}, rgb));
     out.push_back(box({hi.x - t, lo.y, lo.z}, {hi.x, hi.y, hi.z}, rgb));
@@ -324,8 +335,14 @@ CameraSettings load_camera_settings(const std::string& path) {
         else
           r.fail(m.first, "unknown fixed_mount setting '" + k + "' (position, look_at)");
       }
-    } else if (key == "mobile_height") {
-      s.mobile_height = r.positive(v, key);
+    } else if (key == "mobile_height" || key == "look_range" || key == "view_above" ||
+               key == "view_distance") {
+      (key == "mobile_height" ? s.mobile_height
+       : key == "look_range"  ? s.look_range
+       : key == "view_above"  ? s.view_above
+                              : s.view_distance) = r.positive(v, key);
+    } else if (key == "max_views") {
+      s.max_views = r.positive_int(v, key);
     } else {
       r.fail(entry.first, "unknown camera setting '" + key + "'");
     }
@@ -336,14 +353,63 @@ CameraSettings load_camera_settings(const std::string& path) {
 Camera::Camera(CameraSettings settings, Catalog catalog)
     : settings_(std::move(settings)), catalog_(std::move(catalog)) {}
 
-CameraPose Camera::pose_for(const SemanticMap& scene) const {
+CameraPose Camera::pose_for(const SemanticMap& scene) const { return views_for(scene).front(); }
+
+std::vector<CameraPose> Camera::views_for(const SemanticMap& scene) const {
+  const CameraSettings& s = settings_;
   const Vec3& base = scene.robot.position;
   if (scene.robot.kind == map::RobotKind::FixedManipulator)
-    return {add(base, settings_.fixed_mount.position), add(base, settings_.fixed_mount.look_at)};
-  const Vec3 eye{base.x, base.y, base.z + settings_.mobile_height};
-  const Location* at = scene.robot.at ? scene.find_location(*scene.robot.at) : nullptr;
-  if (!at || at->kind == LocationKind::Room) return {eye, {eye.x + 1, eye.y, eye.z - 0.5}};
-  return {eye, {at->position.x, at->position.y, map::support_height(*at)}};
+    return {{add(base, s.fixed_mount.position), add(base, s.fixed_mount.look_at)}};
+  const Location* room = nullptr;
+  for (const Location* at = scene.robot.at ? scene.find_location(*scene.robot.at) : nullptr;
+       at && !room; at = at->parent ? scene.find_location(*at->parent) : nullptr)
+    if (at->kind == LocationKind::Room) room = at;
+
+  // The furniture and containers of the robot's room within look_range, nearest first.
+  std::vector<std::pair<double, const Location*>> near;
+  for (const Location& f : scene.locations) {
+    if ((f.kind != LocationKind::Furniture && f.kind != LocationKind::Container) || !f.size ||
+        (room && !part_of(scene, f, room->id)))
+      continue;
+    const double d = std::hypot(f.position.x - base.x, f.position.y - base.y);
+    if (d <= s.look_range) near.emplace_back(d, &f);
+  }
+  std::sort(near.begin(), near.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<CameraPose> views;
+  for (const auto& [distance, f] : near) {
+    // Every level things rest on: its top, or the heights of its layers and slots, to the cm.
+    std::vector<double> levels;
+    for (const Location& l : scene.locations)
+      if (part_of(scene, l, f->id))
+        levels.push_back(std::round(map::support_height(l) * 100) / 100);
+    if (levels.empty()) levels.push_back(map::support_height(*f));
+    std::sort(levels.begin(), levels.end());
+    levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+    // Aim at the part of its footprint nearest the robot (the inner half), where it will reach,
+    // from out in front of it, as far as the robot is but at least view_distance: a camera
+    // square to the face sees into a shelf that one at its edge or end would not.
+    auto aim = [&](double centre, double size, double at) {
+      return std::clamp(at, centre - size / 4, centre + size / 4);
+    };
+    const double ax = aim(f->position.x, f->size->x, base.x),
+                 ay = aim(f->position.y, f->size->y, base.y);
+    const Vec3 front = front_of(*f, base);
+    const double back = std::max(s.view_distance, std::hypot(base.x - ax, base.y - ay));
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+      if (views.size() == static_cast<std::size_t>(s.max_views)) return views;
+      // Under a board (a level above it), just over the level; over the top, as high as it goes.
+      const double up = i + 1 < levels.size() ? std::min(levels[i] + s.view_above, s.mobile_height)
+                                              : s.mobile_height;
+      views.push_back(
+          {{ax + back * front.x, ay + back * front.y, base.z + up}, {ax, ay, levels[i]}});
+    }
+  }
+  if (views.empty()) {  // nothing near: ahead along +x, tilted down
+    const Vec3 eye{base.x, base.y, base.z + s.mobile_height};
+    views.push_back({eye, {eye.x + 1, eye.y, eye.z - 0.5}});
+  }
+  return views;
 }
 
 PointCloud Camera::capture(const SemanticMap& scene, const CameraPose& pose, std::uint64_t seed,

@@ -10,8 +10,13 @@ namespace llmbt::perception {
 map::SemanticMap first_look(const Camera& camera, const Recognizer& recognizer,
                             const map::SemanticMap& scene, std::uint64_t seed) {
   Tracker tracker(scene, recognizer.catalog());
-  const PointCloud cloud = camera.capture(scene, camera.pose_for(scene), seed, "the scene");
-  tracker.update(recognizer.recognize(cloud, scene), cloud);
+  std::vector<PointCloud> clouds;
+  std::vector<Recognition> frames;
+  for (const CameraPose& view : camera.views_for(scene)) {
+    clouds.push_back(camera.capture(scene, view, seed++, "the scene"));
+    frames.push_back(recognizer.recognize(clouds.back(), scene));
+  }
+  tracker.update(frames, clouds);
   return tracker.belief();
 }
 
@@ -34,14 +39,17 @@ PerceivingWorld::~PerceivingWorld() = default;
 void PerceivingWorld::perceive() {
   const map::SemanticMap truth = world_.observe();
   tracker_.set_places(truth);
-  const PointCloud cloud =
-      camera_.capture(truth, camera_.pose_for(truth),
-                      settings_.seed + static_cast<std::uint64_t>(stats_.frames), "the world");
-  const Recognition seen = recognizer_.recognize(cloud, tracker_.belief());
-  tracker_.update(seen, cloud);
-  ++stats_.frames;
-  stats_.recognition_ms.push_back(seen.times.total());
-  stats_.last_objects = seen.objects.size();
+  std::vector<PointCloud> clouds;
+  std::vector<Recognition> frames;
+  for (const CameraPose& view : camera_.views_for(truth)) {
+    clouds.push_back(camera_.capture(
+        truth, view, settings_.seed + static_cast<std::uint64_t>(stats_.frames), "the world"));
+    frames.push_back(recognizer_.recognize(clouds.back(), tracker_.belief()));
+    ++stats_.frames;
+    stats_.recognition_ms.push_back(frames.back().times.total());
+    stats_.last_objects = frames.back().objects.size();
+  }
+  tracker_.update(frames, clouds);
   belief_ = std::make_unique<world::KinematicSimulator>(tracker_.belief(), rules_);
 }
 

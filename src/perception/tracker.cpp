@@ -30,8 +30,13 @@ bool overlap(const map::Object& o, const Detection& d) {
 Tracker::Tracker(map::SemanticMap prior, Catalog catalog, double gate)
     : belief_(std::move(prior)), catalog_(std::move(catalog)), gate_(gate) {}
 
-// The camera looked past where o should be: the returns around the line of sight to its centre
-// lie well beyond it. No return there (out of view or range) says nothing.
+// The camera looked past where o should be, in one of the frames: the returns around the line of
+// sight to its centre lie well beyond it. No return there (out of view or range) says nothing.
+bool Tracker::seen_through(const map::Object& o, const std::vector<PointCloud>& clouds) const {
+  return std::any_of(clouds.begin(), clouds.end(),
+                     [&](const PointCloud& c) { return seen_through(o, c); });
+}
+
 bool Tracker::seen_through(const map::Object& o, const PointCloud& cloud) const {
   const map::Vec3 to = detail::sub(o.position, cloud.origin);
   const double range = detail::norm(to);
@@ -52,6 +57,37 @@ bool Tracker::seen_through(const map::Object& o, const PointCloud& cloud) const 
 }
 
 void Tracker::update(const Recognition& seen, const PointCloud& cloud) {
+  update(std::vector<Recognition>{seen}, std::vector<PointCloud>{cloud});
+}
+
+namespace {
+
+// The detections of every frame of a look, once each: a detection of the color of one kept
+// from an earlier frame, standing where it stands, is that one seen again.
+Recognition merged(const std::vector<Recognition>& frames) {
+  Recognition all;
+  for (const Recognition& frame : frames) {
+    const std::size_t first_new = all.objects.size();
+    std::vector<std::size_t> index;  // frame's detection -> its place in `all`
+    for (const Detection& d : frame.objects) {
+      const auto same =
+          std::find_if(all.objects.begin(), all.objects.end(), [&](const Detection& k) {
+            return k.color == d.color && detail::distance(k.centre, d.centre) <= kStill;
+          });
+      index.push_back(static_cast<std::size_t>(same - all.objects.begin()));
+      if (same == all.objects.end()) all.objects.push_back(d);
+    }
+    for (std::size_t i = first_new; i < all.objects.size(); ++i)  // what a new one stands on
+      if (all.objects[i].on) all.objects[i].on = index[*all.objects[i].on];
+  }
+  return all;
+}
+
+}  // namespace
+
+void Tracker::update(const std::vector<Recognition>& frames,
+                     const std::vector<PointCloud>& clouds) {
+  const Recognition seen = merged(frames);
   std::vector<std::size_t> free;  // believed objects a detection may match
   for (std::size_t i = 0; i < belief_.objects.size(); ++i)
     if (!belief_.objects[i].holder) free.push_back(i);
@@ -89,7 +125,7 @@ void Tracker::update(const Recognition& seen, const PointCloud& cloud) {
   match(lost, anywhere, false);
   match(settled, gate_, false);
   for (std::size_t b : settled)
-    if (!belief_used[b] && seen_through(belief_.objects[b], cloud)) gone.push_back(b);
+    if (!belief_used[b] && seen_through(belief_.objects[b], clouds)) gone.push_back(b);
   match(gone, anywhere, false);
 
   map::SemanticMap next = belief_;
@@ -101,7 +137,7 @@ void Tracker::update(const Recognition& seen, const PointCloud& cloud) {
     // standing where a seen object stands (two things cannot share a place).
     const bool crowded = std::any_of(seen.objects.begin(), seen.objects.end(),
                                      [&](const Detection& d) { return overlap(o, d); });
-    if (o.holder || lost_.count(o.id) || (!seen_through(o, cloud) && !crowded))
+    if (o.holder || lost_.count(o.id) || (!seen_through(o, clouds) && !crowded))
       next.objects.push_back(o);
   }
   std::vector<const Detection*> fresh;
@@ -113,7 +149,8 @@ void Tracker::update(const Recognition& seen, const PointCloud& cloud) {
     }
     map::Object o = belief_.objects[*match_of[s]];
     o.position = d.centre;
-    o.size = d.size;
+    // A rigid thing keeps its size: a view of part of it (half hidden) would shrink it.
+    if (!o.size) o.size = d.size;
     o.on = d.support;
     lost_.erase(o.id);
     next.objects.push_back(std::move(o));

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "llmbt/map/semantic_map.hpp"
 #include "llmbt/perception/catalog.hpp"
@@ -41,11 +42,14 @@ struct CameraSettings {
   double board_thickness = 0.02;  // shelf boards and panels
   std::array<std::uint8_t, 3> furniture_rgb{170, 140, 100};
   std::array<std::uint8_t, 3> floor_rgb{90, 90, 95};
-  // Where the camera stands: a fixed manipulator's camera at base + position, looking at
-  // base + look_at; a mobile manipulator's at the base raised by mobile_height, looking at the
-  // centre of the location it is at (ahead along +x when that is a room).
+  // Where the camera stands (views_for): a fixed manipulator's at base + position, looking at
+  // base + look_at; a mobile manipulator's on a mast over its base, at most mobile_height up.
   CameraPose fixed_mount{{-0.45, 0, 1.0}, {0.45, 0, 0.42}};
   double mobile_height = 1.3;
+  double look_range = 2.5;     // furniture whose centre is this near is looked at
+  double view_above = 0.25;    // the camera is this far above the level it looks at
+  double view_distance = 0.9;  // and this far out from it, on the robot's side
+  int max_views = 8;           // frames per look
 };
 
 // Throws InputError(path, line, reason). Keys left out keep their defaults.
@@ -55,6 +59,13 @@ class Camera {
  public:
   Camera(CameraSettings settings, Catalog catalog);
 
+  // What the camera looks at, one frame each. A fixed manipulator: its mount. A mobile
+  // manipulator: each level things rest on (a table's top, every layer of a shelf) of the
+  // furniture and containers in its room within look_range, nearest first, with the mast
+  // lowered to view_above that level, so a shelf's lower layers are seen under the boards above
+  // them; at most max_views.
+  std::vector<CameraPose> views_for(const map::SemanticMap& scene) const;
+  // The first of them.
   CameraPose pose_for(const map::SemanticMap& scene) const;
   // Throws InputError(source, line of the object) for an object whose color the catalog
   // cannot paint.

@@ -16,6 +16,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "llmbt/map/semantic_map.hpp"
 #include "llmbt/perception/catalog.hpp"
@@ -29,7 +30,11 @@ class Tracker {
   // `prior`: what the robot believes before the first frame (a scene file, or a former map).
   Tracker(map::SemanticMap prior, Catalog catalog, double gate = 0.3);
 
-  // Folds one frame into the belief.
+  // Folds one look into the belief: the frames of the views taken at one moment, as one (an
+  // object seen in any of them is seen; a place seen through in any is seen empty), so the
+  // order of the views does not decide which object keeps its id.
+  void update(const std::vector<Recognition>& frames, const std::vector<PointCloud>& clouds);
+  // One frame.
   void update(const Recognition& seen, const PointCloud& cloud);
   // The gripper holds `id` (a believed object) at `position`, or nothing (nullopt). An object
   // the hand lets go is at an unknown place until a frame shows it.
@@ -43,6 +48,7 @@ class Tracker {
 
  private:
   bool seen_through(const map::Object& o, const PointCloud& cloud) const;
+  bool seen_through(const map::Object& o, const std::vector<PointCloud>& clouds) const;
 
   map::SemanticMap belief_;
   Catalog catalog_;
