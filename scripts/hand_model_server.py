@@ -22,14 +22,24 @@ def chat_id(messages):
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
+def fail(message):
+    print(f'hand_model_server: {message}', file=sys.stderr)
+    sys.exit(2)
+
+
 def load_answers(paths):
     answers = {}
     for path in paths:
-        with open(path, encoding='utf-8') as f:
-            try:
-                answers.update(json.load(f))
-            except json.JSONDecodeError as e:
-                sys.exit(f'{path}:{e.lineno}: not a JSON object of answers ({e.msg})')
+        try:
+            with open(path, encoding='utf-8') as f:
+                loaded = json.load(f)
+        except OSError as e:
+            fail(f'{path}: {e.strerror}')
+        except json.JSONDecodeError as e:
+            fail(f'{path}:{e.lineno}: not JSON ({e.msg})')
+        if not isinstance(loaded, dict) or not all(isinstance(v, str) for v in loaded.values()):
+            fail(f'{path}:1: not a JSON object of answers {{"<chat id>": "<answer>"}}')
+        answers.update(loaded)
     return answers
 
 
@@ -68,7 +78,11 @@ def main():
         def log_message(self, *_):
             pass
 
-    http.server.ThreadingHTTPServer(('127.0.0.1', args.port), Handler).serve_forever()
+    try:
+        server = http.server.ThreadingHTTPServer(('127.0.0.1', args.port), Handler)
+    except OSError as e:
+        fail(f'cannot listen on 127.0.0.1:{args.port}: {e.strerror}')
+    server.serve_forever()
 
 
 if __name__ == '__main__':

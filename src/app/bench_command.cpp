@@ -100,17 +100,6 @@ std::vector<std::string> names_of(const map::SemanticMap& m, const std::string& 
   return out;
 }
 
-// `place` is `area` or a part of it (a slot of a layer, the top of a desk, a layer of a shelf).
-bool inside(const map::SemanticMap& m, std::string place, const std::string& area) {
-  for (std::size_t hops = 0; hops <= m.locations.size(); ++hops) {  // a parent cycle ends too
-    if (place == area) return true;
-    const map::Location* l = m.find_location(place);
-    if (!l || !l->parent) return false;
-    place = *l->parent;
-  }
-  return false;
-}
-
 // The first object or place of `goals` the steps do not name. A place counts as named when one
 // of its parts is ("position 2 of layer 1" for the shelf): the steps chose where in it.
 std::string first_unmentioned(const std::string& steps, const map::SemanticMap& m,
@@ -124,9 +113,10 @@ std::string first_unmentioned(const std::string& steps, const map::SemanticMap& 
   for (const std::string& goal : goals) {
     const atl::Atom a = atl::parse_atom(goal, "goal", 0);
     for (const std::string& id : a.args) {
-      const bool part_named = std::any_of(
-          m.locations.begin(), m.locations.end(),
-          [&](const map::Location& l) { return l.id != id && inside(m, l.id, id) && named(l.id); });
+      const bool part_named =
+          std::any_of(m.locations.begin(), m.locations.end(), [&](const map::Location& l) {
+            return l.id != id && map::within(m, l.id, id) && named(l.id);
+          });
       if (!named(id) && !part_named) return id;
     }
   }
@@ -145,7 +135,7 @@ bool right_goals(const GoalSet& got, const GoalSet& expected, const map::Semanti
   auto meets = [&](const atl::Atom& a, const atl::Atom& want) {
     if (a.name != want.name || a.args.size() != want.args.size() || a.args.empty()) return false;
     return std::equal(a.args.begin(), a.args.end() - 1, want.args.begin()) &&
-           inside(m, a.args.back(), want.args.back());
+           map::within(m, a.args.back(), want.args.back());
   };
   for (const atl::Atom& want : wanted) {
     const auto it =
@@ -156,9 +146,9 @@ bool right_goals(const GoalSet& got, const GoalSet& expected, const map::Semanti
   auto needed_opening = [&](const atl::Atom& a) {
     if (a.name != "Open" || a.args.size() != 1) return false;
     return std::any_of(wanted.begin(), wanted.end(), [&](const atl::Atom& w) {
-      const map::Object* o = w.args.empty() ? nullptr : m.find_object(w.args.front());
-      return (w.args.size() == 2 && inside(m, w.args.back(), a.args.front())) ||
-             (o && o->on && inside(m, *o->on, a.args.front()));
+      return std::any_of(w.args.begin(), w.args.end(), [&](const std::string& object_or_place) {
+        return map::within(m, object_or_place, a.args.front());
+      });
     });
   };
   return std::all_of(left.begin(), left.end(), needed_opening);

@@ -44,22 +44,6 @@ std::set<std::string> descriptors(const Location& l) {
   return d;
 }
 
-// Whether `id` rests on or in `place`, or is nested in it (for locations).
-bool within(const SemanticMap& m, const std::string& id, const std::string& place) {
-  std::string at = id;
-  if (const Object* o = m.find_object(id)) {
-    if (!o->on) return false;
-    at = *o->on;
-  }
-  for (std::size_t depth = 0; depth <= m.locations.size(); ++depth) {
-    if (at == place) return true;
-    const Location* l = m.find_location(at);
-    if (!l || !l->parent) return false;
-    at = *l->parent;
-  }
-  return false;
-}
-
 // Entities whose id or name is exactly the phrase (both without the ignored words).
 std::vector<std::string> named(const SemanticMap& m, const std::string& text,
                                const std::set<std::string>& ignored) {

@@ -407,6 +407,21 @@ std::vector<const Location*> SemanticMap::children(std::string_view location_id)
   return out;
 }
 
+bool within(const SemanticMap& m, std::string_view id, std::string_view place) {
+  std::string_view at = id;
+  if (const Object* o = m.find_object(id)) {
+    if (!o->on) return false;
+    at = *o->on;
+  }
+  for (std::size_t depth = 0; depth <= m.locations.size(); ++depth) {  // a parent cycle ends
+    if (at == place) return true;
+    const Location* l = m.find_location(at);
+    if (!l || !l->parent) return false;
+    at = *l->parent;
+  }
+  return false;
+}
+
 double support_height(const Location& l) {
   const bool has_top = l.kind == LocationKind::Furniture || l.kind == LocationKind::Container;
   return has_top && l.size ? l.position.z + l.size->z : l.position.z;

@@ -121,11 +121,9 @@ Primitive box(const Vec3& lo, const Vec3& hi, const std::array<std::uint8_t, 3>&
   return {Primitive::Kind::Box, lo, hi, {}, 0, rgb};
 }
 
-// `l` is a part of the location `id` (a slot of one of its layers, its top).
+// `l` is a part of the location `id` (a slot of one of its layers, its top), not `id` itself.
 bool part_of(const SemanticMap& m, const Location& l, const std::string& id) {
-  for (const Location* p = &l; p && p->parent; p = m.find_location(*p->parent))
-    if (*p->parent == id) return true;
-  return false;
+  return l.id != id && map::within(m, l.id, id);
 }
 
 bool has_layers(const SemanticMap& m, const Location& furniture) {
@@ -134,8 +132,6 @@ bool has_layers(const SemanticMap& m, const Location& furniture) {
   });
 }
 
-// A shelf or an open container: a board under every layer and on top, the two side panels and
-// the back panel away from the robot.
 // The way furniture faces: out of its long side (the x side when its footprint is square), on
 // the side the robot is on. A unit vector in the floor plane.
 Vec3 front_of(const Location& f, const Vec3& robot) {
@@ -144,6 +140,8 @@ Vec3 front_of(const Location& f, const Vec3& robot) {
   return {0, side(robot.y - f.position.y), 0};
 }
 
+// A shelf or an open container: a board under every layer and on top, the two side panels and
+// the back panel.
 void add_cabinet(const SemanticMap& m, const Location& f, double t,
                  const std::array<std::uint8_t, 3>& rgb, std::vector<Primitive>& out) {
   const Vec3 lo{f.position.x - f.size->x / 2, f.position.y - f.size->y / 2, f.position.z};

@@ -6,17 +6,32 @@
 #include "geometry.hpp"
 
 namespace llmbt::perception {
+namespace {
+
+// The frames of one look at `world`, one per view, seeds counting up from `seed`; recognized
+// against `places` (the robot and the locations).
+struct Look {
+  std::vector<PointCloud> clouds;
+  std::vector<Recognition> frames;
+};
+
+Look look(const Camera& camera, const Recognizer& recognizer, const map::SemanticMap& world,
+          const map::SemanticMap& places, std::uint64_t seed, const std::string& source) {
+  Look l;
+  for (const CameraPose& view : camera.views_for(world)) {
+    l.clouds.push_back(camera.capture(world, view, seed++, source));
+    l.frames.push_back(recognizer.recognize(l.clouds.back(), places));
+  }
+  return l;
+}
+
+}  // namespace
 
 map::SemanticMap first_look(const Camera& camera, const Recognizer& recognizer,
                             const map::SemanticMap& scene, std::uint64_t seed) {
   Tracker tracker(scene, recognizer.catalog());
-  std::vector<PointCloud> clouds;
-  std::vector<Recognition> frames;
-  for (const CameraPose& view : camera.views_for(scene)) {
-    clouds.push_back(camera.capture(scene, view, seed++, "the scene"));
-    frames.push_back(recognizer.recognize(clouds.back(), scene));
-  }
-  tracker.update(frames, clouds);
+  const Look l = look(camera, recognizer, scene, scene, seed, "the scene");
+  tracker.update(l.frames, l.clouds);
   return tracker.belief();
 }
 
@@ -39,17 +54,14 @@ PerceivingWorld::~PerceivingWorld() = default;
 void PerceivingWorld::perceive() {
   const map::SemanticMap truth = world_.observe();
   tracker_.set_places(truth);
-  std::vector<PointCloud> clouds;
-  std::vector<Recognition> frames;
-  for (const CameraPose& view : camera_.views_for(truth)) {
-    clouds.push_back(camera_.capture(
-        truth, view, settings_.seed + static_cast<std::uint64_t>(stats_.frames), "the world"));
-    frames.push_back(recognizer_.recognize(clouds.back(), tracker_.belief()));
+  const Look l = look(camera_, recognizer_, truth, tracker_.belief(),
+                      settings_.seed + static_cast<std::uint64_t>(stats_.frames), "the world");
+  for (const Recognition& frame : l.frames) {
     ++stats_.frames;
-    stats_.recognition_ms.push_back(frames.back().times.total());
-    stats_.last_objects = frames.back().objects.size();
+    stats_.recognition_ms.push_back(frame.times.total());
+    stats_.last_objects = frame.objects.size();
   }
-  tracker_.update(frames, clouds);
+  tracker_.update(l.frames, l.clouds);
   belief_ = std::make_unique<world::KinematicSimulator>(tracker_.belief(), rules_);
 }
 

@@ -124,8 +124,12 @@ void Tracker::update(const std::vector<Recognition>& frames,
   match(settled, kStill, true);
   match(lost, anywhere, false);
   match(settled, gate_, false);
-  for (std::size_t b : settled)
-    if (!belief_used[b] && seen_through(belief_.objects[b], clouds)) gone.push_back(b);
+  std::vector<bool> through(belief_.objects.size());  // unmatched, and its place seen empty
+  for (std::size_t b : settled) {
+    if (belief_used[b]) continue;
+    through[b] = seen_through(belief_.objects[b], clouds);
+    if (through[b]) gone.push_back(b);
+  }
   match(gone, anywhere, false);
 
   map::SemanticMap next = belief_;
@@ -137,8 +141,7 @@ void Tracker::update(const std::vector<Recognition>& frames,
     // standing where a seen object stands (two things cannot share a place).
     const bool crowded = std::any_of(seen.objects.begin(), seen.objects.end(),
                                      [&](const Detection& d) { return overlap(o, d); });
-    if (o.holder || lost_.count(o.id) || (!seen_through(o, clouds) && !crowded))
-      next.objects.push_back(o);
+    if (o.holder || lost_.count(o.id) || (!through[i] && !crowded)) next.objects.push_back(o);
   }
   std::vector<const Detection*> fresh;
   for (std::size_t s = 0; s < seen.objects.size(); ++s) {

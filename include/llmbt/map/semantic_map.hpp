@@ -122,6 +122,10 @@ class SemanticMap {
 // `[a-z0-9_]+`
 bool is_valid_id(std::string_view id);
 
+// Whether `id` is `place` or a part of it (a slot of one of its layers, its top), or an object
+// resting on such a place.
+bool within(const SemanticMap& m, std::string_view id, std::string_view place);
+
 // The height where the bottom of an object resting on l is: a slot, surface, layer or room:
 // its z; furniture and a container with a size: their top (z + size_z).
 double support_height(const Location& l);

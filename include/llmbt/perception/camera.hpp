@@ -43,12 +43,12 @@ struct CameraSettings {
   std::array<std::uint8_t, 3> furniture_rgb{170, 140, 100};
   std::array<std::uint8_t, 3> floor_rgb{90, 90, 95};
   // Where the camera stands (views_for): a fixed manipulator's at base + position, looking at
-  // base + look_at; a mobile manipulator's on a mast over its base, at most mobile_height up.
+  // base + look_at; a mobile manipulator's out in front of the furniture it looks at.
   CameraPose fixed_mount{{-0.45, 0, 1.0}, {0.45, 0, 0.42}};
   double mobile_height = 1.3;
   double look_range = 2.5;     // furniture whose centre is this near is looked at
-  double view_above = 0.25;    // the camera is this far above the level it looks at
-  double view_distance = 0.9;  // and this far out from it, on the robot's side
+  double view_above = 0.25;    // this far over a level with a board above it (else at the top)
+  double view_distance = 0.9;  // at least this far out from the front, on the robot's side
   int max_views = 8;           // frames per look
 };
 
@@ -61,9 +61,10 @@ class Camera {
 
   // What the camera looks at, one frame each. A fixed manipulator: its mount. A mobile
   // manipulator: each level things rest on (a table's top, every layer of a shelf) of the
-  // furniture and containers in its room within look_range, nearest first, with the mast
-  // lowered to view_above that level, so a shelf's lower layers are seen under the boards above
-  // them; at most max_views.
+  // furniture and containers in its room within look_range, nearest first, at most max_views:
+  // square to the front, as far out as the robot is (at least view_distance), view_above a level
+  // with a board over it, so a shelf's lower layers are seen under the boards above them, and at
+  // mobile_height over a top.
   std::vector<CameraPose> views_for(const map::SemanticMap& scene) const;
   // The first of them.
   CameraPose pose_for(const map::SemanticMap& scene) const;
