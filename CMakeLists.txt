@@ -60,6 +60,8 @@ add_library(llmbt SHARED
   src/map/semantic_map.cpp
   src/map/map_xml.cpp
   src/map/grounding.cpp
+  src/map/extents.cpp
+  src/map/free_space.cpp
   src/common/xml_parse_error.cpp
   src/atl/atom.cpp
   src/atl/atl.cpp
@@ -68,6 +70,7 @@ add_library(llmbt SHARED
   src/world/simulator.cpp
   src/world/geometry.cpp
   src/world/disturbance.cpp
+  src/world/spots.cpp
   src/world/callback_world.cpp
   src/update/expand.cpp
   src/update/update_loop.cpp

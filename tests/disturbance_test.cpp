@@ -361,7 +361,7 @@ TEST(Move, APersonMovesTheObjectToTheGivenPlace) {
   Session r("household_service", "move:milk>desk@tick:1");
   r.advance();
   ASSERT_EQ(r.events.size(), 1u);
-  EXPECT_EQ(r.events[0].text, "a person moved milk to desk");
+  EXPECT_EQ(r.events[0].text, "a person moved milk to desk_top_spot_1");
   EXPECT_TRUE(r.holds("On(milk, desk)"));
   EXPECT_TRUE(r.holds("Clear(bar_position_4)"));
   r.expect_valid();

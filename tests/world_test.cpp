@@ -159,8 +159,8 @@ TEST(Config, ErrorsNameTheFileAndLine) {
   EXPECT_EQ(e.reason(), "MoveTo's ticks come from base_speed");
   e = config_error("skill_ticks: {Pick: 1.5}\n");
   EXPECT_EQ(e.reason(), "Pick: expected a positive whole number");
-  e = config_error("placement_spot: [0.1]\n");
-  EXPECT_EQ(e.reason(), "placement_spot: expected a list of 2 numbers");
+  e = config_error("placement_margin: [0.1]\n");
+  EXPECT_EQ(e.reason(), "placement_margin: expected a positive number");
   e = config_error("obstacle:\n  size: [0.1, 0.1, zero]\n");
   EXPECT_EQ(e.line(), 2);
   e = config_error("obstacle: {colour: red}\n");
@@ -206,13 +206,21 @@ TEST(Conditions, OnNeedsTheBottomAtTheSupportHeightAndTheCentreOverTheFootprint)
   EXPECT_FALSE(holds(KinematicSimulator(beside), "On(cup, table)"));
 }
 
-TEST(Conditions, ALocationWithoutASizeFallsBackToTheOnAttribute) {
+TEST(Conditions, ALocationWithoutASizeGetsTheExtentOfItsKind) {
   const SemanticMap m =
       with(small_map(), thing("pen", {0.2, 0.4, 0.51}, {0.02, 0.02, 0.02}, "tray"));
   KinematicSimulator sim(m);
+  const map::Location& tray = *sim.observe().find_location("tray");
+  ASSERT_TRUE(tray.size);
+  EXPECT_EQ(*tray.size, (Vec3{0.6, 0.4, 0.4}));  // the surface default of data/map/extents.yaml
   EXPECT_TRUE(holds(sim, "On(pen, tray)"));
-  EXPECT_FALSE(holds(sim, "Clear(tray)"));
-  EXPECT_TRUE(holds(KinematicSimulator(small_map()), "Clear(tray)"));
+  EXPECT_EQ(object(sim, "pen").on, "tray_spot_1");  // a generated slot under it
+  EXPECT_TRUE(holds(sim, "Clear(tray)"));           // and room for more
+  // An object written 5 cm above the tray does not stand on it, whatever its on= says.
+  KinematicSimulator floating(
+      with(small_map(), thing("pen", {0.2, 0.4, 0.56}, {0.02, 0.02, 0.02}, "tray")));
+  EXPECT_FALSE(holds(floating, "On(pen, tray)"));
+  EXPECT_EQ(object(floating, "pen").on, "tray");
 }
 
 TEST(Conditions, ClearOnASurfaceWithoutSlotsLooksForAFreeSpot) {
@@ -423,26 +431,31 @@ TEST(Actions, PlaceOnALayerTakesItsFreeSlotNearestTheMiddle) {
   EXPECT_TRUE(holds(sim, "On(object_1, layer_1)"));
 }
 
-TEST(Actions, PlaceOnTheDeskTakesASpotNearItsCentre) {
+TEST(Actions, PlaceOnTheDeskTakesAGeneratedSlotOnItsTop) {
   SemanticMap m = scene("household_service");
   KinematicSimulator sim(m);
   expect_success(sim, "MoveTo(milk)");
   expect_success(sim, "Pick(milk)");
-  expect_success(sim, "MoveTo(desk)");
-  expect_success(sim, "Place(milk, desk)");
+  expect_success(sim, "MoveTo(desk_top)");
+  expect_success(sim, "Place(milk, desk_top)");
   const map::Object milk = object(sim, "milk");
-  const map::Location& desk = *m.find_location("desk");
-  EXPECT_EQ(milk.on, "desk");
-  EXPECT_LE(std::hypot(milk.position.x - desk.position.x, milk.position.y - desk.position.y), 0.11);
+  const map::SemanticMap now = sim.observe();
+  const map::Location& spot = *now.find_location(*milk.on);
+  EXPECT_TRUE(spot.generated);
+  EXPECT_EQ(spot.parent, "desk_top");
+  EXPECT_DOUBLE_EQ(milk.position.x, spot.position.x);
+  EXPECT_DOUBLE_EQ(milk.position.y, spot.position.y);
   EXPECT_DOUBLE_EQ(milk.position.z, 0.75 + 0.1);
   EXPECT_TRUE(holds(sim, "On(milk, desk)"));
-  EXPECT_TRUE(holds(sim, "Clear(desk)"));  // a big desk has room for more
+  EXPECT_TRUE(holds(sim, "On(milk, desk_top)"));
+  EXPECT_TRUE(holds(sim, "Clear(desk_top)"));  // a big desk has room for more
 
   expect_success(sim, "MoveTo(coke)");
   expect_success(sim, "Pick(coke)");
   expect_success(sim, "MoveTo(desk)");
-  expect_success(sim, "Place(coke, desk)");
+  expect_success(sim, "Place(coke, desk_top)");
   EXPECT_TRUE(holds(sim, "On(coke, desk)"));
+  EXPECT_NE(object(sim, "coke").on, object(sim, "milk").on);
   EXPECT_TRUE(holds(sim, "On(milk, desk)"));
   expect_valid(sim);
 }
@@ -457,7 +470,7 @@ TEST(Actions, PlaceInSetsTheObjectOnASpotOfTheArea) {
   const Outcome o = run(sim, "PlaceIn(milk, desk, desk_top)");
   EXPECT_EQ(o.status, Status::Success) << o.reason;
   EXPECT_EQ(o.ticks, 3);
-  EXPECT_EQ(object(sim, "milk").on, "desk_top");
+  EXPECT_EQ(object(sim, "milk").on, "desk_top_spot_1");
   EXPECT_TRUE(holds(sim, "On(milk, desk)"));
   EXPECT_TRUE(holds(sim, "On(milk, desk_top)"));
   EXPECT_TRUE(holds(sim, "Within(desk_top, desk)"));

@@ -17,7 +17,8 @@ standoff: 0.5          # MoveTo stops this far from the target's footprint; less
 lift_height: 0.05      # Pick lifts the object this much above where it stood
 height_tolerance: 0.01 # On: how far an object's bottom may be from the support height
 front_gap: 0.12        # Reachable: something standing this close in front of an object blocks it
-placement_spot: [0.15, 0.15]  # footprint one object takes on a surface without slots
+placement_margin: 0.02 # free space kept around an object set down where a place has no slot
+placement_grid: 0.02   # pitch of the candidate poses over such a place (docs/semantic-map.md)
 
 # What obstacle_on, cover and block disturbances put into the world (ids obstacle_1, ...).
 obstacle:

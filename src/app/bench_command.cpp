@@ -483,8 +483,7 @@ int bench(const BenchArgs& args) {
                      "'" + args.suite + "' is no suite (cargo, household, all or a .yaml file)");
 
   const parser::Parser parser = load_parser(args.model.empty() ? default_model_dir() : args.model);
-  const world::SimulatorConfig rules =
-      world::load_simulator_config((fs::path(data_dir()) / "world" / "simulator.yaml").string());
+  const world::SimulatorConfig rules = load_world_rules();
   std::vector<BenchSuite> suites;
   int total = 0;
   for (const std::string& path : paths) {

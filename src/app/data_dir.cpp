@@ -41,4 +41,15 @@ std::string default_atl_path(const map::SemanticMap& map) {
 
 std::string default_model_dir() { return (fs::path(data_dir()) / "models" / "parser").string(); }
 
+map::ExtentRules default_extent_rules() {
+  return map::load_extent_rules((fs::path(data_dir()) / "map" / "extents.yaml").string());
+}
+
+world::SimulatorConfig load_world_rules(const std::string& path) {
+  world::SimulatorConfig rules = world::load_simulator_config(
+      path.empty() ? (fs::path(data_dir()) / "world" / "simulator.yaml").string() : path);
+  rules.extents = default_extent_rules();
+  return rules;
+}
+
 }  // namespace llmbt::app

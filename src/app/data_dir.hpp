@@ -4,7 +4,9 @@
 
 #include <string>
 
+#include "llmbt/map/extents.hpp"
 #include "llmbt/map/semantic_map.hpp"
+#include "llmbt/world/simulator.hpp"
 
 namespace llmbt::app {
 
@@ -15,5 +17,9 @@ std::string scene_path(const std::string& name);
 std::string default_atl_path(const map::SemanticMap& map);
 // data/models/parser: the shipped keyword tagger.
 std::string default_model_dir();
+// data/map/extents.yaml: the extents of locations and objects a map gives none.
+map::ExtentRules default_extent_rules();
+// The simulator's settings from `path` (empty: data/world/simulator.yaml) with the extent rules.
+world::SimulatorConfig load_world_rules(const std::string& path = "");
 
 }  // namespace llmbt::app

@@ -212,10 +212,7 @@ int run(const RunArgs& args) {
     disturbances.push_back(world::random_disturbance(scene_map, goals, args.seed));
   else if (!args.disturb.empty())
     disturbances = world::parse_disturbances(args.disturb, "--disturb");
-  const std::string config_path =
-      !args.sim_config.empty() ? args.sim_config
-                               : (fs::path(data_dir()) / "world" / "simulator.yaml").string();
-  const world::SimulatorConfig rules = world::load_simulator_config(config_path);
+  const world::SimulatorConfig rules = load_world_rules(args.sim_config);
   world::KinematicSimulator sim(scene_map, rules, disturbances, args.seed);
   std::unique_ptr<perception::PerceivingWorld> seeing;
   if (eyes)

@@ -177,6 +177,16 @@ Robot read_robot(const XMLElement& e, const std::string& source) {
   return robot;
 }
 
+// A true/false attribute; nullopt when absent.
+std::optional<bool> read_flag(const ElementReader& r, const char* name) {
+  auto value = r.optional_text(name);
+  if (!value) return std::nullopt;
+  if (*value == "true") return true;
+  if (*value != "false")
+    r.fail(std::string(name) + "=" + in_quotes(*value) + " must be \"true\" or \"false\"");
+  return false;
+}
+
 Location read_location(const XMLElement& e, const std::string& source) {
   ElementReader r(e, source, kLocationAttributes);
   r.expect_empty();
@@ -188,15 +198,8 @@ Location read_location(const XMLElement& e, const std::string& source) {
   l.parent = r.optional_text("parent");
   l.position = r.position();
   l.size = r.size();
-  if (auto open = r.optional_text("open")) {
-    if (*open == "true") {
-      l.open = true;
-    } else if (*open == "false") {
-      l.open = false;
-    } else {
-      r.fail("open=" + in_quotes(*open) + " must be \"true\" or \"false\"");
-    }
-  }
+  l.open = read_flag(r, "open");
+  l.generated = read_flag(r, "generated").value_or(false);
   l.unknown_attributes = r.unknown();
   return l;
 }
@@ -395,6 +398,7 @@ std::string write_map(const SemanticMap& map) {
     put_vec(out, l.position, "");
     if (l.size) put_vec(out, *l.size, "size_");
     if (l.open) put(out, "open", std::string_view(*l.open ? "true" : "false"));
+    if (l.generated) put(out, "generated", std::string_view("true"));
     put_unknown(out, l.unknown_attributes);
     out += "/>\n";
   }

@@ -236,6 +236,9 @@ class Checker {
     if (l.open && l.kind != LocationKind::Container)
       add(l.line, who + ": open= is only allowed on kind=\"container\" (this kind is " +
                       in_quotes(to_string(l.kind)) + ")");
+    if (l.generated && l.kind != LocationKind::Slot)
+      add(l.line, who + ": generated= is only allowed on kind=\"slot\" (this kind is " +
+                      in_quotes(to_string(l.kind)) + ")");
     check_unknown("location", who, kLocationAttributes, l.unknown_attributes, l.line);
   }
 

@@ -44,6 +44,7 @@ PerceivingWorld::PerceivingWorld(world::World& world, const Camera& camera,
       rules_(std::move(rules)),
       settings_(settings),
       tracker_(std::move(prior), recognizer.catalog()) {
+  rules_.make_spots = false;  // the belief takes the world's generated slots
   for (const map::Object& o : tracker_.belief().objects) world_id_[o.id] = o.id;
   feel_gripper();
   perceive();

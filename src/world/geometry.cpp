@@ -132,40 +132,25 @@ bool Geometry::on(const Object& o, const Location& l) const {
 std::vector<Spot> Geometry::spots(const Location& l) const {
   auto spot_of = [&](std::size_t i) {
     const Location& s = m_.locations[i];
-    return Spot{i,
-                {s.position.x, s.position.y, support_height(s)},
-                s.size ? s.size->x : c_.spot_x,
-                s.size ? s.size->y : c_.spot_y};
+    return Spot{i, {s.position.x, s.position.y, support_height(s)}, s.size->x, s.size->y};
   };
   const std::size_t i = index_of(l);
   if (l.kind == map::LocationKind::Slot) return {spot_of(i)};
   std::vector<Spot> out;
   for (std::size_t slot : layout_.slots_in(i)) out.push_back(spot_of(slot));
-  if (!out.empty()) return out;
-  if (!l.size) return {spot_of(i)};
-
-  const int nx = std::max(1, static_cast<int>(std::floor(l.size->x / c_.spot_x + kEps)));
-  const int ny = std::max(1, static_cast<int>(std::floor(l.size->y / c_.spot_y + kEps)));
-  const double cx = l.size->x / nx, cy = l.size->y / ny;
-  for (int ix = 0; ix < nx; ++ix)
-    for (int iy = 0; iy < ny; ++iy)
-      out.push_back({i,
-                     {l.position.x - l.size->x / 2 + (ix + 0.5) * cx,
-                      l.position.y - l.size->y / 2 + (iy + 0.5) * cy, support_height(l)},
-                     cx,
-                     cy});
-  std::stable_sort(out.begin(), out.end(), [&](const Spot& a, const Spot& b) {
-    return closer(std::hypot(a.centre.x - l.position.x, a.centre.y - l.position.y),
-                  std::hypot(b.centre.x - l.position.x, b.centre.y - l.position.y));
-  });
   return out;
 }
 
+// Nothing that is set down occupies the spot's room: its footprint up to its free height.
 bool Geometry::free(const Spot& s) const {
   const Location& l = m_.locations[s.location];
-  const Box area = box_around(s.centre, {s.size_x, s.size_y, 0});
+  const double height = l.size ? l.size->z : 0;
+  const Box room{{s.centre.x - s.size_x / 2, s.centre.y - s.size_y / 2, s.centre.z},
+                 {s.centre.x + s.size_x / 2, s.centre.y + s.size_y / 2, s.centre.z + height}};
   return std::none_of(m_.objects.begin(), m_.objects.end(), [&](const Object& o) {
-    return rests_on(o, l) && overlap_xy(box_of(o), area);
+    if (o.holder) return false;
+    const Box b = box_of(o);
+    return rests_on(o, l) || (overlap_xy(b, room) && overlap_z(b, room));
   });
 }
 

@@ -53,8 +53,14 @@ struct Rest {
   std::optional<std::string> on;
 };
 
-// How the locations nest. Locations never come or go while a simulator runs, so it is built
-// once; it names them by their index in SemanticMap::locations.
+// Free-space placement (spots.cpp): an object resting directly on a free-space place gets a
+// generated slot under it, and every free-space place with room keeps one free generated slot
+// for the next object. Every generated slot takes the largest footprint of the world's objects
+// plus the placement margin, so any object fits any of them. Returns whether locations changed.
+bool settle_spots(SemanticMap& m, const SimulatorConfig& c);
+
+// How the locations nest, naming them by their index in SemanticMap::locations. Only
+// settle_spots adds locations; the simulator builds a new layout when it does.
 class Layout {
  public:
   explicit Layout(const SemanticMap& m);
@@ -93,8 +99,8 @@ class Geometry {
   bool rests_on(const Object& o, const Location& l) const;
   // On: rests on l or on a location nested in l.
   bool on(const Object& o, const Location& l) const;
-  // The first free placement spot of l: a slot is one spot; a location with nested slots
-  // offers those; another one a grid of spot-sized cells, nearest its centre first.
+  // The first free placement spot of l: a slot is one spot; another location offers the slots
+  // nested in it (its generated ones included), nearest its base point first.
   // `accept`, when given, passes over the spots it rejects.
   std::optional<Spot> free_spot(const Location& l,
                                 const std::function<bool(const Spot&)>& accept = {}) const;

@@ -286,10 +286,10 @@ SimulatorConfig load_simulator_config(const std::string& path) {
       c.*(number->second) = r.positive(entry.second, key);
     } else if (key == "skill_ticks") {
       read_skill_ticks(r, entry.second, c);
-    } else if (key == "placement_spot") {
-      auto v = r.lengths(entry.second, key, 2);
-      c.spot_x = v[0];
-      c.spot_y = v[1];
+    } else if (key == "placement_margin") {
+      c.placement.margin = r.positive(entry.second, key);
+    } else if (key == "placement_grid") {
+      c.placement.grid = r.positive(entry.second, key);
     } else if (key == "obstacle") {
       read_obstacle(r, entry.second, c.obstacle);
     } else {
@@ -310,7 +310,8 @@ KinematicSimulator::KinematicSimulator(map::SemanticMap initial, SimulatorConfig
                                        std::vector<Disturbance> disturbances, std::uint64_t seed)
     : state_(std::move(initial)), config_(std::move(config)), seed_(seed) {
   map::validate(state_, "the simulator's initial map");
-  layout_ = std::make_shared<const detail::Layout>(state_);
+  map::complete_extents(state_, config_.extents);
+  settle();
   for (auto& d : disturbances) disturbances_.push_back({std::move(d)});
 }
 
@@ -390,6 +391,7 @@ bt::Status KinematicSimulator::step() {
   const Atom action = r.action;
   running_.reset();
   finish(action);
+  settle();
   finished_.insert(action.name);
   return bt::Status::Success;
 }
@@ -451,6 +453,7 @@ std::vector<WorldEvent> KinematicSimulator::advance(std::uint64_t tick) {
   for (Scheduled& s : disturbances_) {
     if (s.applied || !due(s.disturbance.trigger) || !can_apply(s.disturbance)) continue;
     events.push_back(apply(s.disturbance));
+    settle();
     s.applied = true;
   }
   return events;
@@ -497,6 +500,12 @@ std::string KinematicSimulator::spawn_obstacle(const detail::Rest& rest, const V
   o.on = rest.on;
   state_.objects.push_back(o);
   return o.id;
+}
+
+// Free-space places keep their generated slots up to date; the layout follows the locations.
+void KinematicSimulator::settle() {
+  const bool changed = config_.make_spots && detail::settle_spots(state_, config_);
+  if (changed || !layout_) layout_ = std::make_shared<const detail::Layout>(state_);
 }
 
 std::vector<std::string> KinematicSimulator::pending_disturbances() const {

@@ -44,8 +44,9 @@ inline constexpr std::array<std::string_view, 4> kRootAttributes{"version", "sce
                                                                  "unit"};
 inline constexpr std::array<std::string_view, 6> kRobotAttributes{"id", "kind", "x",
                                                                   "y",  "z",    "at"};
-inline constexpr std::array<std::string_view, 11> kLocationAttributes{
-    "id", "name", "kind", "parent", "x", "y", "z", "size_x", "size_y", "size_z", "open"};
+inline constexpr std::array<std::string_view, 12> kLocationAttributes{
+    "id", "name",   "kind",   "parent", "x",    "y",
+    "z",  "size_x", "size_y", "size_z", "open", "generated"};
 inline constexpr std::array<std::string_view, 13> kObjectAttributes{
     "id", "name",   "color",  "shape",  "category", "x",     "y",
     "z",  "size_x", "size_y", "size_z", "on",       "holder"};
@@ -74,6 +75,9 @@ struct Location {
   Vec3 position;
   std::optional<Vec3> size;
   std::optional<bool> open;  // containers only
+  // A slot a world made where it set an object down in free space (docs/semantic-map.md); its
+  // parent keeps taking objects anywhere free on its top. Slots only; written when true.
+  bool generated = false;
   Attributes unknown_attributes;
   int line = 0;
 };

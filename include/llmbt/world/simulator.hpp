@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "llmbt/map/extents.hpp"
+#include "llmbt/map/free_space.hpp"
 #include "llmbt/map/semantic_map.hpp"
 #include "llmbt/world/disturbance.hpp"
 #include "llmbt/world/world.hpp"
@@ -52,9 +54,15 @@ struct SimulatorConfig {
   double lift_height = 0.05;       // Pick lifts the object this much
   double height_tolerance = 0.01;  // On: |object bottom - support height|
   double front_gap = 0.12;         // Reachable: a gap this small in front of an object blocks it
-  double spot_x = 0.15;            // the footprint one object takes on a surface without slots
-  double spot_y = 0.15;
+  // Setting objects down where a place has no slot (placement_margin, placement_grid).
+  map::PlacementRules placement;
   ObstacleLook obstacle;
+  // Extents of the locations and objects the map gives none (data/map/extents.yaml; not read
+  // from the simulator's file).
+  map::ExtentRules extents;
+  // Whether the simulator makes the generated slots of free-space placement (its own world
+  // does; a belief built from what a camera saw takes the world's and makes none).
+  bool make_spots = true;
   bool operator==(const SimulatorConfig&) const = default;
 };
 
@@ -112,10 +120,11 @@ class KinematicSimulator : public World {
   bool due(const Trigger& trigger) const;
   WorldEvent apply(const Disturbance& d);
   std::string spawn_obstacle(const detail::Rest& rest, const map::Vec3& size);
+  void settle();
 
   map::SemanticMap state_;
   SimulatorConfig config_;
-  std::shared_ptr<const detail::Layout> layout_;  // how the locations nest; never changes
+  std::shared_ptr<const detail::Layout> layout_;  // how the locations nest; see settle()
   std::vector<Scheduled> disturbances_;
   std::uint64_t seed_;
   std::uint64_t tick_ = 0;
