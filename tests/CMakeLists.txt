@@ -8,6 +8,7 @@ add_executable(llmbt_tests
   bt_render_test.cpp
   map_test.cpp
   map_grounding_test.cpp
+  free_space_test.cpp
   cli_test.cpp
   atl_test.cpp
   update_test.cpp

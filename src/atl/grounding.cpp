@@ -24,6 +24,12 @@ double distance(const map::Vec3& a, const map::Vec3& b) {
   return std::hypot(a.x - b.x, a.y - b.y, a.z - b.z);
 }
 
+std::string term_text(const Term& t) {
+  std::string out = t.name + "(";
+  for (std::size_t i = 0; i < t.args.size(); ++i) out += (i ? ", " : "") + t.args[i];
+  return out + ")";
+}
+
 Atom substitute(const Term& term, const Binding& binding) {
   Atom atom{term.name, {}};
   for (const auto& arg : term.args) atom.args.push_back(binding.at(arg));
@@ -66,24 +72,48 @@ class Grounder {
                              [&](const Parameter& p) { return !binding.count(p.name); });
     if (next == action_.params.end()) return true;
     const std::vector<std::string> candidates = ordered_candidates(*next, binding);
+    Misses misses;
     for (const std::string& id : candidates) {
       binding[next->name] = id;
-      if (where_holds_for(next->name, binding) && search(binding, why)) return true;
+      if (where_holds_for(next->name, binding, misses) && search(binding, why)) return true;
       if (checks_ > kMaxChecks) break;
     }
     binding.erase(next->name);
-    why = "no " + next->type + " for " + next->name + " satisfies its where conditions";
+    why = "no " + next->type + " for " + next->name + " satisfies its where conditions" +
+          misses.text();
     return false;
   }
 
-  bool where_holds_for(const std::string& param, const Binding& binding) {
+  // The candidates that passed every where term but one. The term that stopped the fewest of
+  // them is the telling one: "(Clear(place) fails for desk_spot_1 and desk_spot_2)" says that
+  // the desk is full, where the spots elsewhere that are not within it say nothing.
+  struct Misses {
+    std::map<std::string, std::vector<std::string>> by_term;  // term text -> candidate ids
+    std::string text() const {
+      if (by_term.empty()) return "";
+      const auto& [term, ids] = *std::min_element(
+          by_term.begin(), by_term.end(),
+          [](const auto& a, const auto& b) { return a.second.size() < b.second.size(); });
+      std::string list;
+      for (std::size_t i = 0; i < ids.size() && i < 4; ++i)
+        list += (i == 0 ? "" : i + 1 == ids.size() ? " and " : ", ") + ids[i];
+      if (ids.size() > 4) list += " and " + std::to_string(ids.size() - 4) + " more";
+      return " (" + term + " fails for " + list + ")";
+    }
+  };
+
+  bool where_holds_for(const std::string& param, const Binding& binding, Misses& misses) {
+    std::optional<std::string> failed;
     for (const Term& t : action_.where) {
       if (std::find(t.args.begin(), t.args.end(), param) == t.args.end() || !bound(t, binding))
         continue;
       ++checks_;
-      if (!world_.holds(substitute(t, binding))) return false;
+      if (world_.holds(substitute(t, binding))) continue;
+      if (failed) return false;  // two terms fail: not a near miss
+      failed = term_text(t);
     }
-    return true;
+    if (failed) misses.by_term[*failed].push_back(binding.at(param));
+    return !failed;
   }
 
   // Entities of the parameter's type: lowest penalty first, then nearest to the first

@@ -38,14 +38,18 @@ bool has_slot_of_its_own(const SemanticMap& m, const Location& l) {
   });
 }
 
-// The footprints of the objects that stand on l's top or in it, at placement height h.
-std::vector<Rect> standing(const SemanticMap& m, const Location& l, double h) {
+// The footprints of the objects that stand on l's top or in it at placement height h, grown by
+// the margin, and of the generated slots of l (their extent has the margin in it already).
+std::vector<Rect> taken(const SemanticMap& m, const Location& l, double h, double margin) {
   const Rect area = footprint(l.position, l.size->x, l.size->y, 0);
   std::vector<Rect> out;
+  for (const Location& s : m.locations)
+    if (s.generated && s.parent == l.id && s.size)
+      out.push_back(footprint(s.position, s.size->x, s.size->y, 0));
   for (const Object& o : m.objects) {
     if (o.holder) continue;
     const Vec3 s = o.size.value_or(Vec3{});
-    const Rect r = footprint(o.position, s.x, s.y, 0);
+    const Rect r = footprint(o.position, s.x, s.y, margin);
     const bool level = std::abs(o.position.z - s.z / 2 - h) <= kHeightTolerance;
     if (within(m, o.id, l.id) || (level && overlap(r, area))) out.push_back(r);
   }
@@ -87,7 +91,7 @@ std::optional<Vec3> free_pose(const SemanticMap& m, const Location& l, double si
                               const PlacementRules& rules) {
   if (!l.size) return std::nullopt;
   const double h = placement_height(m, l);
-  const std::vector<Rect> taken = standing(m, l, h);
+  const std::vector<Rect> occupied = taken(m, l, h, rules.margin);
   const double room_x = l.size->x - size_x - 2 * rules.margin;
   const double room_y = l.size->y - size_y - 2 * rules.margin;
   if (room_x < -kEps || room_y < -kEps) return std::nullopt;
@@ -105,7 +109,7 @@ std::optional<Vec3> free_pose(const SemanticMap& m, const Location& l, double si
       const Rect r = footprint(c, size_x, size_y, 0);
       double room = std::numeric_limits<double>::infinity();
       bool clear = true;
-      for (const Rect& t : taken) {
+      for (const Rect& t : occupied) {
         clear = clear && !overlap(footprint(c, size_x, size_y, rules.margin), t);
         room = std::min(room, gap(r, t));
       }

@@ -66,7 +66,7 @@ class WorldExecutor : public bt::LeafExecutor {
     log("halt", a, {});
   }
 
- private:
+  // The first `where` term of a's template that no longer holds for its arguments; "" if none.
   std::string stale_where(const bt::Action& a) const {
     const atl::ActionTemplate* t = library_.find_action(a.type());
     if (!t) return {};
@@ -82,6 +82,8 @@ class WorldExecutor : public bt::LeafExecutor {
     }
     return {};
   }
+
+ private:
   std::string failure_reason() const {
     return world_reason_.empty() ? world_.failure_reason() : world_reason_;
   }
@@ -204,14 +206,30 @@ class Loop {
     const std::vector<const bt::Leaf*> failed = failed_leaves(tree_);
     std::optional<std::string> first_reason;
     for (const bt::Leaf* leaf : failed) {
+      const bt::Action* stale = stale_action_of(*leaf);
       std::optional<std::string> reason =
           leaf->kind() == bt::NodeKind::Action
               ? reground(tick, static_cast<const bt::Action&>(*leaf))
-              : expand_condition(tick, *leaf);
+          : stale ? reground(tick, *stale)
+                  : expand_condition(tick, *leaf);
       if (!reason) return std::nullopt;
       if (!first_reason) first_reason = reason;
     }
     return first_reason ? *first_reason : "the tree failed with no failed leaf";
+  }
+
+  // The action a failed precondition belongs to, when the world no longer fits the `where`
+  // terms that chose its arguments (the free spot it was to use is taken): grounding it again
+  // picks another spot, where expanding the precondition would clear the old one.
+  const bt::Action* stale_action_of(const bt::Leaf& condition) const {
+    const bt::Node* sequence = condition.parent();
+    if (condition.kind() != bt::NodeKind::Condition || !sequence ||
+        sequence->kind() != bt::NodeKind::Sequence)
+      return nullptr;
+    const bt::Node& last = *sequence->children().back();
+    if (last.kind() != bt::NodeKind::Action) return nullptr;
+    const auto& action = static_cast<const bt::Action&>(last);
+    return executor_.stale_where(action).empty() ? nullptr : &action;
   }
 
   std::optional<std::string> expand_condition(std::uint64_t tick, const bt::Leaf& condition) {

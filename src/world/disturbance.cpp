@@ -8,6 +8,7 @@
 
 #include "geometry.hpp"
 #include "llmbt/error.hpp"
+#include "llmbt/map/free_space.hpp"
 #include "llmbt/world/simulator.hpp"
 
 namespace llmbt::world {
@@ -172,7 +173,9 @@ std::vector<Disturbance> object_disturbances(const KinematicSimulator& sim,
   if (!place) return out;
   const std::string set_down = set_down_action(*place);
   out.push_back(make(DisturbanceKind::Drop, o, {TriggerKind::Start, 0, set_down}));
-  if (place->kind == map::LocationKind::Slot)
+  // An obstacle lands where the object is to go: on the slot, or on the free generated slot of
+  // a place without slots.
+  if (place->kind == map::LocationKind::Slot || map::is_free_space(m, *place))
     out.push_back(make(DisturbanceKind::ObstacleOn, place->id, {TriggerKind::Done, 0, "Pick"}));
   // After the last goal is placed the run is over: a move needs a later goal still to do.
   const bool later_work =

@@ -119,8 +119,11 @@ const Location* Geometry::location(std::string_view id) const {
 bool Geometry::rests_on(const Object& o, const Location& l) const {
   if (o.holder) return false;
   if (!l.size) return o.on == l.id;
-  return std::abs(bottom_of(o) - support_height(l)) <= c_.height_tolerance &&
-         over_footprint(l, o.position.x, o.position.y);
+  if (std::abs(bottom_of(o) - support_height(l)) > c_.height_tolerance) return false;
+  // A generated slot is an area of free space: whatever stands on part of it is on it, so
+  // that MoveAway can clear it of an object that landed across its edge.
+  if (l.generated) return overlap_xy(box_of(o), box_around(l.position, {l.size->x, l.size->y, 0}));
+  return over_footprint(l, o.position.x, o.position.y);
 }
 
 bool Geometry::on(const Object& o, const Location& l) const {
