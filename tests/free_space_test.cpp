@@ -162,7 +162,7 @@ TEST(FreeSpace, SlotsOfTheMapsOwnMakeAPlaceSlotted) {
   EXPECT_FALSE(map::is_free_space(m, *m.find_location("table")));  // 18 slots
   EXPECT_FALSE(map::is_free_space(m, *m.find_location("desk")));   // its top is a surface
   EXPECT_TRUE(map::is_free_space(m, *m.find_location("desk_top")));
-  EXPECT_FALSE(map::is_free_space(m, *m.find_location("kitchen")));
+  EXPECT_TRUE(map::is_free_space(m, *m.find_location("kitchen")));  // its floor
 }
 
 // --- whole runs on hand-written slotless maps ----------------------------------------------------

@@ -106,6 +106,7 @@ actions:
     pre:
       - HandEmpty()
       - Near(obstacle)
+      - Open(obstacle)  # it may stand in a container whose door closed
       - Reachable(obstacle)
     post:
       - Clear(place)
@@ -121,6 +122,7 @@ actions:
     pre:
       - HandEmpty()
       - Near(obstacle)
+      - Open(obstacle)  # it may stand in a container whose door closed
       - Reachable(obstacle)
     post:
       - Reachable(object)

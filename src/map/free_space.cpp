@@ -40,9 +40,18 @@ bool has_slot_of_its_own(const SemanticMap& m, const Location& l) {
 
 // The footprints of the objects that stand on l's top or in it at placement height h, grown by
 // the margin, and of the generated slots of l (their extent has the margin in it already).
-std::vector<Rect> taken(const SemanticMap& m, const Location& l, double h, double margin) {
+std::vector<Rect> taken(const SemanticMap& m, const Location& l, double h,
+                        const PlacementRules& rules) {
+  const double margin = rules.margin;
   const Rect area = footprint(l.position, l.size->x, l.size->y, 0);
   std::vector<Rect> out;
+  if (l.kind == LocationKind::Room) {  // the floor: what stands on it, and the robot
+    for (const Location* c : m.children(l.id))
+      if (c->size && !c->generated)
+        out.push_back(footprint(c->position, c->size->x, c->size->y, margin));
+    const double r = rules.robot_clearance;
+    out.push_back(footprint(m.robot.position, 2 * r, 2 * r, 0));
+  }
   for (const Location& s : m.locations)
     if (s.generated && s.parent == l.id && s.size)
       out.push_back(footprint(s.position, s.size->x, s.size->y, 0));
@@ -60,8 +69,8 @@ std::vector<Rect> taken(const SemanticMap& m, const Location& l, double h, doubl
 
 bool is_free_space(const SemanticMap& m, const Location& l) {
   if (l.kind == LocationKind::Slot) return false;
+  if (l.kind == LocationKind::Room) return true;
   const auto kids = m.children(l.id);
-  if (l.kind == LocationKind::Room) return kids.empty();
   const bool top_child = std::any_of(kids.begin(), kids.end(), [](const Location* c) {
     return c->kind == LocationKind::Surface || c->kind == LocationKind::Layer;
   });
@@ -91,7 +100,7 @@ std::optional<Vec3> free_pose(const SemanticMap& m, const Location& l, double si
                               const PlacementRules& rules) {
   if (!l.size) return std::nullopt;
   const double h = placement_height(m, l);
-  const std::vector<Rect> occupied = taken(m, l, h, rules.margin);
+  const std::vector<Rect> occupied = taken(m, l, h, rules);
   const double room_x = l.size->x - size_x - 2 * rules.margin;
   const double room_y = l.size->y - size_y - 2 * rules.margin;
   if (room_x < -kEps || room_y < -kEps) return std::nullopt;

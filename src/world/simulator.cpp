@@ -449,6 +449,7 @@ bool KinematicSimulator::can_apply(const Disturbance& d) const {
 
 std::vector<WorldEvent> KinematicSimulator::advance(std::uint64_t tick) {
   tick_ = tick;
+  settle();  // the base may have stopped mid-drive: its room's floor spot follows
   std::vector<WorldEvent> events;
   for (Scheduled& s : disturbances_) {
     if (s.applied || !due(s.disturbance.trigger) || !can_apply(s.disturbance)) continue;

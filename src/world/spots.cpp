@@ -1,5 +1,6 @@
 // settle_spots (geometry.hpp): the generated slots of free-space placement.
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "geometry.hpp"
@@ -39,16 +40,52 @@ void add_spot(SemanticMap& m, const Location& place, const Vec3& at, const Vec3&
   m.locations.push_back(std::move(s));
 }
 
-bool has_free_spot(const SemanticMap& m, const Location& place) {
-  return std::any_of(m.locations.begin(), m.locations.end(), [&](const Location& s) {
-    if (!s.generated || s.parent != place.id) return false;
+// The free generated slots of `place`, in map order.
+std::vector<std::size_t> free_spots(const SemanticMap& m, const Location& place) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < m.locations.size(); ++i) {
+    const Location& s = m.locations[i];
+    if (!s.generated || s.parent != place.id) continue;
     const Box room =
         box_around({s.position.x, s.position.y, s.position.z + s.size->z / 2}, *s.size);
-    return std::none_of(m.objects.begin(), m.objects.end(), [&](const Object& o) {
+    const bool taken = std::any_of(m.objects.begin(), m.objects.end(), [&](const Object& o) {
       return !o.holder &&
              (o.on == s.id || (overlap_xy(box_of(o), room) && overlap_z(box_of(o), room)));
     });
-  });
+    if (!taken) out.push_back(i);
+  }
+  return out;
+}
+
+// Horizontal distance from the robot's base to a footprint.
+double reach_to(const SemanticMap& m, const Vec3& centre, const Vec3& size) {
+  const Box b = box_around(centre, size);
+  const Vec3& base = m.robot.position;
+  return std::hypot(std::max({b.lo.x - base.x, 0.0, base.x - b.hi.x}),
+                    std::max({b.lo.y - base.y, 0.0, base.y - b.hi.y}));
+}
+
+bool robot_in(const SemanticMap& m, const Location& room) {
+  const Vec3& p = m.robot.position;
+  return m.robot.kind == map::RobotKind::MobileManipulator &&
+         room.kind == map::LocationKind::Room && room.size &&
+         std::abs(p.x - room.position.x) <= room.size->x / 2 &&
+         std::abs(p.y - room.position.y) <= room.size->y / 2;
+}
+
+// The robot's room keeps a free floor spot within reach of the base, so that it can always set
+// down what it holds (to open a door, say): a free one left behind moves along. Returns whether
+// the room has one now.
+bool keep_floor_spot_in_reach(SemanticMap& m, const Location& room, const SimulatorConfig& c,
+                              const Vec3& size) {
+  const std::vector<std::size_t> free = free_spots(m, room);
+  for (std::size_t i : free)
+    if (reach_to(m, m.locations[i].position, *m.locations[i].size) <= c.arm_reach) return true;
+  const double fx = size.x - 2 * c.placement.margin, fy = size.y - 2 * c.placement.margin;
+  auto at = map::free_pose(m, room, fx, fy, c.placement);
+  if (!at || reach_to(m, *at, size) > c.arm_reach || free.empty()) return false;
+  m.locations[free.front()].position = *at;
+  return true;
 }
 
 }  // namespace
@@ -66,7 +103,8 @@ bool settle_spots(SemanticMap& m, const SimulatorConfig& c) {
                free_height);
       o.on = m.locations.back().id;
     }
-    if (has_free_spot(m, place)) continue;
+    if (robot_in(m, place) && keep_floor_spot_in_reach(m, place, c, size)) continue;
+    if (!free_spots(m, place).empty()) continue;
     const double fx = size.x - 2 * c.placement.margin, fy = size.y - 2 * c.placement.margin;
     if (auto at = map::free_pose(m, place, fx, fy, c.placement))
       add_spot(m, place, *at, size, free_height);

@@ -17,12 +17,14 @@ namespace llmbt::map {
 struct PlacementRules {
   double margin = 0.02;  // kept free between a placed footprint and anything standing there
   double grid = 0.02;    // candidate centres lie on a grid of this pitch over the place's top
+  double robot_clearance = 0.3;  // on a room's floor: kept free around the robot's base
   bool operator==(const PlacementRules&) const = default;
 };
 
 // Whether objects are set down anywhere free on l's top rather than on slots: a surface,
 // furniture, layer or container with no slot of the map's own nested in it (generated slots do
-// not count) and no surface or layer child (those are its top); a room with no child at all.
+// not count) and no surface or layer child (those are its top); a room's floor, clear of the
+// locations standing in it and of the robot's base.
 bool is_free_space(const SemanticMap& m, const Location& l);
 
 // The height an object's bottom has when it is set down in free space on l: the top of
@@ -38,8 +40,9 @@ bool stands_on(const Object& o, const Location& l);
 // The centre (z: the placement height) of a free footprint of `size_x` x `size_y` on l, or
 // nullopt when l's free area cannot take it. Candidates lie on the grid over l's extent with
 // the footprint and the margin inside it, clear by the margin of every object standing within
-// l; the chosen one is nearest the robot's base, then farthest from the other objects, then
-// first in grid order. l must have a size.
+// l and clear of l's generated slots (so that they never overlap), on a floor also of the
+// locations standing there and of `robot_clearance` around the base; the chosen one is nearest the
+// robot's base, then farthest from the other objects, then first in grid order. l must have a size.
 std::optional<Vec3> free_pose(const SemanticMap& m, const Location& l, double size_x, double size_y,
                               const PlacementRules& rules);
 
