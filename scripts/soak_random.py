@@ -42,6 +42,8 @@ for i in range(args.runs):
     places=[l for l,k in locs]
     k=random.randint(1,3)
     chosen=random.sample(movable,k)
+    k=min(k,len(places))
+    chosen=chosen[:k]
     dests=random.sample(places,k)
     goals='; '.join(f'On({o}, {d})' for o,d in zip(chosen,dests))
     seed=random.randint(1,10**6)

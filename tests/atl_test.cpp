@@ -25,7 +25,8 @@ TEST(Library, ShippedFilesLoadAndCoverEveryActionTheScenesNeed) {
   EXPECT_EQ(fixed.find_action("Pick")->skill, "Pick");
   EXPECT_NE(mobile.find_action("OpenDoor"), nullptr);
   EXPECT_EQ(fixed.find_predicate("Holding")->type, fixed.find_predicate("HandEmpty")->type);
-  EXPECT_EQ(fixed.unachievable_predicates(), (std::vector<std::string>{"Blocks", "Within"}));
+  EXPECT_EQ(fixed.unachievable_predicates(),
+            (std::vector<std::string>{"Blocks", "Within", "Near"}));
   EXPECT_EQ(mobile.unachievable_predicates(), (std::vector<std::string>{"Blocks", "Within"}));
 }
 
@@ -154,7 +155,7 @@ TEST(Grounding, ChoosesFreeParametersFromTheMapNearestFirstAndAvoidsGoalPlaces) 
   auto holds = [&](const Atom& a) {
     if (a.name == "On") return m.find_object(a.args[0])->on == a.args[1];
     if (a.name == "Clear") return m.objects_on(a.args[0]).empty();
-    return false;
+    return a.name == "Near";  // all of the cargo scene is within the arm's reach
   };
   const WorldView view{m, holds, {{"position_12", 1}}};
   const Achievers found = achievers(fixed, parse_atom("Clear(position_13)", "t", 0), view);

@@ -16,6 +16,7 @@ types:
   spot: {locations: [slot, surface]}  # where one object can be set down
   area: {locations: [layer, furniture]}  # holds spots: On(o, layer_2) is on one of them
   place: {locations: [slot, surface, layer, furniture]}
+  entity: {objects: true, locations: [slot, surface, layer, furniture]}
 
 predicates:
   On: {params: [{object: object}, {place: place}], type: placement}
@@ -26,10 +27,15 @@ predicates:
   # Relations the world reports but no action makes true: used in `where` only.
   Blocks: {params: [{obstacle: object}, {object: object}], type: access}
   Within: {params: [{target: place}, {location: place}], type: placement}
+  # The arm cannot drive: what is out of its reach stays out of it (a `where` term, so that an
+  # out-of-reach place is rejected with its reason and a free spot is chosen within reach).
+  Near: {params: [{target: entity}], type: access}
 
 actions:
   Pick:
     params: [{object: object}]
+    where:
+      - Near(object)
     pre:
       - HandEmpty()
       - Reachable(object)
@@ -40,6 +46,8 @@ actions:
     cost: 1
   Place:
     params: [{object: object}, {place: spot}]
+    where:
+      - Near(place)
     pre:
       - Holding(object)
       - Clear(place)
@@ -55,6 +63,7 @@ actions:
     where:
       - Within(place, area)
       - Clear(place)
+      - Near(place)
     pre:
       - Holding(object)
       - Clear(place)
@@ -69,6 +78,7 @@ actions:
     params: [{object: object}, {area: area}, {place: spot}]
     where:
       - Within(place, area)
+      - Near(place)
     pre:
       - Holding(object)
       - Clear(place)
@@ -82,6 +92,7 @@ actions:
     where:
       - Holding(object)
       - Clear(place)
+      - Near(place)
     pre:
       - Holding(object)
       - Clear(place)
@@ -96,6 +107,7 @@ actions:
     where:
       - On(obstacle, place)
       - Clear(to)
+      - Near(to)
     pre:
       - HandEmpty()
       - Reachable(obstacle)
@@ -109,6 +121,7 @@ actions:
     where:
       - Blocks(obstacle, object)
       - Clear(to)
+      - Near(to)
     pre:
       - HandEmpty()
       - Reachable(obstacle)
