@@ -26,7 +26,7 @@ TEST(Library, ShippedFilesLoadAndCoverEveryActionTheScenesNeed) {
   EXPECT_NE(mobile.find_action("OpenDoor"), nullptr);
   EXPECT_EQ(fixed.find_predicate("Holding")->type, fixed.find_predicate("HandEmpty")->type);
   EXPECT_EQ(fixed.unachievable_predicates(),
-            (std::vector<std::string>{"Blocks", "Within", "Near"}));
+            (std::vector<std::string>{"Blocks", "Within", "Near", "Open"}));
   EXPECT_EQ(mobile.unachievable_predicates(), (std::vector<std::string>{"Blocks", "Within"}));
 }
 
@@ -155,7 +155,7 @@ TEST(Grounding, ChoosesFreeParametersFromTheMapNearestFirstAndAvoidsGoalPlaces) 
   auto holds = [&](const Atom& a) {
     if (a.name == "On") return m.find_object(a.args[0])->on == a.args[1];
     if (a.name == "Clear") return m.objects_on(a.args[0]).empty();
-    return a.name == "Near";  // all of the cargo scene is within the arm's reach
+    return a.name == "Near" || a.name == "Open";  // all within reach, no containers
   };
   const WorldView view{m, holds, {{"position_12", 1}}};
   const Achievers found = achievers(fixed, parse_atom("Clear(position_13)", "t", 0), view);

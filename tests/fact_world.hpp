@@ -21,8 +21,8 @@ class FactWorld : public world::World {
   std::string held;                                       // "" when the hand is empty
   std::map<std::string, std::set<std::string>> blockers;  // object -> what blocks it
   int ticks = 2;
-  std::vector<std::string> done;    // finished actions, in order
-  std::set<std::string> fail_once;  // actions whose next start fails (then they work)
+  std::vector<std::string> done;       // finished actions, in order
+  std::set<std::string> fail_once;     // actions whose next start fails (then they work)
   std::set<std::string> out_of_reach;  // Near(x) holds for everything else
   // Called before every tick with the tick number: a test's disturbances.
   std::function<std::vector<world::WorldEvent>(std::uint64_t)> disturb;
@@ -41,6 +41,7 @@ class FactWorld : public world::World {
       return on.count(a[0]) && (!blockers.count(a[0]) || blockers.at(a[0]).empty());
     if (c.name == "Blocks") return blockers.count(a[1]) && blockers.at(a[1]).count(a[0]);
     if (c.name == "Near") return !out_of_reach.count(a[0]);
+    if (c.name == "Open") return true;  // no containers here
     throw std::invalid_argument("FactWorld: unknown predicate " + c.name);
   }
 

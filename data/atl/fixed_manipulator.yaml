@@ -30,12 +30,15 @@ predicates:
   # The arm cannot drive: what is out of its reach stays out of it (a `where` term, so that an
   # out-of-reach place is rejected with its reason and a free spot is chosen within reach).
   Near: {params: [{target: entity}], type: access}
+  # Nor open a door: what is in a closed container is out of the arm's use.
+  Open: {params: [{target: entity}], type: access}
 
 actions:
   Pick:
     params: [{object: object}]
     where:
       - Near(object)
+      - Open(object)
     pre:
       - HandEmpty()
       - Reachable(object)
@@ -48,6 +51,7 @@ actions:
     params: [{object: object}, {place: spot}]
     where:
       - Near(place)
+      - Open(place)
     pre:
       - Holding(object)
       - Clear(place)
@@ -64,6 +68,7 @@ actions:
       - Within(place, area)
       - Clear(place)
       - Near(place)
+      - Open(place)
     pre:
       - Holding(object)
       - Clear(place)
@@ -79,6 +84,7 @@ actions:
     where:
       - Within(place, area)
       - Near(place)
+      - Open(place)
     pre:
       - Holding(object)
       - Clear(place)
@@ -93,6 +99,7 @@ actions:
       - Holding(object)
       - Clear(place)
       - Near(place)
+      - Open(place)
     pre:
       - Holding(object)
       - Clear(place)
@@ -108,6 +115,7 @@ actions:
       - On(obstacle, place)
       - Clear(to)
       - Near(to)
+      - Open(to)
     pre:
       - HandEmpty()
       - Reachable(obstacle)
@@ -122,6 +130,7 @@ actions:
       - Blocks(obstacle, object)
       - Clear(to)
       - Near(to)
+      - Open(to)
     pre:
       - HandEmpty()
       - Reachable(obstacle)

@@ -65,12 +65,18 @@ double reach_to(const SemanticMap& m, const Vec3& centre, const Vec3& size) {
                     std::max({b.lo.y - base.y, 0.0, base.y - b.hi.y}));
 }
 
-bool robot_in(const SemanticMap& m, const Location& room) {
-  const Vec3& p = m.robot.position;
-  return m.robot.kind == map::RobotKind::MobileManipulator &&
-         room.kind == map::LocationKind::Room && room.size &&
-         std::abs(p.x - room.position.x) <= room.size->x / 2 &&
-         std::abs(p.y - room.position.y) <= room.size->y / 2;
+// The room of a mobile robot: the one its base stands in, else the nearest (the base can stand
+// between two rooms whose extents were inferred); nullptr for a fixed arm or a map without rooms.
+const Location* robot_room(const SemanticMap& m) {
+  if (m.robot.kind != map::RobotKind::MobileManipulator) return nullptr;
+  const Location* best = nullptr;
+  double best_gap = 0;
+  for (const Location& l : m.locations) {
+    if (l.kind != map::LocationKind::Room || !l.size) continue;
+    const double gap = reach_to(m, l.position, *l.size);
+    if (!best || gap < best_gap) best = &l, best_gap = gap;
+  }
+  return best;
 }
 
 // The robot's room keeps a free floor spot within reach of the base, so that it can always set
@@ -94,6 +100,8 @@ bool settle_spots(SemanticMap& m, const SimulatorConfig& c) {
   const Vec3 size = reserve(m, c);
   const double free_height = c.extents.by_kind.at(map::LocationKind::Slot).z;
   const std::size_t before = m.locations.size();
+  const Location* room = robot_room(m);
+  const std::string room_id = room ? room->id : "";
   for (std::size_t i = 0; i < before; ++i) {
     if (!map::is_free_space(m, m.locations[i])) continue;
     const Location place = m.locations[i];  // a copy: add_spot grows the vector
@@ -103,7 +111,7 @@ bool settle_spots(SemanticMap& m, const SimulatorConfig& c) {
                free_height);
       o.on = m.locations.back().id;
     }
-    if (robot_in(m, place) && keep_floor_spot_in_reach(m, place, c, size)) continue;
+    if (place.id == room_id && keep_floor_spot_in_reach(m, place, c, size)) continue;
     if (!free_spots(m, place).empty()) continue;
     const double fx = size.x - 2 * c.placement.margin, fy = size.y - 2 * c.placement.margin;
     if (auto at = map::free_pose(m, place, fx, fy, c.placement))
