@@ -97,7 +97,8 @@ bool stands_on(const Object& o, const Location& l) {
 }
 
 std::optional<Vec3> free_pose(const SemanticMap& m, const Location& l, double size_x, double size_y,
-                              const PlacementRules& rules) {
+                              const PlacementRules& rules,
+                              const std::function<bool(const Vec3&)>& preferred) {
   if (!l.size) return std::nullopt;
   const double h = placement_height(m, l);
   const std::vector<Rect> occupied = taken(m, l, h, rules);
@@ -111,6 +112,7 @@ std::optional<Vec3> free_pose(const SemanticMap& m, const Location& l, double si
 
   std::optional<Vec3> best;
   double best_reach = 0, best_room = 0;
+  bool best_preferred = false;
   for (int ix = 0; ix < nx; ++ix) {
     for (int iy = 0; iy < ny; ++iy) {
       const Vec3 c{l.position.x - room_x / 2 + ix * step_x, l.position.y - room_y / 2 + iy * step_y,
@@ -124,9 +126,11 @@ std::optional<Vec3> free_pose(const SemanticMap& m, const Location& l, double si
       }
       if (!clear) continue;
       const double reach = std::hypot(c.x - base.x, c.y - base.y);
-      const bool nearer = !best || reach < best_reach - 1e-6;
+      const bool liked = !preferred || preferred(c);
+      if (best && best_preferred && !liked) continue;
+      const bool nearer = !best || (liked && !best_preferred) || reach < best_reach - 1e-6;
       const bool roomier = best && std::abs(reach - best_reach) <= 1e-6 && room > best_room + 1e-6;
-      if (nearer || roomier) best = c, best_reach = reach, best_room = room;
+      if (nearer || roomier) best = c, best_reach = reach, best_room = room, best_preferred = liked;
     }
   }
   return best;

@@ -20,6 +20,12 @@ Vec3 reserve(const SemanticMap& m, const SimulatorConfig& c) {
   return {r.x + 2 * c.placement.margin, r.y + 2 * c.placement.margin, 0};
 }
 
+double tallest(const SemanticMap& m) {
+  double h = 0;
+  for (const Object& o : m.objects) h = std::max(h, size_of(o).z);
+  return h;
+}
+
 std::string spot_id(const SemanticMap& m, const Location& place, int& n) {
   while (m.contains_id(place.id + "_spot_" + std::to_string(n))) ++n;
   return place.id + "_spot_" + std::to_string(n);
@@ -96,6 +102,17 @@ bool keep_floor_spot_in_reach(SemanticMap& m, const Location& room, const Simula
 
 }  // namespace
 
+// Whether an object of `size` with its bottom at `at` would stand in front of another object
+// (in its approach corridor from the base), so that setting it there would block that one.
+bool would_block(const SemanticMap& m, const Geometry& g, const Vec3& at, const Vec3& size) {
+  Object there;
+  there.id = "\n";  // no object's id
+  there.position = {at.x, at.y, at.z + size.z / 2};
+  there.size = size;
+  return std::any_of(m.objects.begin(), m.objects.end(),
+                     [&](const Object& o) { return g.in_front(there, o); });
+}
+
 bool settle_spots(SemanticMap& m, const SimulatorConfig& c) {
   const Vec3 size = reserve(m, c);
   const double free_height = c.extents.by_kind.at(map::LocationKind::Slot).z;
@@ -114,7 +131,11 @@ bool settle_spots(SemanticMap& m, const SimulatorConfig& c) {
     if (place.id == room_id && keep_floor_spot_in_reach(m, place, c, size)) continue;
     if (!free_spots(m, place).empty()) continue;
     const double fx = size.x - 2 * c.placement.margin, fy = size.y - 2 * c.placement.margin;
-    if (auto at = map::free_pose(m, place, fx, fy, c.placement))
+    const Layout layout(m);
+    const Geometry g(m, layout, c);  // for in_front only, which needs no location index
+    const Vec3 placed{fx, fy, tallest(m)};
+    auto clear_of_others = [&](const Vec3& at) { return !would_block(m, g, at, placed); };
+    if (auto at = map::free_pose(m, place, fx, fy, c.placement, clear_of_others))
       add_spot(m, place, *at, size, free_height);
   }
   return m.locations.size() != before;

@@ -5,9 +5,10 @@
 // all ask it and get the same pose.
 //
 //   if (map::is_free_space(m, desk)) {
-//     auto pose = map::free_pose(m, desk, footprint, rules);   // nullopt: no room
+//     auto pose = map::free_pose(m, desk, size_x, size_y, rules);   // nullopt: no room
 //   }
 
+#include <functional>
 #include <optional>
 
 #include "llmbt/map/semantic_map.hpp"
@@ -41,9 +42,12 @@ bool stands_on(const Object& o, const Location& l);
 // nullopt when l's free area cannot take it. Candidates lie on the grid over l's extent with
 // the footprint and the margin inside it, clear by the margin of every object standing within
 // l and clear of l's generated slots (so that they never overlap), on a floor also of the
-// locations standing there and of `robot_clearance` around the base; the chosen one is nearest the
-// robot's base, then farthest from the other objects, then first in grid order. l must have a size.
+// locations standing there and of `robot_clearance` around the base. The chosen one is, first,
+// one that `preferred` accepts when it is given and accepts any (a world passes "would not
+// stand in front of another object"); then the nearest the robot's base, then the farthest
+// from the other objects, then the first in grid order. l must have a size.
 std::optional<Vec3> free_pose(const SemanticMap& m, const Location& l, double size_x, double size_y,
-                              const PlacementRules& rules);
+                              const PlacementRules& rules,
+                              const std::function<bool(const Vec3&)>& preferred = {});
 
 }  // namespace llmbt::map
