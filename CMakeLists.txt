@@ -41,6 +41,8 @@ find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
+# `llmbt map render -o plan.png`: the map's SVG drawn by librsvg (with cairo).
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CURL REQUIRED)
 # Recognition. Debian 12's PCL config pulls in VTK, whose targets need MPI's C part found first
@@ -124,10 +126,15 @@ add_executable(llmbt_cli
   src/app/perception_commands.cpp
   src/app/bench_command.cpp
   src/app/report.cpp
+  src/app/map_picture.cpp
+  src/app/map_views.cpp
+  src/app/label_layout.cpp
+  src/app/svg_text.cpp
+  src/app/png_raster.cpp
 )
 set_target_properties(llmbt_cli PROPERTIES OUTPUT_NAME llmbt)
 target_compile_definitions(llmbt_cli PRIVATE LLMBT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(llmbt_cli PRIVATE llmbt CLI11::CLI11 yaml-cpp llmbt_warnings)
+target_link_libraries(llmbt_cli PRIVATE llmbt CLI11::CLI11 yaml-cpp PkgConfig::RSVG llmbt_warnings)
 target_include_directories(llmbt_cli PRIVATE src/app)
 
 # --- the parser's trainer: the only part that uses libtorch -----------------------------------

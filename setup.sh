@@ -8,6 +8,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtinyxml2-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libgraphviz-dev fonts-dejavu-core
+  # `llmbt map render -o plan.png`: the map's SVG drawn by librsvg
+  librsvg2-dev
   libeigen3-dev
   # the reasoning module's language-model client; the tests' mock server (cpp-httplib)
   libcurl4-openssl-dev libcpp-httplib-dev libssl-dev

@@ -26,6 +26,7 @@ add_executable(llmbt_tests
   perception_cli_test.cpp
   bench_cli_test.cpp
   report_browser_test.cpp
+  map_render_test.cpp
 )
 target_link_libraries(llmbt_tests PRIVATE llmbt tinyxml2::tinyxml2 nlohmann_json::nlohmann_json yaml-cpp
                       PkgConfig::HTTPLIB GTest::gtest_main

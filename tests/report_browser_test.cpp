@@ -1,6 +1,7 @@
 // The HTML reports in headless Chromium (Debian's `chromium`, installed by setup.sh): they load
 // with no console message, their layout fits the window (no horizontal overflow, every picture
-// laid out with a height), and a screenshot of the expected size comes out.
+// laid out with a height, the scene before and after side by side), and a screenshot of the
+// expected size comes out.
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -36,12 +37,19 @@ class ReportBrowser : public llmbt_test::CliTest {
     std::string html = llmbt_test::slurp(page);
     const std::string probe = R"(<script>
 window.addEventListener('load', () => {
+  document.querySelectorAll('details').forEach(d => d.open = true);  // every run unfolded
   const m = document.createElement('pre');
   const svgs = [...document.querySelectorAll('svg')];
+  const box = e => e.getBoundingClientRect();
+  const pairs = [...document.querySelectorAll('.scenes')].map(p => p.querySelectorAll('svg'));
   m.textContent = 'LAYOUT ' + JSON.stringify({
     scroll_width: document.documentElement.scrollWidth, window_width: window.innerWidth,
     tables: document.querySelectorAll('table').length, pictures: svgs.length,
-    flat_pictures: svgs.filter(s => s.getBoundingClientRect().height < 10).length});
+    flat_pictures: svgs.filter(s => box(s).height < 10).length,
+    scenes: pairs.length,
+    scenes_side_by_side: pairs.filter(p => p.length == 2 && box(p[0]).right <= box(p[1]).left &&
+                                           Math.abs(box(p[0]).top - box(p[1]).top) < 2).length,
+    narrow_scenes: pairs.filter(p => [...p].some(s => box(s).width < 400)).length});
   document.body.appendChild(m);
 });
 </script></body>)";
@@ -61,8 +69,8 @@ window.addEventListener('load', () => {
     return nlohmann::json::parse(r.out.substr(at + 7, end - at - 6));
   }
 
-  // `shows`: text the rendered page must hold.
-  void check(const fs::path& page, const std::string& shows, int tables, int pictures) {
+  // `shows`: text the rendered page must hold; `scenes`: before/after pairs of map pictures.
+  void check(const fs::path& page, const std::string& shows, int tables, int pictures, int scenes) {
     ASSERT_EQ(std::system("command -v chromium >/dev/null"), 0)
         << "chromium is not installed: run ./setup.sh";
     const auto console = chromium("--enable-logging=stderr --v=0 --dump-dom", page);
@@ -76,6 +84,9 @@ window.addEventListener('load', () => {
     EXPECT_GE(l["tables"].get<int>(), tables) << l.dump();
     EXPECT_GE(l["pictures"].get<int>(), pictures) << l.dump();
     EXPECT_EQ(l["flat_pictures"], 0) << l.dump();
+    EXPECT_GE(l["scenes"].get<int>(), scenes) << l.dump();
+    EXPECT_EQ(l["scenes_side_by_side"], l["scenes"]) << l.dump();  // in a 1200 px window
+    EXPECT_EQ(l["narrow_scenes"], 0) << l.dump();
 
     const fs::path png = dir_ / (page.stem().string() + ".png");
     const auto shot = chromium("--window-size=1200,1600 --screenshot=" + png.string(), page);
@@ -99,7 +110,8 @@ window.addEventListener('load', () => {
 TEST_F(ReportBrowser, TheBenchReportRendersCleanly) {
   const fs::path page = dir_ / "bench.html";
   ASSERT_EQ(run("bench --suite all --llm offline --report " + page.string()).exit_code, 0);
-  check(page, "Table III", 2, 2);  // both tables, both charts
+  // Both tables, both charts, and the scene before and after at least one run of each scene.
+  check(page, "Table III", 2, 2, 2);
 }
 
 TEST_F(ReportBrowser, TheRunReportRendersCleanly) {
@@ -109,7 +121,8 @@ TEST_F(ReportBrowser, TheRunReportRendersCleanly) {
                 page.string())
                 .exit_code,
             0);
-  check(page, "success: all 1 goal holds", 0, 3);  // the first tree, the updates, the last
+  // The first tree, the updates, the last, and the scene before and after.
+  check(page, "success: all 1 goal holds", 0, 5, 1);
 }
 
 }  // namespace

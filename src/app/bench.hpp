@@ -2,6 +2,7 @@
 // `llmbt bench`: its cases (data/bench/*.yaml), the result of each run, and the HTML report.
 // Private to the command line.
 
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -58,6 +59,7 @@ struct BenchRun {
   std::size_t max_nodes = 0;
   std::uint64_t ticks = 0;
   double ms = 0;
+  std::optional<map::SemanticMap> final_map;  // the world after BTs Update, when it ran
 };
 
 struct BenchCaseResult {
@@ -67,6 +69,7 @@ struct BenchCaseResult {
 
 struct BenchReport {
   std::string suite, scene, writer, title;
+  map::SemanticMap map;  // the scene every run starts from
   std::uint64_t seed = 0;
   std::vector<BenchCaseResult> cases;
 };

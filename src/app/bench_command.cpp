@@ -32,6 +32,7 @@
 #include "llmbt/reasoning/text_filter.hpp"
 #include "llmbt/update/update_loop.hpp"
 #include "llmbt/world/simulator.hpp"
+#include "map_picture.hpp"
 #include "report.hpp"
 
 namespace llmbt::app {
@@ -323,6 +324,8 @@ struct Simulated {
   std::string disturbance;
   update::Result result;
   bool disturbed = false;  // the disturbance happened (its trigger came and it could apply)
+  // The world at the end.
+  map::SemanticMap final_map{};
 };
 
 // BTs Update in simulation on `goals` with one random disturbance of the case's kinds.
@@ -334,6 +337,7 @@ Simulated simulate(const BenchSuite& suite, const BenchCase& c, const std::vecto
   Simulated out{world::to_string(d), update::run(tree, sim, update::Task{ctx.library, goals},
                                                  update::Bounds{}, nullptr, nullptr)};
   out.disturbed = sim.pending_disturbances().empty();
+  out.final_map = sim.observe();
   return out;
 }
 
@@ -395,6 +399,7 @@ BenchRun run_stages(const BenchSuite& suite, const BenchCase& c, std::size_t ind
   r.max_nodes = run.result.max_nodes;
   r.ticks = run.result.ticks;
   r.update_ok = run.result.verdict == update::Verdict::Success;
+  r.final_map = run.final_map;
   return done("update", r.update_ok ? "" : run.result.reason);
 }
 
@@ -500,6 +505,7 @@ int bench(const BenchArgs& args) {
     BenchReport report;
     report.suite = suite.name;
     report.scene = suite.map.scene;
+    report.map = suite.map;
     report.writer = writer;
     report.seed = args.seed;
     const std::string table = suite.map.robot.kind == map::RobotKind::FixedManipulator
@@ -541,7 +547,30 @@ int bench(const BenchArgs& args) {
 
 }  // namespace
 
+namespace {
+
+// One run, folded: its steps, goals, disturbance and verdict, and the scene before and after
+// it when `before_svg` is given.
+std::string run_details_html(const BenchCaseResult& c, const BenchRun& r,
+                             const std::string* before_svg, const map::ExtentRules& rules) {
+  std::ostringstream body;
+  body << "<details><summary><span class=\"" << (r.update_ok ? "ok\">✓" : "fail\">✗") << "</span> "
+       << escape_html(c.id) << " #" << r.request + 1 << ": " << escape_html(r.text);
+  if (!r.update_ok) body << " — <b>" << escape_html(r.stage) << "</b>: " << escape_html(r.cause);
+  body << "</summary><pre>steps:\n" << escape_html(reasoning::numbered(r.steps)) << "goals: ";
+  for (const auto& g : r.goals) body << escape_html(g) << "; ";
+  body << "\ndisturbance: " << escape_html(r.disturbance) << "\nverdict: " << escape_html(r.verdict)
+       << " (" << r.ticks << " ticks, " << r.expansions << " expansions)</pre>";
+  if (before_svg && r.final_map)
+    body << scene_change_html(*before_svg, map_svg(*r.final_map, rules));
+  body << "</details>";
+  return body.str();
+}
+
+}  // namespace
+
 std::string bench_report_html(const std::vector<BenchReport>& reports) {
+  const map::ExtentRules rules = default_extent_rules();
   std::ostringstream body;
   body << "<h1>llmbt bench</h1><p class=\"sub\">Every request of <code>data/bench/</code> "
           "went through Reasoning, the Parser and BTs Update in simulation with one random "
@@ -577,20 +606,18 @@ std::string bench_report_html(const std::vector<BenchReport>& reports) {
     body << "</table><p class=\"sub\">" << kExpectedNote << "</p><p>Success per case:</p>"
          << bar_chart(labels, shares,
                       {"Overall", "Reasoning", "Parser", "BTs Update", "BTs Update*"});
-    body << "<h3>Runs</h3>";
-    for (const BenchCaseResult& c : report.cases)
+    // A picture pair is some 100 kB: every run's would make a page of megabytes.
+    body << "<h3>Runs</h3><p class=\"sub\">The scene before and after is shown for the first "
+            "run of each case that reached BTs Update and for every run where it failed.</p>";
+    const std::string before = map_svg(report.map, rules);
+    for (const BenchCaseResult& c : report.cases) {
+      bool first = true;
       for (const BenchRun& r : c.runs) {
-        body << "<details><summary><span class=\"" << (r.update_ok ? "ok\">✓" : "fail\">✗")
-             << "</span> " << escape_html(c.id) << " #" << r.request + 1 << ": "
-             << escape_html(r.text);
-        if (!r.update_ok)
-          body << " — <b>" << escape_html(r.stage) << "</b>: " << escape_html(r.cause);
-        body << "</summary><pre>steps:\n" << escape_html(reasoning::numbered(r.steps)) << "goals: ";
-        for (const auto& g : r.goals) body << escape_html(g) << "; ";
-        body << "\ndisturbance: " << escape_html(r.disturbance)
-             << "\nverdict: " << escape_html(r.verdict) << " (" << r.ticks << " ticks, "
-             << r.expansions << " expansions)</pre></details>";
+        const bool pictured = r.final_map && (first || !r.update_ok);
+        first = first && !r.final_map;
+        body << run_details_html(c, r, pictured ? &before : nullptr, rules);
       }
+    }
   }
   return html_page("llmbt bench", body.str());
 }

@@ -27,6 +27,10 @@ th:first-child, td:first-child { text-align: left; } th { background: #f3f3f3; }
 .mark span { position: absolute; top: 14px; left: -4px; white-space: nowrap; font-size: .8em; }
 .mark.low span { top: 30px; } .m-disturbance span { top: -22px; color: #c62828; }
 .m-update { background: #1565c0; } .m-disturbance { background: #c62828; } .m-end { background: #1a7f37; }
+.scenes { display: flex; flex-wrap: wrap; gap: 1em; margin: .4em 0 1.2em; }
+.scenes figure { flex: 1 1 480px; min-width: 0; margin: 0; border: 1px solid #eee; padding: .4em; }
+.scenes figcaption { font-weight: 600; margin-bottom: .3em; }
+.scenes svg { display: block; width: 100%; height: auto; }
 pre { background: #f7f7f7; padding: .6em; white-space: pre-wrap; }
 details { margin: .3em 0; } summary { cursor: pointer; }
 </style>)";
@@ -65,6 +69,13 @@ std::string html_page(const std::string& title, const std::string& body) {
 std::string inline_svg(const std::string& svg) {
   const std::size_t at = svg.find("<svg");
   return at == std::string::npos ? std::string() : svg.substr(at);
+}
+
+std::string scene_change_html(const std::string& before_svg, const std::string& after_svg) {
+  return "<div class=\"scenes\"><figure data-scene=\"before\"><figcaption>Before</figcaption>" +
+         inline_svg(before_svg) +
+         "</figure><figure data-scene=\"after\"><figcaption>After</figcaption>" +
+         inline_svg(after_svg) + "</figure></div>";
 }
 
 std::string bar_chart(const std::vector<std::string>& labels,
@@ -137,17 +148,9 @@ std::string timeline(const RunReport& r) {
   return out.str();
 }
 
-}  // namespace
-
-std::string run_report_html(const RunReport& r) {
+// How the task was given: the request, the model's answers, the steps, keywords and goals.
+std::string task_html(const RunReport& r) {
   std::ostringstream b;
-  const bool ok = r.verdict == "success";
-  b << "<h1>llmbt run: " << escape_html(r.scene) << "</h1><p class=\"sub\">The robot's task, "
-    << "how its behavior tree grew when a condition failed, and what the world did.</p>";
-  b << "<h2>Verdict</h2><p class=\"" << (ok ? "ok" : "fail") << "\">" << escape_html(r.verdict)
-    << ": " << escape_html(r.reason) << "</p><p>" << r.ticks << " ticks, " << r.expansions
-    << " expansions, at most " << r.max_nodes << " nodes in the tree"
-    << (r.perception.empty() ? "" : "; " + escape_html(r.perception)) << ".</p>";
   b << "<h2>The task</h2>";
   if (!r.request.empty()) b << "<p>Request: <b>" << escape_html(r.request) << "</b></p>";
   if (!r.writer.empty()) b << "<p class=\"sub\">Steps by " << escape_html(r.writer) << "</p>";
@@ -169,13 +172,30 @@ std::string run_report_html(const RunReport& r) {
   b << "<p>Goals:</p><ul>";
   for (const auto& g : r.goals) b << "<li><code>" << escape_html(g) << "</code></li>";
   b << "</ul>";
+  return b.str();
+}
+
+// The timeline of updates and disturbances, and the scene before and after.
+std::string happenings_html(const RunReport& r) {
+  std::ostringstream b;
   b << "<h2>What happened</h2><p class=\"sub\">Blue: the tree was updated; red: a disturbance; "
        "green: the end.</p>"
     << timeline(r) << "<ul>";
   for (const auto& e : r.events)
     b << "<li>tick " << e.tick << ": <span class=\"fail\">" << escape_html(e.kind) << "</span> "
       << escape_html(e.text) << "</li>";
-  b << "</ul><h2>The tree</h2><p>Initial tree (a Sequence of the goal conditions):</p>"
+  b << "</ul>";
+  if (!r.scene_before_svg.empty())
+    b << "<h2>The scene</h2><p class=\"sub\">The map as the task began and the world at the "
+         "end. Dashed outlines are extents llmbt inferred; dotted slots are spots the world made "
+         "where something was set down.</p>"
+      << scene_change_html(r.scene_before_svg, r.scene_after_svg);
+  return b.str();
+}
+
+std::string trees_html(const RunReport& r) {
+  std::ostringstream b;
+  b << "<h2>The tree</h2><p>Initial tree (a Sequence of the goal conditions):</p>"
     << "<div class=\"tree\">" << inline_svg(r.initial_svg) << "</div>";
   for (std::size_t i = 0; i < r.updates.size(); ++i)
     b << "<p>Update " << i + 1 << " at tick " << r.updates[i].tick << ": <code>"
@@ -184,6 +204,21 @@ std::string run_report_html(const RunReport& r) {
          "blue)</p><div class=\"tree\">"
       << inline_svg(r.updates[i].svg) << "</div>";
   b << "<p>Final tree:</p><div class=\"tree\">" << inline_svg(r.final_svg) << "</div>";
+  return b.str();
+}
+
+}  // namespace
+
+std::string run_report_html(const RunReport& r) {
+  std::ostringstream b;
+  const bool ok = r.verdict == "success";
+  b << "<h1>llmbt run: " << escape_html(r.scene) << "</h1><p class=\"sub\">The robot's task, "
+    << "how its behavior tree grew when a condition failed, and what the world did.</p>";
+  b << "<h2>Verdict</h2><p class=\"" << (ok ? "ok" : "fail") << "\">" << escape_html(r.verdict)
+    << ": " << escape_html(r.reason) << "</p><p>" << r.ticks << " ticks, " << r.expansions
+    << " expansions, at most " << r.max_nodes << " nodes in the tree"
+    << (r.perception.empty() ? "" : "; " + escape_html(r.perception)) << ".</p>";
+  b << task_html(r) << happenings_html(r) << trees_html(r);
   return html_page("llmbt run: " + r.scene, b.str());
 }
 

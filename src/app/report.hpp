@@ -16,6 +16,7 @@ struct RunReport {
   std::vector<std::string> answers, steps, goals;
   std::vector<parser::Keyword> keywords;
   std::string initial_svg, final_svg;
+  std::string scene_before_svg, scene_after_svg;  // the map at the start and at the end
   struct Update {
     std::uint64_t tick;
     std::string what, svg;
@@ -38,6 +39,9 @@ std::string escape_html(const std::string& text);
 std::string html_page(const std::string& title, const std::string& body);
 // Graphviz's SVG without its XML prolog, to stand inside HTML.
 std::string inline_svg(const std::string& svg);
+// The scene before and after a task, side by side (one above the other in a narrow window);
+// the pictures are map_svg's.
+std::string scene_change_html(const std::string& before_svg, const std::string& after_svg);
 // Grouped bars: one group per label, one bar per series, shares 0..1.
 std::string bar_chart(const std::vector<std::string>& labels,
                       const std::vector<std::vector<double>>& shares,

@@ -24,6 +24,7 @@
 #include "llmbt/update/update_loop.hpp"
 #include "llmbt/world/disturbance.hpp"
 #include "llmbt/world/simulator.hpp"
+#include "map_picture.hpp"
 #include "report.hpp"
 
 namespace llmbt::app {
@@ -234,7 +235,10 @@ int run(const RunArgs& args) {
 
   bt::Tree tree = update::initial_tree(library, goals);
   for (const auto& g : goals) report.goals.push_back(g.text());
-  if (!args.report.empty()) report.initial_svg = display.picture(tree);
+  if (!args.report.empty()) {
+    report.initial_svg = display.picture(tree);
+    report.scene_before_svg = map_svg(scene_map, rules.extents);
+  }
   if (!args.json) {
     std::cout << "scene " << scene << ", " << goals.size()
               << (goals.size() == 1 ? " goal" : " goals");
@@ -269,6 +273,7 @@ int run(const RunArgs& args) {
     report.expansions = result.expansions;
     report.max_nodes = result.max_nodes;
     report.final_svg = display.picture(tree);
+    report.scene_after_svg = map_svg(sim.observe(), rules.extents);
     if (seeing)
       report.perception = "conditions judged on the camera's view, " +
                           std::to_string(seeing->stats().frames) + " frames";

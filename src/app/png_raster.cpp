@@ -1,0 +1,60 @@
+// svg_to_png (map_picture.hpp): the only file that talks to librsvg and cairo.
+#include <librsvg/rsvg.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "map_picture.hpp"
+
+namespace llmbt::app {
+namespace {
+
+struct GObjectFree {
+  void operator()(RsvgHandle* h) const { g_object_unref(h); }
+};
+struct SurfaceFree {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct CairoFree {
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+
+[[noreturn]] void fail(const std::string& what, GError* error) {
+  const std::string message = what + (error ? std::string(": ") + error->message : "");
+  if (error) g_error_free(error);
+  throw std::runtime_error("librsvg: " + message);
+}
+
+cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+}  // namespace
+
+std::string svg_to_png(const std::string& svg, int width) {
+  GError* error = nullptr;
+  std::unique_ptr<RsvgHandle, GObjectFree> handle(
+      rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(svg.data()), svg.size(), &error));
+  if (!handle) fail("cannot read the SVG", error);
+  double w = 0, h = 0;
+  if (!rsvg_handle_get_intrinsic_size_in_pixels(handle.get(), &w, &h) || w <= 0)
+    fail("the SVG has no size", nullptr);
+  const int height = std::max(1, static_cast<int>(std::lround(width * h / w)));
+
+  std::unique_ptr<cairo_surface_t, SurfaceFree> surface(
+      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height));
+  std::unique_ptr<cairo_t, CairoFree> cr(cairo_create(surface.get()));
+  cairo_set_source_rgb(cr.get(), 1, 1, 1);
+  cairo_paint(cr.get());
+  const RsvgRectangle viewport{0, 0, static_cast<double>(width), static_cast<double>(height)};
+  if (!rsvg_handle_render_document(handle.get(), cr.get(), &viewport, &error))
+    fail("cannot draw the SVG", error);
+  std::string png;
+  if (cairo_surface_write_to_png_stream(surface.get(), append, &png) != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error("cairo: cannot write the PNG");
+  return png;
+}
+
+}  // namespace llmbt::app
