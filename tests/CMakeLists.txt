@@ -24,6 +24,7 @@ add_executable(llmbt_tests
   reasoning_cli_test.cpp
   perception_test.cpp
   perception_cli_test.cpp
+  perception_extents_test.cpp
   bench_cli_test.cpp
   report_browser_test.cpp
   map_render_test.cpp

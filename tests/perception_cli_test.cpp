@@ -67,6 +67,73 @@ TEST_F(PerceptionCli, BadCloudsAreOneLineAndExitTwo) {
                    "'radar' is not a perception");
 }
 
+// Places written without extents (tests/data/perception/): the table's plane gives it one, so
+// recognize finds what it finds with the true extents, and says what it could not place.
+class PlacesWithoutExtents : public PerceptionCli {
+ protected:
+  std::string fixture(const std::string& name) {
+    return std::string(LLMBT_TEST_DATA) + "/perception/" + name;
+  }
+  std::string cloud_of(const std::string& scene) {
+    const std::string cloud = (dir_ / (scene + ".pcd")).string();
+    const auto shot = run("camera --scene " + fixture(scene + ".xml") + " -o " + cloud);
+    EXPECT_EQ(shot.exit_code, 0) << shot.err;
+    return cloud;
+  }
+};
+
+TEST_F(PlacesWithoutExtents, RecognizeFindsTheObjectsItFindsWithTheExtents) {
+  const std::string cloud = cloud_of("table_six");
+  const auto with = run("recognize " + cloud + " --places " + fixture("table_six.xml") + " --json");
+  const auto without =
+      run("recognize " + cloud + " --places " + fixture("table_no_extents.xml") + " --json");
+  ASSERT_EQ(with.exit_code, 0) << with.err;
+  ASSERT_EQ(without.exit_code, 0) << without.err;
+  EXPECT_EQ(without.err, "");
+  const auto a = nlohmann::json::parse(with.out), b = nlohmann::json::parse(without.out);
+  ASSERT_EQ(a["objects"].size(), 6u);
+  ASSERT_EQ(b["objects"].size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(b["objects"][i]["name"], a["objects"][i]["name"]);
+    EXPECT_EQ(b["objects"][i]["color"], a["objects"][i]["color"]);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(b["objects"][i]["centre"][k].get<double>(),
+                  a["objects"][i]["centre"][k].get<double>(), 0.003);
+  }
+}
+
+TEST_F(PlacesWithoutExtents, ObjectsMatchingNoLocationAreOneWarningLineAndExitZero) {
+  const std::string cloud = cloud_of("table_six"), out = (dir_ / "seen.xml").string();
+  const auto r = run("recognize " + cloud + " --places " + fixture("far_table.xml") + " -o " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("0 objects"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("llmbt: warning: " + cloud + ": ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(" points above a plane at z=0.42 near (0.50, 0.00) match no location of " +
+                       fixture("far_table.xml")),
+            std::string::npos)
+      << r.err;
+}
+
+TEST_F(PlacesWithoutExtents, APlaneNoLocationExplainsIsANewSurfaceInTheMapAndOneNote) {
+  const std::string cloud = cloud_of("side_table"), out = (dir_ / "seen.xml").string();
+  const auto r =
+      run("recognize " + cloud + " --places " + fixture("table_no_extents.xml") + " -o " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("3 objects"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("llmbt: note: " + cloud + ": a plane at z=0.50 near (0.55, 0.50)", 0), 0u)
+      << r.err;
+  EXPECT_NE(r.err.find("added as surface_1 (0.25 x 0.25 m, 1 object on it)"), std::string::npos)
+      << r.err;
+  const std::string seen = llmbt_test::slurp(out);
+  EXPECT_NE(seen.find("<location id=\"surface_1\" name=\"surface 1\" kind=\"surface\""),
+            std::string::npos)
+      << seen;
+  EXPECT_NE(seen.find("on=\"surface_1\""), std::string::npos) << seen;
+  EXPECT_EQ(run("map check " + out).exit_code, 0);
+}
+
 // The bar: on random cargo scenes at 320x240, at least 98% of objects found with the
 // right color and shape, centres within 1 cm at p95, no false objects. (Its speed, under 30 ms
 // a frame, is measured by `llmbt eval-recognition`, not asserted here.)

@@ -22,3 +22,9 @@ fit_distance: 0.003        # sphere and circle fits: RANSAC inlier distance
 min_inlier_share: 0.75     # the share of points a shape model must explain
 min_radius: 0.008
 max_radius: 0.15
+
+# The survey, when a location of the places has no extent (or nothing was found): horizontal
+# planes in the whole cloud give the missing footprints, and new surfaces.
+survey_leaf: 0.01          # the whole cloud on this coarser grid
+plane_gap: 0.05            # parts of one plane this close are one (far rows of a top lie apart)
+min_plane_side: 0.1        # a narrower part is a row of a wall, not a plane

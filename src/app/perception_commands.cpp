@@ -1,6 +1,7 @@
 // `llmbt camera`, `llmbt recognize` and `llmbt eval-recognition`: the simulated camera, the
 // recognizer on a cloud file, and recognition measured on random scenes.
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -20,8 +21,9 @@ namespace fs = std::filesystem;
 using perception::Recognition;
 
 nlohmann::ordered_json times_json(const perception::StageTimes& t) {
-  return {{"crop", t.crop},         {"voxel", t.voxel},     {"planes", t.planes},
-          {"clusters", t.clusters}, {"fitting", t.fitting}, {"total", t.total()}};
+  return {{"survey", t.survey}, {"crop", t.crop},         {"voxel", t.voxel},
+          {"planes", t.planes}, {"clusters", t.clusters}, {"fitting", t.fitting},
+          {"total", t.total()}};
 }
 
 nlohmann::ordered_json recognition_json(const Recognition& r, const map::SemanticMap& m) {
@@ -38,7 +40,14 @@ nlohmann::ordered_json recognition_json(const Recognition& r, const map::Semanti
                        {"support", d.support},
                        {"points", d.points}});
   }
+  nlohmann::ordered_json unmatched = nlohmann::ordered_json::array();
+  for (const perception::Unmatched& u : r.unmatched)
+    unmatched.push_back({{"plane", {u.plane.centre.x, u.plane.centre.y, u.plane.centre.z}},
+                         {"plane_size", {u.plane.size_x, u.plane.size_y}},
+                         {"points", u.points}});
   return {{"objects", objects},
+          {"new_surfaces", r.new_surfaces},
+          {"unmatched", unmatched},
           {"input_points", r.input_points},
           {"kept_points", r.kept_points},
           {"support_planes", r.support_planes},
@@ -50,6 +59,33 @@ struct CameraArgs {
   std::string scene, out;
   std::uint64_t seed = 1;
 };
+
+// "0.74" (metres, to the cm).
+std::string cm(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+std::string near_plane(const map::Vec3& at) {
+  return "a plane at z=" + cm(at.z) + " near (" + cm(at.x) + ", " + cm(at.y) + ")";
+}
+
+// One line on stderr for each new surface and each plane whose objects match no location.
+void report_planes(const Recognition& seen, const std::string& cloud, const std::string& places) {
+  for (const std::string& id : seen.new_surfaces) {
+    const map::Location& s = *std::find_if(seen.locations.begin(), seen.locations.end(),
+                                           [&](const map::Location& l) { return l.id == id; });
+    const auto on = std::count_if(seen.objects.begin(), seen.objects.end(),
+                                  [&](const perception::Detection& d) { return d.support == id; });
+    std::cerr << "llmbt: note: " << cloud << ": " << near_plane(s.position) << " is no location of "
+              << places << ": added as " << id << " (" << cm(s.size->x) << " x " << cm(s.size->y)
+              << " m, " << on << (on == 1 ? " object" : " objects") << " on it)\n";
+  }
+  for (const perception::Unmatched& u : seen.unmatched)
+    std::cerr << "llmbt: warning: " << cloud << ": " << u.points << " points above "
+              << near_plane(u.plane.centre) << " match no location of " << places << "\n";
+}
 
 struct RecognizeArgs {
   std::string cloud, places, out;
@@ -172,10 +208,12 @@ int eval_recognition(const EvalArgs& args) {
 Perception load_perception() {
   const fs::path dir = fs::path(data_dir()) / "perception";
   perception::Catalog catalog = perception::load_catalog((dir / "catalog.yaml").string());
-  return {
-      perception::Camera(perception::load_camera_settings((dir / "camera.yaml").string()), catalog),
-      perception::Recognizer(
-          perception::load_recognizer_settings((dir / "recognizer.yaml").string()), catalog)};
+  const map::ExtentRules extents = default_extent_rules();
+  return {perception::Camera(perception::load_camera_settings((dir / "camera.yaml").string()),
+                             catalog, extents),
+          perception::Recognizer(
+              perception::load_recognizer_settings((dir / "recognizer.yaml").string()), catalog,
+              extents)};
 }
 
 void add_perception_commands(CLI::App& app) {
@@ -210,6 +248,7 @@ void add_perception_commands(CLI::App& app) {
     const perception::PointCloud cloud = perception::read_cloud(rec->cloud);
     const Perception p = load_perception();
     const Recognition seen = p.recognizer.recognize(cloud, places);
+    report_planes(seen, rec->cloud, rec->places);
     const map::SemanticMap m = perception::to_semantic_map(seen, places);
     if (!rec->out.empty()) write_file_atomically(rec->out, map::write_map(m));
     if (rec->json) {

@@ -166,15 +166,15 @@ void add_cabinet(const SemanticMap& m, const Location& f, double t,
   }
 }
 
+// The things of `m`, every location and object of which has a size (map::complete_extents).
 std::vector<Primitive> primitives(const SemanticMap& m, const CameraSettings& s,
                                   const Catalog& catalog, const std::string& source) {
   std::vector<Primitive> out;
   std::optional<double> floor;
   for (const Location& l : m.locations) {
     const bool solid = l.kind == LocationKind::Furniture || l.kind == LocationKind::Container;
-    if (l.kind == LocationKind::Room || (solid && l.size))
-      floor = std::min(floor.value_or(kInf), l.position.z);
-    if (!solid || !l.size) continue;
+    if (l.kind == LocationKind::Room || solid) floor = std::min(floor.value_or(kInf), l.position.z);
+    if (!solid) continue;
     if (has_layers(m, l) || (l.kind == LocationKind::Container && l.open.value_or(false))) {
       add_cabinet(m, l, s.board_thickness, s.furniture_rgb, out);
     } else {
@@ -185,7 +185,7 @@ std::vector<Primitive> primitives(const SemanticMap& m, const CameraSettings& s,
     }
   }
   for (const map::Object& o : m.objects) {
-    if (o.holder || !o.size) continue;
+    if (o.holder) continue;
     const auto rgb = catalog.rgb(o.color);
     if (!rgb)
       throw InputError(
@@ -348,12 +348,19 @@ CameraSettings load_camera_settings(const std::string& path) {
   return s;
 }
 
-Camera::Camera(CameraSettings settings, Catalog catalog)
-    : settings_(std::move(settings)), catalog_(std::move(catalog)) {}
+Camera::Camera(CameraSettings settings, Catalog catalog, map::ExtentRules extents)
+    : settings_(std::move(settings)), catalog_(std::move(catalog)), extents_(std::move(extents)) {}
+
+SemanticMap Camera::with_extents(const SemanticMap& scene) const {
+  SemanticMap m = scene;
+  map::complete_extents(m, extents_);
+  return m;
+}
 
 CameraPose Camera::pose_for(const SemanticMap& scene) const { return views_for(scene).front(); }
 
-std::vector<CameraPose> Camera::views_for(const SemanticMap& scene) const {
+std::vector<CameraPose> Camera::views_for(const SemanticMap& given) const {
+  const SemanticMap scene = with_extents(given);
   const CameraSettings& s = settings_;
   const Vec3& base = scene.robot.position;
   if (scene.robot.kind == map::RobotKind::FixedManipulator)
@@ -366,7 +373,7 @@ std::vector<CameraPose> Camera::views_for(const SemanticMap& scene) const {
   // The furniture and containers of the robot's room within look_range, nearest first.
   std::vector<std::pair<double, const Location*>> near;
   for (const Location& f : scene.locations) {
-    if ((f.kind != LocationKind::Furniture && f.kind != LocationKind::Container) || !f.size ||
+    if ((f.kind != LocationKind::Furniture && f.kind != LocationKind::Container) ||
         (room && !part_of(scene, f, room->id)))
       continue;
     const double d = std::hypot(f.position.x - base.x, f.position.y - base.y);
@@ -413,7 +420,7 @@ std::vector<CameraPose> Camera::views_for(const SemanticMap& scene) const {
 PointCloud Camera::capture(const SemanticMap& scene, const CameraPose& pose, std::uint64_t seed,
                            const std::string& source) const {
   const CameraSettings& s = settings_;
-  const std::vector<Primitive> things = primitives(scene, s, catalog_, source);
+  const std::vector<Primitive> things = primitives(with_extents(scene), s, catalog_, source);
   const Frame f = frame_of(pose);
   const double focal = s.height / 2.0 / std::tan(s.fov_y_deg * std::numbers::pi / 360);
 

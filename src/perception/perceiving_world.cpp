@@ -29,8 +29,12 @@ Look look(const Camera& camera, const Recognizer& recognizer, const map::Semanti
 
 map::SemanticMap first_look(const Camera& camera, const Recognizer& recognizer,
                             const map::SemanticMap& scene, std::uint64_t seed) {
-  Tracker tracker(scene, recognizer.catalog());
-  const Look l = look(camera, recognizer, scene, scene, seed, "the scene");
+  // The places with the extents the simulator gives them (map::complete_extents), so that the
+  // belief and the world it acts in agree from the start.
+  map::SemanticMap places = scene;
+  map::complete_extents(places, recognizer.extent_rules());
+  Tracker tracker(places, recognizer.catalog());
+  const Look l = look(camera, recognizer, places, places, seed, "the scene");
   tracker.update(l.frames, l.clouds);
   return tracker.belief();
 }

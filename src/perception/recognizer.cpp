@@ -13,7 +13,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <numbers>
+#include <numeric>
+#include <optional>
+#include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "../common/config_reader.hpp"
 #include "../common/yaml_file.hpp"
@@ -25,6 +32,7 @@ namespace {
 using map::Location;
 using map::LocationKind;
 using map::SemanticMap;
+using map::SupportPlane;
 using map::Vec3;
 using Cloud = pcl::PointCloud<pcl::PointXYZRGB>;
 
@@ -33,8 +41,9 @@ struct Support {
   const Location* location;
   double height;
   double x0, x1, y0, y1;
-  double free;  // how high objects on it can be
-  int depth;    // nesting: a slot is deeper than its layer
+  double free;    // how high objects on it can be
+  int depth;      // nesting: a slot is deeper than its layer
+  bool surveyed;  // a plane's surface the places do not have: a location always goes first
   bool covers(double x, double y, double margin = 0) const {
     return x >= x0 - margin && x <= x1 + margin && y >= y0 - margin && y <= y1 + margin;
   }
@@ -51,7 +60,9 @@ bool has_layers(const SemanticMap& m, const Location& l) {
   return false;
 }
 
-std::vector<Support> supports_of(const SemanticMap& places, const RecognizerSettings& s) {
+// The supports of the places' locations, then of the surveyed planes' surfaces.
+std::vector<Support> supports_of(const SemanticMap& places, const std::vector<Location>& surveyed,
+                                 const RecognizerSettings& s) {
   std::vector<Support> out;
   for (const Location& l : places.locations) {
     if (l.kind == LocationKind::Room) continue;
@@ -67,8 +78,11 @@ std::vector<Support> supports_of(const SemanticMap& places, const RecognizerSett
     const double free = !top && l.size ? l.size->z : s.max_object_height;
     out.push_back({&l, map::support_height(l), sized->position.x - sized->size->x / 2,
                    sized->position.x + sized->size->x / 2, sized->position.y - sized->size->y / 2,
-                   sized->position.y + sized->size->y / 2, free, depth});
+                   sized->position.y + sized->size->y / 2, free, depth, false});
   }
+  for (const Location& l : surveyed)
+    out.push_back({&l, l.position.z, l.position.x - l.size->x / 2, l.position.x + l.size->x / 2,
+                   l.position.y - l.size->y / 2, l.position.y + l.size->y / 2, l.size->z, 1, true});
   return out;
 }
 
@@ -211,15 +225,17 @@ std::array<std::uint8_t, 3> mean_color(const Cloud& points) {
 }
 
 // The support under a blob: the highest one at or below its lowest point whose footprint holds
-// its centre, the most deeply nested on a tie.
+// its centre, the most deeply nested on a tie; a location of the places before a surveyed plane.
 const Support* support_under(const std::vector<Support>& supports, const Vec3& centre,
                              double lowest, double tolerance) {
   const Support* best = nullptr;
   for (const Support& s : supports) {
     if (!s.covers(centre.x, centre.y) || s.height > lowest + 0.005 || s.height < lowest - tolerance)
       continue;
-    if (!best || s.height > best->height + 1e-6 ||
-        (std::abs(s.height - best->height) <= 1e-6 && s.depth > best->depth))
+    if (!best || (best->surveyed && !s.surveyed) ||
+        (best->surveyed == s.surveyed &&
+         (s.height > best->height + 1e-6 ||
+          (std::abs(s.height - best->height) <= 1e-6 && s.depth > best->depth))))
       best = &s;
   }
   return best;
@@ -352,6 +368,538 @@ std::vector<Blob> join_fragments(std::vector<Blob> blobs, const RecognizerSettin
   return blobs;
 }
 
+// --- the stages -------------------------------------------------------------------------------
+
+// crop: the points over a support, within its free height, not in a wall.
+Cloud::Ptr crop(const PointCloud& input, const std::vector<Support>& supports,
+                const std::vector<Walls>& walls, const RecognizerSettings& s, Recognition& out) {
+  Cloud::Ptr cropped(new Cloud);
+  cropped->reserve(input.points.size() / 2);
+  for (const Point& q : input.points) {
+    if (!q.valid()) continue;
+    ++out.input_points;
+    pcl::PointXYZRGB p(q.r, q.g, q.b);
+    p.x = q.x, p.y = q.y, p.z = q.z;
+    const bool over = std::any_of(supports.begin(), supports.end(), [&](const Support& u) {
+      return u.covers(p.x, p.y) && p.z >= u.height - s.support_band && p.z <= u.height + u.free;
+    });
+    if (!over) continue;
+    if (std::any_of(walls.begin(), walls.end(),
+                    [&](const Walls& w) { return in_wall(w, p, s.wall_margin); }))
+      continue;
+    cropped->push_back(p);
+  }
+  return cropped;
+}
+
+// `in` on a voxel grid of `leaf`: the centroid of each voxel's points.
+template <typename PointT>
+typename pcl::PointCloud<PointT>::Ptr downsampled(const typename pcl::PointCloud<PointT>::Ptr& in,
+                                                  double leaf) {
+  typename pcl::PointCloud<PointT>::Ptr out(new pcl::PointCloud<PointT>);
+  pcl::VoxelGrid<PointT> grid;
+  grid.setInputCloud(in);
+  const auto l = static_cast<float>(leaf);
+  grid.setLeafSize(l, l, l);
+  grid.filter(*out);
+  return out;
+}
+
+// The height of the horizontal plane RANSAC fits to a band around support height h, or h when
+// it finds none there.
+double fitted_height(const Cloud::Ptr& band, double h, const RecognizerSettings& s, int& found) {
+  if (static_cast<int>(band->size()) < s.plane_min_points) return h;
+  pcl::SACSegmentation<pcl::PointXYZRGB> sac;
+  sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+  sac.setMethodType(pcl::SAC_RANSAC);
+  sac.setAxis(Eigen::Vector3f(0, 0, 1));
+  sac.setEpsAngle(s.plane_angle_deg * std::numbers::pi / 180);
+  sac.setDistanceThreshold(s.plane_distance);
+  sac.setMaxIterations(100);
+  sac.setInputCloud(band);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients c;
+  sac.segment(inliers, c);
+  if (static_cast<int>(inliers.indices.size()) < s.plane_min_points || c.values.size() != 4 ||
+      std::abs(c.values[2]) <= 1e-6)
+    return h;
+  const double fitted = -c.values[3] / c.values[2];
+  if (std::abs(fitted - h) > s.support_band) return h;
+  ++found;
+  return fitted;
+}
+
+// planes: at each distinct support height, the plane and the board edge under it come out.
+Cloud::Ptr without_planes(const Cloud::Ptr& cloud, const std::vector<Support>& supports,
+                          const RecognizerSettings& s, int& found) {
+  std::vector<double> heights;
+  for (const Support& u : supports)
+    if (std::none_of(heights.begin(), heights.end(),
+                     [&](double h) { return std::abs(h - u.height) < 0.005; }))
+      heights.push_back(u.height);
+  std::vector<bool> removed(cloud->size(), false);
+  for (double h : heights) {
+    auto at_height = [&](const pcl::PointXYZRGB& p) {
+      return std::any_of(supports.begin(), supports.end(), [&](const Support& u) {
+        return std::abs(u.height - h) < 0.005 && u.covers(p.x, p.y);
+      });
+    };
+    Cloud::Ptr band(new Cloud);
+    std::vector<std::size_t> band_index;
+    for (std::size_t i = 0; i < cloud->size(); ++i) {
+      const auto& p = (*cloud)[i];
+      if (!removed[i] && std::abs(p.z - h) <= s.support_band && at_height(p)) {
+        band->push_back(p);
+        band_index.push_back(i);
+      }
+    }
+    const double plane = fitted_height(band, h, s, found);
+    for (std::size_t k = 0; k < band->size(); ++k)
+      if ((*band)[k].z <= plane + s.plane_distance) removed[band_index[k]] = true;
+  }
+  Cloud::Ptr objects(new Cloud);
+  for (std::size_t i = 0; i < cloud->size(); ++i)
+    if (!removed[i]) objects->push_back((*cloud)[i]);
+  return objects;
+}
+
+// clusters: neighbours join when their tint and brightness are close too.
+std::vector<pcl::PointIndices> clusters_of(const Cloud::Ptr& objects, const RecognizerSettings& s) {
+  std::vector<pcl::PointIndices> clusters;
+  if (objects->empty()) return clusters;
+  const double chroma2 = s.chromaticity_distance * s.chromaticity_distance;
+  const double ratio = s.brightness_ratio;
+  pcl::ConditionalEuclideanClustering<pcl::PointXYZRGB> cec;
+  cec.setInputCloud(objects);
+  cec.setConditionFunction(
+      [chroma2, ratio](const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b, float) {
+        const Tint ta = tint_of(a), tb = tint_of(b);
+        const double dr = ta.r - tb.r, dg = ta.g - tb.g, db = ta.b - tb.b;
+        const double light = std::min(ta.sum, tb.sum) / std::max(ta.sum, tb.sum);
+        return dr * dr + dg * dg + db * db <= chroma2 && light >= ratio;
+      });
+  cec.setClusterTolerance(static_cast<float>(s.cluster_tolerance));
+  cec.setMinClusterSize(s.cluster_min_points);
+  cec.segment(clusters);
+  return clusters;
+}
+
+// The clusters that can be objects (fragments joined, structure left out), lowest first, so
+// that what a blob stands on is placed before it.
+std::vector<Blob> object_blobs(const Cloud::Ptr& objects,
+                               const std::vector<pcl::PointIndices>& clusters,
+                               const RecognizerSettings& s, int& structure) {
+  std::vector<Blob> fragments;
+  for (const auto& c : clusters) {
+    Cloud::Ptr points(new Cloud);
+    for (int i : c.indices) points->push_back((*objects)[static_cast<std::size_t>(i)]);
+    fragments.push_back(measure(points));
+  }
+  std::vector<Blob> blobs;
+  for (Blob& b : join_fragments(std::move(fragments), s)) {
+    const Vec3 extent = detail::sub(b.high, b.low);
+    if (std::max({extent.x, extent.y, extent.z}) > s.max_object_size) {
+      ++structure;
+      continue;
+    }
+    blobs.push_back(std::move(b));
+  }
+  std::sort(blobs.begin(), blobs.end(),
+            [](const Blob& a, const Blob& b) { return a.min_z < b.min_z; });
+  return blobs;
+}
+
+// The detection a blob stands on: another's top just under its lowest point (or a little lower,
+// that top being hidden under it), their footprints meeting, above the support under it.
+std::optional<std::size_t> stacked_on(const Blob& b, const std::vector<Detection>& seen,
+                                      const Support* under, const RecognizerSettings& s) {
+  std::optional<std::size_t> on;
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    const Detection& o = seen[i];
+    const double top = o.centre.z + o.size.z / 2;
+    const bool meets = std::abs(b.mean.x - o.centre.x) < o.size.x / 2 + 0.01 &&
+                       std::abs(b.mean.y - o.centre.y) < o.size.y / 2 + 0.01;
+    const double gap = b.min_z - top;
+    if (meets && gap >= -s.stack_tolerance && gap <= s.stack_gap &&
+        (!under || top > under->height + s.stack_tolerance))
+      on = i;
+  }
+  return on;
+}
+
+// fitting: each blob's support (or the detection under it), shape, color and name.
+void fit_objects(const std::vector<Blob>& blobs, const std::vector<Support>& supports,
+                 const Vec3& eye, const RecognizerSettings& s, const Catalog& catalog,
+                 Recognition& out) {
+  for (const Blob& b : blobs) {
+    Detection d;
+    d.points = b.points->size();
+    // A flat cluster is a top face whose sides are hidden: its support is whatever is below.
+    const bool flat = b.high.z - b.low.z < s.min_object_height;
+    const Support* under =
+        support_under(supports, b.mean, b.min_z, flat ? s.max_object_height : s.support_tolerance);
+    d.on = stacked_on(b, out.objects, under, s);
+    if (flat && d.on && out.objects[*d.on].color == catalog.color_name(mean_color(*b.points))) {
+      ++out.structure_clusters;  // the top face of the one below, seen apart
+      continue;
+    }
+    if (d.on && out.objects[*d.on].shape_class != ShapeClass::Sphere &&
+        b.min_z > out.objects[*d.on].centre.z + out.objects[*d.on].size.z / 2) {
+      // The one below reaches up to where this one begins: its top was hidden under it.
+      Detection& below = out.objects[*d.on];
+      const double bottom_of_below = below.centre.z - below.size.z / 2;
+      below.size.z = b.min_z - bottom_of_below;
+      below.centre.z = bottom_of_below + below.size.z / 2;
+    }
+    if (!under && !d.on) continue;  // floating: not on anything the place knows
+    const double bottom =
+        d.on ? out.objects[*d.on].centre.z + out.objects[*d.on].size.z / 2 : under->height;
+    d.support = d.on ? out.objects[*d.on].support : under->location->id;
+
+    const Shape shape = fit_shape(b, bottom, eye, s);
+    if (shape.size.z <= 0.001) {  // no height over its support: a piece of a surface left over
+      ++out.structure_clusters;
+      continue;
+    }
+    d.shape_class = shape.kind;
+    d.centre = shape.centre;
+    d.size = shape.size;
+    d.yaw_deg = shape.yaw_deg;
+    d.color = catalog.color_name(mean_color(*b.points));
+    const KnownObject* known = catalog.identify(d.shape_class, d.color, d.size);
+    d.name = known ? known->name : "unknown";
+    d.shape = known ? known->shape : to_string(d.shape_class);
+    if (known) d.category = known->category;
+    out.objects.push_back(std::move(d));
+  }
+}
+
+// The detections at `picks`, in that order, `on` pointing into the new list (what a picked one
+// stands on is picked too: a stack shares its support).
+std::vector<Detection> picked(const std::vector<Detection>& all,
+                              const std::vector<std::size_t>& picks) {
+  std::vector<std::size_t> where(all.size(), 0);
+  for (std::size_t k = 0; k < picks.size(); ++k) where[picks[k]] = k;
+  std::vector<Detection> out;
+  for (std::size_t i : picks) {
+    out.push_back(all[i]);
+    if (out.back().on) out.back().on = where[*out.back().on];
+  }
+  return out;
+}
+
+// Report order: the supports' order (the places', then the surveyed surfaces), then z, x, y,
+// stable across frames.
+std::vector<Detection> in_report_order(const std::vector<Detection>& objects,
+                                       const SemanticMap& places,
+                                       const std::vector<Location>& surveyed) {
+  auto rank_of = [&](const std::string& id) {
+    for (std::size_t i = 0; i < places.locations.size(); ++i)
+      if (places.locations[i].id == id) return i;
+    for (std::size_t j = 0; j < surveyed.size(); ++j)
+      if (surveyed[j].id == id) return places.locations.size() + j;
+    return places.locations.size() + surveyed.size();
+  };
+  std::vector<std::size_t> rank(objects.size());
+  for (std::size_t k = 0; k < objects.size(); ++k) rank[k] = rank_of(objects[k].support);
+  std::vector<std::size_t> order(objects.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const Detection &da = objects[a], &db = objects[b];
+    if (rank[a] != rank[b]) return rank[a] < rank[b];
+    if (std::abs(da.centre.z - db.centre.z) > 1e-6) return da.centre.z < db.centre.z;
+    if (std::abs(da.centre.x - db.centre.x) > 1e-6) return da.centre.x < db.centre.x;
+    return da.centre.y < db.centre.y;
+  });
+  return picked(objects, order);
+}
+
+// The stages, crop to fitting, over the places' supports and the surveyed surfaces.
+Recognition detect(const PointCloud& input, const SemanticMap& places,
+                   const std::vector<Location>& surveyed, const RecognizerSettings& s,
+                   const Catalog& catalog) {
+  Recognition out;
+  Stopwatch clock;
+  const std::vector<Support> supports = supports_of(places, surveyed, s);
+  const Cloud::Ptr cropped = crop(input, supports, walls_of(places), s, out);
+  out.times.crop = clock.lap();
+  const Cloud::Ptr cloud = downsampled<pcl::PointXYZRGB>(cropped, s.voxel_leaf);
+  out.times.voxel = clock.lap();
+  const Cloud::Ptr objects = without_planes(cloud, supports, s, out.support_planes);
+  out.kept_points = objects->size();
+  out.times.planes = clock.lap();
+  const std::vector<pcl::PointIndices> clusters = clusters_of(objects, s);
+  out.times.clusters = clock.lap();
+  fit_objects(object_blobs(objects, clusters, s, out.structure_clusters), supports, input.origin, s,
+              catalog, out);
+  out.objects = in_report_order(out.objects, places, surveyed);
+  out.times.fitting = clock.lap();
+  return out;
+}
+
+// --- the survey: horizontal planes in the whole cloud -----------------------------------------
+
+using Flat = pcl::PointCloud<pcl::PointXYZ>;
+
+// Heights where planes may lie, lowest first: the z values with the most points within
+// plane_distance of them (at least plane_min_points), each support_band from any with more.
+std::vector<double> plane_heights(const Flat& points, const RecognizerSettings& s) {
+  std::vector<double> z;
+  z.reserve(points.size());
+  for (const auto& p : points) z.push_back(p.z);
+  std::sort(z.begin(), z.end());
+  std::vector<std::size_t> count(z.size());
+  for (std::size_t i = 0, lo = 0, hi = 0; i < z.size(); ++i) {
+    while (z[lo] < z[i] - s.plane_distance) ++lo;
+    while (hi < z.size() && z[hi] <= z[i] + s.plane_distance) ++hi;
+    count[i] = hi - lo;
+  }
+  std::vector<std::size_t> densest(z.size());
+  std::iota(densest.begin(), densest.end(), 0);
+  std::stable_sort(densest.begin(), densest.end(),
+                   [&](std::size_t a, std::size_t b) { return count[a] > count[b]; });
+  std::vector<double> heights;
+  for (std::size_t i : densest) {
+    if (count[i] < static_cast<std::size_t>(s.plane_min_points)) break;
+    if (std::none_of(heights.begin(), heights.end(),
+                     [&](double h) { return std::abs(h - z[i]) < s.support_band; }))
+      heights.push_back(z[i]);
+  }
+  std::sort(heights.begin(), heights.end());
+  return heights;
+}
+
+using Cell = std::pair<long, long>;
+
+// Clamped, so that a point kilometres off cannot overflow a neighbour's index.
+Cell cell_of(const pcl::PointXYZ& p, double size) {
+  auto index = [size](float v) { return std::lround(std::clamp(std::floor(v / size), -1e9, 1e9)); };
+  return {index(p.x), index(p.y)};
+}
+
+struct CellHash {
+  std::size_t operator()(const Cell& c) const {
+    return std::hash<long>()(c.first) * 31 + std::hash<long>()(c.second);
+  }
+};
+
+// The points near height h (within 2 plane_distance) by the plane_gap cell they lie in, and the
+// cells where some of them are the plane's: in a survey_leaf column (in x-y) with no point in
+// the support_band under them, in it or beside it. A wall crossing the height has such points
+// (its columns slant a little with the camera's perspective); a plane has none.
+struct Band {
+  std::unordered_map<Cell, std::vector<std::size_t>, CellHash> near;
+  std::set<Cell> flat;  // ordered: the parts come out in the same order every time
+};
+
+Band band_at(const Flat& points, double h, const RecognizerSettings& s) {
+  const double near = 2 * s.plane_distance;
+  std::unordered_set<Cell, CellHash> walled;
+  std::vector<std::size_t> on;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double dz = points[i].z - h;
+    if (dz < -s.support_band || dz > near) continue;
+    if (dz >= -near) {
+      on.push_back(i);
+      continue;
+    }
+    const Cell c = cell_of(points[i], s.survey_leaf);
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy) walled.insert({c.first + dx, c.second + dy});
+  }
+  Band b;
+  for (std::size_t i : on) {
+    const Cell c = cell_of(points[i], s.plane_gap);
+    b.near[c].push_back(i);
+    if (!walled.count(cell_of(points[i], s.survey_leaf))) b.flat.insert(c);
+  }
+  return b;
+}
+
+// The parts of the plane at height h: its cells joined to their neighbours, each part with the
+// points near h in its cells, at their median height, with their bounding box; a part narrower
+// than min_plane_side is none.
+std::vector<SupportPlane> plane_parts(const Flat& points, double h, const RecognizerSettings& s) {
+  const Band band = band_at(points, h, s);
+  std::vector<SupportPlane> out;
+  std::unordered_set<Cell, CellHash> seen;
+  for (const Cell& start : band.flat) {
+    if (!seen.insert(start).second) continue;
+    std::vector<Cell> todo{start};
+    std::vector<double> heights;
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    while (!todo.empty()) {
+      const Cell cell = todo.back();
+      todo.pop_back();
+      for (std::size_t i : band.near.at(cell)) {
+        const auto& p = points[i];
+        x0 = std::min<double>(x0, p.x), x1 = std::max<double>(x1, p.x);
+        y0 = std::min<double>(y0, p.y), y1 = std::max<double>(y1, p.y);
+        heights.push_back(p.z);
+      }
+      for (long dx = -1; dx <= 1; ++dx)
+        for (long dy = -1; dy <= 1; ++dy) {
+          const Cell next{cell.first + dx, cell.second + dy};
+          if (band.flat.count(next) && seen.insert(next).second) todo.push_back(next);
+        }
+    }
+    if (static_cast<int>(heights.size()) < s.plane_min_points || x1 - x0 < s.min_plane_side ||
+        y1 - y0 < s.min_plane_side)
+      continue;
+    out.push_back({{(x0 + x1) / 2, (y0 + y1) / 2, percentile(heights, 0.5)}, x1 - x0, y1 - y0});
+  }
+  return out;
+}
+
+bool holds(const SupportPlane& p, double x, double y) {
+  return std::abs(x - p.centre.x) <= p.size_x / 2 && std::abs(y - p.centre.y) <= p.size_y / 2;
+}
+
+// The top of an object: no larger than an object, over a larger plane not far below it.
+bool object_top(const SupportPlane& p, const std::vector<SupportPlane>& all,
+                const RecognizerSettings& s) {
+  if (std::max(p.size_x, p.size_y) > s.max_object_size) return false;
+  return std::any_of(all.begin(), all.end(), [&](const SupportPlane& q) {
+    const double below = p.centre.z - q.centre.z;
+    return below >= s.support_band && below <= s.max_object_height &&
+           q.size_x * q.size_y > p.size_x * p.size_y && holds(q, p.centre.x, p.centre.y);
+  });
+}
+
+// The horizontal planes of the whole cloud above height `floor` that could carry objects: the
+// densest heights, each split into its parts in x-y, less the tops of objects. Lowest first.
+std::vector<SupportPlane> surveyed_planes(const PointCloud& input, double floor,
+                                          const RecognizerSettings& s) {
+  Flat::Ptr all(new Flat);
+  all->reserve(input.points.size());
+  for (const Point& q : input.points)
+    if (q.valid()) all->push_back(pcl::PointXYZ(q.x, q.y, q.z));
+  all->is_dense = false;  // the grid leaves out infinite points
+  const Flat::Ptr points = downsampled<pcl::PointXYZ>(all, s.survey_leaf);
+  std::vector<SupportPlane> planes;
+  for (double h : plane_heights(*points, s))
+    if (h > floor)
+      for (const SupportPlane& p : plane_parts(*points, h, s)) planes.push_back(p);
+  std::vector<SupportPlane> out;
+  for (const SupportPlane& p : planes)
+    if (!object_top(p, planes, s)) out.push_back(p);
+  return out;
+}
+
+// Whether location l is where plane p lies: at its height, their footprints overlapping.
+bool explains(const Location& l, const SupportPlane& p, double height) {
+  return l.kind != LocationKind::Room && l.size &&
+         std::abs(map::support_height(l) - p.centre.z) <= height &&
+         std::abs(l.position.x - p.centre.x) < (l.size->x + p.size_x) / 2 &&
+         std::abs(l.position.y - p.centre.y) < (l.size->y + p.size_y) / 2;
+}
+
+bool explained(const SemanticMap& places, const SupportPlane& p, double height) {
+  return std::any_of(places.locations.begin(), places.locations.end(),
+                     [&](const Location& l) { return explains(l, p, height); });
+}
+
+// The height of the floor: what the rooms, furniture and containers stand on (their lowest
+// base), not a support; -infinity when the places have none.
+double floor_of(const SemanticMap& places) {
+  double floor = INFINITY;
+  for (const Location& l : places.locations)
+    if (l.kind == LocationKind::Room || l.kind == LocationKind::Furniture ||
+        l.kind == LocationKind::Container)
+      floor = std::min(floor, l.position.z);
+  return std::isinf(floor) ? -INFINITY : floor;
+}
+
+// Names l surface_N, "surface N", the first N that neither m nor `more` uses.
+void number_surface(Location& l, const SemanticMap& m, const std::vector<Location>& more) {
+  for (int n = 1;; ++n) {  // ends: finitely many ids are taken
+    const std::string id = "surface_" + std::to_string(n);
+    if (m.contains_id(id) ||
+        std::any_of(more.begin(), more.end(), [&](const Location& o) { return o.id == id; }))
+      continue;
+    l.id = id;
+    l.name = "surface " + std::to_string(n);
+    return;
+  }
+}
+
+// The smallest room whose footprint holds (x, y), if any.
+std::optional<std::string> room_at(const SemanticMap& m, double x, double y) {
+  const Location* best = nullptr;
+  for (const Location& r : m.locations)
+    if (r.kind == LocationKind::Room && r.size && std::abs(x - r.position.x) <= r.size->x / 2 &&
+        std::abs(y - r.position.y) <= r.size->y / 2 &&
+        (!best || r.size->x * r.size->y < best->size->x * best->size->y))
+      best = &r;
+  return best ? std::optional<std::string>(best->id) : std::nullopt;
+}
+
+// A surface over each plane, so that what stands on it is found and can be reported; ids
+// surface_1, surface_2, ... that the places do not use.
+std::vector<Location> surfaces_over(const std::vector<SupportPlane>& planes,
+                                    const SemanticMap& places, const map::ExtentRules& rules) {
+  std::vector<Location> out;
+  for (const SupportPlane& p : planes) {
+    Location l;
+    number_surface(l, places, out);
+    l.kind = LocationKind::Surface;
+    l.parent = room_at(places, p.centre.x, p.centre.y);
+    l.position = p.centre;
+    l.size = Vec3{p.size_x, p.size_y, rules.by_kind.at(LocationKind::Surface).z};
+    out.push_back(std::move(l));
+  }
+  return out;
+}
+
+// The detections on the surveyed surfaces: where `may_add` and no location explains the plane,
+// the surface joins the places as a new one; else they are dropped and counted as unmatched.
+void settle(Recognition& r, SemanticMap& places, const std::vector<Location>& surveyed,
+            const std::vector<SupportPlane>& planes, bool may_add, double height) {
+  std::vector<bool> addable(surveyed.size()), used(surveyed.size(), false);
+  for (std::size_t i = 0; i < surveyed.size(); ++i)
+    addable[i] = may_add && !explained(places, planes[i], height);
+  std::vector<std::size_t> unmatched(surveyed.size(), 0), keep;
+  for (std::size_t k = 0; k < r.objects.size(); ++k) {
+    std::size_t i = 0;
+    while (i < surveyed.size() && surveyed[i].id != r.objects[k].support) ++i;
+    if (i < surveyed.size() && !addable[i]) {
+      unmatched[i] += r.objects[k].points;
+      continue;
+    }
+    if (i < surveyed.size()) used[i] = true;
+    keep.push_back(k);
+  }
+  r.objects = picked(r.objects, keep);
+  std::map<std::string, std::string> renamed;  // the new surfaces are numbered from 1 again
+  for (std::size_t i = 0; i < surveyed.size(); ++i) {
+    if (unmatched[i] > 0) r.unmatched.push_back({planes[i], unmatched[i]});
+    if (!used[i]) continue;
+    Location l = surveyed[i];
+    number_surface(l, places, {});
+    renamed[surveyed[i].id] = l.id;
+    r.new_surfaces.push_back(l.id);
+    places.locations.push_back(std::move(l));
+  }
+  for (Detection& d : r.objects)
+    if (auto it = renamed.find(d.support); it != renamed.end()) d.support = it->second;
+}
+
+// The stages with a surface over each plane, the detections on them settled.
+Recognition detect_over(const PointCloud& input, SemanticMap& places,
+                        const std::vector<SupportPlane>& planes, bool may_add,
+                        const RecognizerSettings& s, const Catalog& catalog,
+                        const map::ExtentRules& rules) {
+  const std::vector<Location> surveyed = surfaces_over(planes, places, rules);
+  Recognition r = detect(input, places, surveyed, s, catalog);
+  settle(r, places, surveyed, planes, may_add, rules.plane_height);
+  return r;
+}
+
+bool lacks_extents(const SemanticMap& m) {
+  return std::any_of(m.locations.begin(), m.locations.end(),
+                     [](const Location& l) { return !l.size; });
+}
+
 }  // namespace
 
 RecognizerSettings load_recognizer_settings(const std::string& path) {
@@ -379,6 +927,9 @@ RecognizerSettings load_recognizer_settings(const std::string& path) {
       {"min_inlier_share", &RecognizerSettings::min_inlier_share},
       {"min_radius", &RecognizerSettings::min_radius},
       {"max_radius", &RecognizerSettings::max_radius},
+      {"survey_leaf", &RecognizerSettings::survey_leaf},
+      {"plane_gap", &RecognizerSettings::plane_gap},
+      {"min_plane_side", &RecognizerSettings::min_plane_side},
   };
   for (const auto& entry : r.mapping(root, "the recognizer settings")) {
     const std::string key = r.key(entry.first);
@@ -399,216 +950,47 @@ RecognizerSettings load_recognizer_settings(const std::string& path) {
   return s;
 }
 
-Recognizer::Recognizer(RecognizerSettings settings, Catalog catalog)
-    : settings_(settings), catalog_(std::move(catalog)) {
+Recognizer::Recognizer(RecognizerSettings settings, Catalog catalog, map::ExtentRules extents)
+    : settings_(settings), catalog_(std::move(catalog)), extents_(std::move(extents)) {
   // PCL reports a model it cannot fit (too few points) on stderr; here that is an answer.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
 }
 
 Recognition Recognizer::recognize(const PointCloud& input, const SemanticMap& places) const {
-  const RecognizerSettings& s = settings_;
-  Recognition out;
+  SemanticMap sites = places;
+  sites.objects.clear();  // the places' objects are not used
+  if (lacks_extents(sites)) return recognize_completing(input, std::move(sites));
+  Recognition out = detect(input, sites, {}, settings_, catalog_);
+  if (out.objects.empty()) {
+    // Nothing on the places: is something standing on a plane outside them?
+    Stopwatch clock;
+    const std::vector<SupportPlane> planes =
+        surveyed_planes(input, floor_of(sites) + extents_.plane_height, settings_);
+    if (!planes.empty())
+      out.unmatched =
+          detect_over(input, sites, planes, false, settings_, catalog_, extents_).unmatched;
+    out.times.survey = clock.lap();
+  }
+  out.locations = std::move(sites.locations);
+  return out;
+}
+
+// The planes of the cloud give the missing extents (map::complete_extents, rule 2; those a
+// location with an extent explains are its own), and a plane that no location explains becomes
+// a new surface when objects stand on it.
+Recognition Recognizer::recognize_completing(const PointCloud& input, SemanticMap sites) const {
   Stopwatch clock;
-
-  // --- crop: above a support, within its free height, not in a wall
-  const std::vector<Support> supports = supports_of(places, s);
-  const std::vector<Walls> walls = walls_of(places);
-  Cloud::Ptr cropped(new Cloud);
-  cropped->reserve(input.points.size() / 2);
-  for (const Point& q : input.points) {
-    if (!q.valid()) continue;
-    ++out.input_points;
-    pcl::PointXYZRGB p(q.r, q.g, q.b);
-    p.x = q.x, p.y = q.y, p.z = q.z;
-    const bool over = std::any_of(supports.begin(), supports.end(), [&](const Support& u) {
-      return u.covers(p.x, p.y) && p.z >= u.height - s.support_band && p.z <= u.height + u.free;
-    });
-    if (!over) continue;
-    if (std::any_of(walls.begin(), walls.end(),
-                    [&](const Walls& w) { return in_wall(w, p, s.wall_margin); }))
-      continue;
-    cropped->push_back(p);
-  }
-  out.times.crop = clock.lap();
-
-  // --- voxel
-  Cloud::Ptr cloud(new Cloud);
-  pcl::VoxelGrid<pcl::PointXYZRGB> grid;
-  grid.setInputCloud(cropped);
-  const auto leaf = static_cast<float>(s.voxel_leaf);
-  grid.setLeafSize(leaf, leaf, leaf);
-  grid.filter(*cloud);
-  out.times.voxel = clock.lap();
-
-  // --- planes: one per distinct support height
-  std::vector<double> heights;
-  for (const Support& u : supports)
-    if (std::none_of(heights.begin(), heights.end(),
-                     [&](double h) { return std::abs(h - u.height) < 0.005; }))
-      heights.push_back(u.height);
-  std::vector<bool> removed(cloud->size(), false);
-  for (double h : heights) {
-    auto at_height = [&](const pcl::PointXYZRGB& p) {
-      return std::any_of(supports.begin(), supports.end(), [&](const Support& u) {
-        return std::abs(u.height - h) < 0.005 && u.covers(p.x, p.y);
-      });
-    };
-    Cloud::Ptr band(new Cloud);
-    std::vector<std::size_t> band_index;
-    for (std::size_t i = 0; i < cloud->size(); ++i) {
-      const auto& p = (*cloud)[i];
-      if (!removed[i] && std::abs(p.z - h) <= s.support_band && at_height(p)) {
-        band->push_back(p);
-        band_index.push_back(i);
-      }
-    }
-    double plane = h;
-    if (static_cast<int>(band->size()) >= s.plane_min_points) {
-      pcl::SACSegmentation<pcl::PointXYZRGB> sac;
-      sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-      sac.setMethodType(pcl::SAC_RANSAC);
-      sac.setAxis(Eigen::Vector3f(0, 0, 1));
-      sac.setEpsAngle(s.plane_angle_deg * std::numbers::pi / 180);
-      sac.setDistanceThreshold(s.plane_distance);
-      sac.setMaxIterations(100);
-      sac.setInputCloud(band);
-      pcl::PointIndices inliers;
-      pcl::ModelCoefficients c;
-      sac.segment(inliers, c);
-      if (static_cast<int>(inliers.indices.size()) >= s.plane_min_points && c.values.size() == 4 &&
-          std::abs(c.values[2]) > 1e-6) {
-        const double fitted = -c.values[3] / c.values[2];
-        if (std::abs(fitted - h) <= s.support_band) {
-          plane = fitted;
-          ++out.support_planes;
-        }
-      }
-    }
-    // The plane and the board edge under it.
-    for (std::size_t k = 0; k < band->size(); ++k)
-      if ((*band)[k].z <= plane + s.plane_distance) removed[band_index[k]] = true;
-  }
-  Cloud::Ptr objects(new Cloud);
-  for (std::size_t i = 0; i < cloud->size(); ++i)
-    if (!removed[i]) objects->push_back((*cloud)[i]);
-  out.kept_points = objects->size();
-  out.times.planes = clock.lap();
-
-  // --- clusters
-  std::vector<pcl::PointIndices> clusters;
-  if (!objects->empty()) {
-    const double chroma2 = s.chromaticity_distance * s.chromaticity_distance;
-    const double ratio = s.brightness_ratio;
-    pcl::ConditionalEuclideanClustering<pcl::PointXYZRGB> cec;
-    cec.setInputCloud(objects);
-    cec.setConditionFunction(
-        [chroma2, ratio](const pcl::PointXYZRGB& a, const pcl::PointXYZRGB& b, float) {
-          const Tint ta = tint_of(a), tb = tint_of(b);
-          const double dr = ta.r - tb.r, dg = ta.g - tb.g, db = ta.b - tb.b;
-          const double light = std::min(ta.sum, tb.sum) / std::max(ta.sum, tb.sum);
-          return dr * dr + dg * dg + db * db <= chroma2 && light >= ratio;
-        });
-    cec.setClusterTolerance(static_cast<float>(s.cluster_tolerance));
-    cec.setMinClusterSize(s.cluster_min_points);
-    cec.segment(clusters);
-  }
-  out.times.clusters = clock.lap();
-
-  // --- fitting
-  std::vector<Blob> fragments;
-  for (const auto& c : clusters) {
-    Cloud::Ptr points(new Cloud);
-    for (int i : c.indices) points->push_back((*objects)[static_cast<std::size_t>(i)]);
-    fragments.push_back(measure(points));
-  }
-  std::vector<Blob> blobs;
-  for (Blob& b : join_fragments(std::move(fragments), s)) {
-    const Vec3 extent = detail::sub(b.high, b.low);
-    if (std::max({extent.x, extent.y, extent.z}) > s.max_object_size) {
-      ++out.structure_clusters;
-      continue;
-    }
-    blobs.push_back(std::move(b));
-  }
-  // Lowest first, so that what a blob stands on is already placed.
-  std::sort(blobs.begin(), blobs.end(),
-            [](const Blob& a, const Blob& b) { return a.min_z < b.min_z; });
-  for (const Blob& b : blobs) {
-    Detection d;
-    d.points = b.points->size();
-    // A flat cluster is a top face whose sides are hidden: its support is whatever is below.
-    const bool flat = b.high.z - b.low.z < s.min_object_height;
-    const Support* under =
-        support_under(supports, b.mean, b.min_z, flat ? s.max_object_height : s.support_tolerance);
-    // Stacked: another's top is just under this one's lowest point (or a little lower, its top
-    // being hidden under this one), and their footprints meet.
-    for (std::size_t i = 0; i < out.objects.size(); ++i) {
-      const Detection& o = out.objects[i];
-      const double top = o.centre.z + o.size.z / 2;
-      const bool meets = std::abs(b.mean.x - o.centre.x) < o.size.x / 2 + 0.01 &&
-                         std::abs(b.mean.y - o.centre.y) < o.size.y / 2 + 0.01;
-      const double gap = b.min_z - top;
-      if (meets && gap >= -s.stack_tolerance && gap <= s.stack_gap &&
-          (!under || top > under->height + s.stack_tolerance))
-        d.on = i;
-    }
-    if (flat && d.on && out.objects[*d.on].color == catalog_.color_name(mean_color(*b.points))) {
-      ++out.structure_clusters;  // the top face of the one below, seen apart
-      continue;
-    }
-    if (d.on && out.objects[*d.on].shape_class != ShapeClass::Sphere &&
-        b.min_z > out.objects[*d.on].centre.z + out.objects[*d.on].size.z / 2) {
-      // The one below reaches up to where this one begins: its top was hidden under it.
-      Detection& below = out.objects[*d.on];
-      const double bottom_of_below = below.centre.z - below.size.z / 2;
-      below.size.z = b.min_z - bottom_of_below;
-      below.centre.z = bottom_of_below + below.size.z / 2;
-    }
-    if (!under && !d.on) continue;  // floating: not on anything the place knows
-    const double bottom =
-        d.on ? out.objects[*d.on].centre.z + out.objects[*d.on].size.z / 2 : under->height;
-    d.support = d.on ? out.objects[*d.on].support : under->location->id;
-
-    const Shape shape = fit_shape(b, bottom, input.origin, s);
-    if (shape.size.z <= 0.001) {  // no height over its support: a piece of a surface left over
-      ++out.structure_clusters;
-      continue;
-    }
-    d.shape_class = shape.kind;
-    d.centre = shape.centre;
-    d.size = shape.size;
-    d.yaw_deg = shape.yaw_deg;
-    d.color = catalog_.color_name(mean_color(*b.points));
-    const KnownObject* known = catalog_.identify(d.shape_class, d.color, d.size);
-    d.name = known ? known->name : "unknown";
-    d.shape = known ? known->shape : to_string(d.shape_class);
-    if (known) d.category = known->category;
-    out.objects.push_back(std::move(d));
-  }
-  // Report order: the places' support order, then x, then y (stable across frames).
-  std::vector<std::size_t> order(out.objects.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  auto rank = [&](const Detection& d) {
-    for (std::size_t i = 0; i < places.locations.size(); ++i)
-      if (places.locations[i].id == d.support) return i;
-    return places.locations.size();
-  };
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const Detection &da = out.objects[a], &db = out.objects[b];
-    if (rank(da) != rank(db)) return rank(da) < rank(db);
-    if (std::abs(da.centre.z - db.centre.z) > 1e-6) return da.centre.z < db.centre.z;
-    if (std::abs(da.centre.x - db.centre.x) > 1e-6) return da.centre.x < db.centre.x;
-    return da.centre.y < db.centre.y;
-  });
-  std::vector<std::size_t> where(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) where[order[k]] = k;
-  std::vector<Detection> sorted;
-  for (std::size_t k : order) {
-    sorted.push_back(out.objects[k]);
-    if (sorted.back().on) sorted.back().on = where[*sorted.back().on];
-  }
-  out.objects = std::move(sorted);
-  out.times.fitting = clock.lap();
+  const double height = extents_.plane_height;
+  const std::vector<SupportPlane> planes =
+      surveyed_planes(input, floor_of(sites) + height, settings_);
+  std::vector<SupportPlane> free;
+  for (const SupportPlane& p : planes)
+    if (!explained(sites, p, height)) free.push_back(p);
+  map::complete_extents(sites, extents_, free);
+  const double survey = clock.lap();
+  Recognition out = detect_over(input, sites, planes, true, settings_, catalog_, extents_);
+  out.times.survey = survey;
+  out.locations = std::move(sites.locations);
   return out;
 }
 
@@ -633,6 +1015,7 @@ map::Object to_object(const Detection& d, std::string id) {
 
 map::SemanticMap to_semantic_map(const Recognition& r, const SemanticMap& places) {
   SemanticMap m = places;
+  m.locations = r.locations;
   m.objects.clear();
   for (const Detection& d : r.objects) m.objects.push_back(to_object(d, fresh_id(m, d)));
   return m;

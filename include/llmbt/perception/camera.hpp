@@ -3,10 +3,11 @@
 // colored, organized point cloud with depth noise, occlusion and a range limit.
 //
 //   What it draws: objects as boxes, upright cylinders or spheres (by the catalog's shape
-//   words; held objects are in the gripper and left out), furniture and containers with a size
-//   as solid boxes, or, when they have layers (a shelf) or are open, as boards, two side panels
-//   and a back panel away from the robot; and a floor under the lowest furniture. Slots,
-//   surfaces and layers are places, not things.
+//   words; held objects are in the gripper and left out), furniture and containers as solid
+//   boxes, or, when they have layers (a shelf) or are open, as boards, two side panels and a
+//   back panel away from the robot; and a floor under the lowest furniture. Slots, surfaces and
+//   layers are places, not things. What the map gives no size gets the one
+//   map::complete_extents infers, as the simulator's world has it.
 //
 //   CameraSettings s = load_camera_settings("data/perception/camera.yaml");
 //   Camera camera(s, catalog);
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "llmbt/map/extents.hpp"
 #include "llmbt/map/semantic_map.hpp"
 #include "llmbt/perception/catalog.hpp"
 #include "llmbt/perception/point_cloud.hpp"
@@ -57,7 +59,8 @@ CameraSettings load_camera_settings(const std::string& path);
 
 class Camera {
  public:
-  Camera(CameraSettings settings, Catalog catalog);
+  // `extents` (data/map/extents.yaml): the sizes of what the scene gives none.
+  Camera(CameraSettings settings, Catalog catalog, map::ExtentRules extents = {});
 
   // What the camera looks at, one frame each. A fixed manipulator: its mount. A mobile
   // manipulator: each level things rest on (a table's top, every layer of a shelf) of the
@@ -75,8 +78,11 @@ class Camera {
   const CameraSettings& settings() const { return settings_; }
 
  private:
+  map::SemanticMap with_extents(const map::SemanticMap& scene) const;
+
   CameraSettings settings_;
   Catalog catalog_;
+  map::ExtentRules extents_;
 };
 
 }  // namespace llmbt::perception

@@ -43,8 +43,9 @@ struct LoopStats {
   std::size_t last_objects = 0;        // objects in the latest frame
 };
 
-// The belief after one frame of `scene`, starting from `scene` itself as the prior: the map a
-// task is parsed against when the robot looks before it acts.
+// The belief after one look at `scene`, starting from `scene` itself as the prior (its missing
+// extents inferred by the recognizer's extent rules): the map a task is parsed against when the
+// robot looks before it acts.
 map::SemanticMap first_look(const Camera& camera, const Recognizer& recognizer,
                             const map::SemanticMap& scene, std::uint64_t seed);
 

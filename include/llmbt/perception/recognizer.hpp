@@ -15,6 +15,12 @@
 //             its minimal footprint rectangle), centre and size from the model, the mean color
 //             named by HSV, and a name from the catalog
 //
+// When a location of the places has no extent, a survey comes first: the horizontal planes of
+// the whole cloud give the missing footprints (map::complete_extents, rule 2), and a plane no
+// location explains that objects stand on becomes a new surface. Objects on a plane outside
+// every location are reported (`unmatched`), also when the places have every extent and
+// nothing was found.
+//
 //   Recognizer r(load_recognizer_settings("data/perception/recognizer.yaml"), catalog);
 //   Recognition seen = r.recognize(cloud, places);
 //   map::SemanticMap m = to_semantic_map(seen, places);
@@ -23,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "llmbt/map/extents.hpp"
 #include "llmbt/map/semantic_map.hpp"
 #include "llmbt/perception/catalog.hpp"
 #include "llmbt/perception/point_cloud.hpp"
@@ -52,6 +59,10 @@ struct RecognizerSettings {
   double fit_distance = 0.003;      // RANSAC inlier distance of the sphere and circle fits
   double min_inlier_share = 0.75;   // the share of points a shape model must explain
   double min_radius = 0.008, max_radius = 0.15;
+  // The survey of planes, when the places lack extents (or nothing was found).
+  double survey_leaf = 0.01;    // the whole cloud on a coarser grid
+  double plane_gap = 0.05;      // parts of one plane this close are one (far rows lie apart)
+  double min_plane_side = 0.1;  // a narrower part is the row of a wall, not a plane
 };
 
 RecognizerSettings load_recognizer_settings(const std::string& path);
@@ -72,8 +83,14 @@ struct Detection {
 
 // Milliseconds per stage.
 struct StageTimes {
-  double crop = 0, voxel = 0, planes = 0, clusters = 0, fitting = 0;
-  double total() const { return crop + voxel + planes + clusters + fitting; }
+  double survey = 0, crop = 0, voxel = 0, planes = 0, clusters = 0, fitting = 0;
+  double total() const { return survey + crop + voxel + planes + clusters + fitting; }
+};
+
+// Objects standing on a plane that no location of the places covers: not recognized.
+struct Unmatched {
+  map::SupportPlane plane;
+  std::size_t points = 0;  // in their clusters, after downsampling
 };
 
 struct Recognition {
@@ -82,23 +99,34 @@ struct Recognition {
   int support_planes = 0;      // planes RANSAC found at a support height
   int structure_clusters = 0;  // clusters too large to be an object, or a face of another
   std::size_t input_points = 0, kept_points = 0;
+  // The locations recognized against: the places', with the extents inferred where the map
+  // gave none, then the new surfaces (ids in new_surfaces).
+  std::vector<map::Location> locations;
+  std::vector<std::string> new_surfaces;
+  std::vector<Unmatched> unmatched;
 };
 
 class Recognizer {
  public:
-  Recognizer(RecognizerSettings settings, Catalog catalog);
+  // `extents` (data/map/extents.yaml) completes the places that lack extents.
+  Recognizer(RecognizerSettings settings, Catalog catalog, map::ExtentRules extents = {});
   // `places` gives the robot and the locations (its objects are not used).
   Recognition recognize(const PointCloud& cloud, const map::SemanticMap& places) const;
   const Catalog& catalog() const { return catalog_; }
   const RecognizerSettings& settings() const { return settings_; }
+  const map::ExtentRules& extent_rules() const { return extents_; }
 
  private:
+  Recognition recognize_completing(const PointCloud& cloud, map::SemanticMap sites) const;
+
   RecognizerSettings settings_;
   Catalog catalog_;
+  map::ExtentRules extents_;
 };
 
-// The places' robot and locations with one object per detection, ids object_1, object_2, ...
-// (obstacle_1, ... for the catalog's obstacles), in detection order. Valid schema v1.
+// The places' robot, the recognition's locations (the places' own, extents inferred, new
+// surfaces) and one object per detection, ids object_1, object_2, ... (obstacle_1, ... for the
+// catalog's obstacles), in detection order. Valid schema v1.
 map::SemanticMap to_semantic_map(const Recognition& r, const map::SemanticMap& places);
 // The object a detection becomes, with the given id (`on` names the support).
 map::Object to_object(const Detection& d, std::string id);
