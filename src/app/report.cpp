@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "svg_text.hpp"
+
 namespace llmbt::app {
 namespace {
 
@@ -37,28 +39,7 @@ details { margin: .3em 0; } summary { cursor: pointer; }
 
 }  // namespace
 
-std::string escape_html(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string escape_html(const std::string& text) { return picture::xml_escape(text); }
 
 std::string html_page(const std::string& title, const std::string& body) {
   return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" +
