@@ -105,8 +105,9 @@ std::optional<Vec3> free_pose(const SemanticMap& m, const Location& l, double si
   const double room_x = l.size->x - size_x - 2 * rules.margin;
   const double room_y = l.size->y - size_y - 2 * rules.margin;
   if (room_x < -kEps || room_y < -kEps) return std::nullopt;
-  const int nx = std::min(kMaxCells, 1 + static_cast<int>(std::floor(room_x / rules.grid + kEps)));
-  const int ny = std::min(kMaxCells, 1 + static_cast<int>(std::floor(room_y / rules.grid + kEps)));
+  const double pitch = l.kind == LocationKind::Room ? rules.floor_grid : rules.grid;
+  const int nx = std::min(kMaxCells, 1 + static_cast<int>(std::floor(room_x / pitch + kEps)));
+  const int ny = std::min(kMaxCells, 1 + static_cast<int>(std::floor(room_y / pitch + kEps)));
   const double step_x = nx > 1 ? room_x / (nx - 1) : 0, step_y = ny > 1 ? room_y / (ny - 1) : 0;
   const Vec3& base = m.robot.position;
 

@@ -1,6 +1,7 @@
 // settle_spots (geometry.hpp): the generated slots of free-space placement.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "geometry.hpp"
@@ -135,7 +136,10 @@ bool settle_spots(SemanticMap& m, const SimulatorConfig& c) {
     const Geometry g(m, layout, c);  // for in_front only, which needs no location index
     const Vec3 placed{fx, fy, tallest(m)};
     auto clear_of_others = [&](const Vec3& at) { return !would_block(m, g, at, placed); };
-    if (auto at = map::free_pose(m, place, fx, fy, c.placement, clear_of_others))
+    // On a floor nothing is reached over: the preference is for tops and shelves.
+    const bool floor = place.kind == map::LocationKind::Room;
+    if (auto at = map::free_pose(m, place, fx, fy, c.placement,
+                                 floor ? std::function<bool(const Vec3&)>{} : clear_of_others))
       add_spot(m, place, *at, size, free_height);
   }
   return m.locations.size() != before;

@@ -19,6 +19,7 @@ struct PlacementRules {
   double margin = 0.02;  // kept free between a placed footprint and anything standing there
   double grid = 0.02;    // candidate centres lie on a grid of this pitch over the place's top
   double robot_clearance = 0.3;  // on a room's floor: kept free around the robot's base
+  double floor_grid = 0.1;       // the grid's pitch on a room's floor (metres of it to search)
   bool operator==(const PlacementRules&) const = default;
 };
 
