@@ -210,7 +210,8 @@ TEST(Conditions, ALocationWithoutASizeGetsTheExtentOfItsKind) {
   const SemanticMap m =
       with(small_map(), thing("pen", {0.2, 0.4, 0.51}, {0.02, 0.02, 0.02}, "tray"));
   KinematicSimulator sim(m);
-  const map::Location& tray = *sim.observe().find_location("tray");
+  const SemanticMap seen = sim.observe();
+  const map::Location& tray = *seen.find_location("tray");
   ASSERT_TRUE(tray.size);
   EXPECT_EQ(*tray.size, (Vec3{0.6, 0.4, 0.4}));  // the surface default of data/map/extents.yaml
   EXPECT_TRUE(holds(sim, "On(pen, tray)"));
