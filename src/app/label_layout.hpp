@@ -24,7 +24,7 @@ double distance(const Box& a, const Box& b);  // 0 when they touch or overlap
 // The width of `text` in DejaVu Sans (the font the PNG is drawn with) of `size` px, from the
 // font's advances rounded up a little: the estimate errs towards room.
 double text_width(const std::string& text, double size);
-// `id` broken after its underscores into lines of at most `width` px ("table_", "position_13");
+// `id` broken after its underscores into lines of at most `width` px ("work_", "bench_", "12");
 // a part wider than that stays whole.
 std::vector<std::string> wrap_id(const std::string& id, double width, double size);
 // `text` broken at spaces into lines of at most `width` px.
