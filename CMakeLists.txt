@@ -95,6 +95,7 @@ add_library(llmbt SHARED
   src/perception/catalog.cpp
   src/perception/camera.cpp
   src/perception/recognizer.cpp
+  src/perception/plane_survey.cpp
   src/perception/scene_sampler.cpp
   src/perception/evaluation.cpp
   src/perception/tracker.cpp
