@@ -77,6 +77,8 @@ add_library(llmbt SHARED
   src/update/expand.cpp
   src/update/update_loop.cpp
   src/update/trace.cpp
+  src/plan/applicable.cpp
+  src/plan/search.cpp
   src/parser/corpus.cpp
   src/parser/spec.cpp
   src/parser/wordpiece.cpp
@@ -122,6 +124,7 @@ add_executable(llmbt_cli
   src/app/data_dir.cpp
   src/app/atl_commands.cpp
   src/app/run_command.cpp
+  src/app/plan_command.cpp
   src/app/parse_commands.cpp
   src/app/reason_command.cpp
   src/app/perception_commands.cpp

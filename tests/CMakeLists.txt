@@ -15,6 +15,7 @@ add_executable(llmbt_tests
   world_test.cpp
   disturbance_test.cpp
   run_test.cpp
+  plan_test.cpp
   parser_corpus_test.cpp
   parser_wordpiece_test.cpp
   parser_keywords_test.cpp

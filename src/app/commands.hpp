@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "llmbt/atl/atl.hpp"
+#include "llmbt/map/semantic_map.hpp"
 #include "llmbt/parser/parser.hpp"
 #include "llmbt/perception/camera.hpp"
 #include "llmbt/perception/recognizer.hpp"
@@ -23,6 +25,7 @@ void add_atl_commands(CLI::App& app);
 void add_bt_commands(CLI::App& app);
 void add_map_commands(CLI::App& app);
 void add_run_command(CLI::App& app);
+void add_plan_command(CLI::App& app);
 void add_parse_commands(CLI::App& app);
 void add_reason_command(CLI::App& app);
 void add_perception_commands(CLI::App& app);
@@ -52,6 +55,11 @@ void add_bench_command(CLI::App& app);
 // come back as `failure`.
 reasoning::Reasoning reason_steps(const ReasoningArgs& args, const map::SemanticMap& map,
                                   const atl::Library& library, const parser::Parser& parser);
+
+// The goals of `--goals "On(a, b); Holding(c)"`, each checked against the ATL and the map:
+// InputError naming --goals when one is malformed, unknown, of the wrong type, or none is given.
+std::vector<atl::Atom> read_goals(const std::string& text, const atl::Library& library,
+                                  const map::SemanticMap& map);
 
 // The Parser with the model in `model_dir` and data/parser/keywords.yaml.
 parser::Parser load_parser(const std::string& model_dir);

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("llmbt ") + LLMBT_VERSION);
   app.require_subcommand(1);
   llmbt::app::add_run_command(app);
+  llmbt::app::add_plan_command(app);
   llmbt::app::add_parse_commands(app);
   llmbt::app::add_reason_command(app);
   llmbt::app::add_perception_commands(app);

@@ -114,14 +114,6 @@ class Display : public update::Observer {
   int updates_ = 0;
 };
 
-std::vector<atl::Atom> read_goals(const RunArgs& args, const atl::Library& lib,
-                                  const map::SemanticMap& map) {
-  std::vector<atl::Atom> goals = atl::parse_atoms(args.goals, "--goals", 0);
-  if (goals.empty()) throw InputError("--goals", 0, "no goal given");
-  for (const auto& g : goals) lib.check_goal(g, &map, "--goals", 0);
-  return goals;
-}
-
 // reasoning.json in the run's folder: who wrote the steps, every answer, what was asked.
 void save_reasoning(const std::string& out, const reasoning::Reasoning& r) {
   std::error_code ec;
@@ -205,7 +197,7 @@ int run(const RunArgs& args) {
     }
     goals = goal_atoms(parsed);
   } else {
-    goals = read_goals(args, library, map);
+    goals = read_goals(args.goals, library, map);
   }
 
   std::vector<world::Disturbance> disturbances;
@@ -311,6 +303,14 @@ int run(const RunArgs& args) {
 }
 
 }  // namespace
+
+std::vector<atl::Atom> read_goals(const std::string& text, const atl::Library& library,
+                                  const map::SemanticMap& map) {
+  std::vector<atl::Atom> goals = atl::parse_atoms(text, "--goals", 0);
+  if (goals.empty()) throw InputError("--goals", 0, "no goal given");
+  for (const auto& g : goals) library.check_goal(g, &map, "--goals", 0);
+  return goals;
+}
 
 void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
