@@ -225,6 +225,24 @@ TEST(Tree, InsertedSubtreeBeforeARunningActionPreemptsIt) {
   EXPECT_EQ(ex.count("start MoveAway(b)"), 1);
 }
 
+// BTs Update retires a branch Insert put first once a later branch undid it.
+TEST(Tree, RemoveHaltsTheSubtreeAndForgetsItsIds) {
+  Tree tree(sequence(sequence(cond("Ready", "a"), act("Pick", "a")), cond("On", "b")));
+  ScriptedExecutor ex;
+  ex.truth["Ready(a)"] = true;
+  ex.truth["On(b)"] = true;
+  ex.scripts["Pick(a)"] = {4, Status::Success};
+  tree.tick(ex);
+  const NodeId branch = child(tree.root(), 0).id();
+  const NodeId on_b = child(tree.root(), 1).id();
+  tree.remove(branch);
+  EXPECT_EQ(ex.count("halt Pick(a)"), 1);
+  EXPECT_EQ(tree.find(branch), nullptr);
+  EXPECT_EQ(tree.size(), 2u);
+  EXPECT_EQ(child(tree.root(), 0).id(), on_b);
+  EXPECT_EQ(tree.tick(ex), Status::Success);
+}
+
 TEST(Tree, MutationsRejectBadTargets) {
   Tree tree(sequence(cond("On", "a")));
   const NodeId leaf = child(tree.root(), 0).id();
@@ -232,6 +250,8 @@ TEST(Tree, MutationsRejectBadTargets) {
   EXPECT_THROW(tree.insert(999, 0, cond("On", "b")), std::invalid_argument);
   EXPECT_THROW(tree.insert(tree.root().id(), 5, cond("On", "b")), std::out_of_range);
   EXPECT_THROW(tree.replace(999, cond("On", "b")), std::invalid_argument);
+  EXPECT_THROW(tree.remove(tree.root().id()), std::invalid_argument);
+  EXPECT_THROW(tree.remove(999), std::invalid_argument);
   EXPECT_EQ(tree.size(), 2u);
 }
 

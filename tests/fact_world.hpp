@@ -20,6 +20,8 @@ class FactWorld : public world::World {
   std::map<std::string, std::string> on;                  // object -> slot ("" while held)
   std::string held;                                       // "" when the hand is empty
   std::map<std::string, std::set<std::string>> blockers;  // object -> what blocks it
+  // slot -> the slots whose objects an object on it blocks (it stands in front of them)
+  std::map<std::string, std::set<std::string>> shadows;
   int ticks = 2;
   std::vector<std::string> done;       // finished actions, in order
   std::set<std::string> fail_once;     // actions whose next start fails (then they work)
@@ -37,9 +39,8 @@ class FactWorld : public world::World {
     }
     if (c.name == "Holding") return held == a[0];
     if (c.name == "HandEmpty") return held.empty();
-    if (c.name == "Reachable")
-      return on.count(a[0]) && (!blockers.count(a[0]) || blockers.at(a[0]).empty());
-    if (c.name == "Blocks") return blockers.count(a[1]) && blockers.at(a[1]).count(a[0]);
+    if (c.name == "Reachable") return on.count(a[0]) && blocking(a[0]).empty();
+    if (c.name == "Blocks") return blocking(a[1]).count(a[0]);
     if (c.name == "Near") return !out_of_reach.count(a[0]);
     if (c.name == "Open") return true;  // no containers here
     throw std::invalid_argument("FactWorld: unknown predicate " + c.name);
@@ -99,6 +100,15 @@ class FactWorld : public world::World {
   }
 
  private:
+  std::set<std::string> blocking(const std::string& object) const {
+    std::set<std::string> out;
+    if (blockers.count(object)) out = blockers.at(object);
+    const auto slot = on.find(object);
+    if (slot == on.end() || slot->second.empty()) return out;
+    for (const auto& [other, at] : on)
+      if (shadows.count(at) && shadows.at(at).count(slot->second)) out.insert(other);
+    return out;
+  }
   void apply(const atl::Atom& action) {
     const auto& a = action.args;
     if (action.name == "Pick") {

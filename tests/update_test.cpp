@@ -232,6 +232,38 @@ TEST(Run, GoalsThatUndoEachOtherEndInAFailureNamingThem) {
   EXPECT_LT(r.ticks, 200u);
 }
 
+// b set down on q stands in front of a on y. a is placed first, and b's branch goes before
+// a's (Insert's conflict rule); then a person moves a to y. Placing b blocks a and unblocking
+// a undoes b's goal, over and over in the paper's loop; here both goals come to hold.
+TEST(Run, GoalsInAnOrderThatMakesThemFightAreReordered) {
+  test::FactWorld w;
+  w.slots = {"s", "y", "p", "q", "t"};
+  w.on = {{"a", "s"}, {"b", "t"}};
+  w.shadows["q"] = {"y"};
+  w.disturb = [&w, moved = false](std::uint64_t) mutable -> std::vector<world::WorldEvent> {
+    if (moved || w.on["a"] != "p") return {};
+    moved = true;
+    w.on["a"] = "y";
+    return {{"move", "a moved to y"}};
+  };
+  std::ostringstream trace;
+  const Result r = run_task(w, {"On(a, p)", "On(b, q)"}, {}, &trace);
+  EXPECT_EQ(r.verdict, Verdict::Success) << r.reason << trace.str();
+  EXPECT_TRUE(w.holds(atom("On(a, p)")) && w.holds(atom("On(b, q)")));
+  EXPECT_NE(trace.str().find(R"("event":"reorder")"), std::string::npos) << trace.str();
+  EXPECT_LT(r.ticks, 200u);
+}
+
+// A goal that holds at the start and is undone by an earlier goal's actions is not a
+// conflict: the tree reaches it later (`On(a, p); HandEmpty()` picks a up, then sets it down).
+TEST(Run, ALaterGoalUndoneOnTheWayIsNoConflict) {
+  test::FactWorld w;
+  w.slots = {"s", "p", "t", "u"};
+  w.on = {{"a", "s"}, {"b", "t"}};
+  const Result r = run_task(w, {"On(a, p)", "On(b, u)", "HandEmpty()"});
+  EXPECT_EQ(r.verdict, Verdict::Success) << r.reason;
+}
+
 TEST(Run, AFailedActionIsGroundedAgain) {
   test::FactWorld w;
   w.slots = {"s", "p"};

@@ -77,6 +77,18 @@ const Node& Tree::insert(NodeId parent_id, std::size_t position, std::unique_ptr
   return placed;
 }
 
+void Tree::remove(NodeId node_id) {
+  Node& node = mutable_node(node_id);
+  if (!node.parent()) throw std::invalid_argument("the root cannot be removed");
+  node.halt();
+  failure_cause_ = nullptr;
+  disown(node);
+  auto& parent = static_cast<Control&>(*node.parent());
+  std::size_t at = 0;
+  while (parent.children()[at].get() != &node) ++at;
+  parent.take_child(at);
+}
+
 void Tree::visit(const std::function<void(const Node&, int)>& visitor) const {
   bt::visit(*root_, visitor);
 }

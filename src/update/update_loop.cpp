@@ -148,6 +148,7 @@ class Loop {
     for (std::size_t i = 0; i < tree.root().children().size(); ++i)
       origin_[tree.root().children()[i]->id()] = static_cast<int>(i);
     goal_held_.assign(task.goals.size(), false);
+    for (std::size_t i = 0; i < task.goals.size(); ++i) order_.push_back(static_cast<int>(i));
   }
 
   Result run() {
@@ -169,8 +170,13 @@ class Loop {
         return finish(Verdict::Success,
                       "all " + std::to_string(task_.goals.size()) +
                           (task_.goals.size() == 1 ? " goal holds" : " goals hold"));
-      if (auto conflict = track_goals(disturbed))
+      track_progress();
+      if (auto conflict = track_order(tick, disturbed))
         return finish(Verdict::ConflictingGoals, *conflict);
+      if (reordered_) {  // the statuses of this tick no longer fit the tree
+        reordered_ = false;
+        continue;
+      }
       if (const auto [label, starts] = executor_.most_restarted(); starts >= kMaxRestarts)
         return finish(Verdict::NoProgress, "no progress: " + label + " started " +
                                                std::to_string(starts) +
@@ -240,6 +246,7 @@ class Loop {
     if (expansion.actions.empty()) return unachievable(expansion);
     const Insertion insertion = insert(tree_, task_.library, id, expansion);
     origin_[insertion.subtree] = origin;
+    if (insertion.mode == Insertion::Mode::InsertedBefore) helpers_.insert(insertion.subtree);
     after_insertion(tick, expansion, insertion);
     return std::nullopt;
   }
@@ -259,6 +266,7 @@ class Loop {
 
     const auto& served = static_cast<const bt::Leaf&>(*fallback->children().front());
     const int origin = origin_of(*fallback);
+    const bool helper = helpers_.count(fallback->id()) != 0;
     Expansion expansion = expand(task_.library, atom_of(served), view());
     trace_expansion(tick, expansion, served.id());
     if (expansion.actions.empty()) return unachievable(expansion);
@@ -270,6 +278,7 @@ class Loop {
       return fresh;
     });
     origin_[placed.id()] = origin;
+    if (helper) helpers_.insert(placed.id());
     after_insertion(tick, expansion, {Insertion::Mode::Replaced, placed.id(), {}, 0});
     return std::nullopt;
   }
@@ -311,29 +320,137 @@ class Loop {
     }
   }
 
-  // Goals that hold and then stop holding without a disturbance were undone by the task's own
-  // actions; the action's origin says for which goal it ran.
-  std::optional<std::string> track_goals(bool disturbed) {
-    for (std::size_t i = 0; i < task_.goals.size(); ++i) {
-      const bool holds = world_.holds(task_.goals[i]);
-      if (goal_held_[i] && !holds && !disturbed) {
-        const bt::Node* culprit = tree_.find(executor_.last_effective_action());
-        const int by = culprit ? origin_of(*culprit) : -1;
-        if (by >= 0 && by != static_cast<int>(i) &&
-            ++undone_[{static_cast<int>(i), by}] >= kMaxUndone)
-          return "conflicting goals: " + task_.goals[i].text() + " and " +
-                 task_.goals[static_cast<std::size_t>(by)].text() + " undo each other";
-      }
-      goal_held_[i] = holds;
-    }
-    // Progress: more goals hold than ever before in this run.
+  // Progress: more goals hold than ever before in this run.
+  void track_progress() {
+    for (std::size_t i = 0; i < task_.goals.size(); ++i)
+      goal_held_[i] = world_.holds(task_.goals[i]);
     const auto holding =
         static_cast<std::size_t>(std::count(goal_held_.begin(), goal_held_.end(), true));
     if (holding > most_goals_held_) {
       most_goals_held_ = holding;
       executor_.reset_restarts();
     }
+  }
+
+  // The order of the goals. Each child of the root is guarded by a condition: a goal, or a
+  // precondition that Insert put before the conditions it conflicted with. A guard that held
+  // and stops holding without a disturbance was undone by the action that just ran. A branch
+  // Insert added for the same goal is retired; when the action sits in a later child serving
+  // another goal, the two goals are in an order that makes them fight (a later guard undone is
+  // not: the tree had not reached it yet).
+  std::optional<std::string> track_order(std::uint64_t tick, bool disturbed) {
+    const auto& children = tree_.root().children();
+    const bt::Node* culprit = tree_.find(executor_.last_effective_action());
+    const std::size_t culprit_at = culprit ? root_child_of(*culprit) : children.size();
+    std::map<bt::NodeId, bool> held;
+    for (std::size_t k = 0; k < children.size(); ++k) {
+      const auto guard = guard_of(*children[k]);
+      if (!guard) continue;
+      const bool holds = world_.holds(*guard);
+      const auto before = guard_held_.find(children[k]->id());
+      if (!holds && !disturbed && before != guard_held_.end() && before->second &&
+          k != culprit_at && culprit_at < children.size()) {
+        const int undone = origin_of(*children[k]), by = origin_of(*children[culprit_at]);
+        if (undone == by && helpers_.count(children[k]->id()))
+          return retire(tick, *children[k], *guard);
+        if (undone >= 0 && by >= 0 && undone != by && k < culprit_at)
+          return reorder(tick, undone, by);
+      }
+      held[children[k]->id()] = holds;
+    }
+    guard_held_ = std::move(held);
     return std::nullopt;
+  }
+
+  // A branch Insert put before a conflict, to hold its condition for an action of the same
+  // goal, lost it to another branch of that goal: it did its part, and enforcing it now would
+  // undo what was done (clear the slot MakeRoomIn just filled, set down the object just picked
+  // again). The condition stays where Insert found it.
+  std::optional<std::string> retire(std::uint64_t tick, const bt::Node& branch,
+                                    const atl::Atom& guard) {
+    const bt::NodeId id = branch.id();
+    tree_.remove(id);
+    helpers_.erase(id);
+    guard_held_.clear();
+    reordered_ = true;
+    write(tick, "retire",
+          {Trace::text("condition", guard.text()), Trace::number("subtree", id),
+           Trace::number("nodes", static_cast<long long>(tree_.size()))});
+    if (observer_) observer_->on_update(tick, tree_, guard.text() + ": retired");
+    return std::nullopt;
+  }
+
+  // Goal `undone` lost a guard to an action serving `by`, which comes later. When Insert split
+  // `undone` around `by` (part of it after `by`'s first branch), the tree is built again with
+  // `undone` first; otherwise with `by` first. Each order of a pair is tried once; undone again,
+  // the two cannot hold together.
+  std::optional<std::string> reorder(std::uint64_t tick, int undone, int by) {
+    const bool split = first_branch(undone, first_branch(by)) < tree_.root().children().size();
+    // Not split, `undone` before `by` is the order that just failed.
+    if (tried_orders_.insert({undone, by}).second && split) {
+      rebuild(tick, undone, by);
+    } else if (tried_orders_.insert({by, undone}).second) {
+      rebuild(tick, by, undone);
+    } else if (++undone_[{undone, by}] >= kMaxUndone) {
+      return "conflicting goals: " + goal_text(undone) + " and " + goal_text(by) +
+             " undo each other";
+    }
+    return std::nullopt;
+  }
+
+  // The index of the first child of the root at or after `from` that serves `goal`.
+  std::size_t first_branch(int goal, std::size_t from = 0) const {
+    const auto& children = tree_.root().children();
+    for (std::size_t i = from; i < children.size(); ++i)
+      if (origin_of(*children[i]) == goal) return i;
+    return children.size();
+  }
+
+  std::size_t root_child_of(const bt::Node& node) const {
+    const bt::Node* n = &node;
+    while (n->parent() && n->parent()->parent()) n = n->parent();
+    const auto& children = tree_.root().children();
+    for (std::size_t i = 0; i < children.size(); ++i)
+      if (children[i].get() == n) return i;
+    return children.size();
+  }
+
+  // A child of the root is a goal's condition or a Fallback that expands a condition.
+  static std::optional<atl::Atom> guard_of(const bt::Node& child) {
+    const bt::Node* c = &child;
+    if (c->kind() == bt::NodeKind::Fallback && !c->children().empty()) c = c->children()[0].get();
+    if (c->kind() != bt::NodeKind::Condition) return std::nullopt;
+    return atom_of(static_cast<const bt::Leaf&>(*c));
+  }
+
+  // The tree starts again from the goals alone, `goal` now directly before `before` (the
+  // expansions are made again from the world as it is; what interleaved them is gone).
+  void rebuild(std::uint64_t tick, int goal, int before) {
+    order_.erase(std::find(order_.begin(), order_.end(), goal));
+    order_.insert(std::find(order_.begin(), order_.end(), before), goal);
+    auto root = std::make_unique<bt::Sequence>();
+    std::vector<std::string> texts;
+    for (int g : order_) {
+      root->add(make_condition(task_.library, task_.goals[static_cast<std::size_t>(g)]));
+      texts.push_back(goal_text(g));
+    }
+    tree_.replace(tree_.root().id(), std::move(root));
+    origin_.clear();
+    helpers_.clear();
+    for (std::size_t i = 0; i < order_.size(); ++i)
+      origin_[tree_.root().children()[i]->id()] = order_[i];
+    guard_held_.clear();
+    reordered_ = true;
+    executor_.reset_restarts();
+    write(tick, "reorder",
+          {Trace::text("goal", goal_text(goal)), Trace::text("before", goal_text(before)),
+           Trace::list("order", texts),
+           Trace::number("nodes", static_cast<long long>(tree_.size()))});
+    if (observer_) observer_->on_update(tick, tree_, "goals in a new order: " + join(texts, "; "));
+  }
+
+  std::string goal_text(int goal) const {
+    return task_.goals[static_cast<std::size_t>(goal)].text();
   }
 
   int origin_of(const bt::Node& node) const {
@@ -404,8 +521,13 @@ class Loop {
   std::map<bt::NodeId, int> origin_;  // subtree root -> index of the goal it serves
   std::vector<bool> goal_held_;
   std::size_t most_goals_held_ = 0;
-  std::map<std::pair<int, int>, int> undone_;  // (goal, by goal) -> times undone
-  std::map<std::string, int> failures_;        // action label -> failures so far
+  std::map<bt::NodeId, bool> guard_held_;       // child of the root -> its guard held
+  std::set<std::pair<int, int>> tried_orders_;  // (goal, goal) put first before the second
+  std::map<std::pair<int, int>, int> undone_;   // (goal, by goal) -> undone in both orders
+  bool reordered_ = false;                      // in this tick
+  std::vector<int> order_;                      // the goals' order in the tree
+  std::set<bt::NodeId> helpers_;                // subtrees Insert put before a conflict
+  std::map<std::string, int> failures_;         // action label -> failures so far
 };
 
 }  // namespace

@@ -47,6 +47,10 @@ class Tree {
   // parent halts what ran after it at that tick.
   const Node& insert(NodeId parent, std::size_t position, std::unique_ptr<Node> subtree);
 
+  // Removes the subtree `node` (halted first) and forgets its ids. Throws
+  // std::invalid_argument for an unknown id or the root.
+  void remove(NodeId node);
+
   // Lowest-level access for visitors and renderers: every node in depth-first pre-order.
   void visit(const std::function<void(const Node&, int depth)>& visitor) const;
 
