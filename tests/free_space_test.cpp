@@ -3,6 +3,7 @@
 // disturbances of a free-space place.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -250,6 +251,30 @@ TEST(SlotlessRuns, RandomDisturbancesOfFreeSpacePlacesAreRecovered) {
         run_map(example("my_flat"), "On(remote, sofa); On(mug, desk)", "random", seed);
     EXPECT_EQ(r.result.verdict, update::Verdict::Success) << seed << ": " << r.result.reason;
   }
+}
+
+// The free slot nearest the arm was clear of a; an obstacle that appears in front of a stands
+// right behind it. Setting something down there would block the obstacle, so the free slot
+// moves aside (the table is wide enough) instead of making Unblock put one back in the way.
+TEST(SlotlessRuns, AFreeSlotAnObjectNowStandsBehindMovesAside) {
+  const SemanticMap m =
+      arm_at({place("table", LocationKind::Surface, {0.75, 0, 0.7}, Vec3{0.3, 0.4, 0.3})},
+             {thing("a", {0.85, 0, 0.73}, Vec3{0.06, 0.06, 0.06}, "table")});
+  world::KinematicSimulator sim(m, world::load_simulator_config(data("world/simulator.yaml")),
+                                world::parse_disturbances("block:a@tick:1", "test"));
+  auto free_slot = [&sim] {
+    const SemanticMap now = sim.observe();
+    for (const Location& l : now.locations)
+      if (l.generated && std::none_of(now.objects.begin(), now.objects.end(),
+                                      [&](const Object& o) { return o.on == l.id; }))
+        return l.position;
+    return Vec3{0, 0, -1};
+  };
+  EXPECT_LE(std::abs(free_slot().y), 0.02);  // nearest the arm, in line with a
+  ASSERT_EQ(sim.advance(1).size(), 1u);
+  const Object* obstacle = sim.observe().find_object("obstacle_1");
+  ASSERT_NE(obstacle, nullptr);
+  EXPECT_GE(std::abs(free_slot().y - obstacle->position.y), 0.06) << "still in front";
 }
 
 // A small stool that holds one cube: a second one needs MakeRoomIn, which moves the first away.

@@ -114,12 +114,53 @@ bool would_block(const SemanticMap& m, const Geometry& g, const Vec3& at, const 
                      [&](const Object& o) { return g.in_front(there, o); });
 }
 
+namespace {
+
+// A free pose for a new generated slot on `place`: on a top or a shelf, preferably one from
+// which the object set down there would not block another (on a floor nothing is reached over).
+std::optional<Vec3> spot_pose(const SemanticMap& m, const Location& place, const SimulatorConfig& c,
+                              const Vec3& size) {
+  const double fx = size.x - 2 * c.placement.margin, fy = size.y - 2 * c.placement.margin;
+  const Layout layout(m);
+  const Geometry g(m, layout, c);  // for in_front only, which needs no location index
+  const Vec3 placed{fx, fy, tallest(m)};
+  auto clear_of_others = [&](const Vec3& at) { return !would_block(m, g, at, placed); };
+  const bool floor = place.kind == map::LocationKind::Room;
+  return map::free_pose(m, place, fx, fy, c.placement,
+                        floor ? std::function<bool(const Vec3&)>{} : clear_of_others);
+}
+
+// A free generated slot of a top or shelf that an object now stands behind (one set down
+// after the slot was made, or an obstacle that appeared) moves to a pose that blocks nothing,
+// when there is one: setting an obstacle down there would otherwise block that object again.
+bool repose_blocking_spots(SemanticMap& m, const Location& place, const SimulatorConfig& c,
+                           const Vec3& size) {
+  if (place.kind == map::LocationKind::Room) return false;
+  const Layout layout(m);
+  const Geometry g(m, layout, c);
+  const Vec3 placed{size.x - 2 * c.placement.margin, size.y - 2 * c.placement.margin, tallest(m)};
+  bool moved = false;
+  for (std::size_t i : free_spots(m, place)) {
+    if (!would_block(m, g, m.locations[i].position, placed)) continue;
+    SemanticMap without = m;  // the slot's own footprint is no obstacle to its new pose
+    without.locations.erase(without.locations.begin() + static_cast<std::ptrdiff_t>(i));
+    const auto at = spot_pose(without, place, c, size);
+    if (!at || would_block(m, g, *at, placed)) continue;
+    m.locations[i].position = *at;
+    moved = true;
+  }
+  return moved;
+}
+
+}  // namespace
+
 bool settle_spots(SemanticMap& m, const SimulatorConfig& c) {
   const Vec3 size = reserve(m, c);
   const double free_height = c.extents.by_kind.at(map::LocationKind::Slot).z;
   const std::size_t before = m.locations.size();
   const Location* room = robot_room(m);
   const std::string room_id = room ? room->id : "";
+  bool moved = false;
   for (std::size_t i = 0; i < before; ++i) {
     if (!map::is_free_space(m, m.locations[i])) continue;
     const Location place = m.locations[i];  // a copy: add_spot grows the vector
@@ -130,19 +171,13 @@ bool settle_spots(SemanticMap& m, const SimulatorConfig& c) {
       o.on = m.locations.back().id;
     }
     if (place.id == room_id && keep_floor_spot_in_reach(m, place, c, size)) continue;
-    if (!free_spots(m, place).empty()) continue;
-    const double fx = size.x - 2 * c.placement.margin, fy = size.y - 2 * c.placement.margin;
-    const Layout layout(m);
-    const Geometry g(m, layout, c);  // for in_front only, which needs no location index
-    const Vec3 placed{fx, fy, tallest(m)};
-    auto clear_of_others = [&](const Vec3& at) { return !would_block(m, g, at, placed); };
-    // On a floor nothing is reached over: the preference is for tops and shelves.
-    const bool floor = place.kind == map::LocationKind::Room;
-    if (auto at = map::free_pose(m, place, fx, fy, c.placement,
-                                 floor ? std::function<bool(const Vec3&)>{} : clear_of_others))
-      add_spot(m, place, *at, size, free_height);
+    if (!free_spots(m, place).empty()) {
+      moved = repose_blocking_spots(m, place, c, size) || moved;
+      continue;
+    }
+    if (auto at = spot_pose(m, place, c, size)) add_spot(m, place, *at, size, free_height);
   }
-  return m.locations.size() != before;
+  return moved || m.locations.size() != before;
 }
 
 }  // namespace llmbt::world::detail
