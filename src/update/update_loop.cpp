@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <sstream>
 
 namespace llmbt::update {
 namespace {
@@ -128,6 +129,13 @@ class WorldExecutor : public bt::LeafExecutor {
   std::string world_reason_;  // set when the executor itself refused to start an action
 };
 
+// 60, 0.5, 0.001: as short as the number allows (std::to_string writes 0.001000).
+std::string seconds_text(double seconds) {
+  std::ostringstream out;
+  out << seconds;
+  return out.str();
+}
+
 std::string join(const std::vector<std::string>& items, const std::string& sep) {
   std::string out;
   for (const auto& s : items) out += (out.empty() ? "" : sep) + s;
@@ -190,7 +198,7 @@ class Loop {
       }
       const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;
       if (elapsed.count() > bounds_.max_seconds)
-        return finish(Verdict::TimeLimit, "time limit (" + std::to_string(bounds_.max_seconds) +
+        return finish(Verdict::TimeLimit, "time limit (" + seconds_text(bounds_.max_seconds) +
                                               " s) reached" + last_failure_suffix());
     }
     return finish(Verdict::TickLimit, "tick limit (" + std::to_string(bounds_.max_ticks) +

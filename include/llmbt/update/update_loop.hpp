@@ -5,12 +5,17 @@
 //   while R != Success:  R <- Execute(T)
 //                        if R = Failure: c_f <- GetFailedNode(T); T <- Insert(T, Expand(c_f))
 //
-// Beyond the paper: an action whose `where` terms no longer hold when it would start, or that
-// fails, is grounded again (its arguments may no longer fit the world); a condition no action can
-// achieve ends the task ("unachievable: c"); goals whose actions keep undoing each other end it too
-// ("conflicting goals: a and b"), and so do branches that keep preempting each other ("no
-// progress: Water(fern) started 10 times without more goals holding"); and expansions, ticks
-// and wall time are bounded, each bound ending the run with its reason.
+// Beyond the paper:
+// - an action whose `where` terms no longer hold when it would start, or that fails, is
+//   grounded again (its arguments may no longer fit the world);
+// - a condition no action can achieve ends the task ("unachievable: c");
+// - goals whose actions undo each other are tried in the other order, and end the task when
+//   they undo each other in both ("conflicting goals: a and b");
+// - a branch Insert added is removed once its own goal undid its condition;
+// - branches that keep preempting each other end it ("no progress: Water(fern) started 10 times
+//   without more goals holding");
+// - expansions, ticks and wall time are bounded, each bound ending the run with its reason.
+// docs/verdicts.md says what each verdict means.
 
 #include <cstdint>
 #include <string>
@@ -56,7 +61,9 @@ class Observer {
   virtual void on_tick(std::uint64_t /*tick*/, const bt::Tree& /*tree*/,
                        const std::string& /*running_action*/) {}
   virtual void on_event(std::uint64_t /*tick*/, const world::WorldEvent& /*event*/) {}
-  // After each Expand + Insert; `what` is one line: "Clear(position_12): inserted before ...".
+  // After each change of the tree (Expand + Insert, a new goal order, a branch retired); `what`
+  // is one line: "Clear(position_12) ← MoveAway(...), inserted before Holding(object_1)",
+  // "goals in a new order: On(a, p); On(b, q)", "HandEmpty(): retired".
   virtual void on_update(std::uint64_t /*tick*/, const bt::Tree& /*tree*/,
                          const std::string& /*what*/) {}
 };
