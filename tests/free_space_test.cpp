@@ -291,7 +291,8 @@ TEST(SlotlessRuns, AFullSurfaceMakesRoomAndSaysWhy) {
   EXPECT_NE(r.trace.find("Clear(place) fails for tray_spot_1"), std::string::npos) << r.trace;
   EXPECT_NE(r.trace.find("\"action\":\"MakeRoomIn(b, tray, tray_spot_1)\""), std::string::npos);
   const RunOutcome both = run_map(crowded_tray(), "On(a, tray); On(b, tray)");
-  EXPECT_EQ(both.result.verdict, update::Verdict::ConflictingGoals) << both.result.reason;
+  EXPECT_EQ(both.result.verdict, update::Verdict::ConflictingGoals)
+      << both.result.reason << both.trace;
 }
 
 TEST(SlotlessRuns, TheFinalMapKeepsItsGeneratedSlotsAcrossARoundTrip) {

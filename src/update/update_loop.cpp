@@ -34,6 +34,8 @@ class WorldExecutor : public bt::LeafExecutor {
   // Success, else the last one ticked.
   bt::NodeId last_effective_action() const { return finished_ ? finished_ : last_action_; }
   const std::string& last_failure() const { return last_failure_; }
+  // Whether the latest failure was the executor's refusal of a stale action, not the world's.
+  bool refused_stale() const { return !world_reason_.empty(); }
 
   // The most restarted action since reset_restarts(), and how often it started.
   std::pair<std::string, int> most_restarted() const {
@@ -260,10 +262,11 @@ class Loop {
   }
 
   // An action that failed: ground the condition it serves again, in case the world changed
-  // under its arguments; give up after it failed kMaxActionFailures times.
+  // under its arguments; give up after the world failed it kMaxActionFailures times (a stale
+  // action the executor refused does not count: its arguments, not the world, were wrong).
   std::optional<std::string> reground(std::uint64_t tick, const bt::Action& action) {
     const std::string label = action.label();
-    if (++failures_[label] >= kMaxActionFailures)
+    if (!executor_.refused_stale() && ++failures_[label] >= kMaxActionFailures)
       return "unachievable: " + label + " failed " + std::to_string(kMaxActionFailures) +
              " times (" + executor_.last_failure() + ")";
     const bt::Node* fallback = action.parent();
@@ -340,38 +343,49 @@ class Loop {
     }
   }
 
-  // The order of the goals. Each child of the root is guarded by a condition: a goal, or a
-  // precondition that Insert put before the conditions it conflicted with. A guard that held
-  // and stops holding without a disturbance was undone by the action that just ran. A branch
-  // Insert added for the same goal is retired; when the action sits in a later child serving
-  // another goal, the two goals are in an order that makes them fight (a later guard undone is
-  // not: the tree had not reached it yet).
+  // The order of the goals. Each child of the root, and each branch Insert put before the
+  // conditions it conflicted with, is guarded by a condition (a goal, or a precondition). A
+  // guard that held and stops holding without a disturbance was undone by the action that just
+  // ran. A branch Insert added, undone by another action of its own goal, is retired; a child
+  // of the root undone by an action in a later child serving another goal says the two goals
+  // are in an order that makes them fight (a later guard undone is not: the tree had not
+  // reached it yet).
   std::optional<std::string> track_order(std::uint64_t tick, bool disturbed) {
-    const auto& children = tree_.root().children();
     const bt::Node* culprit = tree_.find(executor_.last_effective_action());
-    const std::size_t culprit_at = culprit ? root_child_of(*culprit) : children.size();
     std::map<bt::NodeId, bool> held;
+    auto undone = [&](const bt::Node& guarded, const atl::Atom& guard) {
+      const bool holds = world_.holds(guard);
+      held[guarded.id()] = holds;
+      const auto before = guard_held_.find(guarded.id());
+      return !holds && !disturbed && culprit && before != guard_held_.end() && before->second;
+    };
+    for (bt::NodeId id : helpers_) {
+      const bt::Node* helper = tree_.find(id);
+      const auto guard = helper ? guard_of(*helper) : std::nullopt;
+      if (guard && undone(*helper, *guard) && !inside(*culprit, *helper) &&
+          origin_of(*helper) == origin_of(*culprit))
+        return retire(tick, *helper, *guard);
+    }
+    const auto& children = tree_.root().children();
+    const std::size_t culprit_at = culprit ? root_child_of(*culprit) : children.size();
     for (std::size_t k = 0; k < children.size(); ++k) {
       const auto guard = guard_of(*children[k]);
-      if (!guard) continue;
-      const bool holds = world_.holds(*guard);
-      const auto before = guard_held_.find(children[k]->id());
-      if (!holds && !disturbed && before != guard_held_.end() && before->second &&
-          k != culprit_at && culprit_at < children.size()) {
-        const int undone = origin_of(*children[k]), by = origin_of(*children[culprit_at]);
-        if (undone == by && helpers_.count(children[k]->id()))
-          return retire(tick, *children[k], *guard);
-        if (undone >= 0 && by >= 0 && undone != by && k < culprit_at)
-          return reorder(tick, undone, by);
-      }
-      held[children[k]->id()] = holds;
+      if (!guard || !undone(*children[k], *guard) || k >= culprit_at) continue;
+      const int goal = origin_of(*children[k]), by = origin_of(*children[culprit_at]);
+      if (goal >= 0 && by >= 0 && goal != by) return reorder(tick, goal, by);
     }
     guard_held_ = std::move(held);
     return std::nullopt;
   }
 
+  static bool inside(const bt::Node& node, const bt::Node& subtree) {
+    for (const bt::Node* n = &node; n; n = n->parent())
+      if (n == &subtree) return true;
+    return false;
+  }
+
   // A branch Insert put before a conflict, to hold its condition for an action of the same
-  // goal, lost it to another branch of that goal: it did its part, and enforcing it now would
+  // goal, lost it to another action of that goal: it did its part, and enforcing it now would
   // undo what was done (clear the slot MakeRoomIn just filled, set down the object just picked
   // again). The condition stays where Insert found it.
   std::optional<std::string> retire(std::uint64_t tick, const bt::Node& branch,
