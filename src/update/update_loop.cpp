@@ -176,11 +176,14 @@ class Loop {
              Trace::number("nodes", static_cast<long long>(tree_.size()))});
       if (observer_) observer_->on_tick(tick, tree_, executor_.running());
 
-      if (status == bt::Status::Success)
+      track_progress();
+      // The root's Success checked each goal when it was reached: a later branch may have
+      // undone an earlier goal in the same tick (Holding(b) after On(b, p)). Then it goes on.
+      if (status == bt::Status::Success &&
+          std::count(goal_held_.begin(), goal_held_.end(), false) == 0)
         return finish(Verdict::Success,
                       "all " + std::to_string(task_.goals.size()) +
                           (task_.goals.size() == 1 ? " goal holds" : " goals hold"));
-      track_progress();
       if (auto conflict = track_order(tick, disturbed))
         return finish(Verdict::ConflictingGoals, *conflict);
       if (reordered_) {  // the statuses of this tick no longer fit the tree
