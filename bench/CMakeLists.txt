@@ -15,3 +15,12 @@ target_compile_definitions(llmbt_bench_parser PRIVATE LLMBT_DATA="${PROJECT_SOUR
 add_executable(llmbt_bench_perception bench_perception.cpp)
 target_link_libraries(llmbt_bench_perception PRIVATE llmbt benchmark::benchmark llmbt_warnings)
 target_compile_definitions(llmbt_bench_perception PRIVATE LLMBT_DATA="${PROJECT_SOURCE_DIR}/data")
+
+# Not a benchmark: random property cases of BTs Update against the reference planner, as many
+# as asked for (`llmbt_property_soak SEED COUNT [--kind fixed|mobile|both]`), from the test
+# helpers tests/random_world.* and tests/property_oracle.*.
+add_executable(llmbt_property_soak property_soak.cpp ${PROJECT_SOURCE_DIR}/tests/random_world.cpp
+               ${PROJECT_SOURCE_DIR}/tests/property_oracle.cpp)
+target_include_directories(llmbt_property_soak PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(llmbt_property_soak PRIVATE llmbt llmbt_warnings)
+target_compile_definitions(llmbt_property_soak PRIVATE LLMBT_DATA="${PROJECT_SOURCE_DIR}/data")
