@@ -272,7 +272,8 @@ TEST(SlotlessRuns, AFreeSlotAnObjectNowStandsBehindMovesAside) {
   };
   EXPECT_LE(std::abs(free_slot().y), 0.02);  // nearest the arm, in line with a
   ASSERT_EQ(sim.advance(1).size(), 1u);
-  const Object* obstacle = sim.observe().find_object("obstacle_1");
+  const SemanticMap after = sim.observe();  // alive while `obstacle` points into it
+  const Object* obstacle = after.find_object("obstacle_1");
   ASSERT_NE(obstacle, nullptr);
   EXPECT_GE(std::abs(free_slot().y - obstacle->position.y), 0.06) << "still in front";
 }
