@@ -324,34 +324,21 @@ world::Disturbance own_disturbance(const SemanticMap& m, const std::vector<atl::
   const int close = containers.empty() ? 0 : 12;
   world::Disturbance d;
   d.trigger = random_trigger(m, rng);
-  switch (weighted(rng, {15, 15, 12, 12, 18, 8, close})) {
-    case 0:
-      d.kind = DisturbanceKind::Drop;
-      break;
-    case 1:
-      d.kind = DisturbanceKind::ObstacleOn;
-      d.target = rng.pick(location_ids(m, {LocationKind::Slot, LocationKind::Surface}));
-      break;
-    case 2:
-      d.kind = DisturbanceKind::Cover;
-      d.target = disturbed_object(m, goals, rng);
-      break;
-    case 3:
-      d.kind = DisturbanceKind::Block;
-      d.target = disturbed_object(m, goals, rng);
-      break;
-    case 4:
-      d.kind = DisturbanceKind::Move;
-      d.target = disturbed_object(m, goals, rng);
-      break;
-    case 5:
-      d.kind = DisturbanceKind::Remove;
-      d.target = disturbed_object(m, goals, rng);
-      break;
-    default:
-      d.kind = DisturbanceKind::Close;
-      d.target = rng.pick(containers);
-      break;
+  // The kinds that act on an object a goal names, in the order of their weights below.
+  constexpr DisturbanceKind on_an_object[] = {DisturbanceKind::Cover, DisturbanceKind::Block,
+                                              DisturbanceKind::Move, DisturbanceKind::Remove};
+  const auto k = weighted(rng, {15, 15, 12, 12, 18, 8, close});
+  if (k == 0) {
+    d.kind = DisturbanceKind::Drop;
+  } else if (k == 1) {
+    d.kind = DisturbanceKind::ObstacleOn;
+    d.target = rng.pick(location_ids(m, {LocationKind::Slot, LocationKind::Surface}));
+  } else if (k <= 5) {
+    d.kind = on_an_object[k - 2];
+    d.target = disturbed_object(m, goals, rng);
+  } else {
+    d.kind = DisturbanceKind::Close;
+    d.target = rng.pick(containers);
   }
   return d;
 }

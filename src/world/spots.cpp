@@ -27,6 +27,12 @@ double tallest(const SemanticMap& m) {
   return h;
 }
 
+// The object a generated slot is made for: the slot's footprint less the margin on each side,
+// as tall as the tallest object.
+Vec3 placed_object(const SemanticMap& m, const SimulatorConfig& c, const Vec3& slot_size) {
+  return {slot_size.x - 2 * c.placement.margin, slot_size.y - 2 * c.placement.margin, tallest(m)};
+}
+
 std::string spot_id(const SemanticMap& m, const Location& place, int& n) {
   while (m.contains_id(place.id + "_spot_" + std::to_string(n))) ++n;
   return place.id + "_spot_" + std::to_string(n);
@@ -94,8 +100,8 @@ bool keep_floor_spot_in_reach(SemanticMap& m, const Location& room, const Simula
   const std::vector<std::size_t> free = free_spots(m, room);
   for (std::size_t i : free)
     if (reach_to(m, m.locations[i].position, *m.locations[i].size) <= c.arm_reach) return true;
-  const double fx = size.x - 2 * c.placement.margin, fy = size.y - 2 * c.placement.margin;
-  auto at = map::free_pose(m, room, fx, fy, c.placement);
+  const Vec3 placed = placed_object(m, c, size);
+  auto at = map::free_pose(m, room, placed.x, placed.y, c.placement);
   if (!at || reach_to(m, *at, size) > c.arm_reach || free.empty()) return false;
   m.locations[free.front()].position = *at;
   return true;
@@ -120,13 +126,12 @@ namespace {
 // which the object set down there would not block another (on a floor nothing is reached over).
 std::optional<Vec3> spot_pose(const SemanticMap& m, const Location& place, const SimulatorConfig& c,
                               const Vec3& size) {
-  const double fx = size.x - 2 * c.placement.margin, fy = size.y - 2 * c.placement.margin;
   const Layout layout(m);
   const Geometry g(m, layout, c);  // for in_front only, which needs no location index
-  const Vec3 placed{fx, fy, tallest(m)};
+  const Vec3 placed = placed_object(m, c, size);
   auto clear_of_others = [&](const Vec3& at) { return !would_block(m, g, at, placed); };
   const bool floor = place.kind == map::LocationKind::Room;
-  return map::free_pose(m, place, fx, fy, c.placement,
+  return map::free_pose(m, place, placed.x, placed.y, c.placement,
                         floor ? std::function<bool(const Vec3&)>{} : clear_of_others);
 }
 
@@ -138,7 +143,7 @@ bool repose_blocking_spots(SemanticMap& m, const Location& place, const Simulato
   if (place.kind == map::LocationKind::Room) return false;
   const Layout layout(m);
   const Geometry g(m, layout, c);
-  const Vec3 placed{size.x - 2 * c.placement.margin, size.y - 2 * c.placement.margin, tallest(m)};
+  const Vec3 placed = placed_object(m, c, size);
   bool moved = false;
   for (std::size_t i : free_spots(m, place)) {
     if (!would_block(m, g, m.locations[i].position, placed)) continue;
