@@ -26,8 +26,9 @@ TEST(Library, ShippedFilesLoadAndCoverEveryActionTheScenesNeed) {
   EXPECT_NE(mobile.find_action("OpenDoor"), nullptr);
   EXPECT_EQ(fixed.find_predicate("Holding")->type, fixed.find_predicate("HandEmpty")->type);
   EXPECT_EQ(fixed.unachievable_predicates(),
-            (std::vector<std::string>{"Blocks", "Within", "Near", "Open"}));
-  EXPECT_EQ(mobile.unachievable_predicates(), (std::vector<std::string>{"Blocks", "Within"}));
+            (std::vector<std::string>{"Blocks", "Aside", "Within", "Near", "Open"}));
+  EXPECT_EQ(mobile.unachievable_predicates(),
+            (std::vector<std::string>{"Blocks", "Aside", "Within"}));
 }
 
 TEST(Atom, ParsesAndPrints) {
@@ -137,6 +138,9 @@ INSTANTIATE_TEST_SUITE_P(
             "unknown key 'effect'"},
         Bad{"bad term", with_action("    params: []\n    post: [HandEmpty)]\n"), 11,
             "expected Name(arg"},
+        Bad{"unknown prefer predicate",
+            with_action("    params: []\n    post: [HandEmpty()]\n    prefer: [Tidy()]\n"), 12,
+            "unknown predicate Tidy in prefer of Pick"},
         Bad{"duplicate parameter",
             with_action("    params: [{object: object}, {object: object}]\n    post:\n      - "
                         "HandEmpty()\n"),
@@ -157,12 +161,42 @@ TEST(Grounding, ChoosesFreeParametersFromTheMapNearestFirstAndAvoidsGoalPlaces) 
     if (a.name == "Clear") return m.objects_on(a.args[0]).empty();
     return a.name == "Near" || a.name == "Open";  // all within reach, no containers
   };
-  const WorldView view{m, holds, {{"position_12", 1}}};
+  const WorldView view{m, holds, {{"position_12", 1}}, {}};
   const Achievers found = achievers(fixed, parse_atom("Clear(position_13)", "t", 0), view);
   ASSERT_EQ(found.actions.size(), 1u);
   // position_12 is next to position_13 and free, but a goal's place: position_14 instead.
   EXPECT_EQ(found.actions[0].action.text(), "MoveAway(object_5, position_13, position_14)");
   EXPECT_EQ(found.actions[0].pre[1].text(), "Reachable(object_5)");
+}
+
+// MoveAway(object_5, position_13, to): the free spots are ordered by what `del Clear(to)` would
+// undo, then by the penalty, then by the `prefer` term Aside(object_5, to), then by distance.
+TEST(Grounding, AvoidsUndoingKeptConditionsThenPrefersWhatItsPreferTermsAsk) {
+  const Library fixed = load_library(data("atl/fixed_manipulator.yaml"));
+  const map::SemanticMap m = map::read_map_file(data("scenes/cargo_sorting.xml"));
+  std::string aside;  // the one spot where Aside holds
+  auto holds = [&](const Atom& a) {
+    if (a.name == "On") return m.find_object(a.args[0])->on == a.args[1];
+    if (a.name == "Clear") return m.objects_on(a.args[0]).empty();
+    if (a.name == "Aside") return a.args[1] == aside;
+    return a.name == "Near" || a.name == "Open";
+  };
+  auto chosen_to = [&](WorldView view) {
+    const Achievers found = achievers(fixed, parse_atom("Clear(position_13)", "t", 0), view);
+    return found.actions.empty() ? std::string("none") : found.actions[0].action.args[2];
+  };
+  const std::string nearest = chosen_to({m, holds, {}, {}});
+  // Keeping Clear(nearest) true pushes the choice to another free spot.
+  const std::string second = chosen_to({m, holds, {}, {{"Clear", {nearest}}}});
+  EXPECT_NE(second, nearest);
+  EXPECT_NE(second, "none");
+  // A prefer term that holds only for a far free spot wins over distance...
+  aside = second == "position_34" ? "position_33" : "position_34";
+  ASSERT_TRUE(holds({"Clear", {aside}})) << aside << " is taken in the scene";
+  EXPECT_EQ(chosen_to({m, holds, {}, {}}), aside);
+  // ... but not over a penalty or a kept condition.
+  EXPECT_EQ(chosen_to({m, holds, {{aside, 1}}, {}}), nearest);
+  EXPECT_EQ(chosen_to({m, holds, {}, {{"Clear", {aside}}}}), nearest);
 }
 
 }  // namespace

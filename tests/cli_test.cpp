@@ -203,7 +203,9 @@ TEST_F(Cli, AtlCheckListsWhatNoActionAchieves) {
   Outcome r = run("atl check " + data("atl/mobile_manipulator.yaml"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("valid ATL for mobile_manipulator"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("usable in `where` only): Blocks Within"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("usable in `where` and `prefer` only): Blocks Aside Within"),
+            std::string::npos)
+      << r.out;
   expect_bad_input(
       run("atl check " +
           file("a.yaml", "domain: d\ntypes: {}\npredicates: {}\nactions:\n  X: {post: [Y()]}\n")),

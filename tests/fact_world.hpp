@@ -43,6 +43,7 @@ class FactWorld : public world::World {
     if (c.name == "Blocks") return blocking(a[1]).count(a[0]);
     if (c.name == "Near") return !out_of_reach.count(a[0]);
     if (c.name == "Open") return true;  // no containers here
+    if (c.name == "Aside") return holds({"Clear", {a[1]}}) && !shadowed(a[1], a[0]);
     throw std::invalid_argument("FactWorld: unknown predicate " + c.name);
   }
 
@@ -100,6 +101,15 @@ class FactWorld : public world::World {
   }
 
  private:
+  // An object other than `except` stands on a slot that shadows `slot`, or `slot` shadows one.
+  bool shadowed(const std::string& slot, const std::string& except) const {
+    for (const auto& [other, at] : on) {
+      if (other == except || at.empty()) continue;
+      if (shadows.count(at) && shadows.at(at).count(slot)) return true;
+      if (shadows.count(slot) && shadows.at(slot).count(at)) return true;
+    }
+    return false;
+  }
   std::set<std::string> blocking(const std::string& object) const {
     std::set<std::string> out;
     if (blockers.count(object)) out = blockers.at(object);

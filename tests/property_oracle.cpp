@@ -68,11 +68,23 @@ void fail(CaseResult& r, std::string kind, std::string why) {
   r.failure = std::move(why);
 }
 
+// What the planner searches for: the conditions, and the hand free at the end unless one of
+// them is about the hand. A robot that is done holds nothing it was not asked to hold; and no
+// ATL action makes a place clear by keeping its object in the hand, so such a plan says nothing
+// about BTs Update.
+std::vector<atl::Atom> with_free_hand(std::vector<atl::Atom> conditions) {
+  const bool about_hand = std::any_of(conditions.begin(), conditions.end(), [](const auto& a) {
+    return a.name == "Holding" || a.name == "HandEmpty";
+  });
+  if (!about_hand) conditions.push_back({"HandEmpty", {}});
+  return conditions;
+}
+
 // plan::search's outcome; BoundReached for a condition the world does not know.
 plan::Outcome outcome_of(const atl::Library& library, const KinematicSimulator& from,
                          const std::vector<atl::Atom>& goals, const plan::Bounds& bounds) {
   try {
-    return plan::search(library, from, goals, bounds).outcome;
+    return plan::search(library, from, with_free_hand(goals), bounds).outcome;
   } catch (const std::invalid_argument&) {
     return plan::Outcome::BoundReached;
   }
@@ -193,7 +205,7 @@ CaseResult Oracle::check(const RandomCase& c, const plan::Bounds& bounds,
 void Oracle::judge(const RandomCase& c, const KinematicSimulator& start,
                    const KinematicSimulator& end, const plan::Bounds& bounds, CaseResult& r) const {
   const atl::Library& atl = library(c.kind);
-  r.plan = plan::search(atl, start, c.goals, bounds);
+  r.plan = plan::search(atl, start, with_free_hand(c.goals), bounds);
   const bool success = r.run.verdict == update::Verdict::Success;
   if (success && !all_hold(end, c.goals)) {
     fail(r, "success without the goals", "the run succeeded but not every goal holds");
@@ -248,7 +260,7 @@ void Oracle::judge_impossible(const RandomCase& c, const KinematicSimulator& sta
   // Impossible after a disturbance: was it the disturbance, or had the run spoilt the task
   // before it? Only the second is a failure.
   const atl::Library& atl = library(c.kind);
-  if (plan::search(atl, simulator(c), c.goals, bounds).outcome != plan::Outcome::Found) return;
+  if (outcome_of(atl, simulator(c), c.goals, bounds) != plan::Outcome::Found) return;
   r.made_impossible_by_disturbance = solvable_just_before_disturbance(c, bounds);
   if (!r.made_impossible_by_disturbance)
     fail(r, "solvable at the start: the run spoilt it",
@@ -285,7 +297,7 @@ bool Oracle::solvable_just_before_disturbance(const RandomCase& c,
   BeforeDisturbance watcher(sim);
   bt::Tree tree = update::initial_tree(atl, c.goals);
   update::run(tree, sim, {atl, c.goals}, update::Bounds{}, nullptr, &watcher);
-  return plan::search(atl, watcher.before(), c.goals, bounds).outcome != plan::Outcome::NoPlan;
+  return outcome_of(atl, watcher.before(), c.goals, bounds) != plan::Outcome::NoPlan;
 }
 
 std::string replay(const atl::Library& library, const KinematicSimulator& start,

@@ -2,7 +2,8 @@
 // The property of BTs Update that the reference planner decides, checked on one case
 // (tests/random_world.hpp): run llmbt on the case, take the world as it was right after the
 // disturbance (or at the start when none applied), and search it with plan::search for the same
-// goals. Where the planner finds a plan, the run must end in success; where it proves there is
+// goals (and the hand free at the end, unless a goal is about the hand). Where the planner finds
+// a plan, the run must end in success; where it proves there is
 // none, the run must end `unachievable` or `conflicting_goals`, naming conditions that indeed
 // cannot hold. A planner bound leaves the case unknown, but even then the run may not end by a
 // bound of its own (no_progress, a tick, expansion or time limit): neither answer allows it.

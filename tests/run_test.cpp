@@ -20,9 +20,8 @@ struct Outcome {
   map::SemanticMap final_map;
 };
 
-Outcome run_scene(const std::string& scene, const std::string& goals_text,
-                  const std::vector<world::Disturbance>& disturbances) {
-  const map::SemanticMap m = map::read_map_file(data("scenes/" + scene + ".xml"));
+Outcome run_map(const map::SemanticMap& m, const std::string& goals_text,
+                const std::vector<world::Disturbance>& disturbances) {
   const atl::Library lib = atl::load_library(data("atl/" + map::to_string(m.robot.kind) + ".yaml"));
   const auto goals = atl::parse_atoms(goals_text, "goals", 0);
   world::KinematicSimulator sim(m, world::load_simulator_config(data("world/simulator.yaml")),
@@ -32,6 +31,11 @@ Outcome run_scene(const std::string& scene, const std::string& goals_text,
   out.not_applied = sim.pending_disturbances();
   out.final_map = sim.observe();
   return out;
+}
+
+Outcome run_scene(const std::string& scene, const std::string& goals_text,
+                  const std::vector<world::Disturbance>& disturbances) {
+  return run_map(map::read_map_file(data("scenes/" + scene + ".xml")), goals_text, disturbances);
 }
 
 struct Case {
@@ -102,6 +106,54 @@ TEST(RandomDisturbances, AreRecoveredFromOverManySeeds) {
           << scene << " seed " << seed << " " << world::to_string(d) << ": " << out.result.reason;
     }
   }
+}
+
+// A table of four slots in two rows, seen from the arm: what stands in the front row blocks the
+// object behind it. With three objects on it, each choice of where to set one down decides
+// whether the run ends or goes round in a circle.
+map::SemanticMap two_rows(const std::string& objects) {
+  const std::string slot =
+      R"(kind="slot" parent="table" z="0" size_x="0.1" size_y="0.1" size_z="0.12")";
+  return map::parse_map(
+      R"(<semantic_map version="1" scene="two_rows" frame="world" unit="m">
+  <robot id="robot" kind="fixed_manipulator" x="0" y="0" z="0"/>
+  <location id="table" name="table" kind="furniture" x="0.4" y="0" z="-0.7" size_x="0.35" size_y="0.7" size_z="0.7"/>
+  <location id="front_left" name="front left" x="0.32" y="-0.24" )" +
+          slot + R"(/>
+  <location id="front_right" name="front right" x="0.32" y="0.24" )" +
+          slot + R"(/>
+  <location id="back_left" name="back left" x="0.47" y="-0.24" )" +
+          slot + R"(/>
+  <location id="back_right" name="back right" x="0.47" y="0.24" )" +
+          slot + R"(/>
+)" + objects +
+          "</semantic_map>\n",
+      "two_rows.xml");
+}
+
+// An object of size x, y, z standing on a slot at (x, y).
+std::string thing(const std::string& id, const std::string& slot, double x, double y,
+                  const char* size) {
+  return "  <object id=\"" + id + "\" name=\"" + id + "\" color=\"red\" shape=\"cube\" x=\"" +
+         std::to_string(x) + "\" y=\"" + std::to_string(y) + "\" " + size + " on=\"" + slot +
+         "\"/>\n";
+}
+
+// The goal's slot is the only free one, and the object to put there stands behind another: the
+// blocker has to go to the goal's slot first, then elsewhere. Setting the held object down on
+// the spot that MoveAway is to use, or behind the blocker's next spot, went round in a circle.
+TEST(SetDown, ASwapThroughTheOnlyFreeSlotEnds) {
+  const char* tall = R"(z="0.05" size_x="0.04" size_y="0.05" size_z="0.1")";
+  const map::SemanticMap m =
+      two_rows(thing("filler", "front_left", 0.32, -0.24, tall) +
+               thing("blocker", "front_right", 0.32, 0.24, tall) +
+               thing("target", "back_right", 0.47, 0.24,
+                     R"(z="0.02" size_x="0.05" size_y="0.06" size_z="0.04")"));
+  const Outcome calm = run_map(m, "HandEmpty(); On(target, back_left)", {});
+  EXPECT_EQ(calm.result.verdict, update::Verdict::Success) << calm.result.reason;
+  const Outcome dropped = run_map(m, "HandEmpty(); On(target, back_left)",
+                                  world::parse_disturbances("drop@done:PutDown", "test"));
+  EXPECT_EQ(dropped.result.verdict, update::Verdict::Success) << dropped.result.reason;
 }
 
 }  // namespace

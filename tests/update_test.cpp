@@ -47,7 +47,7 @@ test::FactWorld hard_case_world() {
 
 atl::WorldView view_of(const test::FactWorld& w, const map::SemanticMap& m,
                        const std::set<std::string>& avoid) {
-  atl::WorldView v{m, [&w](const atl::Atom& a) { return w.holds(a); }, {}};
+  atl::WorldView v{m, [&w](const atl::Atom& a) { return w.holds(a); }, {}, {}};
   for (const auto& id : avoid) v.penalty[id] = 1;
   return v;
 }
@@ -174,10 +174,11 @@ TEST(Run, HardCaseSetsDownMovesTheObstaclePicksAgainAndPlaces) {
   test::FactWorld w = hard_case_world();
   const Result r = run_task(w, {"On(a, p)"});
   EXPECT_EQ(r.verdict, Verdict::Success) << r.reason;
-  // MoveAway was grounded when q was free; PutDown took q, so it failed and was grounded again.
-  EXPECT_EQ(w.done, (std::vector<std::string>{"PutDown(a, q)", "MoveAway(b, p, r)", "Pick(a)",
+  // MoveAway was grounded with q; PutDown, which makes its hand free, leaves q to it (Clear(q)
+  // is a where term of the action it serves) and takes r, so no action went stale.
+  EXPECT_EQ(w.done, (std::vector<std::string>{"PutDown(a, r)", "MoveAway(b, p, q)", "Pick(a)",
                                               "Place(a, p)"}));
-  EXPECT_EQ(r.expansions, 5);
+  EXPECT_EQ(r.expansions, 4);
 }
 
 TEST(Run, RecoversFromADropWhileCarrying) {
@@ -390,7 +391,7 @@ TEST(Trace, EveryLineIsJsonAndTheRunIsThere) {
   EXPECT_EQ(events["verdict"], 1);
   EXPECT_EQ(last["event"], "verdict");
   EXPECT_EQ(last["status"], "success");
-  EXPECT_EQ(last["expansions"], 5);
+  EXPECT_EQ(last["expansions"], 4);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "llmbt/atl/atom.hpp"
@@ -265,6 +266,23 @@ TEST(Conditions, SomethingInFrontOfAnObjectBlocksIt) {
       with(small_map(), thing("coaster", {0.4, 0, 0.71}, {0.06, 0.1, 0.02}, "table")));
   EXPECT_TRUE(holds(low, "Reachable(cup)"));
   EXPECT_FALSE(holds(low, "Blocks(coaster, cup)"));
+}
+
+// Aside(o, s): set down on s, o would stand out of the way. The cup is at x = 0.5 in front of
+// the arm; slots in line with it, before and behind, are not aside; one off to the side is.
+TEST(Conditions, AsideMeansNothingInFrontAndInFrontOfNothing) {
+  SemanticMap m = with(small_map(), thing("book", {0.5, 0.2, 0.75}, {0.06, 0.1, 0.1}, "table"));
+  for (auto [id, x, y] :
+       {std::tuple{"before", 0.4, 0.0}, {"behind", 0.6, 0.0}, {"side", 0.5, -0.2}})
+    m.locations.push_back(
+        location(id, LocationKind::Slot, {x, y, 0.7}, Vec3{0.08, 0.08, 0.1}, "table"));
+  const KinematicSimulator sim(m);
+  EXPECT_FALSE(holds(sim, "Aside(book, before)"));  // it would block the cup
+  EXPECT_FALSE(holds(sim, "Aside(book, behind)"));  // the cup would block it
+  EXPECT_TRUE(holds(sim, "Aside(book, side)"));
+  EXPECT_TRUE(holds(sim, "Aside(cup, before)"));  // the cup itself is not in its own way
+  m.objects.push_back(thing("can", {0.5, -0.2, 0.75}, {0.06, 0.06, 0.1}, "side"));
+  EXPECT_FALSE(holds(KinematicSimulator(m), "Aside(book, side)"));  // taken: no free spot
 }
 
 TEST(Conditions, SomethingOnTopOfAnObjectBlocksIt) {

@@ -5,7 +5,8 @@
 #             a higher-priority condition that holds and shares a type with the new
 #             preconditions (Holding and HandEmpty share `hand`)
 # actions     params, `where` (conditions that choose, from the current world, the parameters
-#             a failed condition does not bind), `pre`, `post` (what Expand matches), `del`,
+#             a failed condition does not bind), `prefer` (conditions a free choice should
+#             meet when one can), `pre`, `post` (what Expand matches), `del`,
 #             `cost` (Expand lists the cheapest first)
 # Conditions are written Name(arg, ...); in YAML lists they go one per line (`- On(a, b)`),
 # since a flow list [On(a, b)] would split at the comma.
@@ -26,6 +27,9 @@ predicates:
   Reachable: {params: [{object: object}], type: access}
   # Relations the world reports but no action makes true: used in `where` only.
   Blocks: {params: [{obstacle: object}, {object: object}], type: access}
+  # Set down on a spot, the object would stand out of the way: nothing in front of it, and it
+  # in front of nothing. A `prefer` term: free spots that meet it are chosen first.
+  Aside: {params: [{object: object}, {place: spot}], type: access}
   Within: {params: [{target: place}, {location: place}], type: placement}
   # The arm cannot drive: what is out of its reach stays out of it (a `where` term, so that an
   # out-of-reach place is rejected with its reason and a free spot is chosen within reach).
@@ -69,6 +73,8 @@ actions:
       - Clear(place)
       - Near(place)
       - Open(place)
+    prefer:
+      - Aside(object, place)
     pre:
       - Holding(object)
       - Clear(place)
@@ -100,6 +106,8 @@ actions:
       - Clear(place)
       - Near(place)
       - Open(place)
+    prefer:
+      - Aside(object, place)
     pre:
       - Holding(object)
       - Clear(place)
@@ -116,6 +124,8 @@ actions:
       - Clear(to)
       - Near(to)
       - Open(to)
+    prefer:
+      - Aside(obstacle, to)
     pre:
       - HandEmpty()
       - Reachable(obstacle)
@@ -131,6 +141,8 @@ actions:
       - Clear(to)
       - Near(to)
       - Open(to)
+    prefer:
+      - Aside(obstacle, to)
     pre:
       - HandEmpty()
       - Reachable(obstacle)

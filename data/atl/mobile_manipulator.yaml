@@ -20,6 +20,9 @@ predicates:
   Open: {params: [{target: entity}], type: door}
   # Relations the world reports but no action makes true: used in `where` only.
   Blocks: {params: [{obstacle: object}, {object: object}], type: access}
+  # Set down on a spot, the object would stand out of the way: nothing in front of it, and it
+  # in front of nothing. A `prefer` term: free spots that meet it are chosen first.
+  Aside: {params: [{object: object}, {place: spot}], type: access}
   Within: {params: [{target: entity}, {location: place}], type: placement}
 
 actions:
@@ -54,6 +57,8 @@ actions:
     where:
       - Within(place, area)
       - Clear(place)
+    prefer:
+      - Aside(object, place)
     pre:
       - Holding(object)
       - Near(place)
@@ -87,6 +92,8 @@ actions:
       - Clear(place)
       - Near(place)
       - Open(place)
+    prefer:
+      - Aside(object, place)
     pre:
       - Holding(object)
       - Near(place)
@@ -103,6 +110,8 @@ actions:
       - On(obstacle, place)
       - Clear(to)
       - Open(to)
+    prefer:
+      - Aside(obstacle, to)
     pre:
       - HandEmpty()
       - Near(obstacle)
@@ -119,6 +128,8 @@ actions:
       - Blocks(obstacle, object)
       - Clear(to)
       - Open(to)
+    prefer:
+      - Aside(obstacle, to)
     pre:
       - HandEmpty()
       - Near(obstacle)

@@ -20,7 +20,7 @@ void add_atl_commands(CLI::App& app) {
               << lib.predicates.size() << " predicates, " << lib.actions.size()
               << " actions\n  actions:";
     for (const auto& a : lib.actions) std::cout << " " << a.name;
-    std::cout << "\n  achieved by no action (usable in `where` only):";
+    std::cout << "\n  achieved by no action (usable in `where` and `prefer` only):";
     const auto never = lib.unachievable_predicates();
     for (const auto& p : never) std::cout << " " << p;
     std::cout << (never.empty() ? " none\n" : "\n");

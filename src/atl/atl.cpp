@@ -35,6 +35,16 @@ std::vector<std::string> Library::unachievable_predicates() const {
   return out;
 }
 
+Atom ActionTemplate::ground(const Term& term, const Atom& action) const {
+  Atom out{term.name, {}};
+  for (const auto& arg : term.args) {
+    const auto p = std::find_if(params.begin(), params.end(),
+                                [&](const Parameter& q) { return q.name == arg; });
+    out.args.push_back(action.args.at(static_cast<std::size_t>(p - params.begin())));
+  }
+  return out;
+}
+
 bool Library::is_of_type(const std::string& id, const TypeSpec& type,
                          const map::SemanticMap& map) const {
   if (type.objects && map.find_object(id)) return true;

@@ -172,7 +172,7 @@ Library parse_library(std::string_view yaml, const std::string& source) {
   for (const auto& entry : section("actions")) {
     const std::string name = entry.first.as<std::string>();
     const YAML::Node& node = entry.second;
-    r.expect_keys(node, {"skill", "params", "where", "pre", "post", "del", "cost"},
+    r.expect_keys(node, {"skill", "params", "where", "prefer", "pre", "post", "del", "cost"},
                   "action " + name);
     if (lib.find_action(name)) r.fail(entry.first, "action " + name + " is declared twice");
     ActionTemplate a;
@@ -181,6 +181,7 @@ Library parse_library(std::string_view yaml, const std::string& source) {
     a.line = Reader::line(entry.first);
     a.params = r.read_params(node["params"], lib, name);
     a.where = r.read_terms(node["where"], "where of " + name);
+    a.prefer = r.read_terms(node["prefer"], "prefer of " + name);
     a.pre = r.read_terms(node["pre"], "pre of " + name);
     a.post = r.read_terms(node["post"], "post of " + name);
     a.del = r.read_terms(node["del"], "del of " + name);
@@ -193,8 +194,11 @@ Library parse_library(std::string_view yaml, const std::string& source) {
       }
       if (!(a.cost > 0)) r.fail(node["cost"], "the cost of " + name + " must be positive");
     }
-    for (const auto& [list, terms] :
-         {std::pair{"where", &a.where}, {"pre", &a.pre}, {"post", &a.post}, {"del", &a.del}})
+    for (const auto& [list, terms] : {std::pair{"where", &a.where},
+                                      {"prefer", &a.prefer},
+                                      {"pre", &a.pre},
+                                      {"post", &a.post},
+                                      {"del", &a.del}})
       for (const Term& t : *terms) check_term(lib, a, t, list, source);
     // A parameter is bound by the condition being expanded (post) or chosen by `where`.
     for (const Parameter& p : a.params) {

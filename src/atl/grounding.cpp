@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <tuple>
 
 namespace llmbt::atl {
 namespace {
@@ -13,6 +14,10 @@ using Binding = std::map<std::string, std::string>;  // parameter -> entity id
 // A search over candidate entities is bounded: beyond this many condition checks a template
 // is rejected rather than slowing the tick loop down on a huge map.
 constexpr int kMaxChecks = 200000;
+
+// Above every penalty a WorldView gives: undoing what the tree relies on is worse than using a
+// place a goal names.
+constexpr int kUndoesKept = 1000;
 
 std::optional<map::Vec3> position_of(const map::SemanticMap& m, const std::string& id) {
   if (const auto* o = m.find_object(id)) return o->position;
@@ -128,13 +133,17 @@ class Grounder {
 
     struct Candidate {
       int penalty;
+      int unmet;  // prefer terms it leaves false
       double distance;
       std::string id;
     };
     std::vector<Candidate> candidates;
     auto add = [&](const std::string& id, const map::Vec3& position) {
       const auto penalty = world_.penalty.find(id);
-      candidates.push_back({penalty == world_.penalty.end() ? 0 : penalty->second,
+      candidates.push_back({undoes_kept(param.name, id, binding) ? kUndoesKept
+                            : penalty == world_.penalty.end()    ? 0
+                                                                 : penalty->second,
+                            unmet_preferences(param.name, id, binding),
                             anchor ? distance(*anchor, position) : 0.0, id});
     };
     if (type.objects)
@@ -143,12 +152,39 @@ class Grounder {
       if (std::find(type.locations.begin(), type.locations.end(), l.kind) != type.locations.end())
         add(l.id, l.position);
     std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
-      return std::pair{a.penalty, a.distance} < std::pair{b.penalty, b.distance};
+      return std::tuple{a.penalty, a.unmet, a.distance} <
+             std::tuple{b.penalty, b.unmet, b.distance};
     });
     std::vector<std::string> ids;
     ids.reserve(candidates.size());
     for (auto& c : candidates) ids.push_back(std::move(c.id));
     return ids;
+  }
+
+  // Whether binding `param` to `id` completes a `del` term that names a kept condition.
+  bool undoes_kept(const std::string& param, const std::string& id, const Binding& binding) const {
+    if (world_.keep.empty()) return false;
+    for (const Term& t : action_.del) {
+      if (std::find(t.args.begin(), t.args.end(), param) == t.args.end()) continue;
+      Binding with = binding;
+      with[param] = id;
+      if (bound(t, with) && world_.keep.count(substitute(t, with))) return true;
+    }
+    return false;
+  }
+
+  // The `prefer` terms that binding `param` to `id` completes and that do not hold.
+  int unmet_preferences(const std::string& param, const std::string& id, const Binding& binding) {
+    int unmet = 0;
+    for (const Term& t : action_.prefer) {
+      if (std::find(t.args.begin(), t.args.end(), param) == t.args.end()) continue;
+      Binding with = binding;
+      with[param] = id;
+      if (!bound(t, with)) continue;
+      ++checks_;
+      if (!world_.holds(substitute(t, with))) ++unmet;
+    }
+    return unmet;
   }
 
   const Library& lib_;

@@ -75,12 +75,7 @@ class WorldExecutor : public bt::LeafExecutor {
     if (!t) return {};
     const atl::Atom atom = atom_of(a);
     for (const atl::Term& term : t->where) {
-      atl::Atom bound{term.name, {}};
-      for (const auto& arg : term.args) {
-        const auto p = std::find_if(t->params.begin(), t->params.end(),
-                                    [&](const atl::Parameter& q) { return q.name == arg; });
-        bound.args.push_back(atom.args[static_cast<std::size_t>(p - t->params.begin())]);
-      }
+      const atl::Atom bound = t->ground(term, atom);
       if (!world_.holds(bound)) return bound.text();
     }
     return {};
@@ -254,7 +249,7 @@ class Loop {
   std::optional<std::string> expand_condition(std::uint64_t tick, const bt::Leaf& condition) {
     const bt::NodeId id = condition.id();
     const int origin = origin_of(condition);
-    Expansion expansion = expand(task_.library, atom_of(condition), view());
+    Expansion expansion = expand(task_.library, atom_of(condition), view(condition));
     trace_expansion(tick, expansion, id);
     if (expansion.actions.empty()) return unachievable(expansion);
     const Insertion insertion = insert(tree_, task_.library, id, expansion);
@@ -281,7 +276,7 @@ class Loop {
     const auto& served = static_cast<const bt::Leaf&>(*fallback->children().front());
     const int origin = origin_of(*fallback);
     const bool helper = helpers_.count(fallback->id()) != 0;
-    Expansion expansion = expand(task_.library, atom_of(served), view());
+    Expansion expansion = expand(task_.library, atom_of(served), view(served));
     trace_expansion(tick, expansion, served.id());
     if (expansion.actions.empty()) return unachievable(expansion);
     const bt::Node& placed = tree_.replace(fallback->id(), [&](std::unique_ptr<bt::Node>) {
@@ -487,10 +482,11 @@ class Loop {
   // Free parameters are chosen away from what the goals name and the spots their objects stand
   // on (penalty 2), and from the spots inside a goal's area (penalty 1): an obstacle set down on
   // layer_2 would fill the layer a goal needs, but PlaceIn on layer_2 should still take a spot no
-  // goal names.
-  atl::WorldView view() {
+  // goal names. What the expansion of `failed` must not undo is kept (see kept_for).
+  atl::WorldView view(const bt::Node& failed) {
     map_ = world_.observe();
-    atl::WorldView v{map_, [this](const atl::Atom& a) { return world_.holds(a); }, {}};
+    atl::WorldView v{map_, [this](const atl::Atom& a) { return world_.holds(a); }, {}, {}};
+    v.keep = kept_for(failed);
     for (const auto& goal : task_.goals)
       for (const auto& arg : goal.args) {
         v.penalty[arg] = 2;
@@ -510,6 +506,29 @@ class Loop {
       }
     }
     return v;
+  }
+
+  // The conditions an expansion of `failed` should leave as they are: those that held before
+  // it in the last tick, and the `where` terms of the actions it serves, from the nearest up
+  // (their free spot, say: taking it makes the action stale the moment it would start).
+  std::set<atl::Atom> kept_for(const bt::Node& failed) const {
+    std::set<atl::Atom> keep;
+    bool reached = false;
+    tree_.visit([&](const bt::Node& n, int) {
+      if (&n == &failed) reached = true;
+      if (!reached && n.kind() == bt::NodeKind::Condition && n.status() == bt::Status::Success)
+        keep.insert(atom_of(static_cast<const bt::Leaf&>(n)));
+    });
+    for (const bt::Node* n = failed.parent(); n; n = n->parent()) {
+      if (n->kind() != bt::NodeKind::Sequence ||
+          n->children().back()->kind() != bt::NodeKind::Action)
+        continue;
+      const auto& action = static_cast<const bt::Action&>(*n->children().back());
+      const atl::ActionTemplate* t = task_.library.find_action(action.type());
+      if (!t) continue;
+      for (const atl::Term& term : t->where) keep.insert(t->ground(term, atom_of(action)));
+    }
+    return keep;
   }
 
   std::string last_failure_suffix() const {

@@ -116,13 +116,28 @@ bool holds_within(const Geometry& g, const Atom& a) {
   return l && std::find(enclosing.begin(), enclosing.end(), l) != enclosing.end();
 }
 
+// Set down on the first free spot of the place, the object would stand out of the way: nothing
+// stands in front of it there, and it stands in front of no other object.
+bool holds_aside(const Geometry& g, const Atom& a) {
+  const Object* o = g.object(a.args[0]);
+  const Location* p = g.location(a.args[1]);
+  const auto spot = p ? g.free_spot(*p) : std::nullopt;
+  if (!o || !spot) return false;
+  Object there = *o;
+  there.holder.reset();
+  there.position = g.rest_on(detail::size_of(*o), *spot).position;
+  return std::none_of(g.map().objects.begin(), g.map().objects.end(), [&](const Object& other) {
+    return other.id != o->id && (g.in_front(other, there) || g.in_front(there, other));
+  });
+}
+
 struct Predicate {
   std::string_view name;
   std::size_t arity;
   bool (*holds)(const Geometry&, const Atom&);
 };
 
-constexpr std::array<Predicate, 9> kPredicates{{
+constexpr std::array<Predicate, 10> kPredicates{{
     {"On", 2, holds_on},
     {"Clear", 1, holds_clear},
     {"Holding", 1, holds_holding},
@@ -132,6 +147,7 @@ constexpr std::array<Predicate, 9> kPredicates{{
     {"Near", 1, holds_near},
     {"Open", 1, holds_open},
     {"Within", 2, holds_within},
+    {"Aside", 2, holds_aside},
 }};
 
 std::string arity_text(std::string_view name, std::size_t arity) {

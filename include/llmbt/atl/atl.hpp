@@ -48,8 +48,16 @@ struct ActionTemplate {
   std::string skill;
   std::vector<Parameter> params;
   std::vector<Term> where, pre, post, del;
+  // Conditions a choice of free parameters should meet when one can: among the choices every
+  // `where` term allows, those that meet more of them come first (a spot where the object set
+  // down would be out of the way, say). They never reject a choice.
+  std::vector<Term> prefer;
   double cost = 1;
   int line = 0;
+
+  // One of this template's terms with a grounded action's arguments in place of the
+  // parameters: `Clear(to)` of MoveAway(a, s1, s2) is Clear(s2). `action` is this template's.
+  Atom ground(const Term& term, const Atom& action) const;
 };
 
 class Library {

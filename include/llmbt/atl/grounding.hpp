@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ struct WorldView {
   // the task's goals name places and objects that a held object or an obstacle should not be
   // set down on or taken from.
   std::map<std::string, int> penalty;
+  // Conditions that hold and that the tree relies on (the `where` terms of the actions the
+  // condition serves, say): a choice whose `del` would make one false comes after every other,
+  // so that PutDown does not take the free spot the MoveAway it makes room for is to use.
+  std::set<Atom> keep;
 };
 
 struct GroundedAction {
@@ -34,9 +39,10 @@ struct Achievers {
 };
 
 // Every action whose `post` contains `condition`, grounded: the condition binds some
-// parameters; each other parameter takes the first entity of its type (lowest penalty first,
-// then nearest to the action's first bound argument, then in map order) for which every `where`
-// term holds. A template whose free parameters no entity satisfies is rejected with a reason.
+// parameters; each other parameter takes the first entity of its type (one whose `del` undoes
+// a kept condition last, then lowest penalty first, then nearest to the action's first bound
+// argument, then in map order) for which every `where` term holds. A template whose free parameters
+// no entity satisfies is rejected with a reason.
 Achievers achievers(const Library& library, const Atom& condition, const WorldView& world);
 
 }  // namespace llmbt::atl
