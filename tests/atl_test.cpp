@@ -161,7 +161,7 @@ TEST(Grounding, ChoosesFreeParametersFromTheMapNearestFirstAndAvoidsGoalPlaces) 
     if (a.name == "Clear") return m.objects_on(a.args[0]).empty();
     return a.name == "Near" || a.name == "Open";  // all within reach, no containers
   };
-  const WorldView view{m, holds, {{"position_12", 1}}, {}};
+  const WorldView view{m, holds, {{"position_12", 1}}, {}, {}};
   const Achievers found = achievers(fixed, parse_atom("Clear(position_13)", "t", 0), view);
   ASSERT_EQ(found.actions.size(), 1u);
   // position_12 is next to position_13 and free, but a goal's place: position_14 instead.
@@ -169,9 +169,10 @@ TEST(Grounding, ChoosesFreeParametersFromTheMapNearestFirstAndAvoidsGoalPlaces) 
   EXPECT_EQ(found.actions[0].pre[1].text(), "Reachable(object_5)");
 }
 
-// MoveAway(object_5, position_13, to): the free spots are ordered by what `del Clear(to)` would
-// undo, then by the penalty, then by the `prefer` term Aside(object_5, to), then by distance.
-TEST(Grounding, AvoidsUndoingKeptConditionsThenPrefersWhatItsPreferTermsAsk) {
+// MoveAway(object_5, position_13, to): the free spots are ordered by how often the action
+// they complete has started, by what `del Clear(to)` would undo, by the penalty, by the `prefer`
+// term Aside(object_5, to), then by distance.
+TEST(Grounding, TriesAnotherChoiceAvoidsUndoingKeptConditionsThenPrefers) {
   const Library fixed = load_library(data("atl/fixed_manipulator.yaml"));
   const map::SemanticMap m = map::read_map_file(data("scenes/cargo_sorting.xml"));
   std::string aside;  // the one spot where Aside holds
@@ -185,18 +186,24 @@ TEST(Grounding, AvoidsUndoingKeptConditionsThenPrefersWhatItsPreferTermsAsk) {
     const Achievers found = achievers(fixed, parse_atom("Clear(position_13)", "t", 0), view);
     return found.actions.empty() ? std::string("none") : found.actions[0].action.args[2];
   };
-  const std::string nearest = chosen_to({m, holds, {}, {}});
+  const std::string nearest = chosen_to({m, holds, {}, {}, {}});
   // Keeping Clear(nearest) true pushes the choice to another free spot.
-  const std::string second = chosen_to({m, holds, {}, {{"Clear", {nearest}}}});
+  const std::string second = chosen_to({m, holds, {}, {{"Clear", {nearest}}}, {}});
   EXPECT_NE(second, nearest);
   EXPECT_NE(second, "none");
   // A prefer term that holds only for a far free spot wins over distance...
   aside = second == "position_34" ? "position_33" : "position_34";
   ASSERT_TRUE(holds({"Clear", {aside}})) << aside << " is taken in the scene";
-  EXPECT_EQ(chosen_to({m, holds, {}, {}}), aside);
+  EXPECT_EQ(chosen_to({m, holds, {}, {}, {}}), aside);
   // ... but not over a penalty or a kept condition.
-  EXPECT_EQ(chosen_to({m, holds, {{aside, 1}}, {}}), nearest);
-  EXPECT_EQ(chosen_to({m, holds, {}, {{"Clear", {aside}}}}), nearest);
+  EXPECT_EQ(chosen_to({m, holds, {{aside, 1}}, {}, {}}), nearest);
+  EXPECT_EQ(chosen_to({m, holds, {}, {{"Clear", {aside}}}, {}}), nearest);
+  // An action that has started already comes after every choice that has not: after a circle
+  // the run tries another spot.
+  const Atom again{"MoveAway", {"object_5", "position_13", aside}};
+  const std::string other = chosen_to({m, holds, {}, {}, {{again, 1}}});
+  EXPECT_NE(other, aside);
+  EXPECT_NE(other, "none");
 }
 
 }  // namespace

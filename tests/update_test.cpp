@@ -47,7 +47,7 @@ test::FactWorld hard_case_world() {
 
 atl::WorldView view_of(const test::FactWorld& w, const map::SemanticMap& m,
                        const std::set<std::string>& avoid) {
-  atl::WorldView v{m, [&w](const atl::Atom& a) { return w.holds(a); }, {}, {}};
+  atl::WorldView v{m, [&w](const atl::Atom& a) { return w.holds(a); }, {}, {}, {}};
   for (const auto& id : avoid) v.penalty[id] = 1;
   return v;
 }

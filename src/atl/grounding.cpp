@@ -132,6 +132,7 @@ class Grounder {
       if (binding.count(p.name) && (anchor = position_of(m, binding.at(p.name)))) break;
 
     struct Candidate {
+      int started;  // how often the action it completes has started (0 when it completes none)
       int penalty;
       int unmet;  // prefer terms it leaves false
       double distance;
@@ -140,7 +141,8 @@ class Grounder {
     std::vector<Candidate> candidates;
     auto add = [&](const std::string& id, const map::Vec3& position) {
       const auto penalty = world_.penalty.find(id);
-      candidates.push_back({undoes_kept(param.name, id, binding) ? kUndoesKept
+      candidates.push_back({times_started(param.name, id, binding),
+                            undoes_kept(param.name, id, binding) ? kUndoesKept
                             : penalty == world_.penalty.end()    ? 0
                                                                  : penalty->second,
                             unmet_preferences(param.name, id, binding),
@@ -152,13 +154,25 @@ class Grounder {
       if (std::find(type.locations.begin(), type.locations.end(), l.kind) != type.locations.end())
         add(l.id, l.position);
     std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
-      return std::tuple{a.penalty, a.unmet, a.distance} <
-             std::tuple{b.penalty, b.unmet, b.distance};
+      return std::tuple{a.started, a.penalty, a.unmet, a.distance} <
+             std::tuple{b.started, b.penalty, b.unmet, b.distance};
     });
     std::vector<std::string> ids;
     ids.reserve(candidates.size());
     for (auto& c : candidates) ids.push_back(std::move(c.id));
     return ids;
+  }
+
+  // How often the action has started that binding `param` to `id` completes; 0 while other
+  // parameters are still free.
+  int times_started(const std::string& param, const std::string& id, Binding binding) const {
+    if (world_.started.empty()) return 0;
+    binding[param] = id;
+    if (binding.size() < action_.params.size()) return 0;
+    Atom action{action_.name, {}};
+    for (const Parameter& p : action_.params) action.args.push_back(binding.at(p.name));
+    const auto it = world_.started.find(action);
+    return it == world_.started.end() ? 0 : it->second;
   }
 
   // Whether binding `param` to `id` completes a `del` term that names a kept condition.

@@ -40,18 +40,20 @@ class WorldExecutor : public bt::LeafExecutor {
   // The most restarted action since reset_restarts(), and how often it started.
   std::pair<std::string, int> most_restarted() const {
     std::pair<std::string, int> most{"", 0};
-    for (const auto& [label, n] : starts_)
-      if (n > most.second) most = {label, n};
+    for (const auto& [action, n] : starts_)
+      if (n > most.second) most = {action.text(), n};
     return most;
   }
   void reset_restarts() { starts_.clear(); }
+  // How often each action has started since reset_restarts().
+  const std::map<atl::Atom, int>& starts() const { return starts_; }
 
   bool check(const bt::Condition& c) override { return world_.holds(atom_of(c)); }
   // The `where` terms that chose the action's arguments are checked again before it starts:
   // an action grounded earlier (MoveAway of what stood on a place) fails, and is grounded
   // again, once the world no longer fits it.
   bt::Status start(const bt::Action& a) override {
-    ++starts_[a.label()];
+    ++starts_[atom_of(a)];
     log("start", a, {});
     if (const std::string stale = stale_where(a); !stale.empty()) {
       world_reason_ = "where " + stale + " no longer holds";
@@ -122,7 +124,7 @@ class WorldExecutor : public bt::LeafExecutor {
   bt::NodeId last_action_ = 0;
   bt::NodeId finished_ = 0;
   std::string last_failure_;
-  std::map<std::string, int> starts_;
+  std::map<atl::Atom, int> starts_;
   std::string world_reason_;  // set when the executor itself refused to start an action
 };
 
@@ -485,8 +487,9 @@ class Loop {
   // goal names. What the expansion of `failed` must not undo is kept (see kept_for).
   atl::WorldView view(const bt::Node& failed) {
     map_ = world_.observe();
-    atl::WorldView v{map_, [this](const atl::Atom& a) { return world_.holds(a); }, {}, {}};
+    atl::WorldView v{map_, [this](const atl::Atom& a) { return world_.holds(a); }, {}, {}, {}};
     v.keep = kept_for(failed);
+    v.started = executor_.starts();
     for (const auto& goal : task_.goals)
       for (const auto& arg : goal.args) {
         v.penalty[arg] = 2;

@@ -24,6 +24,10 @@ struct WorldView {
   // condition serves, say): a choice whose `del` would make one false comes after every other,
   // so that PutDown does not take the free spot the MoveAway it makes room for is to use.
   std::set<Atom> keep;
+  // How often each grounded action has started since the goals last made progress: among
+  // choices that complete an action, the least started comes first, so that a choice that
+  // led round in a circle is not made again while another is left.
+  std::map<Atom, int> started;
 };
 
 struct GroundedAction {
@@ -39,10 +43,10 @@ struct Achievers {
 };
 
 // Every action whose `post` contains `condition`, grounded: the condition binds some
-// parameters; each other parameter takes the first entity of its type (one whose `del` undoes
-// a kept condition last, then lowest penalty first, then nearest to the action's first bound
-// argument, then in map order) for which every `where` term holds. A template whose free parameters
-// no entity satisfies is rejected with a reason.
+// parameters; each other parameter takes the first entity of its type (the least started
+// action first, then one whose `del` undoes a kept condition last, then lowest penalty first, then
+// nearest to the action's first bound argument, then in map order) for which every `where` term
+// holds. A template whose free parameters no entity satisfies is rejected with a reason.
 Achievers achievers(const Library& library, const Atom& condition, const WorldView& world);
 
 }  // namespace llmbt::atl
