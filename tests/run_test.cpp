@@ -156,5 +156,21 @@ TEST(SetDown, ASwapThroughTheOnlyFreeSlotEnds) {
   EXPECT_EQ(dropped.result.verdict, update::Verdict::Success) << dropped.result.reason;
 }
 
+// With the cover set aside there is no free slot left to move `a` to, so Clear(front_left)
+// cannot be achieved first; it comes true on the way to Holding(a), which goes first then.
+TEST(GoalOrder, AGoalNoActionAchievesIsTriedAgainAfterTheOthers) {
+  const char* tall = R"(z="0.05" size_x="0.04" size_y="0.05" size_z="0.1")";
+  const map::SemanticMap m = two_rows(thing("a", "front_left", 0.32, -0.24, tall) +
+                                      thing("b", "front_right", 0.32, 0.24, tall) +
+                                      thing("c", "back_right", 0.47, 0.24, tall));
+  const Outcome out = run_map(m, "Clear(front_left); Holding(a)",
+                              world::parse_disturbances("cover:a@tick:1", "test"));
+  EXPECT_EQ(out.result.verdict, update::Verdict::Success) << out.result.reason;
+  // Asked for alone, it still says why it cannot be done.
+  const Outcome alone =
+      run_map(m, "Clear(front_left)", world::parse_disturbances("cover:a@tick:1", "test"));
+  EXPECT_EQ(alone.result.verdict, update::Verdict::Unachievable) << alone.result.reason;
+}
+
 }  // namespace
 }  // namespace llmbt

@@ -196,7 +196,8 @@ class Loop {
           return finish(Verdict::ExpansionLimit, "expansion limit (" +
                                                      std::to_string(bounds_.max_expansions) +
                                                      ") reached" + last_failure_suffix());
-        if (auto stop = update(tick)) return finish(Verdict::Unachievable, *stop);
+        if (auto stop = update(tick); stop && !defer(tick))
+          return finish(Verdict::Unachievable, *stop);
       }
       const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;
       if (elapsed.count() > bounds_.max_seconds)
@@ -445,11 +446,26 @@ class Loop {
     return atom_of(static_cast<const bt::Leaf&>(*c));
   }
 
-  // The tree starts again from the goals alone, `goal` now directly before `before` (the
+  // A goal that no action achieves now may come true on the way to the others (picking the
+  // object a goal holds clears its slot; a goal's object moved away frees a spot). Before the
+  // run ends `unachievable`, the goal the first failed leaf serves goes last, once per goal.
+  bool defer(std::uint64_t tick) {
+    const std::vector<const bt::Leaf*> failed = failed_leaves(tree_);
+    const int goal = failed.empty() ? -1 : origin_of(*failed.front());
+    if (goal < 0 || order_.back() == goal || !deferred_.insert(goal).second) return false;
+    rebuild(tick, goal, kLast);
+    reordered_ = false;  // this tick is over: the next one runs the new tree as usual
+    return true;
+  }
+
+  static constexpr int kLast = -1;  // rebuild: the goal goes to the end
+
+  // The tree starts again from the goals alone, `goal` now directly before `before` or last (the
   // expansions are made again from the world as it is; what interleaved them is gone).
   void rebuild(std::uint64_t tick, int goal, int before) {
     order_.erase(std::find(order_.begin(), order_.end(), goal));
-    order_.insert(std::find(order_.begin(), order_.end(), before), goal);
+    order_.insert(before == kLast ? order_.end() : std::find(order_.begin(), order_.end(), before),
+                  goal);
     auto root = std::make_unique<bt::Sequence>();
     std::vector<std::string> texts;
     for (int g : order_) {
@@ -465,7 +481,8 @@ class Loop {
     reordered_ = true;
     executor_.reset_restarts();
     write(tick, "reorder",
-          {Trace::text("goal", goal_text(goal)), Trace::text("before", goal_text(before)),
+          {Trace::text("goal", goal_text(goal)),
+           before == kLast ? Trace::null("before") : Trace::text("before", goal_text(before)),
            Trace::list("order", texts),
            Trace::number("nodes", static_cast<long long>(tree_.size()))});
     if (observer_) observer_->on_update(tick, tree_, "goals in a new order: " + join(texts, "; "));
@@ -572,6 +589,7 @@ class Loop {
   std::set<std::pair<int, int>> tried_orders_;  // (goal, goal) put first before the second
   std::map<std::pair<int, int>, int> undone_;   // (goal, by goal) -> undone in both orders
   bool reordered_ = false;                      // in this tick
+  std::set<int> deferred_;                      // goals put last once they were unachievable
   std::vector<int> order_;                      // the goals' order in the tree
   std::set<bt::NodeId> helpers_;                // subtrees Insert put before a conflict
   std::map<std::string, int> failures_;         // action label -> failures so far
