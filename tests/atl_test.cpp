@@ -26,9 +26,9 @@ TEST(Library, ShippedFilesLoadAndCoverEveryActionTheScenesNeed) {
   EXPECT_NE(mobile.find_action("OpenDoor"), nullptr);
   EXPECT_EQ(fixed.find_predicate("Holding")->type, fixed.find_predicate("HandEmpty")->type);
   EXPECT_EQ(fixed.unachievable_predicates(),
-            (std::vector<std::string>{"Blocks", "Aside", "Within", "Near", "Open"}));
+            (std::vector<std::string>{"Blocks", "Aside", "OutOfWay", "Within", "Near", "Open"}));
   EXPECT_EQ(mobile.unachievable_predicates(),
-            (std::vector<std::string>{"Blocks", "Aside", "Within"}));
+            (std::vector<std::string>{"Blocks", "Aside", "OutOfWay", "Within"}));
 }
 
 TEST(Atom, ParsesAndPrints) {

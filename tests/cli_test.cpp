@@ -203,7 +203,7 @@ TEST_F(Cli, AtlCheckListsWhatNoActionAchieves) {
   Outcome r = run("atl check " + data("atl/mobile_manipulator.yaml"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("valid ATL for mobile_manipulator"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("usable in `where` and `prefer` only): Blocks Aside Within"),
+  EXPECT_NE(r.out.find("usable in `where` and `prefer` only): Blocks Aside OutOfWay Within"),
             std::string::npos)
       << r.out;
   expect_bad_input(

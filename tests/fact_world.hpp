@@ -44,6 +44,9 @@ class FactWorld : public world::World {
     if (c.name == "Near") return !out_of_reach.count(a[0]);
     if (c.name == "Open") return true;  // no containers here
     if (c.name == "Aside") return holds({"Clear", {a[1]}}) && !shadowed(a[1], a[0]);
+    if (c.name == "OutOfWay")  // not the object's own slot, and not one in front of it
+      return !on.count(a[1]) ||
+             (on.at(a[1]) != a[2] && !(shadows.count(a[2]) && shadows.at(a[2]).count(on.at(a[1]))));
     throw std::invalid_argument("FactWorld: unknown predicate " + c.name);
   }
 

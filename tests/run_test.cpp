@@ -108,27 +108,29 @@ TEST(RandomDisturbances, AreRecoveredFromOverManySeeds) {
   }
 }
 
-// A table of four slots in two rows, seen from the arm: what stands in the front row blocks the
-// object behind it. With three objects on it, each choice of where to set one down decides
-// whether the run ends or goes round in a circle.
-map::SemanticMap two_rows(const std::string& objects) {
-  const std::string slot =
-      R"(kind="slot" parent="table" z="0" size_x="0.1" size_y="0.1" size_z="0.12")";
+// A fixed arm at the origin and a table in front of it holding `body`: slots and objects.
+map::SemanticMap table_with(const std::string& body) {
   return map::parse_map(
-      R"(<semantic_map version="1" scene="two_rows" frame="world" unit="m">
+      R"(<semantic_map version="1" scene="table" frame="world" unit="m">
   <robot id="robot" kind="fixed_manipulator" x="0" y="0" z="0"/>
   <location id="table" name="table" kind="furniture" x="0.4" y="0" z="-0.7" size_x="0.35" size_y="0.7" size_z="0.7"/>
-  <location id="front_left" name="front left" x="0.32" y="-0.24" )" +
-          slot + R"(/>
-  <location id="front_right" name="front right" x="0.32" y="0.24" )" +
-          slot + R"(/>
-  <location id="back_left" name="back left" x="0.47" y="-0.24" )" +
-          slot + R"(/>
-  <location id="back_right" name="back right" x="0.47" y="0.24" )" +
-          slot + R"(/>
-)" + objects +
+)" + body +
           "</semantic_map>\n",
-      "two_rows.xml");
+      "table.xml");
+}
+
+std::string slot(const std::string& id, double x, double y) {
+  return "  <location id=\"" + id + "\" name=\"" + id + "\" kind=\"slot\" parent=\"table\" x=\"" +
+         std::to_string(x) + "\" y=\"" + std::to_string(y) +
+         "\" z=\"0\" size_x=\"0.1\" size_y=\"0.1\" size_z=\"0.12\"/>\n";
+}
+
+// Four slots in two rows, seen from the arm: what stands in the front row blocks the object
+// behind it. With three objects on it, each choice of where to set one down decides whether
+// the run ends or goes round in a circle.
+map::SemanticMap two_rows(const std::string& objects) {
+  return table_with(slot("front_left", 0.32, -0.24) + slot("front_right", 0.32, 0.24) +
+                    slot("back_left", 0.47, -0.24) + slot("back_right", 0.47, 0.24) + objects);
 }
 
 // An object of size x, y, z standing on a slot at (x, y).
@@ -170,6 +172,23 @@ TEST(GoalOrder, AGoalNoActionAchievesIsTriedAgainAfterTheOthers) {
   const Outcome alone =
       run_map(m, "Clear(front_left)", world::parse_disturbances("cover:a@tick:1", "test"));
   EXPECT_EQ(alone.result.verdict, update::Verdict::Unachievable) << alone.result.reason;
+}
+
+// The arm reaches `back` across a front row of four slots; from both free ones the front object
+// would still block it. Unblock must not set it down there (it would go back and forth): room
+// is made first on a slot out of the way, by moving what stands there to a free one.
+TEST(Unblock, MakesRoomOutOfTheWayWhenEveryFreeSpotStillBlocks) {
+  const map::SemanticMap m = table_with(
+      slot("s1", 0.32, -0.24) + slot("s2", 0.32, 0.12) + slot("s3", 0.32, 0.24) +
+      slot("s4", 0.32, -0.12) + slot("back", 0.47, -0.24) +
+      thing("front", "s1", 0.32, -0.24, R"(z="0.05" size_x="0.06" size_y="0.05" size_z="0.1")") +
+      thing("b", "s2", 0.32, 0.12, R"(z="0.03" size_x="0.04" size_y="0.06" size_z="0.06")") +
+      thing("c", "s3", 0.32, 0.24, R"(z="0.02" size_x="0.04" size_y="0.04" size_z="0.04")") +
+      thing("target", "back", 0.47, -0.24,
+            R"(z="0.03" size_x="0.05" size_y="0.05" size_z="0.06")"));
+  const Outcome out = run_map(m, "On(b, s2); On(c, table); Clear(back)", {});
+  EXPECT_EQ(out.result.verdict, update::Verdict::Success) << out.result.reason;
+  EXPECT_GE(out.result.expansions, 4);  // MoveAway, MakeRoomToUnblock, its MoveAway, ...
 }
 
 }  // namespace

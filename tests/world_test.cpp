@@ -285,6 +285,20 @@ TEST(Conditions, AsideMeansNothingInFrontAndInFrontOfNothing) {
   EXPECT_FALSE(holds(KinematicSimulator(m), "Aside(book, side)"));  // taken: no free spot
 }
 
+// OutOfWay(b, o, p): set down on p, free or taken, b would no longer block o.
+TEST(Conditions, OutOfWayMeansTheObstacleWouldNoLongerBlock) {
+  SemanticMap m = with(small_map(), thing("book", {0.4, 0, 0.75}, {0.06, 0.1, 0.1}, "table"));
+  for (auto [id, x, y] : {std::tuple{"in_line", 0.35, 0.0}, {"side", 0.5, -0.2}})
+    m.locations.push_back(
+        location(id, LocationKind::Slot, {x, y, 0.7}, Vec3{0.08, 0.08, 0.1}, "table"));
+  m.objects.push_back(thing("can", {0.5, -0.2, 0.75}, {0.06, 0.06, 0.1}, "side"));
+  const KinematicSimulator sim(m);
+  EXPECT_TRUE(holds(sim, "Blocks(book, cup)"));
+  EXPECT_FALSE(holds(sim, "OutOfWay(book, cup, in_line)"));  // still in front of the cup
+  EXPECT_TRUE(holds(sim, "OutOfWay(book, cup, side)"));      // taken by the can, but aside
+  EXPECT_FALSE(holds(sim, "OutOfWay(book, can, side)"));     // the can's own spot
+}
+
 TEST(Conditions, SomethingOnTopOfAnObjectBlocksIt) {
   KinematicSimulator sim(
       with(small_map(), thing("lid", {0.5, 0, 0.81}, {0.06, 0.06, 0.02}, "table")));

@@ -30,6 +30,8 @@ predicates:
   # Set down on a spot, the object would stand out of the way: nothing in front of it, and it
   # in front of nothing. A `prefer` term: free spots that meet it are chosen first.
   Aside: {params: [{object: object}, {place: spot}], type: access}
+  # Set down on a spot of `to`, taken or not, the obstacle would no longer block the object.
+  OutOfWay: {params: [{obstacle: object}, {object: object}, {to: spot}], type: access}
   Within: {params: [{target: place}, {location: place}], type: placement}
   # The arm cannot drive: what is out of its reach stays out of it (a `where` term, so that an
   # out-of-reach place is rejected with its reason and a free spot is chosen within reach).
@@ -139,6 +141,7 @@ actions:
     where:
       - Blocks(obstacle, object)
       - Clear(to)
+      - OutOfWay(obstacle, object, to)
       - Near(to)
       - Open(to)
     prefer:
@@ -151,3 +154,20 @@ actions:
     del:
       - Clear(to)
     cost: 3
+  MakeRoomToUnblock:  # every spot out of the object's way is taken: Clear(to) makes room first
+    skill: Unblock
+    params: [{obstacle: object}, {object: object}, {to: spot}]
+    where:
+      - Blocks(obstacle, object)
+      - OutOfWay(obstacle, object, to)
+      - Near(to)
+      - Open(to)
+    pre:
+      - HandEmpty()
+      - Clear(to)
+      - Reachable(obstacle)
+    post:
+      - Reachable(object)
+    del:
+      - Clear(to)
+    cost: 5

@@ -23,6 +23,8 @@ predicates:
   # Set down on a spot, the object would stand out of the way: nothing in front of it, and it
   # in front of nothing. A `prefer` term: free spots that meet it are chosen first.
   Aside: {params: [{object: object}, {place: spot}], type: access}
+  # Set down on a spot of `to`, taken or not, the obstacle would no longer block the object.
+  OutOfWay: {params: [{obstacle: object}, {object: object}, {to: spot}], type: access}
   Within: {params: [{target: entity}, {location: place}], type: placement}
 
 actions:
@@ -127,6 +129,7 @@ actions:
     where:
       - Blocks(obstacle, object)
       - Clear(to)
+      - OutOfWay(obstacle, object, to)
       - Open(to)
     prefer:
       - Aside(obstacle, to)
@@ -140,6 +143,24 @@ actions:
     del:
       - Clear(to)
     cost: 3
+  MakeRoomToUnblock:  # every spot out of the object's way is taken: Clear(to) makes room first
+    skill: Unblock
+    params: [{obstacle: object}, {object: object}, {to: spot}]
+    where:
+      - Blocks(obstacle, object)
+      - OutOfWay(obstacle, object, to)
+      - Open(to)
+    pre:
+      - HandEmpty()
+      - Clear(to)
+      - Near(obstacle)
+      - Open(obstacle)  # it may stand in a container whose door closed
+      - Reachable(obstacle)
+    post:
+      - Reachable(object)
+    del:
+      - Clear(to)
+    cost: 5
   MoveTo:  # drive the base next to a target
     params: [{target: entity}]
     post:

@@ -226,8 +226,8 @@ class Loop {
       const bt::Action* stale = stale_action_of(*leaf);
       std::optional<std::string> reason =
           leaf->kind() == bt::NodeKind::Action
-              ? reground(tick, static_cast<const bt::Action&>(*leaf))
-          : stale ? reground(tick, *stale)
+              ? reground(tick, static_cast<const bt::Action&>(*leaf), !executor_.refused_stale())
+          : stale ? reground(tick, *stale, false)
                   : expand_condition(tick, *leaf);
       if (!reason) return std::nullopt;
       if (!first_reason) first_reason = reason;
@@ -262,12 +262,13 @@ class Loop {
     return std::nullopt;
   }
 
-  // An action that failed: ground the condition it serves again, in case the world changed
-  // under its arguments; give up after the world failed it kMaxActionFailures times (a stale
-  // action the executor refused does not count: its arguments, not the world, were wrong).
-  std::optional<std::string> reground(std::uint64_t tick, const bt::Action& action) {
+  // An action that failed, or went stale before it ran: ground the condition it serves again,
+  // in case the world changed under its arguments. Give up after the world failed it
+  // kMaxActionFailures times; a stale action (`failed` false, or refused by the executor) does
+  // not count: its arguments, not the world, were wrong.
+  std::optional<std::string> reground(std::uint64_t tick, const bt::Action& action, bool failed) {
     const std::string label = action.label();
-    if (!executor_.refused_stale() && ++failures_[label] >= kMaxActionFailures)
+    if (failed && ++failures_[label] >= kMaxActionFailures)
       return "unachievable: " + label + " failed " + std::to_string(kMaxActionFailures) +
              " times (" + executor_.last_failure() + ")";
     const bt::Node* fallback = action.parent();

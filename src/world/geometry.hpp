@@ -104,6 +104,9 @@ class Geometry {
   // `accept`, when given, passes over the spots it rejects.
   std::optional<Spot> free_spot(const Location& l,
                                 const std::function<bool(const Spot&)>& accept = {}) const;
+  // Every placement spot of l, free or taken: a slot is one; another location offers the slots
+  // nested in it.
+  std::vector<Spot> spots(const Location& l) const;
   // Where an object of `size` stands on the spot.
   Rest rest_on(const Vec3& size, const Spot& s) const;
   // Where a held object lands when it falls: on what is below it, else on the nearest free
@@ -145,7 +148,6 @@ class Geometry {
 
  private:
   std::size_t index_of(const Location& l) const { return &l - m_.locations.data(); }
-  std::vector<Spot> spots(const Location& l) const;
   bool free(const Spot& s) const;
   std::optional<Spot> nearest_free_spot(const Vec3& from) const;
 

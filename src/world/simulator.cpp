@@ -131,13 +131,30 @@ bool holds_aside(const Geometry& g, const Atom& a) {
   });
 }
 
+// Set down on a spot of the place, free or taken, the obstacle would no longer block the object.
+// Not a spot the object itself stands on: it would have to go first.
+bool holds_out_of_way(const Geometry& g, const Atom& a) {
+  const Object* b = g.object(a.args[0]);
+  const Object* o = g.object(a.args[1]);
+  const Location* to = g.location(a.args[2]);
+  if (!b || !o || !to) return false;
+  const auto spots = g.spots(*to);
+  return std::any_of(spots.begin(), spots.end(), [&](const detail::Spot& s) {
+    if (g.map().locations[s.location].id == o->on) return false;
+    Object there = *b;
+    there.holder.reset();
+    there.position = g.rest_on(detail::size_of(*b), s).position;
+    return !g.blocks(there, *o);
+  });
+}
+
 struct Predicate {
   std::string_view name;
   std::size_t arity;
   bool (*holds)(const Geometry&, const Atom&);
 };
 
-constexpr std::array<Predicate, 10> kPredicates{{
+constexpr std::array<Predicate, 11> kPredicates{{
     {"On", 2, holds_on},
     {"Clear", 1, holds_clear},
     {"Holding", 1, holds_holding},
@@ -148,6 +165,7 @@ constexpr std::array<Predicate, 10> kPredicates{{
     {"Open", 1, holds_open},
     {"Within", 2, holds_within},
     {"Aside", 2, holds_aside},
+    {"OutOfWay", 3, holds_out_of_way},
 }};
 
 std::string arity_text(std::string_view name, std::size_t arity) {
