@@ -16,6 +16,9 @@ add_executable(llmbt_tests
   disturbance_test.cpp
   run_test.cpp
   plan_test.cpp
+  property_test.cpp
+  property_oracle.cpp
+  random_world.cpp
   parser_corpus_test.cpp
   parser_wordpiece_test.cpp
   parser_keywords_test.cpp
