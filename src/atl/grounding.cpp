@@ -121,9 +121,11 @@ class Grounder {
     return !failed;
   }
 
-  // Entities of the parameter's type: lowest penalty first, then nearest to the first
-  // bound argument of the action (in parameter order), then in map order. Keys are computed
-  // once per entity while walking the map: lookups by id are linear in the map's size.
+  // Entities of the parameter's type, in the order of the key of each (docs/atl.md): the least
+  // started action first, then one whose `del` undoes no kept condition, lowest penalty, fewest
+  // `prefer` terms left false, nearest to the first bound argument of the action (in parameter
+  // order), then map order. Keys are computed once per entity while walking the map: lookups
+  // by id are linear in the map's size.
   std::vector<std::string> ordered_candidates(const Parameter& param, const Binding& binding) {
     const TypeSpec& type = *lib_.find_type(param.type);
     const map::SemanticMap& m = world_.map;
@@ -139,13 +141,15 @@ class Grounder {
       std::string id;
     };
     std::vector<Candidate> candidates;
+    Binding with = binding;  // `binding` and the candidate for `param`
     auto add = [&](const std::string& id, const map::Vec3& position) {
+      with[param.name] = id;
       const auto penalty = world_.penalty.find(id);
-      candidates.push_back({times_started(param.name, id, binding),
-                            undoes_kept(param.name, id, binding) ? kUndoesKept
-                            : penalty == world_.penalty.end()    ? 0
-                                                                 : penalty->second,
-                            unmet_preferences(param.name, id, binding),
+      candidates.push_back({times_started(with),
+                            undoes_kept(param.name, with)     ? kUndoesKept
+                            : penalty == world_.penalty.end() ? 0
+                                                              : penalty->second,
+                            unmet_preferences(param.name, with),
                             anchor ? distance(*anchor, position) : 0.0, id});
     };
     if (type.objects)
@@ -163,38 +167,36 @@ class Grounder {
     return ids;
   }
 
-  // How often the action has started that binding `param` to `id` completes; 0 while other
-  // parameters are still free.
-  int times_started(const std::string& param, const std::string& id, Binding binding) const {
-    if (world_.started.empty()) return 0;
-    binding[param] = id;
-    if (binding.size() < action_.params.size()) return 0;
+  // The terms that the latest choice, of `param`, completes in `with`.
+  auto completed_by(const std::string& param, const Binding& with) const {
+    return [this, &param, &with](const Term& t) {
+      return std::find(t.args.begin(), t.args.end(), param) != t.args.end() && bound(t, with);
+    };
+  }
+
+  // How often the action `with` binds wholly has started; 0 while a parameter is still free.
+  int times_started(const Binding& with) const {
+    if (world_.started.empty() || with.size() < action_.params.size()) return 0;
     Atom action{action_.name, {}};
-    for (const Parameter& p : action_.params) action.args.push_back(binding.at(p.name));
+    for (const Parameter& p : action_.params) action.args.push_back(with.at(p.name));
     const auto it = world_.started.find(action);
     return it == world_.started.end() ? 0 : it->second;
   }
 
-  // Whether binding `param` to `id` completes a `del` term that names a kept condition.
-  bool undoes_kept(const std::string& param, const std::string& id, const Binding& binding) const {
-    if (world_.keep.empty()) return false;
-    for (const Term& t : action_.del) {
-      if (std::find(t.args.begin(), t.args.end(), param) == t.args.end()) continue;
-      Binding with = binding;
-      with[param] = id;
-      if (bound(t, with) && world_.keep.count(substitute(t, with))) return true;
-    }
-    return false;
+  // Whether choosing `param` completes a `del` term that names a kept condition.
+  bool undoes_kept(const std::string& param, const Binding& with) const {
+    const auto completed = completed_by(param, with);
+    return std::any_of(action_.del.begin(), action_.del.end(), [&](const Term& t) {
+      return completed(t) && world_.keep.count(substitute(t, with));
+    });
   }
 
-  // The `prefer` terms that binding `param` to `id` completes and that do not hold.
-  int unmet_preferences(const std::string& param, const std::string& id, const Binding& binding) {
+  // The `prefer` terms that choosing `param` completes and that do not hold.
+  int unmet_preferences(const std::string& param, const Binding& with) {
+    const auto completed = completed_by(param, with);
     int unmet = 0;
     for (const Term& t : action_.prefer) {
-      if (std::find(t.args.begin(), t.args.end(), param) == t.args.end()) continue;
-      Binding with = binding;
-      with[param] = id;
-      if (!bound(t, with)) continue;
+      if (!completed(t)) continue;
       ++checks_;
       if (!world_.holds(substitute(t, with))) ++unmet;
     }

@@ -51,20 +51,6 @@ std::pair<const bt::Node*, const bt::Node*> common_ancestor(const bt::Node& a, c
   return {nullptr, nullptr};
 }
 
-// Conditions that returned Success before `failed` in the latest tick: the higher-priority
-// conditions of Algorithm 1's HigherPriorityNodes that can hold a new precondition false.
-std::vector<const bt::Condition*> higher_priority_holding(const bt::Tree& tree,
-                                                          const bt::Node& failed) {
-  std::vector<const bt::Condition*> out;
-  bool reached = false;
-  tree.visit([&](const bt::Node& n, int) {
-    if (&n == &failed) reached = true;
-    if (!reached && n.kind() == bt::NodeKind::Condition && n.status() == bt::Status::Success)
-      out.push_back(static_cast<const bt::Condition*>(&n));
-  });
-  return out;
-}
-
 }  // namespace
 
 std::unique_ptr<bt::Condition> make_condition(const atl::Library& library, const atl::Atom& atom) {
@@ -90,6 +76,18 @@ bt::Tree initial_tree(const atl::Library& library, const std::vector<atl::Atom>&
   for (const auto& goal : goals) root->add(make_condition(library, goal));
   if (goals.empty()) throw std::invalid_argument("a task needs at least one goal");
   return bt::Tree(std::move(root));
+}
+
+std::vector<const bt::Condition*> higher_priority_holding(const bt::Tree& tree,
+                                                          const bt::Node& failed) {
+  std::vector<const bt::Condition*> out;
+  bool reached = false;
+  tree.visit([&](const bt::Node& n, int) {
+    if (&n == &failed) reached = true;
+    if (!reached && n.kind() == bt::NodeKind::Condition && n.status() == bt::Status::Success)
+      out.push_back(static_cast<const bt::Condition*>(&n));
+  });
+  return out;
 }
 
 std::vector<const bt::Leaf*> failed_leaves(const bt::Tree& tree) {

@@ -534,12 +534,7 @@ class Loop {
   // (their free spot, say: taking it makes the action stale the moment it would start).
   std::set<atl::Atom> kept_for(const bt::Node& failed) const {
     std::set<atl::Atom> keep;
-    bool reached = false;
-    tree_.visit([&](const bt::Node& n, int) {
-      if (&n == &failed) reached = true;
-      if (!reached && n.kind() == bt::NodeKind::Condition && n.status() == bt::Status::Success)
-        keep.insert(atom_of(static_cast<const bt::Leaf&>(n)));
-    });
+    for (const bt::Condition* c : higher_priority_holding(tree_, failed)) keep.insert(atom_of(*c));
     for (const bt::Node* n = failed.parent(); n; n = n->parent()) {
       if (n->kind() != bt::NodeKind::Sequence ||
           n->children().back()->kind() != bt::NodeKind::Action)

@@ -168,6 +168,13 @@ Rest Geometry::rest_on(const Vec3& size, const Spot& s) const {
   return {{s.centre.x, s.centre.y, s.centre.z + size.z / 2}, m_.locations[s.location].id};
 }
 
+Object Geometry::set_down(const Object& o, const Spot& s) const {
+  Object there = o;
+  there.holder.reset();
+  there.position = rest_on(size_of(o), s).position;
+  return there;
+}
+
 std::optional<Spot> Geometry::nearest_free_spot(const Vec3& from) const {
   std::optional<Spot> best;
   for (const Location& l : m_.locations) {

@@ -109,6 +109,8 @@ class Geometry {
   std::vector<Spot> spots(const Location& l) const;
   // Where an object of `size` stands on the spot.
   Rest rest_on(const Vec3& size, const Spot& s) const;
+  // The object as it would stand set down on the spot, for asking what it would block there.
+  Object set_down(const Object& o, const Spot& s) const;
   // Where a held object lands when it falls: on what is below it, else on the nearest free
   // spot; nullopt when there is no room anywhere.
   std::optional<Rest> landing(const Object& o) const;

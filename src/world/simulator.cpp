@@ -123,9 +123,7 @@ bool holds_aside(const Geometry& g, const Atom& a) {
   const Location* p = g.location(a.args[1]);
   const auto spot = p ? g.free_spot(*p) : std::nullopt;
   if (!o || !spot) return false;
-  Object there = *o;
-  there.holder.reset();
-  there.position = g.rest_on(detail::size_of(*o), *spot).position;
+  const Object there = g.set_down(*o, *spot);
   return std::none_of(g.map().objects.begin(), g.map().objects.end(), [&](const Object& other) {
     return other.id != o->id && (g.in_front(other, there) || g.in_front(there, other));
   });
@@ -141,10 +139,7 @@ bool holds_out_of_way(const Geometry& g, const Atom& a) {
   const auto spots = g.spots(*to);
   return std::any_of(spots.begin(), spots.end(), [&](const detail::Spot& s) {
     if (g.map().locations[s.location].id == o->on) return false;
-    Object there = *b;
-    there.holder.reset();
-    there.position = g.rest_on(detail::size_of(*b), s).position;
-    return !g.blocks(there, *o);
+    return !g.blocks(g.set_down(*b, s), *o);
   });
 }
 
@@ -291,9 +286,7 @@ std::optional<detail::Spot> clear_of(const Geometry& g, const Object& obstacle,
                                      const std::string& object, const Location& to) {
   const Object* o = g.object(object);
   auto moved_away = [&](const detail::Spot& s) {
-    Object there = obstacle;
-    there.position = g.rest_on(detail::size_of(obstacle), s).position;
-    return !o || !g.blocks(there, *o);
+    return !o || !g.blocks(g.set_down(obstacle, s), *o);
   };
   auto spot = g.free_spot(to, moved_away);
   return spot ? spot : g.free_spot(to);

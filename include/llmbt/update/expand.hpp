@@ -3,6 +3,7 @@
 //
 //   initial_tree     the goal conditions in one Sequence
 //   failed_leaves    GetFailedNode: the leaves whose Failure failed the root, in the order to try
+//   higher_priority_holding  HigherPriorityNodes: the conditions that held before c_f
 //   expand           Expand(c_f): every action whose post holds c_f, grounded, cheapest first
 //   insert           Insert: replace c_f by Fallback(c_f, alternatives), or, when a condition
 //                    that holds with higher priority shares a conflict type with the new
@@ -32,6 +33,12 @@ bt::Tree initial_tree(const atl::Library& library, const std::vector<atl::Atom>&
 // a failed Sequence leads to its failed child; a failed Fallback that expands a condition
 // leads to its alternatives in order (cheapest first), never back to the expanded condition.
 std::vector<const bt::Leaf*> failed_leaves(const bt::Tree& tree);
+
+// The conditions that returned Success before `failed` in the latest tick (depth-first order):
+// the higher-priority conditions of Algorithm 1's HigherPriorityNodes, which Insert checks for
+// conflicts and whose truth an expansion of `failed` should keep.
+std::vector<const bt::Condition*> higher_priority_holding(const bt::Tree& tree,
+                                                          const bt::Node& failed);
 
 struct Expansion {
   atl::Atom condition;
