@@ -83,6 +83,10 @@ add_library(llmbt SHARED
   src/parser/spec.cpp
   src/parser/wordpiece.cpp
   src/parser/keywords.cpp
+  src/parser/keyword_spec.cpp
+  src/parser/keyword_steps.cpp
+  src/parser/corrections.cpp
+  src/parser/step_reader.cpp
   src/parser/safetensors.cpp
   src/parser/model.cpp
   src/parser/tagger.cpp

@@ -22,6 +22,7 @@ add_executable(llmbt_tests
   parser_corpus_test.cpp
   parser_wordpiece_test.cpp
   parser_keywords_test.cpp
+  parser_context_test.cpp
   parser_model_test.cpp
   parser_cli_test.cpp
   reasoning_test.cpp

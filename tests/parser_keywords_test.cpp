@@ -2,6 +2,7 @@
 // generated test split with its gold labels.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "llmbt/atl/atl.hpp"
@@ -284,6 +285,106 @@ TEST(Keywords, AnUnknownListVerbIsFoundBeforeWordsThatNameNothing) {
   EXPECT_NE(r.errors[0].find("line 1 (push): unknown action 'push'"), std::string::npos)
       << r.errors[0];
   EXPECT_EQ(goals_of(r), Texts{"Holding(milk)"});
+}
+
+TEST(Keywords, ACorrectionTakesBackTheStepBeforeIt) {
+  // "Wait - ... Instead: ...": one run of corrections takes back one step; the reason given in
+  // the correction's own sentence asks for nothing ("holds" is a verb of picking).
+  expect_goals("household_service",
+               "Pick/A up the coke/T . | Place/A it/T on position/D 2/d of/d the/d table/d . "
+               "Wait , position/T 2/t holds/A the bread/T . Instead : place/A it/T on "
+               "position/D 9/d of/d the/d table/d .",
+               {"On(coke, table_position_9)"});
+  // A list begun again at 1 after the correction takes back every step before it.
+  expect_goals("cargo_sorting",
+               "1 . Pick/A up object/T 1/t . | 2 . Place/A it/T on position/D 12/d . | "
+               "Actually , let me redo/A this : | 1 . Pick/A up object/T 2/t . | "
+               "2 . Place/A it/T on position/D 13/d .",
+               {"On(object_2, position_13)"});
+  // "Correction: step 1 should be ..." replaces that list item where it stands.
+  expect_goals("cargo_sorting",
+               "1 . Pick/A up object/T 1/t . | 2 . Place/A it/T on position/D 12/d . | "
+               "Correction : step 1 should be Pick/A up object/T 3/t .",
+               {"On(object_3, position_12)"});
+  // "Instead of" is no correction; nothing after a correction leaves everything standing.
+  expect_goals("cargo_sorting",
+               "Pick/A up object/T 1/t . Instead of layer 1 , place/A it/T on position/D 23/d .",
+               {"On(object_1, position_23)"});
+  expect_goals("cargo_sorting", "Pick/A up object/T 1/t . Wait .", {"Holding(object_1)"});
+}
+
+TEST(Keywords, WhatTheAnswerSaysAboutAThingSaysWhichOneItIs) {
+  // An id in brackets after the name.
+  expect_goals("cargo_sorting",
+               "Pick/A up the block/T ( object 4 ) . Place/A it/T on layer/D 3/d .",
+               {"On(object_4, layer_3)"});
+  // Where it stands, after "from" or "at" or "on", untagged.
+  expect_goals("cargo_sorting", "Take/A the ball/T from position 3 .", {"Holding(object_3)"});
+  expect_goals("cargo_sorting", "Take/A the ball/T at position 2 of layer 3 .",
+               {"Holding(object_9)"});
+  // The one in hand, named again shorter or as it was named before.
+  expect_goals("household_service",
+               "Pick/A up the blue/T block/t on/t layer/t 3/t . | Place/A the blue/T block/t "
+               "on position/D 14/d of/d the/d table/d .",
+               {"On(object_6, table_position_14)"});
+  // Nothing says which: the error names the candidates.
+  const ParseResult r = parse("cargo_sorting", "Pick/A up the ball/T .");
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_NE(r.errors[0].find("'ball' is ambiguous: blue ball (object_3), green ball (object_7), "
+                             "red ball (object_9)"),
+            std::string::npos)
+      << r.errors[0];
+}
+
+TEST(Keywords, OrdinalPlaces) {
+  expect_goals("cargo_sorting",
+               "Pick/A up object/T 1/t . Place/A it/T on the second position/D "
+               "of/d layer/d 3/d .",
+               {"On(object_1, position_32)"});
+  expect_goals("cargo_sorting",
+               "Pick/A up object/T 1/t . Put/A it/T on the last/D position/d "
+               "of/d layer/d 2/d .",
+               {"On(object_1, position_25)"});
+  expect_goals("cargo_sorting", "Pick/A up object/T 1/t . Put/A it/T on the top/D layer/d .",
+               {"On(object_1, layer_3)"});
+  expect_goals("household_service", "Pick/A up the milk/T . Put/A it/T on the bottom/D shelf/d .",
+               {"On(milk, layer_1)"});
+}
+
+TEST(Keywords, GoingSomewhereIsANoteToARobotThatCannotDrive) {
+  const ParseResult r = parse("cargo_sorting", "Go/A to the table/L . | Pick/A up object/T 1/t .");
+  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+  EXPECT_EQ(goals_of(r), Texts{"Holding(object_1)"});
+  ASSERT_EQ(r.notes.size(), 1u);
+  EXPECT_NE(r.notes[0].find("line 1 (go): no action of the ATL achieves Near"), std::string::npos);
+  // "Move X from A to B" is a pick and place, on any robot.
+  expect_goals("cargo_sorting",
+               "Move/A object/T 1/t from position/L 1/l to position/L 5/d of/d layer/d 2/d .",
+               {"On(object_1, position_25)"});
+}
+
+TEST(Keywords, PolitenessIsPartOfNoName) {
+  expect_goals("household_service", "Pick/A up the potato/T chips/t for/t me/t please/t .",
+               {"Holding(potato_chips)"});
+}
+
+TEST(Keywords, StepsTextPassesOverReasoningAndReadsJsonLists) {
+  const std::string thought =
+      parser().steps_text("<think>\nPick up the ball?\n</think>\n1. Pick up object 1.\n");
+  EXPECT_EQ(thought.find("ball"), std::string::npos);
+  EXPECT_EQ(std::count(thought.begin(), thought.end(), '\n'), 4);  // lines keep their numbers
+  EXPECT_NE(thought.find("1. Pick up object 1."), std::string::npos);
+  EXPECT_EQ(parser()
+                .steps_text("Reasoning: the ball is red, so pick it up.\n1. Pick up "
+                            "object 1.\n")
+                .find("ball"),
+            std::string::npos);
+  EXPECT_EQ(parser().steps_text(R"(["Pick up object 1.", "Place it on layer 2."])"),
+            "1. Pick up object 1.\n2. Place it on layer 2.\n");
+  EXPECT_EQ(parser().steps_text("```json\n{\"steps\": [\"Open the fridge.\"]}\n```"),
+            "1. Open the fridge.\n");
+  // Not a list of strings: read as it is.
+  EXPECT_EQ(parser().steps_text("[1, 2]"), "[1, 2]");
 }
 
 TEST(Keywords, GoldLabelsOfTheGeneratedTestSplitGiveExactlyTheIntendedGoals) {

@@ -12,8 +12,30 @@ sentence_ends: [".", "!", "?", "|"]
 states: [is, are, was, were, be, been, being, am, stays, remains]
 # An unknown verb after one of these tells what is, it asks for nothing ("it sits at the end").
 subjects: [it, they, there, which, that, who]
-# "X on Y" narrows X to what rests on or in Y.
-relations: [on, in, from, inside, onto, into]
+# "X on Y" narrows X to what rests on or in Y ("the ball at position 3" too).
+relations: [on, in, from, inside, onto, into, at]
+# "X from Y" says where X stands, never where it goes ("move the tea from the bar to the
+# counter").
+sources: [from, off]
+# Said to be polite: part of no name ("the chips for me", "the milk please").
+politeness: ["for me", please, "thank you", thanks, kindly, "if you can", "if possible"]
+# Ordinal places: "the second position of layer 3" is the 2nd of layer 3's places named
+# "position ..." (by the number in their names, else in map order); "the top layer" the highest.
+ordinals: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, sixth: 6, seventh: 7,
+           eighth: 8, ninth: 9, tenth: 10, 1st: 1, 2nd: 2, 3rd: 3, 4th: 4, 5th: 5, last: -1}
+extremes: {top: highest, topmost: highest, highest: highest, upper: highest, uppermost: highest,
+           bottom: lowest, lowest: lowest, lower: lowest, bottommost: lowest}
+# A sentence that opens with one of these takes back the step before it ("Wait - position 21
+# is taken. Instead: ..."), every step before it when a list begun again at 1 follows, or list
+# item N when it names one ("Correction: step 2 should be ..."). Only the step right after it
+# in its own sentence asks for something; the rest of that sentence says why.
+corrections: [wait, actually, correction, corrected, instead, oops, sorry, "scratch that",
+              "on second thought", "let me correct", "let me fix", "let me redo", hmm, no]
+# A paragraph opened by one of these and ":" is the model thinking aloud before its list, not
+# steps ("Reasoning: the milk is on the bar, so ..."); <think> blocks are passed over too.
+reasoning_labels: [reasoning, thinking, thoughts, "thought process", analysis, rationale]
+# Words before a list item's number ("Step 3:").
+list_words: [step, task, action]
 # A target that is one of these means the last target named before it ...
 pronouns: [it]
 # ... and one of these all the targets of the last step that named any ("them").
@@ -22,9 +44,11 @@ plural_pronouns: [them]
 # The action word (labeled B-Action) names an action lemma. A word under several lemmas
 # ("move") takes the first whose condition has all its roles in the step.
 actions:
-  pick: [pick, grab, grasp, take, lift, fetch, get, retrieve, collect, hold]
-  place: [place, put, set, drop, lay, move, bring, deliver, leave, carry, transfer, return, position]
-  move_to: [go, move, navigate, drive, head, walk, come, proceed, travel, approach, return]
+  pick: [pick, grab, grasp, take, lift, fetch, get, retrieve, collect, hold, seize, snatch]
+  place: [place, put, set, drop, lay, move, bring, deliver, leave, carry, transfer, return,
+          position, deposit, relocate, hand, stash, store, stow, shift, insert, load]
+  move_to: [go, move, navigate, drive, head, walk, come, proceed, travel, approach, return,
+            roll]
   open: [open]
 
 # Inflected action words ("the robot places it", "after picking it up"): a word not under
@@ -43,3 +67,9 @@ conditions:
 
 # Conditions that last only until the next step (the robot drives on).
 transient: [Near]
+# Conditions a robot whose ATL cannot achieve them passes over with a note, not an error: "go
+# to the table" to a fixed arm.
+optional: [Near]
+# The condition that says the target is in the hand: the hand holds one thing, and a later
+# step that names one of several things without saying which means the one in hand.
+in_hand: Holding

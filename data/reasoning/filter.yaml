@@ -20,6 +20,10 @@ corrections: [wait, actually, correction, "on second thought", "scratch that", "
               "let me fix", "let me redo", "revised plan", "corrected plan", "corrected steps",
               "updated plan", instead, oops, sorry, hmm]
 
+# A paragraph opened by one of these and ":" is the model thinking aloud before its list
+# ("Reasoning: ..."), as is a <think> block: neither holds steps.
+reasoning_labels: [reasoning, thinking, thoughts, "thought process", analysis, rationale]
+
 # Sentences of prose that open with one of these are chatter, even with an action word in them.
 chatter: [sure, certainly, "of course", absolutely, great, "happy to help", "i can help",
           "i'd be happy", "i would be happy", "let me know", "here's", "here is", "i hope",

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <set>
 
+#include "../common/answer_text.hpp"
 #include "../common/text.hpp"
 #include "../common/yaml_file.hpp"
 #include "llmbt/error.hpp"
@@ -12,7 +13,8 @@ namespace llmbt::reasoning {
 
 struct FilterWords {
   std::set<std::string> marker_words, number_words;
-  std::vector<std::string> bullets, note_labels, corrections, chatter, question_markers;
+  std::vector<std::string> bullets, note_labels, corrections, chatter, question_markers,
+      reasoning_labels;
 };
 
 namespace {
@@ -89,6 +91,7 @@ TextFilter::TextFilter(const std::string& words_path,
   words_->bullets = list("bullets");
   words_->note_labels = list("note_labels");
   words_->corrections = list("corrections");
+  words_->reasoning_labels = list("reasoning_labels");
   words_->chatter = list("chatter");
   words_->question_markers = list("question_markers");
 }
@@ -215,8 +218,11 @@ struct Unit {
 
 }  // namespace
 
-FilteredAnswer TextFilter::filter(std::string_view answer) const {
+FilteredAnswer TextFilter::filter(std::string_view raw_answer) const {
   const FilterWords& w = *words_;
+  // <think> blocks and "Reasoning:" paragraphs go; a JSON list becomes numbered lines.
+  const std::string text = detail::answer_text(raw_answer, w.reasoning_labels);
+  const std::string_view answer = text;
   std::vector<std::string> lines;
   for (std::size_t start = 0; start <= answer.size();) {
     std::size_t end = answer.find('\n', start);

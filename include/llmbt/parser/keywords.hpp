@@ -16,6 +16,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "llmbt/atl/atl.hpp"
@@ -44,6 +45,7 @@ struct ParseResult {
   std::vector<Goal> goals;
   std::vector<Keyword> keywords;
   std::vector<std::string> errors;  // a step that names what the map lacks, an unknown action
+  std::vector<std::string> notes;   // steps passed over: "go to" to a robot that cannot drive
 };
 
 class KeywordParser {
@@ -61,6 +63,11 @@ class KeywordParser {
                     const map::SemanticMap& map, const atl::Library& library,
                     const std::vector<int>& lines = {}) const;
 
+  // The answer as the tagger should read it: a reasoning model's <think> blocks and a
+  // paragraph opened by a reasoning label ("Reasoning:") blanked (lines keep their numbers), a
+  // JSON list of steps (`["...", ...]`, `{"steps": [...]}`) one numbered line per step.
+  std::string steps_text(std::string_view answer) const;
+
   // Whether a word (any case, any inflection: "grabbing") is an action word of the spec; the
   // text filter uses it to find steps in prose.
   bool means_an_action(const std::string& word) const;
@@ -68,20 +75,6 @@ class KeywordParser {
   const map::GroundingWords& grounding_words() const;
 
  private:
-  std::vector<bool> missed_actions(const std::vector<std::string>& words,
-                                   const std::vector<Label>& labels, const std::vector<int>& lines,
-                                   const std::vector<bool>& names) const;
-  bool is_pronoun(const std::string& word) const;  // "it" or "them" (lower case)
-  std::string untagged_object(const std::vector<std::string>& words, const std::vector<int>& lines,
-                              std::size_t verb) const;
-  std::vector<std::string> unknown_imperatives(const std::vector<std::string>& words,
-                                               const std::vector<Label>& labels,
-                                               const std::vector<int>& lines,
-                                               const map::SemanticMap& map) const;
-  void add_goal(Goal goal, const std::string& where, const map::SemanticMap& map,
-                const atl::Library& library, const std::vector<std::string>& never,
-                ParseResult& result) const;
-
   std::unique_ptr<KeywordSpec> spec_;
 };
 

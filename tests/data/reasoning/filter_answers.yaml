@@ -130,3 +130,23 @@
   answer: |
     3.5 kg is too heavy, so the robot should take the candy instead. I'll put it on the desk.
   steps: ["3.5 kg is too heavy, so the robot should take the candy instead.", "I'll put it on the desk."]
+- id: think_block_of_a_reasoning_model
+  answer: |
+    <think>
+    The user wants the milk. Pick up the milk, then go to the desk? Or the table.
+    </think>
+    1. Pick up the milk.
+    2. Place it on the desk.
+  steps: ["Pick up the milk.", "Place it on the desk."]
+- id: reasoning_paragraph_before_the_list
+  answer: |
+    Reasoning: the milk stands on the bar, so the robot should pick it up there.
+    1. Go to the bar.
+    2. Pick up the milk.
+  steps: ["Go to the bar.", "Pick up the milk."]
+- id: json_array_of_steps
+  answer: |
+    ```json
+    ["Go to the bar.", "Pick up the milk."]
+    ```
+  steps: ["Go to the bar.", "Pick up the milk."]

@@ -1,0 +1,108 @@
+#pragma once
+// What of a language model's answer is meant as the answer, before anyone reads its steps:
+// the parser (keyword parsing) and the reasoning text filter both start here. Private to the
+// library (not installed).
+//
+//   <think> ... </think>        a reasoning model's thoughts: blanked, line breaks kept
+//   Reasoning: ... (to a list)  a paragraph opened by a reasoning label: blanked the same way
+//   ["Pick up ...", ...]         a JSON list of steps, or {"steps": [...]}, alone or fenced:
+//                               one numbered line per step
+
+#include <algorithm>
+#include <cctype>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "text.hpp"
+
+namespace llmbt::detail {
+
+inline constexpr std::size_t kMaxJsonSteps = 200;
+
+// Spaces for every character but line breaks: what was there no longer counts, and every
+// line keeps its number.
+inline void blank(std::string& text, std::size_t from, std::size_t to) {
+  for (std::size_t i = from; i < to && i < text.size(); ++i)
+    if (text[i] != '\n') text[i] = ' ';
+}
+
+inline std::string without_think_blocks(std::string text) {
+  for (const char* tag : {"think", "thinking", "reasoning"}) {
+    const std::string open = std::string("<") + tag + ">", close = std::string("</") + tag + ">";
+    const std::string low = lower(text);  // blanking keeps every position
+    for (std::size_t at = 0; (at = low.find(open, at)) != std::string::npos;) {
+      const std::size_t end = low.find(close, at);
+      if (end == std::string::npos) break;  // never closed: the rest may be the answer
+      blank(text, at, end + close.size());
+      at = end + close.size();
+    }
+  }
+  return text;
+}
+
+// Whether a line opens a list item: a number, a bullet or a marker word before it.
+inline bool opens_list_item(std::string_view line) {
+  const std::string s = trim(line);
+  if (s.empty()) return false;
+  const unsigned char c = static_cast<unsigned char>(s[0]);
+  return std::isdigit(c) || c == '-' || c == '*' || c == '#' || c == '|' || c >= 0x80 ||
+         lower(s.substr(0, 5)) == "step ";
+}
+
+// A paragraph that opens with "Reasoning:" (a label of `labels`, then ":") up to the first
+// list item or blank line.
+inline std::string without_reasoning_paragraphs(std::string text,
+                                                const std::vector<std::string>& labels) {
+  bool blanking = false;
+  for (std::size_t start = 0; start < text.size();) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = lower(trim(std::string_view(text).substr(start, end - start)));
+    std::string bare = line;
+    std::erase_if(bare, [](char ch) { return ch == '*' || ch == '#' || ch == '_'; });
+    bare = trim(bare);
+    for (const auto& label : labels)
+      if (bare.starts_with(label) && bare.size() > label.size() && bare[label.size()] == ':')
+        blanking = true;
+    if (line.empty() || (opens_list_item(line) && !bare.starts_with("step"))) blanking = false;
+    if (blanking) blank(text, start, end);
+    start = end + 1;
+  }
+  return text;
+}
+
+// The steps of a JSON answer, one numbered line each; nullopt when it is not one.
+inline std::optional<std::string> json_steps(std::string_view answer) {
+  std::string body = trim(answer);
+  if (body.starts_with("```")) {  // ```json ... ```
+    const std::size_t first = body.find('\n'), last = body.rfind("```");
+    if (first == std::string::npos || last <= first) return std::nullopt;
+    body = trim(std::string_view(body).substr(first + 1, last - first - 1));
+  }
+  if (body.empty() || (body.front() != '[' && body.front() != '{')) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(body, nullptr, false);
+  const nlohmann::json* steps = &j;
+  if (j.is_object() && j.contains("steps")) steps = &j["steps"];
+  if (!steps->is_array() || steps->empty() || steps->size() > kMaxJsonSteps) return std::nullopt;
+  std::string out;
+  int n = 0;
+  for (const auto& step : *steps) {
+    if (!step.is_string()) return std::nullopt;
+    std::string line = step.get<std::string>();
+    std::replace(line.begin(), line.end(), '\n', ' ');
+    out += std::to_string(++n) + ". " + line + "\n";
+  }
+  return out;
+}
+
+inline std::string answer_text(std::string_view answer, const std::vector<std::string>& labels) {
+  const std::string text =
+      without_reasoning_paragraphs(without_think_blocks(std::string(answer)), labels);
+  if (auto steps = json_steps(text)) return *steps;
+  return text;
+}
+
+}  // namespace llmbt::detail

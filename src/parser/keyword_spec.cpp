@@ -1,0 +1,173 @@
+#include "keyword_spec.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+
+#include "../common/text.hpp"
+#include "../common/yaml_file.hpp"
+#include "llmbt/error.hpp"
+
+namespace llmbt::parser {
+namespace {
+
+using detail::lower;
+
+const std::vector<std::string> kRoles{"target", "destination", "location"};
+
+std::vector<std::string> string_list(const YAML::Node& node, const std::string& key,
+                                     const std::string& source, bool lower_case = true) {
+  std::vector<std::string> out = detail::read_strings(node, key, source);
+  if (lower_case)
+    for (auto& w : out) w = lower(std::move(w));
+  return out;
+}
+
+// A list the spec may leave out (keys added after the first spec files were written).
+std::vector<std::string> optional_list(const YAML::Node& root, const std::string& key,
+                                       const std::string& source, bool lower_case = true) {
+  return root[key] ? string_list(root, key, source, lower_case) : std::vector<std::string>{};
+}
+
+YAML::Node mapping(const YAML::Node& root, const char* key, const std::string& path,
+                   bool required) {
+  const YAML::Node node = root[key];
+  if ((node || required) && !node.IsMap())
+    throw InputError(path, (node ? node : root).Mark().line + 1,
+                     std::string("'") + key + "' must be a mapping");
+  return node;
+}
+
+void read_word_lists(const YAML::Node& root, const std::string& path, KeywordSpec& spec) {
+  for (auto& w : string_list(root, "ignored", path)) spec.words.ignored.insert(w);
+  for (auto& w : string_list(root, "relations", path)) spec.words.relations.insert(w);
+  for (auto& w : string_list(root, "pronouns", path)) spec.pronouns.insert(w);
+  for (auto& w : string_list(root, "plural_pronouns", path)) spec.plural_pronouns.insert(w);
+  for (auto& p : string_list(root, "transient", path, false)) spec.transient.insert(p);
+  for (auto& p : optional_list(root, "optional", path, false)) spec.optional.insert(p);
+  for (auto& p : string_list(root, "particles", path)) spec.particles.insert(p);
+  for (auto& w : string_list(root, "states", path)) spec.states.insert(w);
+  for (auto& w : string_list(root, "sentence_ends", path)) spec.sentence_ends.insert(w);
+  for (auto& w : string_list(root, "subjects", path)) spec.subjects.insert(w);
+  for (auto& w : optional_list(root, "sources", path)) spec.sources.insert(w);
+  for (auto& w : optional_list(root, "list_words", path)) spec.list_words.insert(w);
+  spec.politeness = optional_list(root, "politeness", path);
+  spec.corrections = optional_list(root, "corrections", path);
+  spec.reasoning_labels = optional_list(root, "reasoning_labels", path);
+  if (root["in_hand"]) spec.in_hand = root["in_hand"].as<std::string>();
+}
+
+void read_inflections(const YAML::Node& root, const std::string& path, KeywordSpec& spec) {
+  for (const auto& entry : mapping(root, "suffixes", path, true))
+    spec.suffixes.emplace_back(lower(entry.first.as<std::string>()),
+                               lower(entry.second.IsNull() ? "" : entry.second.as<std::string>()));
+  for (const auto& entry : mapping(root, "irregular", path, true))
+    spec.irregular[lower(entry.first.as<std::string>())] = lower(entry.second.as<std::string>());
+}
+
+void read_ordinals(const YAML::Node& root, const std::string& path, KeywordSpec& spec) {
+  if (const YAML::Node ordinals = mapping(root, "ordinals", path, false))
+    for (const auto& entry : ordinals) {
+      const int n = entry.second.as<int>();
+      if (n == 0 || n < -1)
+        throw InputError(path, entry.second.Mark().line + 1,
+                         "an ordinal is a position from 1, or -1 for the last");
+      spec.ordinals[lower(entry.first.as<std::string>())] = n;
+    }
+  if (const YAML::Node extremes = mapping(root, "extremes", path, false))
+    for (const auto& entry : extremes) {
+      const std::string side = entry.second.as<std::string>();
+      if (side != "highest" && side != "lowest")
+        throw InputError(path, entry.second.Mark().line + 1, "an extreme is highest or lowest");
+      spec.extremes[lower(entry.first.as<std::string>())] = side == "highest";
+    }
+}
+
+void read_actions(const YAML::Node& root, const std::string& path, KeywordSpec& spec) {
+  const YAML::Node actions = mapping(root, "actions", path, true);
+  const YAML::Node conditions = mapping(root, "conditions", path, true);
+  for (const auto& entry : actions)
+    spec.actions.emplace_back(entry.first.as<std::string>(),
+                              string_list(actions, entry.first.as<std::string>(), path));
+  for (const auto& entry : conditions) {
+    const int line = entry.second.Mark().line + 1;
+    atl::Atom c = atl::parse_atom(entry.second.as<std::string>(), path, line);
+    for (const auto& arg : c.args)
+      if (std::find(kRoles.begin(), kRoles.end(), arg) == kRoles.end())
+        throw InputError(path, line, "'" + arg + "' is no role (target, destination, location)");
+    spec.conditions[entry.first.as<std::string>()] = std::move(c);
+  }
+  for (const auto& [lemma, verbs] : spec.actions)
+    if (!spec.conditions.count(lemma))
+      throw InputError(path, actions.Mark().line + 1,
+                       "action " + lemma + " has no entry under 'conditions'");
+}
+
+// Whether one of the forms is among the verbs of a lemma.
+bool any_form_in(const std::vector<std::string>& forms, const std::vector<std::string>& verbs) {
+  return std::any_of(forms.begin(), forms.end(), [&](const auto& f) {
+    return std::find(verbs.begin(), verbs.end(), f) != verbs.end();
+  });
+}
+
+}  // namespace
+
+KeywordSpec read_spec(const std::string& path) {
+  const YAML::Node root = detail::read_yaml_file(path);
+  if (!root.IsMap()) throw InputError(path, 1, "the keyword spec must be a mapping");
+  KeywordSpec spec;
+  read_word_lists(root, path, spec);
+  read_inflections(root, path, spec);
+  read_ordinals(root, path, spec);
+  read_actions(root, path, spec);
+  return spec;
+}
+
+std::vector<std::string> verb_forms(const std::string& word, const KeywordSpec& spec) {
+  std::vector<std::string> forms{word};
+  if (auto it = spec.irregular.find(word); it != spec.irregular.end()) forms.push_back(it->second);
+  for (const auto& [suffix, replacement] : spec.suffixes) {
+    if (word.size() <= suffix.size() + 1 || !word.ends_with(suffix)) continue;
+    const std::string stem = word.substr(0, word.size() - suffix.size());
+    forms.push_back(stem + replacement);
+    forms.push_back(stem + "e");
+    if (stem.size() > 2 && stem.back() == stem[stem.size() - 2])
+      forms.push_back(stem.substr(0, stem.size() - 1));
+  }
+  return forms;
+}
+
+bool is_action_word(const std::string& word, const KeywordSpec& spec) {
+  const auto forms = verb_forms(lower(word), spec);
+  return std::any_of(spec.actions.begin(), spec.actions.end(),
+                     [&](const auto& entry) { return any_form_in(forms, entry.second); });
+}
+
+bool is_listed_verb(const std::string& word, const KeywordSpec& spec) {
+  return std::any_of(spec.actions.begin(), spec.actions.end(),
+                     [&](const auto& entry) { return any_form_in({word}, entry.second); });
+}
+
+bool is_pronoun(const std::string& word, const KeywordSpec& spec) {
+  return spec.pronouns.count(word) > 0 || spec.plural_pronouns.count(word) > 0;
+}
+
+bool has_alnum(const std::string& w) {
+  return std::any_of(w.begin(), w.end(), [](unsigned char c) { return std::isalnum(c); });
+}
+
+bool starts_with_letter(const std::string& w) {
+  return !w.empty() && std::isalpha(static_cast<unsigned char>(w[0]));
+}
+
+bool is_number(const std::string& w) {
+  return !w.empty() &&
+         std::all_of(w.begin(), w.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+std::string first_word(const std::string& phrase) {
+  return lower(phrase.substr(0, phrase.find(' ')));
+}
+
+}  // namespace llmbt::parser

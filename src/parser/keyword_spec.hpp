@@ -1,0 +1,58 @@
+#pragma once
+// The keyword spec (data/parser/keywords.yaml) and the word tests every pass of keyword
+// parsing shares. Private to the parser module.
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "llmbt/atl/atl.hpp"
+#include "llmbt/map/grounding.hpp"
+
+namespace llmbt::parser {
+
+struct KeywordSpec {
+  map::GroundingWords words;
+  std::set<std::string> pronouns;         // the last target named
+  std::set<std::string> plural_pronouns;  // the targets of the last step that named any
+  std::vector<std::pair<std::string, std::vector<std::string>>> actions;  // lemma -> verbs
+  std::map<std::string, atl::Atom> conditions;  // lemma -> condition over role names
+  std::set<std::string> transient;              // predicates that last until the next step
+  std::set<std::string> optional;  // predicates a robot whose ATL lacks them passes over
+  std::string in_hand;             // the predicate that says the target is in the hand
+  std::vector<std::pair<std::string, std::string>> suffixes;  // "ing" -> "": placing -> place
+  std::map<std::string, std::string> irregular;               // "took" -> "take"
+  std::set<std::string> particles;                            // "up" of "pick up"
+  std::set<std::string> sentence_ends;                        // ".", "!", "?"
+  std::set<std::string> states;          // "is", "are": a verb of state, never an action
+  std::set<std::string> subjects;        // "it", "there": a word after one narrates ("it sits")
+  std::vector<std::string> politeness;   // "please", "for me": part of no name
+  std::vector<std::string> corrections;  // "wait", "actually": takes back a step
+  std::set<std::string> sources;         // "from": "X from Y" says where X is, not where it goes
+  std::set<std::string> list_words;      // "step" of "Step 3:", a list item's number
+  std::vector<std::string> reasoning_labels;  // "reasoning": "Reasoning: ..." is no answer
+  std::map<std::string, int> ordinals;        // "second" -> 2, "last" -> -1
+  std::map<std::string, bool> extremes;       // "top" -> true (highest), "bottom" -> false
+};
+
+// Throws InputError(path, line, reason) for a bad spec.
+KeywordSpec read_spec(const std::string& path);
+
+// The word, then what it may be an inflection of: "places" -> place, "took" -> take.
+std::vector<std::string> verb_forms(const std::string& word, const KeywordSpec& spec);
+// Whether a word (any case, any inflection) is one of the spec's action words.
+bool is_action_word(const std::string& word, const KeywordSpec& spec);
+// Whether the word is a verb of the spec as written, not only an inflection of one.
+bool is_listed_verb(const std::string& word, const KeywordSpec& spec);
+// "it" or "them" (lower case).
+bool is_pronoun(const std::string& word, const KeywordSpec& spec);
+
+// A word with a letter or digit in it (not punctuation or a list marker's symbol).
+bool has_alnum(const std::string& w);
+bool starts_with_letter(const std::string& w);
+bool is_number(const std::string& w);
+// The first word of a phrase, lower-cased.
+std::string first_word(const std::string& phrase);
+
+}  // namespace llmbt::parser

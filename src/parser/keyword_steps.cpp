@@ -1,0 +1,319 @@
+#include "keyword_steps.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include "../common/text.hpp"
+#include "llmbt/map/grounding.hpp"
+#include "llmbt/parser/wordpiece.hpp"
+
+namespace llmbt::parser {
+namespace {
+
+constexpr std::size_t kLongestName = 8;         // words a name the tagger missed may take
+constexpr std::size_t kLongestApposition = 12;  // words between brackets after a phrase
+
+bool opens_bracket(const std::string& w) { return w == "(" || w == "["; }
+bool closes_bracket(const std::string& w) { return w == ")" || w == "]"; }
+
+std::size_t word_count(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), ' ')) + 1;
+}
+
+// Words of the map that name a thing by what it is (names, ids, shapes, categories), not only
+// by its color.
+std::set<std::string> naming_words(const map::SemanticMap& map) {
+  std::set<std::string> words;
+  auto add = [&](const std::string& text) {
+    for (auto& w : basic_tokenize(text)) words.insert(std::move(w));
+  };
+  for (const auto& o : map.objects) {
+    for (const std::string* t : {&o.id, &o.name, &o.shape}) add(*t);
+    if (o.category) add(*o.category);
+  }
+  for (const auto& l : map.locations)
+    for (const std::string* t : {&l.id, &l.name}) add(*t);
+  return words;
+}
+
+// "position" in "position 2 is free": a map word before a number is a name, not a verb.
+void names_before_numbers(const LabeledText& text, const std::set<std::string>& known,
+                          const KeywordSpec& spec, std::vector<Label>& labels,
+                          std::vector<bool>& names) {
+  for (std::size_t i = 0; i + 1 < text.words.size() && i < labels.size(); ++i) {
+    const auto forms = verb_forms(text.lower(i), spec);
+    names[i] =
+        std::isdigit(static_cast<unsigned char>(text.words[i + 1].front())) &&
+        std::any_of(forms.begin(), forms.end(), [&](const auto& f) { return known.count(f) > 0; });
+    if (names[i] && labels[i] == Label::BAction) labels[i] = Label::O;
+  }
+}
+
+// The number of words from `i` that name something of the map the tagger left untagged
+// ("the can", "the hot sauce": names it has never seen), 0 when none do. The longest run of
+// untagged words that grounds wins; a run before an action word is a modal ("can place").
+std::size_t untagged_name_at(const LabeledText& text, const std::vector<Label>& labels,
+                             std::size_t i, const map::SemanticMap& map,
+                             const std::set<std::string>& naming, const KeywordSpec& spec) {
+  const std::string first = text.lower(i);
+  // "position 7": a verb of the spec before a number is a name (names_before_numbers).
+  const bool numbered = i + 1 < text.words.size() && is_number(text.words[i + 1]);
+  // After a span or its "of", the words belong to that span (keywords_of joins them).
+  std::size_t before = i;
+  while (before > 0 && spec.words.ignored.count(text.lower(before - 1))) --before;
+  const bool continues_span = before > 0 && text.sentences[before - 1] == text.sentences[i] &&
+                              (labels[before - 1] != Label::O || text.lower(before - 1) == "of");
+  if (labels[i] != Label::O || !starts_with_letter(first) || first == "of" || continues_span ||
+      spec.words.ignored.count(first) || spec.words.relations.count(first) ||
+      is_pronoun(first, spec) || (is_action_word(first, spec) && !numbered) || !naming.count(first))
+    return 0;
+  std::size_t best = 0;
+  std::string phrase;
+  for (std::size_t j = i; j < text.words.size() && j < labels.size() && j - i < kLongestName; ++j) {
+    if (labels[j] != Label::O || text.sentences[j] != text.sentences[i] ||
+        !has_alnum(text.words[j]) || (j > i && spec.words.relations.count(text.lower(j))))
+      break;
+    phrase += " " + text.words[j];
+    const bool before_verb = j + 1 < text.words.size() && is_action_word(text.words[j + 1], spec);
+    if (!before_verb && !map::ground(map, phrase, spec.words).empty()) best = j + 1 - i;
+  }
+  return best;
+}
+
+// Only in a sentence with an action word before the name: elsewhere a name is part of an
+// explanation ("a good place for the sphere").
+void label_untagged_names(const LabeledText& text, const map::SemanticMap& map,
+                          const KeywordSpec& spec, std::vector<Label>& labels) {
+  const std::set<std::string> naming = naming_words(map);
+  int acting = -1;  // the sentence of the last action word
+  for (std::size_t i = 0; i < labels.size() && i < text.words.size(); ++i) {
+    if (labels[i] == Label::BAction) acting = text.sentences[i];
+    if (acting != text.sentences[i]) continue;
+    const std::size_t n = untagged_name_at(text, labels, i, map, naming, spec);
+    if (n == 0) continue;
+    std::string phrase;
+    for (std::size_t j = i; j < i + n; ++j) phrase += " " + text.words[j];
+    const auto ids = map::ground(map, phrase, spec.words);
+    const bool objects =
+        std::all_of(ids.begin(), ids.end(), [&](const auto& id) { return map.find_object(id); });
+    const bool places =
+        std::none_of(ids.begin(), ids.end(), [&](const auto& id) { return map.find_object(id); });
+    if (!objects && !places) continue;
+    for (std::size_t j = i; j < i + n; ++j)
+      labels[j] = objects ? (j == i ? Label::BTarget : Label::ITarget)
+                          : (j == i ? Label::BDestination : Label::IDestination);
+    i += n - 1;
+  }
+}
+
+// The action words the tagger missed: where a name on a line has no action before it, the
+// nearest action word of the spec before it on that line is one ("Step two: fetch the
+// candy" with only "candy" tagged). Names with no action word before them stay what they
+// were: part of an explanation.
+std::vector<bool> missed_actions(const LabeledText& text, const std::vector<Label>& labels,
+                                 const std::vector<bool>& names, const KeywordSpec& spec) {
+  std::vector<bool> missed(text.words.size(), false);
+  bool action_on_line = false;
+  for (std::size_t i = 0; i < text.words.size() && i < labels.size(); ++i) {
+    if (i > 0 && text.line_of(i) != text.line_of(i - 1)) action_on_line = false;
+    if (labels[i] == Label::BAction) action_on_line = true;
+    if (labels[i] == Label::O || labels[i] == Label::BAction || action_on_line) continue;
+    for (std::size_t j = i; j-- > 0 && text.line_of(j) == text.line_of(i);)
+      if (labels[j] == Label::O && !names[j] && is_action_word(text.words[j], spec)) {
+        missed[j] = true;
+        action_on_line = true;
+        break;
+      }
+  }
+  return missed;
+}
+
+// What stands in brackets right after word `end` ("(object 4)"), or "".
+std::string apposition_at(const LabeledText& text, std::size_t end) {
+  if (end >= text.words.size() || !opens_bracket(text.words[end])) return "";
+  std::string inner;
+  for (std::size_t i = end + 1; i < text.words.size() && i - end <= kLongestApposition; ++i) {
+    if (text.line_of(i) != text.line_of(end)) break;
+    if (closes_bracket(text.words[i])) return inner;
+    inner += (inner.empty() ? "" : " ") + text.words[i];
+  }
+  return "";  // never closed: no apposition
+}
+
+}  // namespace
+
+LabeledText::LabeledText(const std::vector<std::string>& w, const std::vector<int>& l,
+                         const KeywordSpec& spec)
+    : words(w), lines(l), sentences(w.size(), 0) {
+  for (std::size_t i = 1; i < words.size(); ++i)
+    sentences[i] = sentences[i - 1] +
+                   (spec.sentence_ends.count(words[i - 1]) || line_of(i) != line_of(i - 1) ? 1 : 0);
+}
+
+std::string LabeledText::lower(std::size_t i) const { return detail::lower(words[i]); }
+
+std::set<std::string> map_words(const map::SemanticMap& map) {
+  std::set<std::string> words = naming_words(map);
+  for (const auto& o : map.objects)
+    for (auto& w : basic_tokenize(o.color)) words.insert(std::move(w));
+  return words;
+}
+
+std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>& labels,
+                               const map::SemanticMap& map, const KeywordSpec& spec,
+                               std::vector<bool>& inferred) {
+  std::vector<Label> mended = labels;
+  std::vector<bool> names(text.words.size(), false);
+  names_before_numbers(text, map_words(map), spec, mended, names);
+  inferred = missed_actions(text, mended, names, spec);
+  for (std::size_t i = 0; i < inferred.size() && i < mended.size(); ++i)
+    if (inferred[i]) mended[i] = Label::BAction;
+  label_untagged_names(text, map, spec, mended);
+  return mended;
+}
+
+// A span does not continue across lines or sentences, or into brackets. The tagger's span
+// edges are its weakest point, so spans also join where a name plainly goes on:
+//   "box / of / cookies" (B O B): "of" after a span, then a span of the same role;
+//   "top of / the desk ," (B I O O): after a span ending in "of", the words up to punctuation;
+//   "position / 2" (B B or B O): a number right after a span.
+std::vector<Keyword> keywords_of(const LabeledText& text, const std::vector<Label>& labels,
+                                 const KeywordSpec& spec) {
+  std::vector<Keyword> out;
+  bool open = false;       // the last keyword is a span the previous word belongs to
+  bool absorbing = false;  // ... and it ends in "of": it takes what follows
+  const std::size_t n = std::min(text.words.size(), labels.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string label = to_string(labels[i]);
+    const int line = text.line_of(i);
+    const std::string w = text.lower(i);
+    if (open && out.back().line != line) open = absorbing = false;
+    if (spec.sentence_ends.count(w) || opens_bracket(w) || closes_bracket(w)) {
+      open = absorbing = false;
+      continue;
+    }
+    if (label == "O") {
+      absorbing = open && has_alnum(w) &&
+                  (absorbing || is_number(w) || w == "of" || out.back().text.ends_with(" of"));
+      if (absorbing) out.back().text += " " + text.words[i];
+      open = absorbing;
+      continue;
+    }
+    const std::string role = label.substr(2);
+    const bool continues =
+        open && role != "Action" &&
+        (absorbing || is_number(w) || w == "of" || (out.back().role == role && label[0] == 'I'));
+    absorbing = continues && w == "of";  // "position 1 of" goes on
+    if (continues) {
+      out.back().text += " " + text.words[i];
+    } else {
+      out.push_back({text.words[i], role, line, i, false});
+      open = role != "Action";  // an action is one word; I- after it starts nothing new
+    }
+  }
+  return out;
+}
+
+std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
+                                       const LabeledText& text, const map::SemanticMap& map,
+                                       const KeywordSpec& spec) {
+  const std::set<std::string> known = map_words(map);
+  std::vector<StepKeywords> steps;
+  std::size_t bracket_end = 0;  // words before this are the last phrase's apposition
+  for (const Keyword& k : keywords) {
+    if (k.role == "Action") {
+      steps.push_back({detail::lower(k.text), k.line, k.inferred, k.word, {}});
+      continue;
+    }
+    // A name in an explanation ("the cup is on the table") is no part of a step, nor is what
+    // stands in brackets after a phrase: that says which thing the phrase means.
+    if (steps.empty() || text.sentences[steps.back().word] != text.sentences[k.word] ||
+        k.word < bracket_end)
+      continue;
+    // A name after the step's place ("put it on layer 2, next to the nut") says where, not
+    // what: the thing a step acts on comes before its place.
+    auto& spans = steps.back().spans;
+    if (k.role == "Target" && (spans.count("destination") || spans.count("location"))) continue;
+    const auto words = basic_tokenize(k.text);
+    // "on", "the": words that name nothing are no phrase at all.
+    if (std::all_of(words.begin(), words.end(), [&](const auto& w) {
+          return spec.words.relations.count(w) || spec.words.ignored.count(w);
+        }))
+      continue;
+    // A further phrase of a role without one word of the map's names is a word the tagger
+    // took for a name ("put it on layer 2 until it is steady"); the first phrase of a role
+    // always counts, so "grab the banana" is reported.
+    auto& phrases = spans[detail::lower(k.role)];
+    if (!phrases.empty() &&
+        std::none_of(words.begin(), words.end(), [&](const auto& w) { return known.count(w); }))
+      continue;
+    StepPhrase p{k.text, k.word, k.word + word_count(k.text), {}};
+    // "the second / position of layer 3": an ordinal the tagger left out is part of the name.
+    if (const std::string before = p.first > 0 ? text.lower(p.first - 1) : "";
+        spec.ordinals.count(before) || spec.extremes.count(before)) {
+      p.text = text.words[p.first - 1] + " " + p.text;
+      --p.first;
+    }
+    p.apposition = apposition_at(text, p.end);
+    if (!p.apposition.empty()) bracket_end = p.end + word_count(p.apposition) + 2;
+    phrases.push_back(std::move(p));
+  }
+  return steps;
+}
+
+std::string untagged_object(const LabeledText& text, std::size_t verb, const KeywordSpec& spec) {
+  auto same_line = [&](std::size_t i) { return text.line_of(i) == text.line_of(verb); };
+  // Only a verb that opens its clause: at the line's start (after a list marker) or after
+  // punctuation, not one inside a sentence ("the ball goes up to the shelf").
+  if (verb > 0 && same_line(verb - 1) && has_alnum(text.words[verb - 1])) return "";
+  std::string out;
+  for (std::size_t i = verb + 1; i < text.words.size(); ++i) {
+    if (!same_line(i)) break;
+    const std::string w = text.lower(i);
+    if (!has_alnum(w) || w == "to" || spec.words.relations.count(w)) break;
+    if (spec.words.ignored.count(w) || (out.empty() && spec.particles.count(w))) continue;
+    out += (out.empty() ? "" : " ") + text.words[i];
+  }
+  return out;
+}
+
+std::vector<std::string> unknown_imperatives(const LabeledText& text,
+                                             const std::vector<Label>& labels,
+                                             const map::SemanticMap& map, const KeywordSpec& spec) {
+  std::vector<std::string> errors;
+  const auto& words = text.words;
+  for (std::size_t first = 0; first < words.size() && !text.lines.empty();) {
+    std::size_t end = first;
+    while (end < words.size() && text.line_of(end) == text.line_of(first)) ++end;
+    std::size_t verb = first;
+    while (verb < end && !starts_with_letter(words[verb])) ++verb;
+    // "Step 2 —", "Task 3:": a word, a number and punctuation are a marker too.
+    if (verb + 3 < end && std::isdigit(static_cast<unsigned char>(words[verb + 1][0])) &&
+        !starts_with_letter(words[verb + 2]) &&
+        !std::isdigit(static_cast<unsigned char>(words[verb + 2][0])))
+      verb += 3;
+    const bool marked = verb > first;  // "4 .", "-", "*", "•", "(b)" before the first word
+    const bool any_action = std::any_of(labels.begin() + static_cast<long>(first),
+                                        labels.begin() + static_cast<long>(end),
+                                        [](Label l) { return l == Label::BAction; });
+    if (marked && !any_action && verb + 1 < end &&
+        std::isupper(static_cast<unsigned char>(words[verb][0])) &&
+        !spec.words.ignored.count(text.lower(verb)) && !is_action_word(words[verb], spec)) {
+      // What follows names one thing of the map: "it", or the words up to some point of the
+      // clause ("Push the brown box aside", "Swap the green ball and the yellow cylinder").
+      bool names = is_pronoun(text.lower(verb + 1), spec);
+      std::string rest;
+      for (std::size_t i = verb + 1; i < end && starts_with_letter(words[i]) && !names; ++i) {
+        rest += " " + words[i];
+        names = map::ground(map, rest, spec.words).size() == 1;
+      }
+      if (names)
+        errors.push_back("line " + std::to_string(text.line_of(first)) + " (" + text.lower(verb) +
+                         "): unknown action '" + text.lower(verb) + "'");
+    }
+    first = end;
+  }
+  return errors;
+}
+
+}  // namespace llmbt::parser

@@ -1,0 +1,78 @@
+#pragma once
+// The passes of keyword parsing that work on the labeled words alone, before any step is read
+// against the world: mending the tagger's labels, cutting spans, gathering steps, and taking
+// back the steps an answer corrects. Private to the parser module.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "keyword_spec.hpp"
+#include "llmbt/map/semantic_map.hpp"
+#include "llmbt/parser/corpus.hpp"
+#include "llmbt/parser/keywords.hpp"
+
+namespace llmbt::parser {
+
+// The words of an answer with their lines and sentences.
+struct LabeledText {
+  LabeledText(const std::vector<std::string>& words, const std::vector<int>& lines,
+              const KeywordSpec& spec);
+  const std::vector<std::string>& words;
+  const std::vector<int>& lines;  // may be empty: one line
+  std::vector<int> sentences;     // the sentence of each word (a line ends one too)
+  int line_of(std::size_t i) const { return i < lines.size() ? lines[i] : 0; }
+  std::string lower(std::size_t i) const;
+};
+
+// One phrase of a step: words [first, end), and what stands in brackets right after it
+// ("the block (object 4)": "object 4").
+struct StepPhrase {
+  std::string text;
+  std::size_t first = 0, end = 0;
+  std::string apposition;
+};
+
+struct StepKeywords {
+  std::string verb;
+  int line = 0;
+  bool inferred = false;  // its action word was found from the spec's verbs
+  std::size_t word = 0;   // index of its action word
+  std::map<std::string, std::vector<StepPhrase>> spans;  // role (lower case) -> phrases
+};
+
+// Every word of the map's ids, names, colors, shapes and categories, lower-cased.
+std::set<std::string> map_words(const map::SemanticMap& map);
+
+// The tagger's labels with what the text makes plain mended: a map word before a number is a
+// name, not a verb; a name of the map the tagger left untagged on a step's line is a name; an
+// action word before a name with no action is the action. `inferred` marks those actions.
+std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>& labels,
+                               const map::SemanticMap& map, const KeywordSpec& spec,
+                               std::vector<bool>& inferred);
+
+// One keyword per span of one role or action word, in the order of the text.
+std::vector<Keyword> keywords_of(const LabeledText& text, const std::vector<Label>& labels,
+                                 const KeywordSpec& spec);
+
+// Each action keyword opens a step; the spans after it in its sentence fill it.
+std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
+                                       const LabeledText& text, const map::SemanticMap& map,
+                                       const KeywordSpec& spec);
+
+// The steps that stand after the answer's corrections ("Wait - ... Instead: ...", "Actually,
+// ...", a list begun again at 1, "Correction: step 2 should be ...").
+std::vector<StepKeywords> take_back_corrections(std::vector<StepKeywords> steps,
+                                                const LabeledText& text, const KeywordSpec& spec);
+
+// The words after an action word up to the end of its clause, without particles and ignored
+// words: what a step names when the tagger found no name in it.
+std::string untagged_object(const LabeledText& text, std::size_t verb, const KeywordSpec& spec);
+
+// List items that open with a capitalised word no spec verb means, followed by something the
+// map has ("4. Close the fridge."): one error each.
+std::vector<std::string> unknown_imperatives(const LabeledText& text,
+                                             const std::vector<Label>& labels,
+                                             const map::SemanticMap& map, const KeywordSpec& spec);
+
+}  // namespace llmbt::parser

@@ -1,0 +1,507 @@
+#include "step_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include "../common/text.hpp"
+#include "llmbt/error.hpp"
+#include "llmbt/map/grounding.hpp"
+#include "llmbt/parser/wordpiece.hpp"
+
+namespace llmbt::parser {
+namespace {
+
+using detail::lower;
+
+constexpr std::size_t kLongestPlace = 8;  // words of a place named after a target
+
+bool uses(const atl::Atom& condition, const std::string& role) {
+  return std::count(condition.args.begin(), condition.args.end(), role) > 0;
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : " ") + w;
+  return out;
+}
+
+bool contains(const std::vector<std::string>& ids, const std::string& id) {
+  return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
+
+// The number in a location's name ("slot 3 of shelf 1": 3), for ordering; -1 for none.
+int first_number(const std::string& name) {
+  for (const auto& w : basic_tokenize(name))
+    if (std::isdigit(static_cast<unsigned char>(w[0]))) return std::atoi(w.c_str());
+  return -1;
+}
+
+}  // namespace
+
+StepReader::StepReader(const KeywordSpec& spec, const LabeledText& text,
+                       const map::SemanticMap& map, const atl::Library& library,
+                       ParseResult& result)
+    : spec_(spec),
+      text_(text),
+      map_(map),
+      library_(library),
+      never_(library.unachievable_predicates()),
+      result_(result),
+      state_{map, std::nullopt, {}, false, {}} {}
+
+void StepReader::read(StepKeywords step, const std::string& where) {
+  const std::size_t errors_before = result_.errors.size();
+  const StepState before = state_;
+  // Any later step ends a transient condition, even one that turns out faulty.
+  std::erase_if(result_.goals,
+                [&](const Goal& g) { return spec_.transient.count(g.condition.name); });
+  if (read_untagged(step, where)) {
+    bool known = false;
+    const atl::Atom* condition = condition_for(step, known);
+    if (!known) {
+      if (!tells_a_state(step))
+        result_.errors.push_back(where + ": unknown action '" + step.verb + "'");
+    } else if (condition) {
+      read_condition(step, *condition, where);
+    } else if (!step.inferred) {  // a verb we supplied that fits nothing was a word of prose
+      const std::string untagged = untagged_object(text_, step.word, spec_);
+      if (!untagged.empty() && !step.spans.count("target")) {
+        result_.errors.push_back(where + ": the map has nothing called '" + untagged + "'");
+        state_.last_unknown = true;
+      } else {
+        result_.errors.push_back(where + ": its keywords do not fill any of its conditions");
+      }
+    }
+  }
+  // A verb in another form than the spec's ("once it is holding the ball", "the robot got the
+  // juice"), or on a line that leads into the list ("so I'd store it in the fridge:"), tells
+  // instead of asking: when such a step does not work out, it is no step.
+  const bool narrates = is_action_word(step.verb, spec_) &&
+                        (!is_listed_verb(step.verb, spec_) || leads_into_list(step.word));
+  if (narrates && result_.errors.size() > errors_before) {
+    result_.errors.resize(errors_before);
+    state_ = before;
+  }
+}
+
+// A step the tagger found no name in: the words after its verb name its target when the map
+// grounds them ("grab the hot sauce"), "it"/"them" untagged is its target, and other words
+// after a known verb are what the map lacks. False when the step is read no further.
+bool StepReader::read_untagged(StepKeywords& step, const std::string& where) {
+  if (step.spans.count("target")) return true;
+  const std::string untagged = untagged_object(text_, step.word, spec_);
+  if (is_pronoun(first_word(untagged), spec_)) {
+    step.spans["target"] = {{first_word(untagged), step.word + 1, step.word + 2, {}}};
+    return true;
+  }
+  if (!step.spans.empty()) return true;
+  const auto ids = untagged.empty() ? std::vector<std::string>{} : candidates(untagged);
+  if (!ids.empty() &&
+      std::all_of(ids.begin(), ids.end(), [&](const auto& id) { return map_.find_object(id); })) {
+    step.spans["target"] = {{untagged, step.word + 1, step.word + 1, {}}};
+    return true;
+  }
+  if (!step.inferred && !untagged.empty() && is_action_word(step.verb, spec_))
+    result_.errors.push_back(where + ": the map has nothing called '" + untagged + "'");
+  return false;
+}
+
+// Of several places, those said to be where the target comes from ("from the bar") are not
+// where it goes, when another place is.
+void StepReader::drop_sources(std::vector<StepPhrase>& places) const {
+  auto source = [&](const StepPhrase& p) {
+    return p.first > 0 && spec_.sources.count(text_.lower(p.first - 1)) > 0;
+  };
+  if (places.size() > 1 && !std::all_of(places.begin(), places.end(), source))
+    std::erase_if(places, source);
+}
+
+// "Place / the block on position 2 of layer 3" tagged as one target: the place after a
+// relation is where it goes, when the condition wants a place and the step names none.
+void StepReader::split_target_place(StepKeywords& step, const atl::Atom& condition) const {
+  const char* role = uses(condition, "destination") ? "destination"
+                     : uses(condition, "location")  ? "location"
+                                                    : nullptr;
+  auto targets = step.spans.find("target");
+  if (!role || step.spans.count(role) || targets == step.spans.end()) return;
+  StepPhrase& phrase = targets->second.back();
+  const auto words = basic_tokenize(phrase.text);
+  for (std::size_t i = 1; i + 1 < words.size(); ++i) {
+    if (!spec_.words.relations.count(words[i])) continue;
+    std::vector<std::string> after(words.begin() + static_cast<long>(i) + 1, words.end());
+    const auto place = map::ground(map_, joined(after), spec_.words);
+    if (place.size() != 1 || map_.find_object(place.front())) continue;
+    const std::size_t at = phrase.first + i;
+    step.spans[role] = {{joined(after), at + 1, phrase.end, {}}};
+    phrase.text = joined({words.begin(), words.begin() + static_cast<long>(i)});
+    phrase.end = at;
+    return;
+  }
+}
+
+// The first lemma of the verb whose condition finds all its roles in the step. Destination
+// and location are both places: a step that names one where its condition wants the other
+// ("head to the kitchen" tagged as a destination) fills it with it; a place tagged as a second
+// target ("drop it onto position 5") is where it goes.
+const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) const {
+  const std::vector<std::string> forms = verb_forms(step.verb, spec_);
+  for (int pass = 0; pass < 2; ++pass)
+    for (const auto& [lemma, verbs] : spec_.actions) {
+      if (std::none_of(forms.begin(), forms.end(), [&](const auto& f) {
+            return std::find(verbs.begin(), verbs.end(), f) != verbs.end();
+          }))
+        continue;
+      known = true;
+      const atl::Atom& c = spec_.conditions.at(lemma);
+      // "move the block to position 5": of a verb's lemmas, one that acts on the target the
+      // step names comes before one that ignores it (driving).
+      if (pass == 0 && step.spans.count("target") && !uses(c, "target")) continue;
+      if (pass == 1) {
+        split_target_place(step, c);
+        for (const auto& [want, have] :
+             {std::pair{"destination", "location"}, {"location", "destination"}})
+          if (uses(c, want) && !step.spans.count(want) && step.spans.count(have))
+            step.spans[want] = step.spans.at(have);
+        auto& targets = step.spans["target"];
+        for (const char* want : {"destination", "location"})
+          for (std::size_t i = 1; i < targets.size() && !step.spans.count(want); ++i) {
+            const auto ids = map::ground(map_, trimmed(targets[i].text), spec_.words);
+            if (uses(c, want) && ids.size() == 1 && !map_.find_object(ids.front())) {
+              step.spans[want] = {targets[i]};
+              targets.erase(targets.begin() + static_cast<long>(i));
+            }
+          }
+        if (targets.empty()) step.spans.erase("target");
+      }
+      // "move the tea from the bar to the counter"
+      for (const char* role : {"destination", "location"})
+        if (auto it = step.spans.find(role); it != step.spans.end()) drop_sources(it->second);
+      if (std::all_of(c.args.begin(), c.args.end(),
+                      [&](const auto& r) { return step.spans.count(r); }))
+        return &c;
+    }
+  return nullptr;
+}
+
+// Whether the line of word `i` ends with ":", leading into what follows.
+bool StepReader::leads_into_list(std::size_t i) const {
+  std::size_t last = i;
+  while (last + 1 < text_.words.size() && text_.line_of(last + 1) == text_.line_of(i)) ++last;
+  return text_.words[last] == ":";
+}
+
+// "the table is empty", "it sits at the end": a state told, not an action asked for. After
+// "the" it is no verb at all ("the top layer").
+bool StepReader::tells_a_state(const StepKeywords& step) const {
+  const std::string before =
+      step.word > 0 && text_.line_of(step.word - 1) == step.line ? text_.lower(step.word - 1) : "";
+  return spec_.states.count(step.verb) || spec_.states.count(before) ||
+         spec_.subjects.count(before) || spec_.words.ignored.count(before);
+}
+
+// "the milk on" -> "the milk", "on position 1" -> "position 1", "the chips for me" -> "the
+// chips": relations at a phrase's edge, ignored words at its end and politeness belong to no
+// name.
+std::string StepReader::trimmed(std::string phrase) const {
+  for (bool more = true; more;) {
+    more = false;
+    for (const std::string& polite : spec_.politeness)
+      if (phrase.size() > polite.size() && lower(phrase).ends_with(" " + polite)) {
+        phrase.erase(phrase.size() - polite.size() - 1);
+        more = true;
+      }
+    if (const std::size_t space = phrase.rfind(' '); space != std::string::npos) {
+      const std::string last = lower(phrase.substr(space + 1));
+      if (spec_.words.relations.count(last) || spec_.words.ignored.count(last)) {
+        phrase.erase(space);
+        more = true;
+      }
+    }
+  }
+  for (std::size_t space; (space = phrase.find(' ')) != std::string::npos &&
+                          spec_.words.relations.count(lower(phrase.substr(0, space)));)
+    phrase.erase(0, space + 1);
+  return phrase;
+}
+
+// The ids a phrase names as the map has it, the way the system prompt asks a model to name
+// things ("the cuboid on position 5" after picking it); when the map's words fit none or
+// several, as the steps have left the world ("the cube on position 14" after placing it
+// there); an ordinal place ("the second slot of shelf 2", "the top layer") when neither fits
+// one.
+std::vector<std::string> StepReader::candidates(const std::string& phrase) const {
+  auto ids = map::ground(map_, trimmed(phrase), spec_.words);
+  if (ids.size() == 1) return ids;
+  if (auto now = map::ground(state_.world, trimmed(phrase), spec_.words);
+      now.size() == 1 || ids.empty())
+    ids = std::move(now);
+  if (ids.size() != 1)
+    if (auto place = ordinal_place(trimmed(phrase)); place.size() == 1) return place;
+  return ids;
+}
+
+// "the second position of layer 3": the places whose name opens with the word after the
+// ordinal (or of that kind), within what follows "of", in the order of the number in their
+// names (else of the map); "the top layer": the highest of them; "the top shelf" of a piece of
+// furniture called shelf: the highest of its parts.
+std::vector<std::string> StepReader::ordinal_place(const std::string& phrase) const {
+  std::vector<std::string> words;
+  for (auto& w : basic_tokenize(phrase))
+    if (!spec_.words.ignored.count(w)) words.push_back(std::move(w));
+  if (words.size() < 2) return {};
+  const auto ordinal = spec_.ordinals.find(words[0]);
+  const auto extreme = spec_.extremes.find(words[0]);
+  if (ordinal == spec_.ordinals.end() && extreme == spec_.extremes.end()) return {};
+  const std::string noun = words[1];
+  std::vector<std::string> within;
+  if (words.size() > 3 && words[2] == "of") {
+    within = map::ground(state_.world, joined({words.begin() + 3, words.end()}), spec_.words);
+    if (within.size() != 1) return {};
+  }
+  std::vector<const map::Location*> places;
+  for (const auto& l : map_.locations) {
+    const auto name = basic_tokenize(l.name);
+    const bool named = (!name.empty() && name.front() == noun) || map::to_string(l.kind) == noun;
+    if (named && (within.empty() || (l.id != within[0] && map::within(map_, l.id, within[0]))))
+      places.push_back(&l);
+  }
+  // "the top shelf" where "shelf" is one piece of furniture: its parts.
+  if (const auto whole = map::ground(state_.world, noun, spec_.words);
+      whole.size() == 1 && within.empty() && places.size() <= 1) {
+    places.clear();
+    for (const auto& l : map_.locations)
+      if (l.parent == whole.front()) places.push_back(&l);
+  }
+  if (places.empty()) return {};
+  if (extreme != spec_.extremes.end()) {
+    auto height = [](const map::Location* l) { return map::support_height(*l); };
+    const auto it = extreme->second
+                        ? std::max_element(places.begin(), places.end(),
+                                           [&](auto* a, auto* b) { return height(a) < height(b); })
+                        : std::min_element(places.begin(), places.end(),
+                                           [&](auto* a, auto* b) { return height(a) < height(b); });
+    return {(*it)->id};
+  }
+  std::stable_sort(places.begin(), places.end(),
+                   [](auto* a, auto* b) { return first_number(a->name) < first_number(b->name); });
+  const int n = ordinal->second;
+  if (n > static_cast<int>(places.size())) return {};
+  return {places[n < 0 ? places.size() - 1 : static_cast<std::size_t>(n - 1)]->id};
+}
+
+// Which of several things a phrase means, by what the answer and the steps so far say; the ids
+// unchanged when nothing does.
+std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
+                                              const StepPhrase& phrase, const StepKeywords& step,
+                                              const atl::Atom& condition) const {
+  auto one_of = [&](const std::vector<std::string>& fits) {
+    std::vector<std::string> out;
+    for (const auto& id : ids)
+      if (contains(fits, id)) out.push_back(id);
+    return out;
+  };
+  // "the block (object 4)": the id or name in brackets.
+  if (!phrase.apposition.empty())
+    if (auto said = one_of(map::ground(state_.world, phrase.apposition, spec_.words));
+        said.size() == 1)
+      return said;
+  // "Place the blue cube on position 14" after picking one: the one in hand.
+  if (state_.held && condition.name != spec_.in_hand && contains(ids, *state_.held))
+    return {*state_.held};
+  // "the blue cube from position 2", "at position 31", "on layer 3": where it stands now,
+  // unless those words say where it goes.
+  const std::size_t at = phrase.end;
+  if (at + 1 < text_.words.size() && text_.sentences[at] == text_.sentences[phrase.first]) {
+    const std::string relation = text_.lower(at);
+    const bool source = spec_.sources.count(relation) > 0;
+    if (source || (spec_.words.relations.count(relation) && !uses(condition, "destination"))) {
+      std::string place;
+      for (std::size_t i = at + 1;
+           i < text_.words.size() && i - at <= kLongestPlace &&
+           text_.sentences[i] == text_.sentences[at] && has_alnum(text_.words[i]);
+           ++i) {
+        place += " " + text_.words[i];
+        const auto where = map::ground(state_.world, place, spec_.words);
+        if (where.size() != 1 || map_.find_object(where.front())) continue;
+        std::vector<std::string> inside;
+        for (const auto& id : ids)
+          if (map::within(state_.world, id, where.front())) inside.push_back(id);
+        if (inside.size() == 1) return inside;
+      }
+    }
+  }
+  // A place the condition does not use: "grasp the blue block on layer 3" tagged as target
+  // "blue block" and location (or destination) "layer 3".
+  for (const char* role : {"location", "destination"})
+    if (!uses(condition, role) && step.spans.count(role)) {
+      auto on = map::ground(state_.world,
+                            trimmed(phrase.text) + " on " + step.spans.at(role).front().text,
+                            spec_.words);
+      if (on.size() == 1) return on;
+    }
+  // "the cube" after a step named "the blue cube": the one the steps named.
+  if (auto named = one_of(state_.mentioned); named.size() == 1) return named;
+  return ids;
+}
+
+std::string StepReader::describe(const std::string& id) const {
+  if (const auto* o = map_.find_object(id)) return o->color + " " + o->name + " (" + id + ")";
+  const auto* l = map_.find_location(id);
+  return (l ? l->name : id) + " (" + id + ")";
+}
+
+// One id per phrase (several for "them"), or none with an error saying why.
+std::vector<std::string> StepReader::ground(const StepPhrase& phrase, bool target,
+                                            const StepKeywords& step, const atl::Atom& condition,
+                                            const std::string& where) {
+  // "it flat", "them down": a pronoun and words that name nothing is the pronoun.
+  const std::string word = is_pronoun(first_word(phrase.text), spec_) &&
+                                   map::ground(state_.world, phrase.text, spec_.words).empty()
+                               ? first_word(phrase.text)
+                               : lower(phrase.text);
+  if (target && is_pronoun(word, spec_)) {
+    if (state_.last_unknown) {
+      result_.errors.push_back(where + ": '" + phrase.text + "' refers to what the map lacks");
+      return {};
+    }
+    if (state_.last_targets.empty())
+      result_.errors.push_back(where + ": '" + phrase.text + "' refers to nothing yet");
+    if (state_.last_targets.empty() || spec_.plural_pronouns.count(word))
+      return state_.last_targets;
+    return {state_.last_targets.back()};
+  }
+  auto ids = candidates(phrase.text);
+  if (ids.size() > 1) ids = narrowed(std::move(ids), phrase, step, condition);
+  if (ids.empty()) {
+    result_.errors.push_back(where + ": the map has nothing called '" + trimmed(phrase.text) + "'");
+  } else if (ids.size() > 1) {
+    std::string which;
+    for (std::size_t i = 0; i < ids.size() && i < 4; ++i)
+      which += (i ? ", " : "") + describe(ids[i]);
+    if (ids.size() > 4) which += " and " + std::to_string(ids.size() - 4) + " more";
+    result_.errors.push_back(where + ": '" + trimmed(phrase.text) + "' is ambiguous: " + which);
+  }
+  return ids.size() == 1 ? ids : std::vector<std::string>{};
+}
+
+// The step's targets; several ("the ball and the block") give one condition each.
+bool StepReader::ground_targets(const StepKeywords& step, const atl::Atom& condition,
+                                const std::string& where, std::vector<std::string>& targets) {
+  bool grounded = true;
+  const auto& phrases = step.spans.at("target");
+  for (std::size_t i = 0; i < phrases.size(); ++i) {
+    // "grab the cup and hold it": a pronoun after a name of the same step is that name.
+    if (i > 0 && is_pronoun(first_word(phrases[i].text), spec_)) continue;
+    // "take the juice out of the fridge": a further target of another kind (a place after an
+    // object) is a place the tagger took for a target, not a second thing to act on.
+    if (i > 0 && !targets.empty()) {
+      const auto ids = map::ground(state_.world, phrases[i].text, spec_.words);
+      if (ids.size() == 1 && (map_.find_object(ids.front()) == nullptr) !=
+                                 (map_.find_object(targets.front()) == nullptr))
+        continue;
+    }
+    const auto ids = ground(phrases[i], true, step, condition, where);
+    grounded = grounded && !ids.empty();
+    targets.insert(targets.end(), ids.begin(), ids.end());
+  }
+  if (grounded) state_.last_targets = targets;
+  state_.last_unknown = !grounded;
+  return grounded;
+}
+
+void StepReader::read_condition(const StepKeywords& step, const atl::Atom& condition,
+                                const std::string& where) {
+  // A robot that cannot achieve an optional condition passes the step over: "go to the
+  // table" to a fixed arm.
+  if (spec_.optional.count(condition.name) &&
+      (!library_.find_predicate(condition.name) || contains(never_, condition.name))) {
+    result_.notes.push_back(where + ": no action of the ATL achieves " + condition.name +
+                            "; the step is passed over");
+    return;
+  }
+  std::vector<std::string> targets;
+  bool grounded = true;
+  if (uses(condition, "target"))
+    grounded = ground_targets(step, condition, where, targets);
+  else
+    targets.emplace_back();                   // one condition, without a target
+  std::map<std::string, std::string> others;  // destination, location -> id
+  for (const std::string& role : condition.args) {
+    if (role == "target") continue;
+    const auto ids = ground(step.spans.at(role).front(), false, step, condition, where);
+    if (ids.empty())
+      grounded = false;
+    else
+      others[role] = ids.front();
+  }
+  if (!grounded) return;
+  for (const std::string& target : targets) {
+    Goal goal{{condition.name, {}}, {}, {}, {}};
+    for (const std::string& role : condition.args) {
+      const std::string& id = role == "target" ? target : others.at(role);
+      goal.condition.args.push_back(id);
+      (role == "target"        ? goal.target
+       : role == "destination" ? goal.destination
+                               : goal.location) = id;
+    }
+    add_goal(std::move(goal), where);
+  }
+}
+
+// Checks a step's condition and adds it, dropping the goals it replaces or undoes.
+void StepReader::add_goal(Goal goal, const std::string& where) {
+  try {
+    library_.check_goal(goal.condition, &map_, where, 0);
+  } catch (const InputError& e) {
+    result_.errors.push_back(e.what());
+    return;
+  }
+  if (contains(never_, goal.condition.name)) {
+    result_.errors.push_back(where + ": no action of the ATL achieves " + goal.condition.name);
+    return;
+  }
+  auto& goals = result_.goals;
+  // A later condition on the same thing replaces the earlier one (picking up what was placed).
+  std::erase_if(goals, [&](const Goal& g) { return g.target && g.target == goal.target; });
+  for (const atl::ActionTemplate& a : library_.actions)
+    for (const atl::Term& post : a.post) {
+      if (post.name != goal.condition.name || post.args.size() != goal.condition.args.size())
+        continue;
+      std::map<std::string, std::string> binding;
+      for (std::size_t i = 0; i < post.args.size(); ++i)
+        binding[post.args[i]] = goal.condition.args[i];
+      for (const atl::Term& del : a.del) {
+        atl::Atom undone{del.name, {}};
+        for (const auto& arg : del.args)
+          if (binding.count(arg)) undone.args.push_back(binding[arg]);
+        if (undone.args.size() != del.args.size()) continue;  // not all bound: unknown which
+        std::erase_if(goals, [&](const Goal& g) { return g.condition == undone; });
+      }
+    }
+  follow(goal);
+  goals.push_back(std::move(goal));
+}
+
+// The world after a goal's step: what the hand took, where the object now stands.
+void StepReader::follow(const Goal& goal) {
+  if (!goal.target) return;
+  state_.mentioned.push_back(*goal.target);
+  map::Object* o = nullptr;
+  for (auto& candidate : state_.world.objects)
+    if (candidate.id == *goal.target) o = &candidate;
+  if (goal.condition.name == spec_.in_hand) {
+    state_.held = goal.target;
+    if (o) {
+      o->on.reset();
+      o->holder = state_.world.robot.id;
+    }
+  } else if (goal.destination) {
+    if (state_.held == goal.target) state_.held.reset();
+    if (o) {
+      o->on = goal.destination;
+      o->holder.reset();
+    }
+  }
+}
+
+}  // namespace llmbt::parser

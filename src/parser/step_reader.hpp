@@ -1,0 +1,67 @@
+#pragma once
+// Reading steps against the world: each step's condition, its phrases grounded in the map as
+// the steps so far have left it (what the hand holds, where each object stands), and the
+// goals that still hold after it. Private to the parser module.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "keyword_steps.hpp"
+#include "llmbt/atl/atl.hpp"
+#include "llmbt/map/semantic_map.hpp"
+#include "llmbt/parser/keywords.hpp"
+
+namespace llmbt::parser {
+
+// What the steps so far have done: the parser's symbolic copy of the world.
+struct StepState {
+  map::SemanticMap world;                 // each object where the steps so far left it
+  std::optional<std::string> held;        // what the hand holds after them
+  std::vector<std::string> last_targets;  // of the last step that named a target
+  bool last_unknown = false;              // ... and it named something the map lacks
+  std::vector<std::string> mentioned;     // every id the steps named, in order
+};
+
+class StepReader {
+ public:
+  StepReader(const KeywordSpec& spec, const LabeledText& text, const map::SemanticMap& map,
+             const atl::Library& library, ParseResult& result);
+
+  // One step: its goals into the result (dropping what it undoes), or the errors or the note
+  // that say why it gives none. A step whose verb narrates (an inflection: "once it is holding
+  // the ball") and does not work out is no step: its errors are taken back.
+  void read(StepKeywords step, const std::string& where);
+
+ private:
+  const atl::Atom* condition_for(StepKeywords& step, bool& known) const;
+  void drop_sources(std::vector<StepPhrase>& places) const;
+  void split_target_place(StepKeywords& step, const atl::Atom& condition) const;
+  bool tells_a_state(const StepKeywords& step) const;
+  bool leads_into_list(std::size_t i) const;
+  bool read_untagged(StepKeywords& step, const std::string& where);
+  std::vector<std::string> candidates(const std::string& phrase) const;
+  std::vector<std::string> ordinal_place(const std::string& phrase) const;
+  std::vector<std::string> narrowed(std::vector<std::string> ids, const StepPhrase& phrase,
+                                    const StepKeywords& step, const atl::Atom& condition) const;
+  std::vector<std::string> ground(const StepPhrase& phrase, bool target, const StepKeywords& step,
+                                  const atl::Atom& condition, const std::string& where);
+  bool ground_targets(const StepKeywords& step, const atl::Atom& condition,
+                      const std::string& where, std::vector<std::string>& targets);
+  void read_condition(const StepKeywords& step, const atl::Atom& condition,
+                      const std::string& where);
+  void add_goal(Goal goal, const std::string& where);
+  void follow(const Goal& goal);
+  std::string trimmed(std::string phrase) const;
+  std::string describe(const std::string& id) const;
+
+  const KeywordSpec& spec_;
+  const LabeledText& text_;
+  const map::SemanticMap& map_;
+  const atl::Library& library_;
+  const std::vector<std::string> never_;  // predicates no action achieves
+  ParseResult& result_;
+  StepState state_;
+};
+
+}  // namespace llmbt::parser
