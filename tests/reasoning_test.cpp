@@ -6,11 +6,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "llmbt/atl/atl.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
 #include "llmbt/parser/keywords.hpp"
+#include "llmbt/parser/parser.hpp"
 #include "llmbt/reasoning/offline_writer.hpp"
 #include "llmbt/reasoning/openai_client.hpp"
 #include "llmbt/reasoning/reasoner.hpp"
@@ -33,9 +35,15 @@ TextFilter make_filter() {
   return TextFilter(data("reasoning/filter.yaml"),
                     [](const std::string& w) { return keywords().means_an_action(w); });
 }
+// A shipped scene, or a test map of tests/data/maps/ (common_words).
 const map::SemanticMap& scene(const std::string& name) {
   static std::map<std::string, map::SemanticMap> maps;
-  if (!maps.count(name)) maps[name] = map::read_map_file(data("scenes/" + name + ".xml"));
+  if (!maps.count(name)) {
+    const fs::path shipped = data("scenes/" + name + ".xml");
+    maps[name] = map::read_map_file(fs::exists(shipped)
+                                        ? shipped.string()
+                                        : std::string(LLMBT_TEST_DATA) + "/maps/" + name + ".xml");
+  }
   return maps[name];
 }
 fs::path scratch(const std::string& name) {
@@ -358,10 +366,29 @@ TEST(Prompts, AnUnknownPlaceholderIsCaughtAtLoad) {
 
 // --- the offline step writer ---------------------------------------------------------------
 
+// The shipped user places, and the desk in the common-words test map.
+UserPlaces user_places() {
+  UserPlaces places = load_user_places(data("scenes/users.yaml"));
+  places["common_words"] = "desk";
+  return places;
+}
+
+OfflineStepWriter offline_writer() {
+  return OfflineStepWriter(data("reasoning/offline.yaml"), keywords().grounding_words(),
+                           user_places());
+}
+
 std::string offline(const std::string& scene_name, const std::string& request) {
-  OfflineStepWriter writer(data("reasoning/offline.yaml"), keywords().grounding_words(),
-                           load_user_places(data("scenes/users.yaml")));
-  return writer.answer({request, {}}, scene(scene_name));
+  return offline_writer().answer({request, {}}, scene(scene_name));
+}
+
+// "1. Pick up X.\n2. Place it on Y.\n" for each (X, Y) in turn.
+std::string moved(const std::vector<std::pair<std::string, std::string>>& moves) {
+  std::string out;
+  for (std::size_t i = 0; i < moves.size(); ++i)
+    out += std::to_string(2 * i + 1) + ". Pick up " + moves[i].first + ".\n" +
+           std::to_string(2 * i + 2) + ". Place it on " + moves[i].second + ".\n";
+  return out;
 }
 
 TEST(OfflineStepWriter, WritesTheStepsOfDirectRequests) {
@@ -373,7 +400,97 @@ TEST(OfflineStepWriter, WritesTheStepsOfDirectRequests) {
             "1. Pick up the milk.\n2. Place it on the top of the desk.\n");
   EXPECT_EQ(offline("household_service", "could you open the fridge"), "1. Open the fridge.\n");
   EXPECT_EQ(offline("household_service", "go to the kitchen"), "1. Go to the kitchen.\n");
+  EXPECT_EQ(offline("household_service", "move to the kitchen"), "1. Go to the kitchen.\n");
   EXPECT_EQ(offline("household_service", "take the coke"), "1. Pick up the coke.\n");
+  // "me": to the user, so "in the fridge" tells which juice, not where it goes.
+  EXPECT_EQ(offline("household_service", "get me the juice in the fridge"),
+            moved({{"the juice", "the top of the desk"}}));
+  EXPECT_EQ(offline("cargo_sorting", "get the yellow block"), "1. Pick up the yellow block.\n");
+}
+
+TEST(OfflineStepWriter, DropsPolitenessWhereverItStands) {
+  const std::string milk_to_desk = moved({{"the milk", "the top of the desk"}});
+  EXPECT_EQ(offline("household_service", "put the milk please on the table"),
+            moved({{"the milk", "the table"}}));
+  EXPECT_EQ(offline("household_service", "bring me the milk, please"), milk_to_desk);
+  EXPECT_EQ(offline("household_service", "could you please bring me the milk if you can"),
+            milk_to_desk);
+  EXPECT_EQ(offline("household_service", "get the juice for me thanks"),
+            moved({{"the juice", "the top of the desk"}}));
+  EXPECT_EQ(offline("cargo_sorting", "Could you please put the red block on layer 2, thanks!"),
+            moved({{"the red block", "layer 2"}}));
+  // Politeness words that are part of a name stay: the toy robot, the thank you card.
+  EXPECT_EQ(offline("common_words", "hey robot, bring me the toy robot please"),
+            moved({{"the toy robot", "the desk"}}));
+  EXPECT_EQ(offline("common_words", "hey robot, bring me the robot"),
+            moved({{"the robot", "the desk"}}));
+  EXPECT_EQ(offline("common_words", "Thank you! Bring me the thank you card, thank you."),
+            moved({{"the thank you card", "the desk"}}));
+}
+
+TEST(OfflineStepWriter, DeliversWhereTheUserSaysTheyAre) {
+  EXPECT_EQ(offline("household_service", "I'm at the desk, bring me the milk"),
+            moved({{"the milk", "the desk"}}));
+  EXPECT_EQ(offline("household_service", "bring me the milk, I\u2019m in the kitchen"),
+            moved({{"the milk", "the kitchen"}}));
+  EXPECT_EQ(offline("household_service", "I'm in the kitchen bring me the milk"),
+            moved({{"the milk", "the kitchen"}}));
+  EXPECT_EQ(offline("household_service", "bring me the milk I am at the desk"),
+            moved({{"the milk", "the desk"}}));
+  EXPECT_EQ(
+      offline("household_service", "I am sitting at the table. Could you bring me the juice?"),
+      moved({{"the juice", "the table"}}));
+  EXPECT_EQ(offline("cargo_sorting", "i'm at the table and i'd like the yellow block"),
+            moved({{"the yellow block", "the table"}}));
+  EXPECT_EQ(offline("common_words", "I'm in the kitchen, get me the light"),
+            moved({{"the light", "the kitchen"}}));
+  // A place named in the request is where it goes, wherever the user is.
+  EXPECT_EQ(offline("household_service", "I'm at the desk, put the milk on the bar"),
+            moved({{"the milk", "the bar"}}));
+  EXPECT_NE(offline("household_service", "I'm at the kitchen table, bring me the milk")
+                .find("QUESTION: The map has nothing called 'the kitchen table'"),
+            std::string::npos);
+  EXPECT_NE(offline("household_service", "I'm at the desk").find("QUESTION: Without"),
+            std::string::npos);
+}
+
+TEST(OfflineStepWriter, FindsObjectsNamedWithCommonWords) {
+  EXPECT_EQ(offline("common_words", "can you bring me the can"), moved({{"the can", "the desk"}}));
+  EXPECT_EQ(offline("common_words", "bring me the soda can, can you?"),
+            moved({{"the soda can", "the desk"}}));
+  EXPECT_EQ(offline("common_words", "can I have the orange"), moved({{"the orange", "the desk"}}));
+  EXPECT_EQ(offline("common_words", "get me the orange juice"),
+            moved({{"the orange juice", "the desk"}}));
+  EXPECT_EQ(offline("common_words", "put the cup on the table"), moved({{"the cup", "the table"}}));
+  EXPECT_EQ(offline("common_words", "put the box in the fridge"),
+            moved({{"the box", "the fridge"}}));
+  EXPECT_EQ(offline("common_words", "take the glass"), "1. Pick up the glass.\n");
+  EXPECT_EQ(offline("common_words", "bring the light to the counter"),
+            moved({{"the light", "the counter"}}));
+}
+
+TEST(OfflineStepWriter, DoesSeveralThingsInTurn) {
+  EXPECT_EQ(offline("cargo_sorting", "put the red block and the blue block on layer 2"),
+            moved({{"the red block", "layer 2"}, {"the blue block", "layer 2"}}));
+  EXPECT_EQ(offline("household_service", "bring me the milk and the juice"),
+            moved({{"the milk", "the top of the desk"}, {"the juice", "the top of the desk"}}));
+  EXPECT_EQ(offline("household_service", "put the milk on the table and the coke on the bar"),
+            moved({{"the milk", "the table"}, {"the coke", "the bar"}}));
+  EXPECT_EQ(
+      offline("common_words", "put the cup, the glass and the can on the table"),
+      moved({{"the cup", "the table"}, {"the glass", "the table"}, {"the can", "the table"}}));
+  EXPECT_EQ(offline("household_service", "open the fridge and bring me the milk"),
+            "1. Open the fridge.\n2. Pick up the milk.\n3. Place it on the top of the desk.\n");
+  EXPECT_EQ(offline("household_service", "go to the kitchen and then open the fridge"),
+            "1. Go to the kitchen.\n2. Open the fridge.\n");
+  // One slot holds one object; one hand holds one object.
+  EXPECT_EQ(offline("common_words", "put the cup and the glass on the lamp spot"),
+            "QUESTION: Only one object fits on lamp spot: which of the cup and the glass should go "
+            "there, and where should the others go?");
+  EXPECT_EQ(offline("household_service", "take the milk and the juice"),
+            "QUESTION: Where should the milk and the juice go?");
+  EXPECT_EQ(offline("household_service", "put the milk on the table and the juice"),
+            "QUESTION: Where should the juice go?");
 }
 
 TEST(OfflineStepWriter, AsksWhatItCannotTell) {
@@ -383,9 +500,82 @@ TEST(OfflineStepWriter, AsksWhatItCannotTell) {
             std::string::npos);
   EXPECT_NE(offline("household_service", "bring me the banana").find("nothing called 'the banana'"),
             std::string::npos);
+  EXPECT_NE(offline("household_service", "bring me the milk and the banana")
+                .find("nothing called 'the banana'"),
+            std::string::npos);
+  EXPECT_NE(offline("household_service", "open the fridge and eat the cake").find("nothing called"),
+            std::string::npos);
   // "bring me" has no place in a scene without a user place: where to is asked.
   EXPECT_NE(offline("cargo_sorting", "bring me object 3").find("QUESTION: Where should"),
             std::string::npos);
+}
+
+TEST(OfflineStepWriter, ABadWordFileIsAnInputError) {
+  const fs::path p = scratch("offline.yaml");
+  std::ofstream(p) << "politeness: [please]\njoiners: [\",\"]\nsentence_ends: [\".\"]\n";
+  try {
+    OfflineStepWriter(p.string(), keywords().grounding_words(), {});
+    ADD_FAILURE() << "accepted a file without destination_words";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'destination_words' must be a list"), std::string::npos)
+        << e.what();
+  }
+  std::ofstream(p) << "politeness: [please]\njoiners: [\"as well as\"]\nsentence_ends: [\".\"]\n";
+  try {
+    OfflineStepWriter(p.string(), keywords().grounding_words(), {});
+    ADD_FAILURE() << "accepted a joiner of three words";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":2: 'joiners' must be single words"), std::string::npos)
+        << e.what();
+  }
+}
+
+// --- the offline writer's steps, read back by the parser -----------------------------------
+
+const parser::Parser& steps_parser() {
+  static const parser::Parser p(parser::Tagger::load(data("models/parser")),
+                                parser::KeywordParser(data("parser/keywords.yaml")));
+  return p;
+}
+
+// The goals the parser reads from the steps the offline writer gives, "A(x); B(y, z)".
+std::string round_trip(const std::string& scene_name, const std::string& request) {
+  const map::SemanticMap& m = scene(scene_name);
+  static std::map<std::string, atl::Library> libraries;
+  const std::string kind = map::to_string(m.robot.kind);
+  if (!libraries.count(kind))
+    libraries.emplace(kind, atl::load_library(data("atl/" + kind + ".yaml")));
+  const std::string steps = offline(scene_name, request);
+  const parser::ParseResult r = steps_parser().parse(steps, m, libraries.at(kind));
+  std::string goals;
+  for (const auto& e : r.errors) goals += "error: " + e + "; ";
+  for (const auto& g : r.goals) goals += (goals.empty() ? "" : "; ") + g.condition.text();
+  return goals;
+}
+
+TEST(OfflineStepWriter, TheParserReadsItsStepsBackAsTheIntendedGoals) {
+  for (const auto& [scene_name, request, goals] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"cargo_sorting", "put the red block and the blue block on layer 2",
+            "On(object_5, layer_2); On(object_10, layer_2)"},
+           {"household_service", "bring me the milk and the juice, please",
+            "On(milk, desk_top); On(juice, desk_top)"},
+           {"household_service", "open the fridge and bring me the milk",
+            "Open(fridge); On(milk, desk_top)"},
+           {"household_service", "I'm at the table, could you bring me the coke",
+            "On(coke, table)"},
+           {"household_service", "bring me the milk, I'm in the kitchen", "On(milk, kitchen)"},
+           {"household_service", "put the milk please on the table and the coke on the bar",
+            "On(milk, table); On(coke, bar)"},
+           {"common_words", "can I have the orange", "On(orange, desk)"},
+           {"common_words", "put the glass and the orange on the table, thanks",
+            "On(glass, table); On(orange, table)"},
+           {"common_words", "hey robot, bring me the light and the orange juice please",
+            "On(light, desk); On(orange_juice, desk)"},
+           {"common_words", "I'm in the kitchen, get me the box", "On(box, kitchen)"},
+           {"common_words", "take the glass", "Holding(glass)"},
+       })
+    EXPECT_EQ(round_trip(scene_name, request), goals) << request;
 }
 
 // --- the loop: filter, check, repair once, ask once ----------------------------------------
@@ -463,11 +653,18 @@ TEST(Reasoner, AnUnclearRequestAsksTheUserOnceOrFailsWithTheQuestion) {
 }
 
 TEST(Reasoner, TheOfflineWriterTakesTheUsersAnswerAsTheRequest) {
-  OfflineStepWriter writer(data("reasoning/offline.yaml"), keywords().grounding_words(),
-                           load_user_places(data("scenes/users.yaml")));
+  OfflineStepWriter writer = offline_writer();
   const Reasoning r = reason(writer, make_filter(), "I am hungry", scene("household_service"),
                              hooks("bring me the chocolate"));
   EXPECT_EQ(r.steps, (Strings{"Pick up the chocolate.", "Place it on the top of the desk."}));
+}
+
+TEST(Reasoner, AnAnswerSayingWhereTheUserIsCompletesTheOfflineRequest) {
+  OfflineStepWriter writer = offline_writer();
+  const Reasoning r = reason(writer, make_filter(), "bring me the yellow block",
+                             scene("cargo_sorting"), hooks("I'm at the table"));
+  EXPECT_EQ(r.notes.size(), 1u);
+  EXPECT_EQ(r.steps, (Strings{"Pick up the yellow block.", "Place it on the table."}));
 }
 
 }  // namespace

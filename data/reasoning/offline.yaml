@@ -1,23 +1,52 @@
 # The offline step writer (src/reasoning/README.md): no language model. It writes the steps
-# of direct requests only ("put the red block on layer 2", "bring me the milk", "open the
-# fridge", "go to the kitchen"), and asks back for anything else.
+# of direct requests only ("put the red block on layer 2", "bring me the milk and the juice",
+# "I'm at the desk, bring me the milk", "open the fridge and bring me the milk"), and asks back
+# for anything else.
 
-# Words before the request that ask politely and change nothing.
-politeness: [please, "could you", "can you", "would you", "will you", kindly, robot, hey, "i want you to",
-             "i would like you to", "i'd like you to"]
-# Request openings by what they ask, longest first within each. `deliver` brings the object to
-# where the user is (data/scenes/users.yaml), or to the place the request names.
+# Words that ask politely and change nothing, wherever they stand ("could you please put the
+# milk please on the table", "get the juice for me, thanks") unless, with the word next to
+# them, they are part of a name the map has ("the toy robot", "the thank you card"). The
+# longest that fits is dropped first ("i want you to", not "i want").
+politeness: [please, pls, "thank you", thanks, "for me", "if you can", "if you could",
+             "if possible", "could you", "can you", "would you", "will you", kindly, robot, hey,
+             hello, hi, okay, ok, "i want you to", "i would like you to", "i'd like you to"]
+
+# Request openings by what they ask. `deliver` brings the objects named to where the user is;
+# `bring` to the place the request names, else to where the user is; `place` to the place the
+# request names; `pick` only picks one up; `open` and `go` name places. Where several openings
+# fit, the first reading that gives steps is taken ("move to the kitchen" is a `go`).
 openings:
-  deliver: ["bring me", "get me", "fetch me", "give me", "hand me", "i want", "i need",
-            "i would like", "i'd like", "can i have", "could i have", "bring", "fetch"]
+  deliver: ["bring me", "get me", "fetch me", "grab me", "give me", "hand me", "pass me",
+            "i want", "i need", "i would like", "i'd like", "can i have", "could i have",
+            "can i get", "could i get"]
+  bring: [bring, fetch, get]
   place: [put, place, move, set, carry, transfer, deliver, take, lay, sort]
-  pick: ["pick up", "grab", "pick", "lift", "hold", "take"]
+  pick: ["pick up", "grab", "pick", "lift", "hold", "take", "get"]
   open: [open]
   go: ["go to", "drive to", "move to", "come to", "navigate to", "head to", "go"]
+
+# Words between requests and between the objects of one: "open the fridge and bring me the
+# milk", "the milk, the juice and the coke". A new request starts after them only where an
+# opening or the user's place follows ("..., I'm in the kitchen"); else they join objects.
+joiners: [",", and, then, also, plus]
+# A request always ends at these.
+sentence_ends: [".", "!", "?", ";"]
+
+# The user saying where they are: a subject, any fillers, a preposition, then the place
+# ("I'm at the desk", "I am sitting at the table", "I'm over in the kitchen"). What that
+# conversation delivers goes there instead of to data/scenes/users.yaml's place.
+user_place:
+  subjects: ["i'm", "i am", "im", "i'll be", "i will be", "we're", "we are"]
+  fillers: [sitting, sat, standing, waiting, working, lying, over, here, there, right, now,
+            currently, still, just]
+  prepositions: ["next to", at, in, on, by, near, beside]
+
 # Words between an object and where it goes: "X on Y", "X to Y".
 destination_words: [on, onto, to, in, into, at]
 # What goes before a place's name in a step, by location kind ("the kitchen", "layer 2").
 articles: {room: "the ", furniture: "the ", surface: "the ", container: "the ", layer: "", slot: ""}
+# The last two names of a list in a question: "the milk, the juice and the coke".
+conjunction: and
 
 # The steps it writes; {target}, {destination}, {location} are names the map grounds uniquely.
 steps:
@@ -32,3 +61,4 @@ questions:
   ambiguous: "Which one do you mean: {options}?"
   missing: "The map has nothing called '{phrase}': which object or place do you mean?"
   nowhere: "Where should {target} go?"
+  one_spot: "Only one object fits on {destination}: which of {targets} should go there, and where should the others go?"

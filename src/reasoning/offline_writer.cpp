@@ -1,50 +1,92 @@
 #include "llmbt/reasoning/offline_writer.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <iterator>
 #include <map>
-#include <sstream>
+#include <optional>
 
 #include "../common/yaml_file.hpp"
 #include "llmbt/error.hpp"
 
 namespace llmbt::reasoning {
 
+using Words = std::vector<std::string>;
+
 struct OfflineWords {
-  std::vector<std::string> politeness, destination_words;
-  std::vector<std::pair<std::string, std::vector<std::string>>> openings;  // kind -> phrases
+  std::vector<Words> politeness, joiners, sentence_ends, destination_words;
+  std::vector<Words> user_subjects, user_fillers, user_prepositions;
+  std::vector<std::pair<std::string, std::vector<Words>>> openings;  // kind -> phrases
   std::map<std::string, std::string> articles, steps, questions;
+  std::string conjunction;
+  std::string marks;  // the one-character joiners and sentence ends: tokens of their own
 };
 
 namespace {
 
-const std::vector<std::string> kKinds{"deliver", "place", "pick", "open", "go"};
+const std::vector<std::string> kKinds{"deliver", "bring", "place", "pick", "open", "go"};
 
-std::vector<std::string> words_of(const std::string& text) {
-  std::vector<std::string> out;
+// Lower-case words (letters, digits, `'`, `_`; a typographic apostrophe is `'`), and each
+// character of `marks` as a token of its own; any other character separates words.
+Words tokens_of(const std::string& text, const std::string& marks) {
+  Words out;
   std::string word;
-  for (const char c : text + " ") {
-    if (std::isalnum(static_cast<unsigned char>(c)) || c == '\'' || c == '_') {
-      word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    } else if (!word.empty()) {
-      out.push_back(word);
-      word.clear();
+  auto end_word = [&] {
+    if (!word.empty()) out.push_back(std::move(word));
+    word.clear();
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (text.compare(i, 3, "\u2019") == 0) {
+      word += '\'';
+      i += 2;
+    } else if (std::isalnum(c) || c == '\'' || c == '_') {
+      word += static_cast<char>(std::tolower(c));
+    } else {
+      end_word();
+      if (marks.find(static_cast<char>(c)) != std::string::npos) out.emplace_back(1, text[i]);
     }
   }
+  end_word();
   return out;
 }
 
-std::string joined(const std::vector<std::string>& words, std::size_t from, std::size_t to) {
+std::string joined(const Words& words, std::size_t from, std::size_t to) {
   std::string out;
   for (std::size_t i = from; i < to; ++i) out += (out.empty() ? "" : " ") + words[i];
   return out;
 }
+std::string joined(const Words& words) { return joined(words, 0, words.size()); }
 
 // The number of words `phrase` takes at `at`, or 0 when the words there are not it.
-std::size_t match(const std::vector<std::string>& words, std::size_t at,
-                  const std::string& phrase) {
-  const auto p = words_of(phrase);
-  if (p.empty() || at + p.size() > words.size()) return 0;
-  return std::equal(p.begin(), p.end(), words.begin() + static_cast<long>(at)) ? p.size() : 0;
+std::size_t match(const Words& words, std::size_t at, const Words& phrase) {
+  if (at + phrase.size() > words.size()) return 0;
+  return std::equal(phrase.begin(), phrase.end(), words.begin() + static_cast<long>(at))
+             ? phrase.size()
+             : 0;
+}
+
+// The number of words the longest of `phrases` takes at `at`; 0 when none is there.
+std::size_t longest(const Words& words, std::size_t at, const std::vector<Words>& phrases) {
+  std::size_t best = 0;
+  for (const Words& p : phrases) best = std::max(best, match(words, at, p));
+  return best;
+}
+
+bool is_one_of(const std::string& word, const std::vector<Words>& phrases) {
+  return longest(Words{word}, 0, phrases) == 1;
+}
+
+// The words split where one of `joiners` stands, without empty parts.
+std::vector<Words> split_at(const Words& words, const std::vector<Words>& joiners) {
+  std::vector<Words> parts(1);
+  for (const std::string& w : words)
+    if (!is_one_of(w, joiners))
+      parts.back().push_back(w);
+    else if (!parts.back().empty())
+      parts.emplace_back();
+  if (parts.back().empty()) parts.pop_back();
+  return parts;
 }
 
 // What a phrase names: one id, or (id empty) the question to ask about it.
@@ -52,143 +94,436 @@ struct Grounded {
   std::string id, question;
 };
 
+// Steps, each a template of data/reasoning/offline.yaml's `steps` with its values, or (when
+// `question` is set) the question to ask instead.
+struct Written {
+  std::vector<std::pair<std::string, std::map<std::string, std::string>>> lines;
+  std::string question;
+};
+
+// An object of a request and where it goes (nothing when the request does not say).
+struct Item {
+  Grounded object;
+  std::optional<std::string> place;
+};
+
+// One answer's reading of the user's words against the map.
+class Reader {
+ public:
+  Reader(const OfflineWords& words, const map::GroundingWords& grounding,
+         const map::SemanticMap& map);
+  std::vector<Words> clauses(const std::string& text) const;
+  std::optional<Grounded> user_place(const Words& clause) const;
+  std::string answer(const std::vector<Words>& requests,
+                     const std::optional<Grounded>& user_at) const;
+
+ private:
+  Words without_politeness(const Words& tokens) const;
+  bool in_a_name(const Words& words, std::size_t at, std::size_t n) const;
+  bool starts_a_clause(const Words& words, std::size_t at, bool after_joiner,
+                       const Words& clause) const;
+  std::optional<std::size_t> place_after_subject(const Words& words, std::size_t at) const;
+  Written request(const Words& clause, const std::optional<std::string>& user_at) const;
+  Written reading(const std::string& kind, const Words& rest,
+                  const std::optional<std::string>& user_at) const;
+  Written visits(const std::string& kind, const Words& rest) const;
+  Written picks(const Words& rest) const;
+  Written moves(const std::string& kind, const Words& rest,
+                const std::optional<std::string>& user_at) const;
+  Item item_of(const Words& item, bool may_name_a_place) const;
+  std::string one_spot_question(const std::vector<Item>& items) const;
+  Grounded ground(const std::string& phrase, bool objects) const;
+  std::string name_of(const std::string& id) const;
+  std::string listed(const std::vector<Item>& items) const;
+  std::string question(const std::string& key,
+                       const std::map<std::string, std::string>& values = {}) const;
+
+  const OfflineWords& w_;
+  const map::GroundingWords& grounding_;
+  const map::SemanticMap& map_;
+  std::vector<Words> names_;  // of every object (also with its color) and place
+};
+
+Reader::Reader(const OfflineWords& words, const map::GroundingWords& grounding,
+               const map::SemanticMap& map)
+    : w_(words), grounding_(grounding), map_(map) {
+  for (const auto& o : map.objects) {
+    names_.push_back(tokens_of(o.name, ""));
+    names_.push_back(tokens_of(o.color + " " + o.name, ""));
+  }
+  for (const auto& l : map.locations) names_.push_back(tokens_of(l.name, ""));
+}
+
+// The request's clauses, politeness dropped: split at sentence ends, before the user saying
+// where they are, and before a request after a joiner ("open the fridge and bring me the
+// milk") or after the user's place ("I'm at the desk bring me the milk").
+std::vector<Words> Reader::clauses(const std::string& text) const {
+  const Words tokens = without_politeness(tokens_of(text, w_.marks));
+  std::vector<Words> out(1);
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    std::size_t next = i;  // after the joiners from i on
+    while (next < tokens.size() && is_one_of(tokens[next], w_.joiners)) ++next;
+    if (is_one_of(tokens[i], w_.sentence_ends)) {
+      out.emplace_back();
+      continue;
+    }
+    if (next < tokens.size() && starts_a_clause(tokens, next, next > i, out.back())) {
+      out.emplace_back();
+      i = next;
+    }
+    out.back().push_back(tokens[i]);
+  }
+  std::vector<Words> kept;
+  for (Words& clause : out) {  // "bring me the milk ," without the dangling joiner
+    while (!clause.empty() && is_one_of(clause.back(), w_.joiners)) clause.pop_back();
+    if (!clause.empty()) kept.push_back(std::move(clause));
+  }
+  return kept;
+}
+
+Words Reader::without_politeness(const Words& tokens) const {
+  Words out;
+  for (std::size_t i = 0; i < tokens.size();) {
+    const std::size_t n = longest(tokens, i, w_.politeness);
+    if (n > 0 && !in_a_name(tokens, i, n)) {
+      i += n;
+    } else {
+      out.push_back(tokens[i++]);
+    }
+  }
+  return out;
+}
+
+// Whether words [at, at + n) are part of a name the map has: with the word before or after
+// them ("toy robot", "thank you card"), or as a whole name after a determiner ("the robot").
+bool Reader::in_a_name(const Words& words, std::size_t at, std::size_t n) const {
+  auto named = [&](std::size_t from, std::size_t to) {
+    const auto first = words.begin() + static_cast<long>(from);
+    const auto last = words.begin() + static_cast<long>(to);
+    return std::any_of(names_.begin(), names_.end(), [&](const Words& name) {
+      return std::search(name.begin(), name.end(), first, last) != name.end();
+    });
+  };
+  if (at > 0 && named(at - 1, at + n)) return true;
+  if (at + n < words.size() && named(at, at + n + 1)) return true;
+  const Words phrase(words.begin() + static_cast<long>(at),
+                     words.begin() + static_cast<long>(at + n));
+  return at > 0 && grounding_.ignored.count(words[at - 1]) &&
+         std::find(names_.begin(), names_.end(), phrase) != names_.end();
+}
+
+bool Reader::starts_a_clause(const Words& words, std::size_t at, bool after_joiner,
+                             const Words& clause) const {
+  if (place_after_subject(words, at)) return true;
+  if (!after_joiner && !place_after_subject(clause, 0)) return false;
+  return std::any_of(w_.openings.begin(), w_.openings.end(),
+                     [&](const auto& opening) { return longest(words, at, opening.second) > 0; });
+}
+
+// "i'm sitting at the table" at `at`: where the place's name starts; nothing when the words
+// there do not say where the user is.
+std::optional<std::size_t> Reader::place_after_subject(const Words& words, std::size_t at) const {
+  std::size_t n = longest(words, at, w_.user_subjects);
+  if (n == 0) return std::nullopt;
+  at += n;
+  while ((n = longest(words, at, w_.user_fillers)) > 0) at += n;
+  n = longest(words, at, w_.user_prepositions);
+  if (n == 0 || at + n >= words.size()) return std::nullopt;
+  return at + n;
+}
+
+// The place a clause says the user is at (or the question about it); nothing when the clause
+// says something else.
+std::optional<Grounded> Reader::user_place(const Words& clause) const {
+  const auto from = place_after_subject(clause, 0);
+  if (!from) return std::nullopt;
+  return ground(joined(clause, *from, clause.size()), false);
+}
+
+// The numbered steps of every request in turn, or the first question one of them raises.
+std::string Reader::answer(const std::vector<Words>& requests,
+                           const std::optional<Grounded>& user_at) const {
+  if (user_at && user_at->id.empty()) return user_at->question;
+  if (requests.empty()) return question("unclear");
+  const std::optional<std::string> at =
+      user_at ? std::optional<std::string>(user_at->id) : std::nullopt;
+  std::string out;
+  int n = 0;
+  for (const Words& clause : requests) {
+    const Written written = request(clause, at);
+    if (!written.question.empty()) return written.question;
+    for (const auto& [step, values] : written.lines)
+      out += std::to_string(++n) + ". " + fill(w_.steps.at(step), values) + "\n";
+  }
+  return out;
+}
+
+// The first reading of the clause's opening that gives steps, else the first question.
+Written Reader::request(const Words& clause, const std::optional<std::string>& user_at) const {
+  std::optional<Written> first;
+  for (const auto& [kind, phrases] : w_.openings)
+    for (const Words& phrase : phrases) {
+      const std::size_t n = match(clause, 0, phrase);
+      if (n == 0 || n >= clause.size()) continue;
+      Written r =
+          reading(kind, Words(clause.begin() + static_cast<long>(n), clause.end()), user_at);
+      if (r.question.empty()) return r;
+      if (!first) first = std::move(r);
+    }
+  return first ? *first : Written{{}, question("unclear")};
+}
+
+Written Reader::reading(const std::string& kind, const Words& rest,
+                        const std::optional<std::string>& user_at) const {
+  if (kind == "open" || kind == "go") return visits(kind, rest);
+  if (kind == "pick") return picks(rest);
+  return moves(kind, rest, user_at);
+}
+
+// "open the fridge", "go to the kitchen": one step per place named.
+Written Reader::visits(const std::string& kind, const Words& rest) const {
+  Written out;
+  for (const Words& phrase : split_at(rest, w_.joiners)) {
+    const Grounded place = ground(joined(phrase), false);
+    if (place.id.empty()) return {{}, place.question};
+    out.lines.push_back({kind, {{kind == "go" ? "location" : "target", name_of(place.id)}}});
+  }
+  return out;
+}
+
+// "take the coke": one object picked up; for several (one hand) where they go is asked.
+Written Reader::picks(const Words& rest) const {
+  std::vector<Item> items;
+  for (const Words& phrase : split_at(rest, w_.joiners)) {
+    items.push_back(item_of(phrase, false));
+    if (items.back().object.id.empty()) return {{}, items.back().object.question};
+  }
+  if (items.size() > 1) return {{}, question("nowhere", {{"target", listed(items)}})};
+  return {{{"pick", {{"target", name_of(items.front().object.id)}}}}, ""};
+}
+
+// "put the red block and the blue block on layer 2", "bring me the milk and the juice": each
+// object picked up and placed in turn. An object without a place goes where the next one named
+// goes, else (deliver, bring) to the user; two objects for one slot are asked about.
+Written Reader::moves(const std::string& kind, const Words& rest,
+                      const std::optional<std::string>& user_at) const {
+  std::vector<Item> items;
+  for (const Words& phrase : split_at(rest, w_.joiners)) {
+    items.push_back(item_of(phrase, kind != "deliver"));
+    if (items.back().object.id.empty()) return {{}, items.back().object.question};
+  }
+  std::optional<std::string> next = kind == "place" ? std::nullopt : user_at;
+  std::vector<Item> nowhere;
+  for (auto it = items.rbegin(); it != items.rend(); ++it) {
+    if (!it->place) it->place = next;
+    next = it->place;
+    if (!next) nowhere.insert(nowhere.begin(), *it);
+  }
+  if (!nowhere.empty()) return {{}, question("nowhere", {{"target", listed(nowhere)}})};
+  if (std::string q = one_spot_question(items); !q.empty()) return {{}, q};
+  Written out;
+  for (const Item& item : items) {
+    out.lines.push_back({"pick", {{"target", name_of(item.object.id)}}});
+    out.lines.push_back({"place", {{"destination", name_of(*item.place)}}});
+  }
+  return out;
+}
+
+// "the red block on layer 2": the object, and the place when a split at a destination word
+// names both; else the whole phrase is the object ("the juice in the fridge" for `deliver`).
+Item Reader::item_of(const Words& item, bool may_name_a_place) const {
+  std::string first_question;
+  for (std::size_t i = 1; may_name_a_place && i + 1 < item.size(); ++i) {
+    if (!is_one_of(item[i], w_.destination_words)) continue;
+    const Grounded object = ground(joined(item, 0, i), true);
+    const Grounded place = ground(joined(item, i + 1, item.size()), false);
+    if (!object.id.empty() && !place.id.empty()) return {object, place.id};
+    if (first_question.empty())
+      first_question = object.id.empty() ? object.question : place.question;
+  }
+  Grounded whole = ground(joined(item), true);
+  if (whole.id.empty() && !first_question.empty()) whole.question = first_question;
+  return {whole, std::nullopt};
+}
+
+// The question when two objects are to go on one slot, which holds one; empty otherwise.
+std::string Reader::one_spot_question(const std::vector<Item>& items) const {
+  for (const Item& item : items) {
+    const map::Location* place = map_.find_location(*item.place);
+    if (!place || place->kind != map::LocationKind::Slot) continue;
+    std::vector<Item> there;
+    std::copy_if(items.begin(), items.end(), std::back_inserter(there),
+                 [&](const Item& other) { return other.place == item.place; });
+    if (there.size() > 1)
+      return question("one_spot",
+                      {{"destination", name_of(*item.place)}, {"targets", listed(there)}});
+  }
+  return "";
+}
+
+// One object (objects) or one place (!objects) for a phrase, or the question to ask.
+Grounded Reader::ground(const std::string& phrase, bool objects) const {
+  std::vector<std::string> ids = map::ground(map_, phrase, grounding_);
+  std::erase_if(ids, [&](const auto& id) { return (map_.find_object(id) != nullptr) != objects; });
+  if (ids.size() == 1) return {ids.front(), ""};
+  if (ids.empty()) return {"", question("missing", {{"phrase", phrase}})};
+  std::string options;
+  for (const auto& id : ids) {
+    const auto* o = map_.find_object(id);
+    const std::string name = o ? o->color + " " + o->name : map_.find_location(id)->name;
+    options += (options.empty() ? "" : ", ") + name + " (" + id + ")";
+  }
+  return {"", question("ambiguous", {{"options", options}})};
+}
+
+// A name that grounds to exactly `id` again, for the parser to read back.
+std::string Reader::name_of(const std::string& id) const {
+  std::vector<std::string> tries;
+  if (const auto* o = map_.find_object(id))
+    tries = {"the " + o->name, "the " + o->color + " " + o->name};
+  else if (const auto* l = map_.find_location(id); l) {
+    const auto article = w_.articles.find(map::to_string(l->kind));
+    tries = {(article != w_.articles.end() ? article->second : "") + l->name};
+  }
+  for (const auto& t : tries)
+    if (map::ground(map_, t, grounding_) == std::vector<std::string>{id}) return t;
+  std::string spaced = id;
+  std::replace(spaced.begin(), spaced.end(), '_', ' ');
+  return spaced;
+}
+
+// "the milk, the juice and the coke"
+std::string Reader::listed(const std::vector<Item>& items) const {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    out += (i == 0                  ? ""
+            : i + 1 == items.size() ? " " + w_.conjunction + " "
+                                    : ", ") +
+           name_of(items[i].object.id);
+  return out;
+}
+
+std::string Reader::question(const std::string& key,
+                             const std::map<std::string, std::string>& values) const {
+  return "QUESTION: " + fill(w_.questions.at(key), values);
+}
+
+// What the user said: the request, then each answer to a question.
+std::vector<std::string> user_turns(const Conversation& conversation) {
+  std::vector<std::string> out{conversation.request};
+  for (const Turn& t : conversation.turns)
+    if (t.kind == Turn::Kind::UserAnswer) out.push_back(t.text);
+  return out;
+}
+
+// data/reasoning/offline.yaml; InputError (file:line) for what is missing or malformed.
+class WordFile {
+ public:
+  explicit WordFile(std::string path)
+      : path_(std::move(path)), root_(detail::read_yaml_file(path_)) {
+    if (!root_.IsMap()) fail(root_, "must be a mapping");
+  }
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const {
+    throw InputError(path_, at.Mark().line + 1, what);
+  }
+  const YAML::Node& root() const { return root_; }
+  YAML::Node mapping(const YAML::Node& parent, const std::string& key) const {
+    if (!parent[key] || !parent[key].IsMap()) fail(parent, "'" + key + "' must be a mapping");
+    return parent[key];
+  }
+  std::map<std::string, std::string> texts(const std::string& key,
+                                           const std::vector<std::string>& required) const {
+    auto m = mapping(root_, key).as<std::map<std::string, std::string>>();
+    for (const auto& r : required)
+      if (!m.count(r)) fail(root_[key], "'" + key + "' lacks '" + r + "'");
+    return m;
+  }
+  // The one-character entries of the lists, as tokens_of's marks.
+  std::string marks(const std::vector<std::string>& keys) const {
+    std::string out;
+    for (const auto& key : keys)
+      for (const auto& m : detail::read_strings(root_, key, path_))
+        if (m.size() == 1 && !std::isalnum(static_cast<unsigned char>(m[0]))) out += m;
+    return out;
+  }
+  std::vector<Words> phrases(const YAML::Node& parent, const std::string& key,
+                             const std::string& marks) const {
+    std::vector<Words> out;
+    for (const auto& p : detail::read_strings(parent, key, path_)) {
+      out.push_back(tokens_of(p, marks));
+      if (out.back().empty()) fail(parent[key], "'" + key + "' has an empty phrase");
+    }
+    return out;
+  }
+
+ private:
+  std::string path_;
+  YAML::Node root_;
+};
+
+OfflineWords read_words(const std::string& path) {
+  const WordFile file(path);
+  OfflineWords w;
+  w.marks = file.marks({"joiners", "sentence_ends"});
+  auto phrases = [&](const YAML::Node& parent, const std::string& key) {
+    return file.phrases(parent, key, w.marks);
+  };
+  auto words = [&](const std::string& key) {
+    std::vector<Words> out = phrases(file.root(), key);
+    for (const Words& word : out)
+      if (word.size() != 1) file.fail(file.root()[key], "'" + key + "' must be single words");
+    return out;
+  };
+  w.politeness = phrases(file.root(), "politeness");
+  w.joiners = words("joiners");
+  w.sentence_ends = words("sentence_ends");
+  w.destination_words = words("destination_words");
+  const YAML::Node user = file.mapping(file.root(), "user_place");
+  w.user_subjects = phrases(user, "subjects");
+  w.user_fillers = phrases(user, "fillers");
+  w.user_prepositions = phrases(user, "prepositions");
+  const YAML::Node openings = file.mapping(file.root(), "openings");
+  for (const auto& kind : kKinds) w.openings.emplace_back(kind, phrases(openings, kind));
+  w.articles = file.texts("articles", {});
+  w.steps = file.texts("steps", {"pick", "place", "open", "go"});
+  w.questions = file.texts("questions", {"unclear", "ambiguous", "missing", "nowhere", "one_spot"});
+  if (!file.root()["conjunction"] || !file.root()["conjunction"].IsScalar())
+    file.fail(file.root(), "'conjunction' must be a word");
+  w.conjunction = file.root()["conjunction"].as<std::string>();
+  return w;
+}
+
 }  // namespace
 
 OfflineStepWriter::OfflineStepWriter(const std::string& words_path, map::GroundingWords grounding,
                                      UserPlaces user_places)
-    : words_(std::make_unique<OfflineWords>()),
+    : words_(std::make_unique<OfflineWords>(read_words(words_path))),
       grounding_(std::move(grounding)),
-      user_places_(std::move(user_places)) {
-  const YAML::Node root = detail::read_yaml_file(words_path);
-  auto fail = [&](const YAML::Node& at, const std::string& what) {
-    throw InputError(words_path, at.Mark().line + 1, what);
-  };
-  if (!root.IsMap()) fail(root, "must be a mapping");
-  auto list = [&](const YAML::Node& node, const std::string& key) {
-    return detail::read_strings(node, key, words_path);
-  };
-  auto mapping = [&](const std::string& key, const std::vector<std::string>& required) {
-    if (!root[key] || !root[key].IsMap()) fail(root, "'" + key + "' must be a mapping");
-    auto m = root[key].as<std::map<std::string, std::string>>();
-    for (const auto& r : required)
-      if (!m.count(r)) fail(root[key], "'" + key + "' lacks '" + r + "'");
-    return m;
-  };
-  words_->politeness = list(root, "politeness");
-  words_->destination_words = list(root, "destination_words");
-  if (!root["openings"] || !root["openings"].IsMap()) fail(root, "'openings' must be a mapping");
-  for (const auto& kind : kKinds) words_->openings.emplace_back(kind, list(root["openings"], kind));
-  words_->articles = mapping("articles", {});
-  words_->steps = mapping("steps", {"pick", "place", "open", "go"});
-  words_->questions = mapping("questions", {"unclear", "ambiguous", "missing", "nowhere"});
-}
+      user_places_(std::move(user_places)) {}
 
 OfflineStepWriter::~OfflineStepWriter() = default;
 
+// Where the user is: the place they last said they are at, else the scene's (users.yaml). The
+// request: the clauses of the latest turn that asks for something, so an answer that only says
+// where the user is ("I'm at the table") completes the request before it.
 std::string OfflineStepWriter::answer(const Conversation& conversation,
                                       const map::SemanticMap& map) {
-  // The user's latest answer to a question is the request now.
-  std::string request = conversation.request;
-  for (const Turn& t : conversation.turns)
-    if (t.kind == Turn::Kind::UserAnswer) request = t.text;
-  const OfflineWords& w = *words_;
-  const std::vector<std::string> words = words_of(request);
-
-  auto question = [&](const std::string& key, const std::map<std::string, std::string>& values) {
-    return "QUESTION: " + fill(w.questions.at(key), values);
-  };
-  // One object (objects) or one place (!objects) for a phrase, or the question to ask.
-  auto ground = [&](const std::string& phrase, bool objects) -> Grounded {
-    std::vector<std::string> ids = map::ground(map, phrase, grounding_);
-    std::erase_if(ids, [&](const auto& id) { return (map.find_object(id) != nullptr) != objects; });
-    if (ids.size() == 1) return {ids.front(), ""};
-    if (ids.empty()) return {"", question("missing", {{"phrase", phrase}})};
-    std::string options;
-    for (const auto& id : ids) {
-      const auto* o = map.find_object(id);
-      const std::string name = o ? o->color + " " + o->name : map.find_location(id)->name;
-      options += (options.empty() ? "" : ", ") + name + " (" + id + ")";
+  const Reader reader(*words_, grounding_, map);
+  std::optional<Grounded> user_at;
+  if (const auto user = user_places_.find(map.scene); user != user_places_.end())
+    user_at = Grounded{user->second, ""};
+  std::vector<Words> requests;
+  for (const std::string& text : user_turns(conversation)) {
+    std::vector<Words> asked;
+    for (Words& clause : reader.clauses(text)) {
+      if (auto place = reader.user_place(clause))
+        user_at = std::move(place);
+      else
+        asked.push_back(std::move(clause));
     }
-    return {"", question("ambiguous", {{"options", options}})};
-  };
-  // A name that grounds to exactly `id` again, for the parser to read back.
-  auto name_of = [&](const std::string& id) {
-    std::vector<std::string> tries;
-    if (const auto* o = map.find_object(id))
-      tries = {"the " + o->name, "the " + o->color + " " + o->name};
-    else if (const auto* l = map.find_location(id); l) {
-      const auto article = w.articles.find(map::to_string(l->kind));
-      tries = {(article != w.articles.end() ? article->second : "") + l->name};
-    }
-    for (const auto& t : tries)
-      if (map::ground(map, t, grounding_) == std::vector<std::string>{id}) return t;
-    std::string spaced = id;
-    std::replace(spaced.begin(), spaced.end(), '_', ' ');
-    return spaced;
-  };
-  auto steps =
-      [&](const std::vector<std::pair<std::string, std::map<std::string, std::string>>>& lines) {
-        std::string out;
-        for (std::size_t i = 0; i < lines.size(); ++i)
-          out += std::to_string(i + 1) + ". " + fill(w.steps.at(lines[i].first), lines[i].second) +
-                 "\n";
-        return out;
-      };
-  auto pick_and_place = [&](const std::string& target, const std::string& destination) {
-    return steps({{"pick", {{"target", name_of(target)}}},
-                  {"place", {{"destination", name_of(destination)}}}});
-  };
-  // "the red block on layer 2": the object, then where it goes, split at a destination word;
-  // nothing when no split names a place.
-  auto split_place = [&](std::size_t from) -> std::optional<std::string> {
-    std::optional<std::string> first_question;
-    for (std::size_t i = from + 1; i + 1 < words.size(); ++i) {
-      if (std::find(w.destination_words.begin(), w.destination_words.end(), words[i]) ==
-          w.destination_words.end())
-        continue;
-      const Grounded target = ground(joined(words, from, i), true);
-      const Grounded destination = ground(joined(words, i + 1, words.size()), false);
-      if (!target.id.empty() && !destination.id.empty())
-        return pick_and_place(target.id, destination.id);
-      if (!first_question)
-        first_question = target.id.empty() ? target.question : destination.question;
-    }
-    return first_question;
-  };
-
-  std::size_t at = 0;
-  for (bool more = true; more;) {  // "please could you ..."; each pass takes at least a word
-    more = false;
-    for (const auto& p : w.politeness)
-      if (const std::size_t n = match(words, at, p)) {
-        at += n;
-        more = true;
-        break;
-      }
+    if (!asked.empty()) requests = std::move(asked);
   }
-  std::optional<std::string> nowhere;  // "put the milk": where to is asked unless a pick fits
-  for (const auto& [kind, phrases] : w.openings)
-    for (const auto& phrase : phrases) {
-      const std::size_t n = match(words, at, phrase);
-      if (n == 0 || at + n >= words.size()) continue;
-      const std::size_t from = at + n;
-      const Grounded whole =
-          ground(joined(words, from, words.size()), kind != "go" && kind != "open");
-      if (kind == "deliver" || kind == "place") {
-        if (auto out = split_place(from)) return *out;
-        const auto user = user_places_.find(map.scene);
-        if (kind == "deliver" && user != user_places_.end())
-          return whole.id.empty() ? whole.question : pick_and_place(whole.id, user->second);
-        // No place named: a pick may fit ("take the milk"); else where to is asked.
-        if (!nowhere)
-          nowhere = whole.id.empty() ? whole.question
-                                     : question("nowhere", {{"target", name_of(whole.id)}});
-      } else {
-        if (whole.id.empty()) return whole.question;
-        return steps({{kind, {{kind == "go" ? "location" : "target", name_of(whole.id)}}}});
-      }
-    }
-  return nowhere ? *nowhere : question("unclear", {});
+  return reader.answer(requests, user_at);
 }
 
 }  // namespace llmbt::reasoning
