@@ -405,6 +405,8 @@ TEST(OfflineStepWriter, WritesTheStepsOfDirectRequests) {
   // "me": to the user, so "in the fridge" tells which juice, not where it goes.
   EXPECT_EQ(offline("household_service", "get me the juice in the fridge"),
             moved({{"the juice", "the top of the desk"}}));
+  EXPECT_EQ(offline("cargo_sorting", "I need the blue cylinder on position 3 of layer 2."),
+            moved({{"the blue cylinder", "position 3 of layer 2"}}));
   EXPECT_EQ(offline("cargo_sorting", "get the yellow block"), "1. Pick up the yellow block.\n");
 }
 

@@ -130,7 +130,7 @@ class Reader {
   Written picks(const Words& rest) const;
   Written moves(const std::string& kind, const Words& rest,
                 const std::optional<std::string>& user_at) const;
-  Item item_of(const Words& item, bool may_name_a_place) const;
+  Item item_of(const Words& item, bool description_first) const;
   std::string one_spot_question(const std::vector<Item>& items) const;
   Grounded ground(const std::string& phrase, bool objects) const;
   std::string name_of(const std::string& id) const;
@@ -295,7 +295,7 @@ Written Reader::visits(const std::string& kind, const Words& rest) const {
 Written Reader::picks(const Words& rest) const {
   std::vector<Item> items;
   for (const Words& phrase : split_at(rest, w_.joiners)) {
-    items.push_back(item_of(phrase, false));
+    items.push_back({ground(joined(phrase), true), std::nullopt});
     if (items.back().object.id.empty()) return {{}, items.back().object.question};
   }
   if (items.size() > 1) return {{}, question("nowhere", {{"target", listed(items)}})};
@@ -309,7 +309,7 @@ Written Reader::moves(const std::string& kind, const Words& rest,
                       const std::optional<std::string>& user_at) const {
   std::vector<Item> items;
   for (const Words& phrase : split_at(rest, w_.joiners)) {
-    items.push_back(item_of(phrase, kind != "deliver"));
+    items.push_back(item_of(phrase, kind == "deliver"));
     if (items.back().object.id.empty()) return {{}, items.back().object.question};
   }
   std::optional<std::string> next = kind == "place" ? std::nullopt : user_at;
@@ -330,10 +330,14 @@ Written Reader::moves(const std::string& kind, const Words& rest,
 }
 
 // "the red block on layer 2": the object, and the place when a split at a destination word
-// names both; else the whole phrase is the object ("the juice in the fridge" for `deliver`).
-Item Reader::item_of(const Words& item, bool may_name_a_place) const {
+// names both; else the whole phrase is the object. With `description_first` a phrase that
+// names one object is that object ("get me the juice in the fridge"), a split only otherwise
+// ("I need the blue cylinder on position 3 of layer 2").
+Item Reader::item_of(const Words& item, bool description_first) const {
+  Grounded whole = ground(joined(item), true);
+  if (description_first && !whole.id.empty()) return {whole, std::nullopt};
   std::string first_question;
-  for (std::size_t i = 1; may_name_a_place && i + 1 < item.size(); ++i) {
+  for (std::size_t i = 1; i + 1 < item.size(); ++i) {
     if (!is_one_of(item[i], w_.destination_words)) continue;
     const Grounded object = ground(joined(item, 0, i), true);
     const Grounded place = ground(joined(item, i + 1, item.size()), false);
@@ -341,7 +345,6 @@ Item Reader::item_of(const Words& item, bool may_name_a_place) const {
     if (first_question.empty())
       first_question = object.id.empty() ? object.question : place.question;
   }
-  Grounded whole = ground(joined(item), true);
   if (whole.id.empty() && !first_question.empty()) whole.question = first_question;
   return {whole, std::nullopt};
 }
