@@ -446,6 +446,14 @@ TEST(OfflineStepWriter, DeliversWhereTheUserSaysTheyAre) {
             moved({{"the yellow block", "the table"}}));
   EXPECT_EQ(offline("common_words", "I'm in the kitchen, get me the light"),
             moved({{"the light", "the kitchen"}}));
+  // "to me": where the user is.
+  EXPECT_EQ(offline("household_service", "Bring the red drink to me."),
+            moved({{"the coke", "the top of the desk"}}));
+  EXPECT_EQ(
+      offline("household_service", "Would you bring the nut and the potato chips over to me?"),
+      moved({{"the nut", "the top of the desk"}, {"the potato chips", "the top of the desk"}}));
+  EXPECT_EQ(offline("cargo_sorting", "bring the red block to me"),
+            "QUESTION: Where should the red block go?");
   // A place named in the request is where it goes, wherever the user is.
   EXPECT_EQ(offline("household_service", "I'm at the desk, put the milk on the bar"),
             moved({{"the milk", "the bar"}}));
@@ -485,6 +493,15 @@ TEST(OfflineStepWriter, DoesSeveralThingsInTurn) {
             "1. Open the fridge.\n2. Pick up the milk.\n3. Place it on the top of the desk.\n");
   EXPECT_EQ(offline("household_service", "go to the kitchen and then open the fridge"),
             "1. Go to the kitchen.\n2. Open the fridge.\n");
+  // "it": the last object the request before moved, written once.
+  EXPECT_EQ(offline("household_service", "grab the milk and put it on the table"),
+            moved({{"the milk", "the table"}}));
+  EXPECT_EQ(offline("cargo_sorting",
+                    "Hey robot, grab the green block and put it on layer 2, then put the red "
+                    "cylinder on position 5 of layer 1."),
+            moved({{"the green block", "layer 2"}, {"the red cylinder", "position 5 of layer 1"}}));
+  EXPECT_EQ(offline("household_service", "open the fridge and bring it to me"),
+            "QUESTION: The map has nothing called 'it': which object or place do you mean?");
   // One slot holds one object; one hand holds one object.
   EXPECT_EQ(offline("common_words", "put the cup and the glass on the lamp spot"),
             "QUESTION: Only one object fits on lamp spot: which of the cup and the glass should go "
@@ -569,6 +586,12 @@ TEST(OfflineStepWriter, TheParserReadsItsStepsBackAsTheIntendedGoals) {
            {"household_service", "bring me the milk, I'm in the kitchen", "On(milk, kitchen)"},
            {"household_service", "put the milk please on the table and the coke on the bar",
             "On(milk, table); On(coke, bar)"},
+           {"household_service", "Would you bring the nut and the potato chips over to me?",
+            "On(nut, desk_top); On(potato_chips, desk_top)"},
+           {"cargo_sorting",
+            "grab the green block and put it on layer 2, then put the red cylinder on position 5 "
+            "of layer 1",
+            "On(object_1, layer_2); On(object_2, position_15)"},
            {"common_words", "can I have the orange", "On(orange, desk)"},
            {"common_words", "put the glass and the orange on the table, thanks",
             "On(glass, table); On(orange, table)"},

@@ -43,6 +43,11 @@ user_place:
 
 # Words between an object and where it goes: "X on Y", "X to Y".
 destination_words: [on, onto, to, in, into, at]
+# An object's phrase ending with these goes to where the user is ("bring the coke to me").
+to_the_user: ["to me", "over to me", "back to me"]
+# In a request after another, the last object that one moved ("grab the green block and put
+# it on layer 2", "take out the juice and bring it to me").
+pronouns: [it]
 # What goes before a place's name in a step, by location kind ("the kitchen", "layer 2").
 articles: {room: "the ", furniture: "the ", surface: "the ", container: "the ", layer: "", slot: ""}
 # The last two names of a list in a question: "the milk, the juice and the coke".

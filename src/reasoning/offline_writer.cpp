@@ -14,7 +14,8 @@ namespace llmbt::reasoning {
 using Words = std::vector<std::string>;
 
 struct OfflineWords {
-  std::vector<Words> politeness, joiners, sentence_ends, destination_words;
+  std::vector<Words> politeness, joiners, sentence_ends, destination_words, to_the_user;
+  std::vector<Words> pronouns;
   std::vector<Words> user_subjects, user_fillers, user_prepositions;
   std::vector<std::pair<std::string, std::vector<Words>>> openings;  // kind -> phrases
   std::map<std::string, std::string> articles, steps, questions;
@@ -77,6 +78,15 @@ bool is_one_of(const std::string& word, const std::vector<Words>& phrases) {
   return longest(Words{word}, 0, phrases) == 1;
 }
 
+// The number of words the longest of `phrases` that `words` end with takes, leaving at least
+// one word before it; 0 when they end with none.
+std::size_t ending(const Words& words, const std::vector<Words>& phrases) {
+  std::size_t best = 0;
+  for (const Words& p : phrases)
+    if (p.size() < words.size()) best = std::max(best, match(words, words.size() - p.size(), p));
+  return best;
+}
+
 // The words split where one of `joiners` stands, without empty parts.
 std::vector<Words> split_at(const Words& words, const std::vector<Words>& joiners) {
   std::vector<Words> parts(1);
@@ -99,12 +109,26 @@ struct Grounded {
 struct Written {
   std::vector<std::pair<std::string, std::map<std::string, std::string>>> lines;
   std::string question;
+  std::vector<std::string> named = {};  // the objects the steps move, for "it" after them
 };
 
 // An object of a request and where it goes (nothing when the request does not say).
 struct Item {
   Grounded object;
   std::optional<std::string> place;
+};
+
+// The objects of a request, or the question one of them raises.
+struct Items {
+  std::vector<Item> items;
+  std::string question;
+};
+
+// What a request is read with: where the user is, and the objects the request before it
+// moved ("grab the green block and put it on layer 2").
+struct Context {
+  std::optional<std::string> user_at;
+  std::vector<std::string> named;
 };
 
 // One answer's reading of the user's words against the map.
@@ -123,13 +147,13 @@ class Reader {
   bool starts_a_clause(const Words& words, std::size_t at, bool after_joiner,
                        const Words& clause) const;
   std::optional<std::size_t> place_after_subject(const Words& words, std::size_t at) const;
-  Written request(const Words& clause, const std::optional<std::string>& user_at) const;
-  Written reading(const std::string& kind, const Words& rest,
-                  const std::optional<std::string>& user_at) const;
+  Written request(const Words& clause, const Context& context) const;
+  Words with_referents(const Words& clause, const std::vector<std::string>& named) const;
+  Written reading(const std::string& kind, const Words& rest, const Context& context) const;
   Written visits(const std::string& kind, const Words& rest) const;
   Written picks(const Words& rest) const;
-  Written moves(const std::string& kind, const Words& rest,
-                const std::optional<std::string>& user_at) const;
+  Written moves(const std::string& kind, const Words& rest, const Context& context) const;
+  Items items_of(const std::string& kind, const Words& rest, const Context& context) const;
   Item item_of(const Words& item, bool description_first) const;
   std::string one_spot_question(const std::vector<Item>& items) const;
   Grounded ground(const std::string& phrase, bool objects) const;
@@ -240,44 +264,61 @@ std::optional<Grounded> Reader::user_place(const Words& clause) const {
   return ground(joined(clause, *from, clause.size()), false);
 }
 
-// The numbered steps of every request in turn, or the first question one of them raises.
+// The numbered steps of every request in turn, or the first question one of them raises. A
+// step the one before it already wrote ("grab the milk and put it ...") is written once.
 std::string Reader::answer(const std::vector<Words>& requests,
                            const std::optional<Grounded>& user_at) const {
   if (user_at && user_at->id.empty()) return user_at->question;
   if (requests.empty()) return question("unclear");
-  const std::optional<std::string> at =
-      user_at ? std::optional<std::string>(user_at->id) : std::nullopt;
-  std::string out;
+  Context context{user_at ? std::optional<std::string>(user_at->id) : std::nullopt, {}};
+  std::string out, last;
   int n = 0;
   for (const Words& clause : requests) {
-    const Written written = request(clause, at);
+    const Written written = request(clause, context);
     if (!written.question.empty()) return written.question;
-    for (const auto& [step, values] : written.lines)
-      out += std::to_string(++n) + ". " + fill(w_.steps.at(step), values) + "\n";
+    for (const auto& [step, values] : written.lines) {
+      const std::string line = fill(w_.steps.at(step), values);
+      if (line != last) out += std::to_string(++n) + ". " + line + "\n";
+      last = line;
+    }
+    context.named = written.named;
   }
   return out;
 }
 
 // The first reading of the clause's opening that gives steps, else the first question.
-Written Reader::request(const Words& clause, const std::optional<std::string>& user_at) const {
+Written Reader::request(const Words& clause, const Context& context) const {
+  const Words words = with_referents(clause, context.named);
   std::optional<Written> first;
   for (const auto& [kind, phrases] : w_.openings)
     for (const Words& phrase : phrases) {
-      const std::size_t n = match(clause, 0, phrase);
-      if (n == 0 || n >= clause.size()) continue;
-      Written r =
-          reading(kind, Words(clause.begin() + static_cast<long>(n), clause.end()), user_at);
+      const std::size_t n = match(words, 0, phrase);
+      if (n == 0 || n >= words.size()) continue;
+      Written r = reading(kind, Words(words.begin() + static_cast<long>(n), words.end()), context);
       if (r.question.empty()) return r;
       if (!first) first = std::move(r);
     }
   return first ? *first : Written{{}, question("unclear")};
 }
 
-Written Reader::reading(const std::string& kind, const Words& rest,
-                        const std::optional<std::string>& user_at) const {
+// The clause with "it" as the name of the last object the request before moved; "it" with
+// nothing before it stays (and is asked about).
+Words Reader::with_referents(const Words& clause, const std::vector<std::string>& named) const {
+  Words out;
+  for (std::size_t i = 0; i < clause.size(); ++i) {
+    if (named.empty() || !is_one_of(clause[i], w_.pronouns)) {
+      out.push_back(clause[i]);
+      continue;
+    }
+    for (std::string& word : tokens_of(name_of(named.back()), "")) out.push_back(std::move(word));
+  }
+  return out;
+}
+
+Written Reader::reading(const std::string& kind, const Words& rest, const Context& context) const {
   if (kind == "open" || kind == "go") return visits(kind, rest);
   if (kind == "pick") return picks(rest);
-  return moves(kind, rest, user_at);
+  return moves(kind, rest, context);
 }
 
 // "open the fridge", "go to the kitchen": one step per place named.
@@ -299,20 +340,18 @@ Written Reader::picks(const Words& rest) const {
     if (items.back().object.id.empty()) return {{}, items.back().object.question};
   }
   if (items.size() > 1) return {{}, question("nowhere", {{"target", listed(items)}})};
-  return {{{"pick", {{"target", name_of(items.front().object.id)}}}}, ""};
+  const std::string& id = items.front().object.id;
+  return {{{"pick", {{"target", name_of(id)}}}}, "", {id}};
 }
 
 // "put the red block and the blue block on layer 2", "bring me the milk and the juice": each
 // object picked up and placed in turn. An object without a place goes where the next one named
 // goes, else (deliver, bring) to the user; two objects for one slot are asked about.
-Written Reader::moves(const std::string& kind, const Words& rest,
-                      const std::optional<std::string>& user_at) const {
-  std::vector<Item> items;
-  for (const Words& phrase : split_at(rest, w_.joiners)) {
-    items.push_back(item_of(phrase, kind == "deliver"));
-    if (items.back().object.id.empty()) return {{}, items.back().object.question};
-  }
-  std::optional<std::string> next = kind == "place" ? std::nullopt : user_at;
+Written Reader::moves(const std::string& kind, const Words& rest, const Context& context) const {
+  Items found = items_of(kind, rest, context);
+  if (!found.question.empty()) return {{}, found.question};
+  std::vector<Item>& items = found.items;
+  std::optional<std::string> next = kind == "place" ? std::nullopt : context.user_at;
   std::vector<Item> nowhere;
   for (auto it = items.rbegin(); it != items.rend(); ++it) {
     if (!it->place) it->place = next;
@@ -325,6 +364,24 @@ Written Reader::moves(const std::string& kind, const Words& rest,
   for (const Item& item : items) {
     out.lines.push_back({"pick", {{"target", name_of(item.object.id)}}});
     out.lines.push_back({"place", {{"destination", name_of(*item.place)}}});
+    out.named.push_back(item.object.id);
+  }
+  return out;
+}
+
+// The objects the phrases between joiners name, each with the place it names; one that ends
+// "to me" goes to the user (asked where when nobody knows).
+Items Reader::items_of(const std::string& kind, const Words& rest, const Context& context) const {
+  Items out;
+  for (const Words& phrase : split_at(rest, w_.joiners)) {
+    const std::size_t to_user = ending(phrase, w_.to_the_user);
+    Item item = item_of(Words(phrase.begin(), phrase.end() - static_cast<long>(to_user)),
+                        kind == "deliver");
+    if (item.object.id.empty()) return {{}, item.object.question};
+    if (to_user > 0 && !context.user_at)
+      return {{}, question("nowhere", {{"target", name_of(item.object.id)}})};
+    if (to_user > 0) item.place = context.user_at;
+    out.items.push_back(std::move(item));
   }
   return out;
 }
@@ -481,6 +538,8 @@ OfflineWords read_words(const std::string& path) {
   w.joiners = words("joiners");
   w.sentence_ends = words("sentence_ends");
   w.destination_words = words("destination_words");
+  w.to_the_user = phrases(file.root(), "to_the_user");
+  w.pronouns = words("pronouns");
   const YAML::Node user = file.mapping(file.root(), "user_place");
   w.user_subjects = phrases(user, "subjects");
   w.user_fillers = phrases(user, "fillers");
