@@ -512,6 +512,30 @@ TEST(OfflineStepWriter, DoesSeveralThingsInTurn) {
             "QUESTION: Where should the juice go?");
 }
 
+TEST(OfflineStepWriter, ReadsPlacesNamedWithWhatTheyArePartOf) {
+  EXPECT_EQ(offline("household_service", "Take the box of cookies to the kitchen counter."),
+            moved({{"the box of cookies", "the counter"}}));
+  EXPECT_EQ(offline("household_service", "Please put the green block on layer 3 of the shelf."),
+            moved({{"the green block", "layer 3"}}));
+  EXPECT_EQ(offline("household_service", "head over to the living room table, plz"),
+            "1. Go to the table.\n");
+  // Only what the map has there: the table is not in the kitchen.
+  EXPECT_NE(
+      offline("household_service", "put the milk on the kitchen table").find("nothing called"),
+      std::string::npos);
+}
+
+TEST(OfflineStepWriter, PassesOverWhatAsksNothingBesideARequest) {
+  EXPECT_EQ(offline("household_service", "I'm hungry, can you get me the bread?"),
+            moved({{"the bread", "the top of the desk"}}));
+  EXPECT_EQ(offline("household_service", "Snack time! Bring me the cookie and the candy, thanks!"),
+            moved({{"the cookie", "the top of the desk"}, {"the candy", "the top of the desk"}}));
+  // What names something of the map may matter: asked about, not passed over.
+  EXPECT_NE(offline("household_service", "my desk is empty, could I have a coke?")
+                .find("QUESTION: Without a language model"),
+            std::string::npos);
+}
+
 TEST(OfflineStepWriter, AsksWhatItCannotTell) {
   EXPECT_NE(offline("household_service", "I am hungry").find("QUESTION: Without a language model"),
             std::string::npos);

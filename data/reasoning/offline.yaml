@@ -7,9 +7,11 @@
 # milk please on the table", "get the juice for me, thanks") unless, with the word next to
 # them, they are part of a name the map has ("the toy robot", "the thank you card"). The
 # longest that fits is dropped first ("i want you to", not "i want").
-politeness: [please, pls, "thank you", thanks, "for me", "if you can", "if you could",
-             "if possible", "could you", "can you", "would you", "will you", kindly, robot, hey,
-             hello, hi, okay, ok, "i want you to", "i would like you to", "i'd like you to"]
+politeness: [please, pls, plz, "thank you", "thank you so much", thanks, "thanks a lot", thx,
+             "for me", "if you can", "if you could", "if possible", "could you", "can you",
+             "would you", "will you", "could u", "can u", "would you be so kind as to", kindly,
+             robot, hey, hello, hi, okay, ok, "i want you to", "i would like you to",
+             "i'd like you to"]
 
 # Request openings by what they ask. `deliver` brings the objects named to where the user is;
 # `bring` to the place the request names, else to where the user is; `place` to the place the
@@ -23,7 +25,8 @@ openings:
   place: [put, place, move, set, carry, transfer, deliver, take, lay, sort]
   pick: ["pick up", "grab", "pick", "lift", "hold", "take", "get"]
   open: [open]
-  go: ["go to", "drive to", "move to", "come to", "navigate to", "head to", "go"]
+  go: ["go to", "go over to", "drive to", "move to", "come to", "navigate to", "head to",
+       "head over to", "go"]
 
 # Words between requests and between the objects of one: "open the fridge and bring me the
 # milk", "the milk, the juice and the coke". A new request starts after them only where an
@@ -52,6 +55,11 @@ pronouns: [it]
 articles: {room: "the ", furniture: "the ", surface: "the ", container: "the ", layer: "", slot: ""}
 # The last two names of a list in a question: "the milk, the juice and the coke".
 conjunction: and
+# A place named with what it is part of, which map::ground does not read: "the kitchen
+# counter" and "layer 3 of the shelf" are looked up as "counter in the kitchen" and "layer 3 in
+# the shelf" (`within_word` must be one of the parser's relations, data/parser/keywords.yaml).
+part_of_words: [of]
+within_word: in
 
 # The steps it writes; {target}, {destination}, {location} are names the map grounds uniquely.
 steps:

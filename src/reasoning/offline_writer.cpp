@@ -5,6 +5,7 @@
 #include <iterator>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "../common/yaml_file.hpp"
 #include "llmbt/error.hpp"
@@ -15,11 +16,11 @@ using Words = std::vector<std::string>;
 
 struct OfflineWords {
   std::vector<Words> politeness, joiners, sentence_ends, destination_words, to_the_user;
-  std::vector<Words> pronouns;
+  std::vector<Words> pronouns, part_of_words;
   std::vector<Words> user_subjects, user_fillers, user_prepositions;
   std::vector<std::pair<std::string, std::vector<Words>>> openings;  // kind -> phrases
   std::map<std::string, std::string> articles, steps, questions;
-  std::string conjunction;
+  std::string conjunction, within_word;
   std::string marks;  // the one-character joiners and sentence ends: tokens of their own
 };
 
@@ -137,6 +138,7 @@ class Reader {
   Reader(const OfflineWords& words, const map::GroundingWords& grounding,
          const map::SemanticMap& map);
   std::vector<Words> clauses(const std::string& text) const;
+  std::vector<Words> requests_in(std::vector<Words> clauses) const;
   std::optional<Grounded> user_place(const Words& clause) const;
   std::string answer(const std::vector<Words>& requests,
                      const std::optional<Grounded>& user_at) const;
@@ -146,6 +148,7 @@ class Reader {
   bool in_a_name(const Words& words, std::size_t at, std::size_t n) const;
   bool starts_a_clause(const Words& words, std::size_t at, bool after_joiner,
                        const Words& clause) const;
+  bool opens(const Words& words, std::size_t at) const;
   std::optional<std::size_t> place_after_subject(const Words& words, std::size_t at) const;
   Written request(const Words& clause, const Context& context) const;
   Words with_referents(const Words& clause, const std::vector<std::string>& named) const;
@@ -157,6 +160,7 @@ class Reader {
   Item item_of(const Words& item, bool description_first) const;
   std::string one_spot_question(const std::vector<Item>& items) const;
   Grounded ground(const std::string& phrase, bool objects) const;
+  std::vector<std::string> part_of(const std::string& phrase) const;
   std::string name_of(const std::string& id) const;
   std::string listed(const std::vector<Item>& items) const;
   std::string question(const std::string& key,
@@ -165,7 +169,8 @@ class Reader {
   const OfflineWords& w_;
   const map::GroundingWords& grounding_;
   const map::SemanticMap& map_;
-  std::vector<Words> names_;  // of every object (also with its color) and place
+  std::vector<Words> names_;          // of every object (also with its color) and place
+  std::set<std::string> name_words_;  // the words of names_
 };
 
 Reader::Reader(const OfflineWords& words, const map::GroundingWords& grounding,
@@ -176,6 +181,7 @@ Reader::Reader(const OfflineWords& words, const map::GroundingWords& grounding,
     names_.push_back(tokens_of(o.color + " " + o.name, ""));
   }
   for (const auto& l : map.locations) names_.push_back(tokens_of(l.name, ""));
+  for (const Words& name : names_) name_words_.insert(name.begin(), name.end());
 }
 
 // The request's clauses, politeness dropped: split at sentence ends, before the user saying
@@ -239,9 +245,25 @@ bool Reader::in_a_name(const Words& words, std::size_t at, std::size_t n) const 
 bool Reader::starts_a_clause(const Words& words, std::size_t at, bool after_joiner,
                              const Words& clause) const {
   if (place_after_subject(words, at)) return true;
-  if (!after_joiner && !place_after_subject(clause, 0)) return false;
+  return (after_joiner || place_after_subject(clause, 0)) && opens(words, at);
+}
+
+// Whether a request opening ("bring me", "put") stands at `at`.
+bool Reader::opens(const Words& words, std::size_t at) const {
   return std::any_of(w_.openings.begin(), w_.openings.end(),
                      [&](const auto& opening) { return longest(words, at, opening.second) > 0; });
+}
+
+// The clauses that ask for something: one that opens no request and names nothing the map
+// has ("I'm hungry", "Snack time!") is passed over beside one that opens a request.
+std::vector<Words> Reader::requests_in(std::vector<Words> clauses) const {
+  if (std::none_of(clauses.begin(), clauses.end(), [&](const Words& c) { return opens(c, 0); }))
+    return clauses;
+  std::erase_if(clauses, [&](const Words& c) {
+    return !opens(c, 0) &&
+           std::none_of(c.begin(), c.end(), [&](const auto& w) { return name_words_.count(w); });
+  });
+  return clauses;
 }
 
 // "i'm sitting at the table" at `at`: where the place's name starts; nothing when the words
@@ -425,6 +447,7 @@ std::string Reader::one_spot_question(const std::vector<Item>& items) const {
 Grounded Reader::ground(const std::string& phrase, bool objects) const {
   std::vector<std::string> ids = map::ground(map_, phrase, grounding_);
   std::erase_if(ids, [&](const auto& id) { return (map_.find_object(id) != nullptr) != objects; });
+  if (ids.empty() && !objects) ids = part_of(phrase);
   if (ids.size() == 1) return {ids.front(), ""};
   if (ids.empty()) return {"", question("missing", {{"phrase", phrase}})};
   std::string options;
@@ -434,6 +457,22 @@ Grounded Reader::ground(const std::string& phrase, bool objects) const {
     options += (options.empty() ? "" : ", ") + name + " (" + id + ")";
   }
   return {"", question("ambiguous", {{"options", options}})};
+}
+
+// "the kitchen counter", "layer 3 of the shelf": the one place named with what it is part of
+// (which map::ground does not read), found as "counter in the kitchen", "layer 3 in the shelf".
+std::vector<std::string> Reader::part_of(const std::string& phrase) const {
+  const Words words = tokens_of(phrase, "");
+  for (std::size_t k = 1; k < words.size(); ++k) {
+    const bool of = is_one_of(words[k], w_.part_of_words);
+    const std::string part = of ? joined(words, 0, k) : joined(words, k, words.size());
+    const std::string whole = of ? joined(words, k + 1, words.size()) : joined(words, 0, k);
+    std::vector<std::string> ids =
+        map::ground(map_, part + " " + w_.within_word + " " + whole, grounding_);
+    std::erase_if(ids, [&](const auto& id) { return map_.find_object(id) != nullptr; });
+    if (ids.size() == 1) return ids;
+  }
+  return {};
 }
 
 // A name that grounds to exactly `id` again, for the parser to read back.
@@ -498,6 +537,10 @@ class WordFile {
       if (!m.count(r)) fail(root_[key], "'" + key + "' lacks '" + r + "'");
     return m;
   }
+  std::string word(const std::string& key) const {
+    if (!root_[key] || !root_[key].IsScalar()) fail(root_, "'" + key + "' must be a word");
+    return root_[key].as<std::string>();
+  }
   // The one-character entries of the lists, as tokens_of's marks.
   std::string marks(const std::vector<std::string>& keys) const {
     std::string out;
@@ -540,6 +583,7 @@ OfflineWords read_words(const std::string& path) {
   w.destination_words = words("destination_words");
   w.to_the_user = phrases(file.root(), "to_the_user");
   w.pronouns = words("pronouns");
+  w.part_of_words = words("part_of_words");
   const YAML::Node user = file.mapping(file.root(), "user_place");
   w.user_subjects = phrases(user, "subjects");
   w.user_fillers = phrases(user, "fillers");
@@ -549,9 +593,8 @@ OfflineWords read_words(const std::string& path) {
   w.articles = file.texts("articles", {});
   w.steps = file.texts("steps", {"pick", "place", "open", "go"});
   w.questions = file.texts("questions", {"unclear", "ambiguous", "missing", "nowhere", "one_spot"});
-  if (!file.root()["conjunction"] || !file.root()["conjunction"].IsScalar())
-    file.fail(file.root(), "'conjunction' must be a word");
-  w.conjunction = file.root()["conjunction"].as<std::string>();
+  w.conjunction = file.word("conjunction");
+  w.within_word = file.word("within_word");
   return w;
 }
 
@@ -583,7 +626,7 @@ std::string OfflineStepWriter::answer(const Conversation& conversation,
       else
         asked.push_back(std::move(clause));
     }
-    if (!asked.empty()) requests = std::move(asked);
+    if (!asked.empty()) requests = reader.requests_in(std::move(asked));
   }
   return reader.answer(requests, user_at);
 }
