@@ -452,6 +452,14 @@ TEST(OfflineStepWriter, DeliversWhereTheUserSaysTheyAre) {
   EXPECT_EQ(
       offline("household_service", "Would you bring the nut and the potato chips over to me?"),
       moved({{"the nut", "the top of the desk"}, {"the potato chips", "the top of the desk"}}));
+  EXPECT_EQ(
+      offline("household_service",
+              "I'd really like something cold. Could you grab the juice from the fridge for me?"),
+      moved({{"the juice", "the top of the desk"}}));
+  EXPECT_EQ(offline("household_service", "put the milk for me on the table"),
+            moved({{"the milk", "the table"}}));
+  EXPECT_EQ(offline("household_service", "open the fridge for me, please"),
+            "1. Open the fridge.\n");
   EXPECT_EQ(offline("cargo_sorting", "bring the red block to me"),
             "QUESTION: Where should the red block go?");
   // A place named in the request is where it goes, wherever the user is.

@@ -4,11 +4,11 @@
 # for anything else.
 
 # Words that ask politely and change nothing, wherever they stand ("could you please put the
-# milk please on the table", "get the juice for me, thanks") unless, with the word next to
+# milk please on the table", "get the juice, thanks") unless, with the word next to
 # them, they are part of a name the map has ("the toy robot", "the thank you card"). The
 # longest that fits is dropped first ("i want you to", not "i want").
 politeness: [please, pls, plz, "thank you", "thank you so much", thanks, "thanks a lot", thx,
-             "for me", "if you can", "if you could", "if possible", "could you", "can you",
+             "if you can", "if you could", "if possible", "could you", "can you",
              "would you", "will you", "could u", "can u", "would you be so kind as to", kindly,
              robot, hey, hello, hi, okay, ok, "i want you to", "i would like you to",
              "i'd like you to"]
@@ -46,8 +46,10 @@ user_place:
 
 # Words between an object and where it goes: "X on Y", "X to Y".
 destination_words: [on, onto, to, in, into, at]
-# An object's phrase ending with these goes to where the user is ("bring the coke to me").
-to_the_user: ["to me", "over to me", "back to me"]
+# Said of an object that no place is named for, these send it to where the user is ("bring
+# the coke to me", "grab the juice for me"); anywhere else they change nothing ("put the milk
+# on the table for me", "open the fridge for me").
+to_the_user: ["to me", "over to me", "back to me", "for me"]
 # In a request after another, the last object that one moved ("grab the green block and put
 # it on layer 2", "take out the juice and bring it to me").
 pronouns: [it]

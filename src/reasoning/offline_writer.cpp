@@ -79,15 +79,6 @@ bool is_one_of(const std::string& word, const std::vector<Words>& phrases) {
   return longest(Words{word}, 0, phrases) == 1;
 }
 
-// The number of words the longest of `phrases` that `words` end with takes, leaving at least
-// one word before it; 0 when they end with none.
-std::size_t ending(const Words& words, const std::vector<Words>& phrases) {
-  std::size_t best = 0;
-  for (const Words& p : phrases)
-    if (p.size() < words.size()) best = std::max(best, match(words, words.size() - p.size(), p));
-  return best;
-}
-
 // The words split where one of `joiners` stands, without empty parts.
 std::vector<Words> split_at(const Words& words, const std::vector<Words>& joiners) {
   std::vector<Words> parts(1);
@@ -144,7 +135,7 @@ class Reader {
                      const std::optional<Grounded>& user_at) const;
 
  private:
-  Words without_politeness(const Words& tokens) const;
+  std::pair<Words, bool> without(const Words& words, const std::vector<Words>& phrases) const;
   bool in_a_name(const Words& words, std::size_t at, std::size_t n) const;
   bool starts_a_clause(const Words& words, std::size_t at, bool after_joiner,
                        const Words& clause) const;
@@ -154,7 +145,7 @@ class Reader {
   Words with_referents(const Words& clause, const std::vector<std::string>& named) const;
   Written reading(const std::string& kind, const Words& rest, const Context& context) const;
   Written visits(const std::string& kind, const Words& rest) const;
-  Written picks(const Words& rest) const;
+  Written picks(const Words& rest, const Context& context) const;
   Written moves(const std::string& kind, const Words& rest, const Context& context) const;
   Items items_of(const std::string& kind, const Words& rest, const Context& context) const;
   Item item_of(const Words& item, bool description_first) const;
@@ -188,7 +179,7 @@ Reader::Reader(const OfflineWords& words, const map::GroundingWords& grounding,
 // where they are, and before a request after a joiner ("open the fridge and bring me the
 // milk") or after the user's place ("I'm at the desk bring me the milk").
 std::vector<Words> Reader::clauses(const std::string& text) const {
-  const Words tokens = without_politeness(tokens_of(text, w_.marks));
+  const Words tokens = without(tokens_of(text, w_.marks), w_.politeness).first;
   std::vector<Words> out(1);
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     std::size_t next = i;  // after the joiners from i on
@@ -211,17 +202,22 @@ std::vector<Words> Reader::clauses(const std::string& text) const {
   return kept;
 }
 
-Words Reader::without_politeness(const Words& tokens) const {
+// The words without the phrases of a list (politeness, "for me") wherever they stand, unless
+// part of a name; and whether one was there.
+std::pair<Words, bool> Reader::without(const Words& words,
+                                       const std::vector<Words>& phrases) const {
   Words out;
-  for (std::size_t i = 0; i < tokens.size();) {
-    const std::size_t n = longest(tokens, i, w_.politeness);
-    if (n > 0 && !in_a_name(tokens, i, n)) {
+  bool found = false;
+  for (std::size_t i = 0; i < words.size();) {
+    const std::size_t n = longest(words, i, phrases);
+    if (n > 0 && !in_a_name(words, i, n)) {
+      found = true;
       i += n;
     } else {
-      out.push_back(tokens[i++]);
+      out.push_back(words[i++]);
     }
   }
-  return out;
+  return {out, found};
 }
 
 // Whether words [at, at + n) are part of a name the map has: with the word before or after
@@ -339,14 +335,14 @@ Words Reader::with_referents(const Words& clause, const std::vector<std::string>
 
 Written Reader::reading(const std::string& kind, const Words& rest, const Context& context) const {
   if (kind == "open" || kind == "go") return visits(kind, rest);
-  if (kind == "pick") return picks(rest);
+  if (kind == "pick") return picks(rest, context);
   return moves(kind, rest, context);
 }
 
 // "open the fridge", "go to the kitchen": one step per place named.
 Written Reader::visits(const std::string& kind, const Words& rest) const {
   Written out;
-  for (const Words& phrase : split_at(rest, w_.joiners)) {
+  for (const Words& phrase : split_at(without(rest, w_.to_the_user).first, w_.joiners)) {
     const Grounded place = ground(joined(phrase), false);
     if (place.id.empty()) return {{}, place.question};
     out.lines.push_back({kind, {{kind == "go" ? "location" : "target", name_of(place.id)}}});
@@ -354,8 +350,10 @@ Written Reader::visits(const std::string& kind, const Words& rest) const {
   return out;
 }
 
-// "take the coke": one object picked up; for several (one hand) where they go is asked.
-Written Reader::picks(const Words& rest) const {
+// "take the coke": one object picked up; for several (one hand) where they go is asked. "grab
+// the juice for me" brings it to the user.
+Written Reader::picks(const Words& rest, const Context& context) const {
+  if (without(rest, w_.to_the_user).second) return moves("deliver", rest, context);
   std::vector<Item> items;
   for (const Words& phrase : split_at(rest, w_.joiners)) {
     items.push_back({ground(joined(phrase), true), std::nullopt});
@@ -391,18 +389,18 @@ Written Reader::moves(const std::string& kind, const Words& rest, const Context&
   return out;
 }
 
-// The objects the phrases between joiners name, each with the place it names; one that ends
-// "to me" goes to the user (asked where when nobody knows).
+// The objects the phrases between joiners name, each with the place it names; one said to be
+// "for me" without a place goes to the user (asked where when nobody knows).
 Items Reader::items_of(const std::string& kind, const Words& rest, const Context& context) const {
   Items out;
   for (const Words& phrase : split_at(rest, w_.joiners)) {
-    const std::size_t to_user = ending(phrase, w_.to_the_user);
-    Item item = item_of(Words(phrase.begin(), phrase.end() - static_cast<long>(to_user)),
-                        kind == "deliver");
+    const auto [words, to_user] = without(phrase, w_.to_the_user);
+    if (words.empty()) continue;
+    Item item = item_of(words, kind == "deliver");
     if (item.object.id.empty()) return {{}, item.object.question};
-    if (to_user > 0 && !context.user_at)
+    if (to_user && !item.place && !context.user_at)
       return {{}, question("nowhere", {{"target", name_of(item.object.id)}})};
-    if (to_user > 0) item.place = context.user_at;
+    if (to_user && !item.place) item.place = context.user_at;
     out.items.push_back(std::move(item));
   }
   return out;
