@@ -483,6 +483,13 @@ TEST(OfflineStepWriter, FindsObjectsNamedWithCommonWords) {
   EXPECT_EQ(offline("common_words", "put the box in the fridge"),
             moved({{"the box", "the fridge"}}));
   EXPECT_EQ(offline("common_words", "take the glass"), "1. Pick up the glass.\n");
+  // The shipped scenes: the box is not the box of cookies; "can" asks, it names no ball.
+  EXPECT_EQ(offline("household_service", "can you bring me the box"),
+            moved({{"the box", "the top of the desk"}}));
+  EXPECT_NE(offline("cargo_sorting", "can you put the ball on layer 2").find("QUESTION: Which one"),
+            std::string::npos);
+  EXPECT_EQ(offline("cargo_sorting", "can you put the green ball on layer 1"),
+            moved({{"the green ball", "layer 1"}}));
   EXPECT_EQ(offline("common_words", "bring the light to the counter"),
             moved({{"the light", "the counter"}}));
 }

@@ -407,7 +407,8 @@ Items Reader::items_of(const std::string& kind, const Words& rest, const Context
 }
 
 // "the red block on layer 2": the object, and the place when a split at a destination word
-// names both; else the whole phrase is the object. With `description_first` a phrase that
+// names both; a split that names neither asks ("put the ball on layer 2": which ball?); with
+// no destination word the whole phrase is the object. With `description_first` a phrase that
 // names one object is that object ("get me the juice in the fridge"), a split only otherwise
 // ("I need the blue cylinder on position 3 of layer 2").
 Item Reader::item_of(const Words& item, bool description_first) const {
@@ -422,7 +423,7 @@ Item Reader::item_of(const Words& item, bool description_first) const {
     if (first_question.empty())
       first_question = object.id.empty() ? object.question : place.question;
   }
-  if (whole.id.empty() && !first_question.empty()) whole.question = first_question;
+  if (!first_question.empty()) return {{"", first_question}, std::nullopt};
   return {whole, std::nullopt};
 }
 
