@@ -88,6 +88,7 @@ add_library(llmbt SHARED
   src/parser/tagger.cpp
   src/parser/evaluation.cpp
   src/reasoning/text_filter.cpp
+  src/reasoning/json_answer.cpp
   src/reasoning/openai_client.cpp
   src/reasoning/record_replay.cpp
   src/reasoning/prompts.cpp

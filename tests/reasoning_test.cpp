@@ -1,6 +1,7 @@
 // Reasoning: the text filter on answer shapes, the OpenAI-compatible client against a mock
-// server on 127.0.0.1 (normal, 429, 500s, timeout, malformed, wrong key, 404, refused),
-// record/replay, prompts, the offline step writer, and the repair/question loop.
+// server on 127.0.0.1 (normal, 429, 500s, timeout, malformed, wrong key, 404, refused, a JSON
+// answer and a refused response_format), record/replay, prompts, the offline step writer, and
+// the repair/question loop.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -11,6 +12,7 @@
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
 #include "llmbt/parser/keywords.hpp"
+#include "llmbt/reasoning/json_answer.hpp"
 #include "llmbt/reasoning/offline_writer.hpp"
 #include "llmbt/reasoning/openai_client.hpp"
 #include "llmbt/reasoning/reasoner.hpp"
@@ -42,6 +44,10 @@ fs::path scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("llmbt_reasoning_" + name);
   fs::remove(p);
   return p;
+}
+std::string contents(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
 }
 
 // --- text filter ---------------------------------------------------------------------------
@@ -90,7 +96,7 @@ ClientSettings settings_for(const MockLlmServer& server, std::vector<long>* wait
   };
   return s;
 }
-Chat hello() { return Chat{"", {{"user", "Put the milk on the desk."}}, 0}; }
+Chat hello() { return Chat{"", {{"user", "Put the milk on the desk."}}, 0, std::nullopt}; }
 
 std::string error_of(OpenAIClient& client) {
   try {
@@ -110,7 +116,7 @@ TEST(OpenAIClient, SendsTheChatAndReturnsTheAnswer) {
     res.set_content(MockLlmServer::completion("1. Pick up the milk."), "application/json");
   });
   OpenAIClient client(settings_for(server));
-  EXPECT_EQ(client.reply(hello()), "1. Pick up the milk.");
+  EXPECT_EQ(client.reply(hello()).content, "1. Pick up the milk.");
   EXPECT_EQ(seen["model"], "test-model");
   EXPECT_EQ(seen["messages"][0]["role"], "user");
   EXPECT_EQ(seen["messages"][0]["content"], "Put the milk on the desk.");
@@ -131,7 +137,7 @@ TEST(OpenAIClient, RetriesA429AfterItsRetryAfter) {
   });
   std::vector<long> waits;
   OpenAIClient client(settings_for(server, &waits));
-  EXPECT_EQ(client.reply(hello()), "ok");
+  EXPECT_EQ(client.reply(hello()).content, "ok");
   EXPECT_EQ(server.requests(), 2);
   EXPECT_EQ(waits, std::vector<long>{2000});
 }
@@ -215,6 +221,92 @@ TEST(OpenAIClient, NotFoundNamesTheUrlAndModel) {
   EXPECT_NE(e.find("'test-model'"), std::string::npos) << e;
 }
 
+Chat hello_json() {
+  Chat chat = hello();
+  chat.json = steps_format();
+  return chat;
+}
+
+TEST(OpenAIClient, AJsonChatAsksForTheSchemaAndATextChatDoesNot) {
+  nlohmann::json seen;
+  MockLlmServer server([&](const httplib::Request& req, httplib::Response& res) {
+    seen = nlohmann::json::parse(req.body);
+    res.set_content(MockLlmServer::completion(R"({"steps":["Pick up the milk."],"question":""})"),
+                    "application/json");
+  });
+  OpenAIClient client(settings_for(server));
+  const Reply reply = client.reply(hello_json());
+  EXPECT_EQ(reply.content, R"({"steps":["Pick up the milk."],"question":""})");
+  EXPECT_FALSE(reply.note);
+  const auto& format = seen["response_format"];
+  EXPECT_EQ(format["type"], "json_schema");
+  EXPECT_EQ(format["json_schema"]["name"], "descriptive_steps");
+  EXPECT_EQ(format["json_schema"]["strict"], true);
+  const auto& schema = format["json_schema"]["schema"];
+  EXPECT_EQ(schema, nlohmann::json::parse(steps_format().schema));
+  // What OpenAI's strict mode takes: an object, every property required, no other property.
+  EXPECT_EQ(schema["type"], "object");
+  EXPECT_EQ(schema["required"], (nlohmann::json{"steps", "question"}));
+  EXPECT_EQ(schema["additionalProperties"], false);
+  EXPECT_EQ(schema["properties"]["steps"]["items"]["type"], "string");
+
+  client.reply(hello());
+  EXPECT_FALSE(seen.contains("response_format")) << seen.dump();
+}
+
+TEST(OpenAIClient, ARefusedResponseFormatIsAskedOnceMoreWithoutIt) {
+  const std::vector<std::pair<int, std::string>> refusals{
+      {400, "response_format is not supported"},
+      {422, "unknown field: json_schema"},
+      {500, "response_format type must be one of \"text\" or \"json_object\""}};
+  for (const auto& [status, message] : refusals) {
+    std::vector<bool> with_format;
+    MockLlmServer server([&](const httplib::Request& req, httplib::Response& res) {
+      with_format.push_back(nlohmann::json::parse(req.body).contains("response_format"));
+      if (with_format.back()) {
+        res.status = status;
+        res.set_content(nlohmann::json{{"error", {{"message", message}}}}.dump(),
+                        "application/json");
+      } else {
+        res.set_content(MockLlmServer::completion("1. Pick up the milk."), "application/json");
+      }
+    });
+    std::vector<long> waits;
+    OpenAIClient client(settings_for(server, &waits));
+    const Reply reply = client.reply(hello_json());
+    EXPECT_EQ(reply.content, "1. Pick up the milk.") << status;
+    EXPECT_EQ(with_format, (std::vector<bool>{true, false})) << status;
+    EXPECT_TRUE(waits.empty()) << status << ": a refusal is not retried as a fault";
+    ASSERT_TRUE(reply.note) << status;
+    EXPECT_EQ(*reply.note, "the server refused response_format (" + std::to_string(status) + ": " +
+                               message + "): asked again without it");
+  }
+}
+
+TEST(OpenAIClient, TheFallbackIsOnceAndOnlyForARefusedFormat) {
+  MockLlmServer server([](const httplib::Request&, httplib::Response& res) {
+    res.status = 400;
+    res.set_content(R"({"error":{"message":"response_format is not supported"}})",
+                    "application/json");
+  });
+  OpenAIClient client(settings_for(server));
+  try {
+    client.reply(hello_json());
+    ADD_FAILURE() << "a second 400 was taken";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("answered 400"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(server.requests(), 2);
+
+  MockLlmServer other([](const httplib::Request&, httplib::Response& res) {
+    res.status = 400;
+    res.set_content(R"({"error":{"message":"messages must not be empty"}})", "application/json");
+  });
+  OpenAIClient plain(settings_for(other));
+  EXPECT_THROW(plain.reply(hello_json()), ModelError);
+  EXPECT_EQ(other.requests(), 1);
+}
+
 TEST(OpenAIClient, NoServerIsAClearError) {
   std::string url;
   {
@@ -261,15 +353,14 @@ TEST(RecordReplay, AReplayAnswersWhatWasRecordedWithoutTheServer) {
     });
     OpenAIClient client(settings_for(server));
     RecordingModel recording(client, file.string());
-    EXPECT_EQ(recording.reply(hello()), "answer to Put the milk on the desk.");
+    EXPECT_EQ(recording.reply(hello()).content, "answer to Put the milk on the desk.");
   }
-  std::ifstream in(file);
-  const std::string recorded((std::istreambuf_iterator<char>(in)), {});
+  const std::string recorded = contents(file);
   EXPECT_EQ(recorded.find("sk-secret"), std::string::npos) << recorded;
   EXPECT_EQ(recorded.find("127.0.0.1"), std::string::npos) << recorded;
 
   ReplayModel replay(file.string());
-  EXPECT_EQ(replay.reply(hello()), "answer to Put the milk on the desk.");
+  EXPECT_EQ(replay.reply(hello()).content, "answer to Put the milk on the desk.");
   Chat other = hello();
   other.messages[0].content = "Something else.";
   try {
@@ -286,6 +377,35 @@ TEST(RecordReplay, TheKeyDependsOnTheChatOnly) {
   EXPECT_EQ(chat_key(a).size(), 16u);
   b.temperature = 0.7;
   EXPECT_NE(chat_key(a), chat_key(b));
+}
+
+TEST(RecordReplay, AJsonChatIsKeyedApartAndItsNoteIsReplayed) {
+  EXPECT_NE(chat_key(hello()), chat_key(hello_json()));
+  const fs::path file = scratch("record_json.jsonl");
+  {
+    MockLlmServer server([](const httplib::Request& req, httplib::Response& res) {
+      if (nlohmann::json::parse(req.body).contains("response_format")) {
+        res.status = 400;
+        res.set_content(R"({"error":{"message":"response_format is not supported"}})",
+                        "application/json");
+      } else {
+        res.set_content(MockLlmServer::completion("1. Pick up the milk."), "application/json");
+      }
+    });
+    OpenAIClient client(settings_for(server));
+    RecordingModel recording(client, file.string());
+    recording.reply(hello_json());
+  }
+  const std::string recorded = contents(file);
+  EXPECT_NE(recorded.find(R"("json_schema":{"name":"descriptive_steps")"), std::string::npos)
+      << recorded;
+  EXPECT_EQ(recorded.find("sk-secret"), std::string::npos) << recorded;
+  ReplayModel replay(file.string());
+  const Reply again = replay.reply(hello_json());
+  EXPECT_EQ(again.content, "1. Pick up the milk.");
+  ASSERT_TRUE(again.note);
+  EXPECT_NE(again.note->find("refused response_format"), std::string::npos);
+  EXPECT_THROW(replay.reply(hello()), ModelError);  // a text chat is not the JSON one
 }
 
 TEST(RecordReplay, AMalformedFileNamesItsLine) {
@@ -394,10 +514,10 @@ TEST(OfflineStepWriter, AsksWhatItCannotTell) {
 class ScriptedModel : public LanguageModel {
  public:
   explicit ScriptedModel(Strings answers) : answers_(std::move(answers)) {}
-  std::string reply(const Chat& chat) override {
+  Reply reply(const Chat& chat) override {
     chats.push_back(chat);
     if (chats.size() > answers_.size()) throw ModelError("script ran out");
-    return answers_[chats.size() - 1];
+    return {answers_[chats.size() - 1], std::nullopt};
   }
   std::string describe() const override { return "scripted"; }
   std::vector<Chat> chats;

@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <initializer_list>
 #include <iomanip>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <thread>
 
 #include "../common/text.hpp"
@@ -91,6 +93,131 @@ struct CurlGlobal {
   ~CurlGlobal() { curl_global_cleanup(); }
 };
 
+long ms_left(Clock::time_point deadline) {
+  return static_cast<long>(
+      std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count());
+}
+
+nlohmann::ordered_json request_json(const Chat& chat, const std::string& model) {
+  nlohmann::ordered_json request;
+  request["model"] = chat.model.empty() ? model : chat.model;
+  request["messages"] = nlohmann::ordered_json::array();
+  for (const auto& m : chat.messages)
+    request["messages"].push_back({{"role", m.role}, {"content", m.content}});
+  request["temperature"] = chat.temperature;
+  request["stream"] = false;
+  if (chat.json)
+    request["response_format"] = {{"type", "json_schema"},
+                                  {"json_schema",
+                                   {{"name", chat.json->name},
+                                    {"strict", true},
+                                    {"schema", nlohmann::ordered_json::parse(chat.json->schema)}}}};
+  return request;
+}
+
+// Whether the server refused response_format rather than the chat: a 400 or 422 that names a
+// format ("response_format" included) or says "not supported", or a 5xx that names the field
+// (some llama.cpp builds answer 500 "response_format type must be ... json_object").
+bool refuses_format(long status, const std::string& said) {
+  const std::string s = detail::lower(said);
+  auto says = [&](std::initializer_list<std::string_view> words) {
+    return std::any_of(words.begin(), words.end(),
+                       [&](std::string_view w) { return s.find(w) != std::string::npos; });
+  };
+  if (status == 400 || status == 422) return says({"format", "json_schema", "not supported"});
+  return status >= 500 && says({"response_format", "json_schema"});
+}
+
+// One POST; ModelError for a reply too large, a timeout or no connection.
+Response perform(const ClientSettings& settings, const std::string& url, const std::string& body,
+                 long timeout_ms) {
+  std::unique_ptr<CURL, decltype(&curl_easy_cleanup)> curl(curl_easy_init(), curl_easy_cleanup);
+  if (!curl) throw ModelError("cannot start an HTTP request (libcurl)");
+  curl_slist* headers = curl_slist_append(nullptr, "Content-Type: application/json");
+  if (!settings.key.empty())
+    headers = curl_slist_append(headers, ("Authorization: Bearer " + settings.key).c_str());
+  std::unique_ptr<curl_slist, decltype(&curl_slist_free_all)> header_list(headers,
+                                                                          curl_slist_free_all);
+  Response response;
+  curl_easy_setopt(curl.get(), CURLOPT_URL, url.c_str());
+  curl_easy_setopt(curl.get(), CURLOPT_HTTPHEADER, headers);
+  curl_easy_setopt(curl.get(), CURLOPT_POSTFIELDS, body.c_str());
+  curl_easy_setopt(curl.get(), CURLOPT_POSTFIELDSIZE, static_cast<long>(body.size()));
+  curl_easy_setopt(curl.get(), CURLOPT_TIMEOUT_MS, timeout_ms);
+  curl_easy_setopt(curl.get(), CURLOPT_CONNECTTIMEOUT_MS, std::min<long>(timeout_ms, 10000));
+  curl_easy_setopt(curl.get(), CURLOPT_NOSIGNAL, 1L);
+  curl_easy_setopt(curl.get(), CURLOPT_WRITEFUNCTION, on_body);
+  curl_easy_setopt(curl.get(), CURLOPT_WRITEDATA, &response);
+  curl_easy_setopt(curl.get(), CURLOPT_HEADERFUNCTION, on_header);
+  curl_easy_setopt(curl.get(), CURLOPT_HEADERDATA, &response);
+  const CURLcode code = curl_easy_perform(curl.get());
+  if (response.too_large) throw ModelError("the reply from " + url + " is larger than 8 MiB");
+  if (code == CURLE_OPERATION_TIMEDOUT)
+    throw ModelError("no reply from " + url + " within " + seconds_text(timeout_ms / 1000.0) +
+                     " s (raise --llm-timeout for a slow model)");
+  if (code != CURLE_OK)
+    throw ModelError("cannot reach " + url + ": " + curl_easy_strerror(code) +
+                     " (is the server running? see LLMBT_LLM_URL)");
+  curl_easy_getinfo(curl.get(), CURLINFO_RESPONSE_CODE, &response.status);
+  return response;
+}
+
+// POSTs `body` until an answer that is not retried: 429 and 5xx are tried `attempts` times
+// (a 5xx refusing response_format, when `json`, is not). ModelError past the tries or the
+// deadline.
+Response post(const ClientSettings& settings, const std::string& url, const std::string& body,
+              Clock::time_point deadline, bool json) {
+  std::string last_fault;
+  for (int attempt = 1; attempt <= settings.attempts; ++attempt) {
+    const long timeout_ms = std::max<long>(
+        1, std::min<long>(std::llround(settings.timeout_seconds * 1000), ms_left(deadline)));
+    Response response = perform(settings, url, body, timeout_ms);
+    const long status = response.status;
+    if (status != 429 && status < 500) return response;
+    const std::string said = server_message(response.body, settings.key);
+    if (json && refuses_format(status, said)) return response;
+    last_fault = std::to_string(status) + (said.empty() ? "" : " (" + said + ")");
+    if (attempt == settings.attempts) break;
+    const double wait = std::min(
+        settings.max_wait_seconds,
+        response.retry_after.value_or(settings.backoff_seconds * std::pow(2.0, attempt - 1)));
+    const auto wait_ms = std::chrono::milliseconds(std::llround(wait * 1000));
+    if (wait_ms.count() >= ms_left(deadline))
+      throw ModelError("the server answered " + last_fault + " and the next try would pass the " +
+                       "overall bound of " + seconds_text(settings.deadline_seconds) + " s");
+    settings.sleep(wait_ms);
+  }
+  throw ModelError("the server answered " + last_fault + " " + std::to_string(settings.attempts) +
+                   " times at " + url + "; giving up");
+}
+
+// The answer of a 200; ModelError for anything else the server said.
+std::string content_of(const Response& response, const std::string& url, const std::string& key,
+                       const std::string& model) {
+  const long status = response.status;
+  if (status == 200) {
+    try {
+      const auto j = nlohmann::json::parse(response.body);
+      const auto& content = j.at("choices").at(0).at("message").at("content");
+      if (!content.is_string()) throw ModelError("content is not text");
+      return content.get<std::string>();
+    } catch (const std::exception&) {
+      throw ModelError("malformed reply from " + url +
+                       ": not a chat completion (no choices[0].message.content text)");
+    }
+  }
+  const std::string said = server_message(response.body, key);
+  if (status == 401 || status == 403)
+    throw ModelError(
+        "the server refused " + std::string(key.empty() ? "a request without a key" : "the key") +
+        " (" + std::to_string(status) + "): set OPENAI_API_KEY or LLMBT_LLM_KEY to a valid key");
+  if (status == 404)
+    throw ModelError("not found (404) at " + url + ": check LLMBT_LLM_URL and the model '" + model +
+                     "'" + (said.empty() ? "" : " (" + said + ")"));
+  throw ModelError("the server answered " + std::to_string(status) + " at " + url +
+                   (said.empty() ? "" : ": " + said));
+}
+
 }  // namespace
 
 ClientSettings settings_from_environment() {
@@ -118,94 +245,26 @@ std::string OpenAIClient::describe() const {
   return "openai-compatible server at " + settings_.base_url + " (model " + settings_.model + ")";
 }
 
-std::string OpenAIClient::reply(const Chat& chat) {
+Reply OpenAIClient::reply(const Chat& chat) {
   static CurlGlobal global;
   const std::string url = settings_.base_url + "/chat/completions";
-  nlohmann::ordered_json request;
-  request["model"] = chat.model.empty() ? settings_.model : chat.model;
-  request["messages"] = nlohmann::ordered_json::array();
-  for (const auto& m : chat.messages)
-    request["messages"].push_back({{"role", m.role}, {"content", m.content}});
-  request["temperature"] = chat.temperature;
-  request["stream"] = false;
-  const std::string body = request.dump();
-
   const auto deadline =
       Clock::now() + std::chrono::milliseconds(std::llround(settings_.deadline_seconds * 1000));
-  auto ms_left = [&] {
-    return std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-  };
-  std::string last_fault;
-  for (int attempt = 1; attempt <= settings_.attempts; ++attempt) {
-    std::unique_ptr<CURL, decltype(&curl_easy_cleanup)> curl(curl_easy_init(), curl_easy_cleanup);
-    if (!curl) throw ModelError("cannot start an HTTP request (libcurl)");
-    curl_slist* headers = curl_slist_append(nullptr, "Content-Type: application/json");
-    if (!settings_.key.empty())
-      headers = curl_slist_append(headers, ("Authorization: Bearer " + settings_.key).c_str());
-    std::unique_ptr<curl_slist, decltype(&curl_slist_free_all)> header_list(headers,
-                                                                            curl_slist_free_all);
-    Response response;
-    const long timeout_ms = std::max<long>(
-        1, std::min<long>(std::llround(settings_.timeout_seconds * 1000), ms_left()));
-    curl_easy_setopt(curl.get(), CURLOPT_URL, url.c_str());
-    curl_easy_setopt(curl.get(), CURLOPT_HTTPHEADER, headers);
-    curl_easy_setopt(curl.get(), CURLOPT_POSTFIELDS, body.c_str());
-    curl_easy_setopt(curl.get(), CURLOPT_POSTFIELDSIZE, static_cast<long>(body.size()));
-    curl_easy_setopt(curl.get(), CURLOPT_TIMEOUT_MS, timeout_ms);
-    curl_easy_setopt(curl.get(), CURLOPT_CONNECTTIMEOUT_MS, std::min<long>(timeout_ms, 10000));
-    curl_easy_setopt(curl.get(), CURLOPT_NOSIGNAL, 1L);
-    curl_easy_setopt(curl.get(), CURLOPT_WRITEFUNCTION, on_body);
-    curl_easy_setopt(curl.get(), CURLOPT_WRITEDATA, &response);
-    curl_easy_setopt(curl.get(), CURLOPT_HEADERFUNCTION, on_header);
-    curl_easy_setopt(curl.get(), CURLOPT_HEADERDATA, &response);
-    const CURLcode code = curl_easy_perform(curl.get());
-    if (response.too_large) throw ModelError("the reply from " + url + " is larger than 8 MiB");
-    if (code == CURLE_OPERATION_TIMEDOUT)
-      throw ModelError("no reply from " + url + " within " + seconds_text(timeout_ms / 1000.0) +
-                       " s (raise --llm-timeout for a slow model)");
-    if (code != CURLE_OK)
-      throw ModelError("cannot reach " + url + ": " + curl_easy_strerror(code) +
-                       " (is the server running? see LLMBT_LLM_URL)");
-    curl_easy_getinfo(curl.get(), CURLINFO_RESPONSE_CODE, &response.status);
-
-    const long status = response.status;
-    if (status == 200) {
-      try {
-        const auto j = nlohmann::json::parse(response.body);
-        const auto& content = j.at("choices").at(0).at("message").at("content");
-        if (!content.is_string()) throw ModelError("content is not text");
-        return content.get<std::string>();
-      } catch (const std::exception&) {
-        throw ModelError("malformed reply from " + url +
-                         ": not a chat completion (no choices[0].message.content text)");
-      }
-    }
-    const std::string said = server_message(response.body, settings_.key);
-    if (status == 401 || status == 403)
-      throw ModelError("the server refused " +
-                       std::string(settings_.key.empty() ? "a request without a key" : "the key") +
-                       " (" + std::to_string(status) +
-                       "): set OPENAI_API_KEY or LLMBT_LLM_KEY to a valid key");
-    if (status == 404)
-      throw ModelError("not found (404) at " + url + ": check LLMBT_LLM_URL and the model '" +
-                       request["model"].get<std::string>() + "'" +
-                       (said.empty() ? "" : " (" + said + ")"));
-    if (status != 429 && status < 500)
-      throw ModelError("the server answered " + std::to_string(status) + " at " + url +
-                       (said.empty() ? "" : ": " + said));
-    last_fault = std::to_string(status) + (said.empty() ? "" : " (" + said + ")");
-    if (attempt == settings_.attempts) break;
-    const double wait = std::min(
-        settings_.max_wait_seconds,
-        response.retry_after.value_or(settings_.backoff_seconds * std::pow(2.0, attempt - 1)));
-    const auto wait_ms = std::chrono::milliseconds(std::llround(wait * 1000));
-    if (wait_ms.count() >= ms_left())
-      throw ModelError("the server answered " + last_fault + " and the next try would pass the " +
-                       "overall bound of " + seconds_text(settings_.deadline_seconds) + " s");
-    settings_.sleep(wait_ms);
+  nlohmann::ordered_json request = request_json(chat, settings_.model);
+  const std::string model = request["model"];
+  Response response = post(settings_, url, request.dump(), deadline, chat.json.has_value());
+  Reply reply;
+  const std::string said =
+      chat.json && response.status != 200 ? server_message(response.body, settings_.key) : "";
+  // At most one fallback: the second request has no response_format to refuse.
+  if (chat.json && refuses_format(response.status, said)) {
+    reply.note = "the server refused response_format (" + std::to_string(response.status) +
+                 (said.empty() ? "" : ": " + said) + "): asked again without it";
+    request.erase("response_format");
+    response = post(settings_, url, request.dump(), deadline, false);
   }
-  throw ModelError("the server answered " + last_fault + " " + std::to_string(settings_.attempts) +
-                   " times at " + url + "; giving up");
+  reply.content = content_of(response, url, settings_.key, model);
+  return reply;
 }
 
 }  // namespace llmbt::reasoning

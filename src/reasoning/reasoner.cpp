@@ -14,7 +14,7 @@ Chat ModelStepWriter::chat(const Conversation& conversation, const map::Semantic
 }
 
 std::string ModelStepWriter::answer(const Conversation& conversation, const map::SemanticMap& map) {
-  return model_.reply(chat(conversation, map));
+  return model_.reply(chat(conversation, map)).content;
 }
 
 Reasoning reason(StepWriter& writer, const TextFilter& filter, const std::string& request,

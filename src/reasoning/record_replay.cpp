@@ -18,6 +18,10 @@ nlohmann::ordered_json chat_json(const Chat& chat) {
   for (const auto& m : chat.messages)
     j["messages"].push_back({{"role", m.role}, {"content", m.content}});
   j["temperature"] = chat.temperature;
+  // Only a JSON chat says its format, so the keys of text chats recorded before stay the same.
+  if (chat.json)
+    j["json_schema"] = {{"name", chat.json->name},
+                        {"schema", nlohmann::ordered_json::parse(chat.json->schema)}};
   return j;
 }
 
@@ -41,12 +45,13 @@ RecordingModel::RecordingModel(LanguageModel& inner, std::string path)
     throw ModelError("cannot write the record file " + path_);
 }
 
-std::string RecordingModel::reply(const Chat& chat) {
-  std::string answer = inner_.reply(chat);
+Reply RecordingModel::reply(const Chat& chat) {
+  Reply answer = inner_.reply(chat);
   nlohmann::ordered_json line;
   line["key"] = chat_key(chat);
   line["chat"] = chat_json(chat);
-  line["reply"] = answer;
+  line["reply"] = answer.content;
+  if (answer.note) line["note"] = *answer.note;
   std::ofstream out(path_, std::ios::app);
   out << line.dump() << "\n";
   if (!out) throw ModelError("cannot write the record file " + path_);
@@ -68,7 +73,9 @@ ReplayModel::ReplayModel(const std::string& path) : path_(path) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     try {
       const auto j = nlohmann::json::parse(line);
-      replies_[j.at("key").get<std::string>()] = j.at("reply").get<std::string>();
+      Reply& reply = replies_[j.at("key").get<std::string>()];
+      reply.content = j.at("reply").get<std::string>();
+      reply.note = j.contains("note") ? std::optional(j["note"].get<std::string>()) : std::nullopt;
     } catch (const nlohmann::json::exception&) {
       throw InputError(path, line_number,
                        "not a recorded exchange (JSON with \"key\" and \"reply\")");
@@ -76,7 +83,7 @@ ReplayModel::ReplayModel(const std::string& path) : path_(path) {
   }
 }
 
-std::string ReplayModel::reply(const Chat& chat) {
+Reply ReplayModel::reply(const Chat& chat) {
   const std::string key = chat_key(chat);
   const auto it = replies_.find(key);
   if (it == replies_.end())

@@ -11,6 +11,11 @@
 // URL or model), other 4xx, a timeout, a refused connection and a reply that is no chat
 // completion end in one ModelError line. The key is sent as a bearer token and never appears
 // in a message.
+//
+// A chat with `json` (a JSON answer under a schema) is sent with OpenAI's `response_format`
+// {"type": "json_schema", "json_schema": {"name", "strict": true, "schema"}}. A server that
+// refuses it (400/422 naming a format or "not supported", a 5xx naming response_format) is
+// asked once more without it, and the reply's `note` says so.
 
 #include <chrono>
 #include <functional>
@@ -40,7 +45,7 @@ ClientSettings settings_from_environment();
 class OpenAIClient : public LanguageModel {
  public:
   explicit OpenAIClient(ClientSettings settings);
-  std::string reply(const Chat& chat) override;
+  Reply reply(const Chat& chat) override;
   std::string describe() const override;
 
  private:

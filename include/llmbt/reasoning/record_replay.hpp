@@ -7,8 +7,9 @@
 //
 // The file is JSON lines, one exchange each:
 //   {"key":"9f86d081884c7d65","chat":{"model":...,"messages":[...],"temperature":0},"reply":"..."}
-// `key` is a hash of the chat (model, messages, temperature), not of where it was sent: the
-// server's URL and the API key are never written.
+// `key` is a hash of the chat (model, messages, temperature and, for a JSON answer, its
+// "json_schema"), not of where it was sent: the server's URL and the API key are never written.
+// A reply's `note` (a refused response_format) is kept as "note" and replayed with it.
 
 #include <map>
 #include <string>
@@ -24,7 +25,7 @@ class RecordingModel : public LanguageModel {
  public:
   // Appends to `path` (created if missing); ModelError when it cannot be written.
   RecordingModel(LanguageModel& inner, std::string path);
-  std::string reply(const Chat& chat) override;
+  Reply reply(const Chat& chat) override;
   std::string describe() const override;
 
  private:
@@ -36,12 +37,12 @@ class ReplayModel : public LanguageModel {
  public:
   // InputError (file:line) for a missing file or a line that is no exchange.
   explicit ReplayModel(const std::string& path);
-  std::string reply(const Chat& chat) override;
+  Reply reply(const Chat& chat) override;
   std::string describe() const override;
 
  private:
   std::string path_;
-  std::map<std::string, std::string> replies_;  // key -> reply; a later record wins
+  std::map<std::string, Reply> replies_;  // key -> reply; a later record wins
 };
 
 }  // namespace llmbt::reasoning
