@@ -1,7 +1,7 @@
 // Reasoning: the text filter on answer shapes, the OpenAI-compatible client against a mock
 // server on 127.0.0.1 (normal, 429, 500s, timeout, malformed, wrong key, 404, refused, a JSON
-// answer and a refused response_format), record/replay, prompts, the offline step writer, and
-// the repair/question loop.
+// answer and a refused response_format), record/replay, prompts, the JSON answer, the offline
+// step writer, and the repair/question loop.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -476,12 +476,45 @@ TEST(Prompts, AnUnknownPlaceholderIsCaughtAtLoad) {
   }
 }
 
+// --- the JSON answer -----------------------------------------------------------------------
+
+// The steps, or "?" and the question, of a JSON answer; "(not it)" when it is not the object.
+std::string read_json(const std::string& answer) {
+  const auto read = read_json_answer(answer, make_filter());
+  if (!read) return "(not it)";
+  return read->question ? "? " + *read->question : numbered(read->steps);
+}
+
+TEST(JsonAnswer, GivesTheStepsOrTheQuestionOfTheObject) {
+  EXPECT_EQ(read_json(R"({"steps": ["Go to the kitchen.", "Open the fridge."], "question": ""})"),
+            "1. Go to the kitchen.\n2. Open the fridge.\n");
+  EXPECT_EQ(read_json(R"({"steps": [], "question": "Which block do you mean?"})"),
+            "? Which block do you mean?");
+  EXPECT_EQ(read_json(R"({"steps": ["Go to the kitchen."], "question": "Which one?"})"),
+            "? Which one?");
+  EXPECT_EQ(read_json(R"({"question": "Which one?", "reason": "two blocks"})"), "? Which one?");
+  // A fence around it, a step over two lines, an empty one; the model's own markers and notes.
+  EXPECT_EQ(read_json("```json\n{\"steps\": [\"Pick up\\nthe milk.\", \" \"]}\n```"),
+            "1. Pick up the milk.\n");
+  EXPECT_EQ(read_json(R"({"steps": ["1. Go to the kitchen.", "Step 2: **Open** the fridge.",
+                                    "- Pick up the juice.", "Note: it is cold."]})"),
+            "1. Go to the kitchen.\n2. Open the fridge.\n3. Pick up the juice.\n");
+}
+
+TEST(JsonAnswer, AnythingElseIsNotIt) {
+  for (const std::string answer :
+       {"1. Pick up the milk.", "", "```\n```", R"(["Pick up the milk."])", R"({"plan": []})",
+        R"({"steps": "Pick up the milk."})", R"({"steps": [1, 2]})", R"({"question": null})",
+        R"({"steps": ["Pick up the milk."])"})
+    EXPECT_EQ(read_json(answer), "(not it)") << answer;
+}
+
 // --- the offline step writer ---------------------------------------------------------------
 
 std::string offline(const std::string& scene_name, const std::string& request) {
   OfflineStepWriter writer(data("reasoning/offline.yaml"), keywords().grounding_words(),
                            load_user_places(data("scenes/users.yaml")));
-  return writer.answer({request, {}}, scene(scene_name));
+  return writer.answer({request, {}}, scene(scene_name)).text;
 }
 
 TEST(OfflineStepWriter, WritesTheStepsOfDirectRequests) {
@@ -580,6 +613,55 @@ TEST(Reasoner, AnUnclearRequestAsksTheUserOnceOrFailsWithTheQuestion) {
       reason(no_one, make_filter(), "I am hungry", scene("household_service"), hooks(std::nullopt));
   ASSERT_TRUE(failed.failure);
   EXPECT_EQ(*failed.failure, "the request is unclear: Which snack would you like?");
+}
+
+TEST(Reasoner, AJsonWriterAsksForTheObjectAndTheTextWriterDoesNot) {
+  const Prompts prompts = load_prompts(data("prompts"));
+  ScriptedModel model(Strings{});
+  const Conversation c{"milk please", {}};
+  const Chat text = ModelStepWriter(model, prompts).chat(c, scene("household_service"));
+  EXPECT_FALSE(text.json);
+  EXPECT_EQ(text.messages.front().content, prompts.system);
+  const Chat json =
+      ModelStepWriter(model, prompts, AnswerFormat::Json).chat(c, scene("household_service"));
+  ASSERT_TRUE(json.json);
+  EXPECT_EQ(json.json->name, "descriptive_steps");
+  EXPECT_EQ(json.messages.front().content, prompts.system + "\n" + prompts.json_answer);
+  EXPECT_NE(prompts.json_answer.find("\"steps\""), std::string::npos);
+  EXPECT_EQ(json.messages.size(), text.messages.size());
+}
+
+// What `reason` makes of one answer of a JSON writer.
+Reasoning reason_json(const Strings& answers) {
+  ScriptedModel model(answers);
+  ModelStepWriter writer(model, load_prompts(data("prompts")), AnswerFormat::Json);
+  return reason(writer, make_filter(), "milk please", scene("household_service"), hooks());
+}
+
+TEST(Reasoner, JsonStepsOrAJsonQuestionAreReadAsTheirText) {
+  const Reasoning steps =
+      reason_json({R"({"steps": ["Grab the milk.", "Put it on the desk."], "question": ""})"});
+  EXPECT_FALSE(steps.failure);
+  EXPECT_EQ(steps.steps, (Strings{"Grab the milk.", "Put it on the desk."}));
+  EXPECT_TRUE(steps.notes.empty());
+  EXPECT_EQ(steps.answers.front().front(), '{');  // the record keeps the answer as given
+
+  const Reasoning question = reason_json({R"({"steps": [], "question": "Which milk?"})"});
+  ASSERT_TRUE(question.failure);
+  EXPECT_EQ(*question.failure, "the request is unclear: Which milk?");
+
+  const Reasoning fenced =
+      reason_json({"```json\n{\"steps\": [\"Grab the milk.\"], \"question\": \"\"}\n```"});
+  EXPECT_EQ(fenced.steps, Strings{"Grab the milk."});
+  EXPECT_TRUE(fenced.notes.empty());
+}
+
+TEST(Reasoner, AJsonAnswerThatIsNotTheObjectIsReadAsText) {
+  const Reasoning r =
+      reason_json({"Sure! Here you go:\n1. Grab the milk.\n2. Put it on the desk."});
+  EXPECT_FALSE(r.failure);
+  EXPECT_EQ(r.steps, (Strings{"Grab the milk.", "Put it on the desk."}));
+  EXPECT_EQ(r.notes, Strings{"the answer is not the JSON object asked for: read as text"});
 }
 
 TEST(Reasoner, TheOfflineWriterTakesTheUsersAnswerAsTheRequest) {

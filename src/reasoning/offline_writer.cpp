@@ -85,8 +85,8 @@ OfflineStepWriter::OfflineStepWriter(const std::string& words_path, map::Groundi
 
 OfflineStepWriter::~OfflineStepWriter() = default;
 
-std::string OfflineStepWriter::answer(const Conversation& conversation,
-                                      const map::SemanticMap& map) {
+std::string OfflineStepWriter::write(const Conversation& conversation,
+                                     const map::SemanticMap& map) const {
   // The user's latest answer to a question is the request now.
   std::string request = conversation.request;
   for (const Turn& t : conversation.turns)

@@ -67,6 +67,7 @@ Prompts load_prompts(const std::string& dir) {
   Prompts p;
   const std::string system_file = (fs::path(dir) / "system.md").string();
   p.system = detail::read_text_file(system_file);
+  p.json_answer = detail::read_text_file((fs::path(dir) / "json.md").string());
 
   const std::string map_file = (fs::path(dir) / "map.yaml").string();
   const YAML::Node map_yaml = detail::read_yaml_file(map_file);

@@ -1,9 +1,28 @@
 #include "llmbt/reasoning/reasoner.hpp"
 
+#include "llmbt/reasoning/json_answer.hpp"
+
 namespace llmbt::reasoning {
+namespace {
+
+// The steps or the question of an answer: a JSON answer read as the object, else as text.
+FilteredAnswer read(const Answer& answer, const TextFilter& filter,
+                    std::vector<std::string>& notes) {
+  if (answer.format == AnswerFormat::Json) {
+    if (auto read = read_json_answer(answer.text, filter)) return *read;
+    notes.push_back("the answer is not the JSON object asked for: read as text");
+  }
+  return filter.filter(answer.text);
+}
+
+}  // namespace
 
 Chat ModelStepWriter::chat(const Conversation& conversation, const map::SemanticMap& map) const {
   Chat chat = prompts_.first_chat(map, conversation.request);
+  if (format_ == AnswerFormat::Json) {
+    chat.messages.front().content += "\n" + prompts_.json_answer;
+    chat.json = steps_format();
+  }
   for (const Turn& turn : conversation.turns) {
     chat.messages.push_back({"assistant", turn.answer});
     chat.messages.push_back({"user", turn.kind == Turn::Kind::Repair
@@ -13,8 +32,9 @@ Chat ModelStepWriter::chat(const Conversation& conversation, const map::Semantic
   return chat;
 }
 
-std::string ModelStepWriter::answer(const Conversation& conversation, const map::SemanticMap& map) {
-  return model_.reply(chat(conversation, map)).content;
+Answer ModelStepWriter::answer(const Conversation& conversation, const map::SemanticMap& map) {
+  Reply reply = model_.reply(chat(conversation, map));
+  return {std::move(reply.content), format_, std::move(reply.note)};
 }
 
 Reasoning reason(StepWriter& writer, const TextFilter& filter, const std::string& request,
@@ -24,9 +44,11 @@ Reasoning reason(StepWriter& writer, const TextFilter& filter, const std::string
   bool asked = false, repaired = false;
   // One first answer, at most one question and at most one repair.
   for (int round = 0; round < 3; ++round) {
-    const std::string answer = writer.answer(conversation, map);
+    const Answer written = writer.answer(conversation, map);
+    const std::string& answer = written.text;
     out.answers.push_back(answer);
-    const FilteredAnswer filtered = filter.filter(answer);
+    if (written.note) out.notes.push_back(*written.note);
+    const FilteredAnswer filtered = read(written, filter, out.notes);
     if (filtered.question) {
       const auto reply = asked || !hooks.ask ? std::nullopt : hooks.ask(*filtered.question);
       if (!reply) {

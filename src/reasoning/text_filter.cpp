@@ -307,6 +307,12 @@ FilteredAnswer TextFilter::filter(std::string_view answer) const {
   return out;
 }
 
+std::string TextFilter::step(std::string_view item) const {
+  std::string s = strip_markdown(item);
+  if (auto text = list_item(s, *words_)) s = std::move(*text);
+  return is_note(s, *words_) ? "" : s;
+}
+
 std::string numbered(const std::vector<std::string>& steps) {
   std::string out;
   for (std::size_t i = 0; i < steps.size(); ++i)

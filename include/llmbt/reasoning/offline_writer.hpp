@@ -28,12 +28,15 @@ class OfflineStepWriter : public StepWriter {
   OfflineStepWriter(const std::string& words_path, map::GroundingWords grounding,
                     UserPlaces user_places);
   ~OfflineStepWriter() override;
-  std::string answer(const Conversation& conversation, const map::SemanticMap& map) override;
+  Answer answer(const Conversation& conversation, const map::SemanticMap& map) override {
+    return {write(conversation, map), AnswerFormat::Text, std::nullopt};
+  }
   std::string describe() const override {
     return "offline step writer (no language model: direct requests only)";
   }
 
  private:
+  std::string write(const Conversation& conversation, const map::SemanticMap& map) const;
   std::unique_ptr<OfflineWords> words_;
   map::GroundingWords grounding_;
   UserPlaces user_places_;

@@ -2,6 +2,7 @@
 // The prompts of the Reasoning module, read from data/prompts/ (never strings in code):
 //
 //   system.md      what the model is and how it must answer (numbered steps, or "QUESTION:")
+//   json.md        added to it with --llm-format json: answer with the JSON object instead
 //   map.yaml       how the semantic map is shown to it: one line per place and object
 //   examples.yaml  few-shot user/assistant turns put before the real request
 //   turns.yaml     the user's turns: the request with the map, a repair after bad steps, the
@@ -28,6 +29,7 @@ UserPlaces load_user_places(const std::string& path);
 
 struct Prompts {
   std::string system;
+  std::string json_answer;  // json.md
   std::vector<Message> examples;
   std::map<std::string, std::string> map_text;  // the keys of map.yaml (location_open flattened)
   std::string request, repair, answer;          // turns.yaml

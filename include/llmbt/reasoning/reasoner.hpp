@@ -34,20 +34,31 @@ struct Conversation {
   std::vector<Turn> turns;
 };
 
+// What a writer is asked to answer in: text (numbered steps or "QUESTION: ..."), or the JSON
+// object of json_answer.hpp (--llm-format json).
+enum class AnswerFormat { Text, Json };
+
+struct Answer {
+  std::string text;  // as the writer gave it
+  AnswerFormat format = AnswerFormat::Text;
+  std::optional<std::string> note;  // how it was got when not as asked (a refused format)
+};
+
 // Writes the answer to a conversation: numbered steps, or a line "QUESTION: ...".
 class StepWriter {
  public:
   virtual ~StepWriter() = default;
-  virtual std::string answer(const Conversation& conversation, const map::SemanticMap& map) = 0;
+  virtual Answer answer(const Conversation& conversation, const map::SemanticMap& map) = 0;
   virtual std::string describe() const = 0;
 };
 
-// A language model with the prompts of data/prompts/.
+// A language model with the prompts of data/prompts/. In json format the system prompt ends
+// with prompts.json_answer and the chat asks for the JSON object under its schema.
 class ModelStepWriter : public StepWriter {
  public:
-  ModelStepWriter(LanguageModel& model, Prompts prompts)
-      : model_(model), prompts_(std::move(prompts)) {}
-  std::string answer(const Conversation& conversation, const map::SemanticMap& map) override;
+  ModelStepWriter(LanguageModel& model, Prompts prompts, AnswerFormat format = AnswerFormat::Text)
+      : model_(model), prompts_(std::move(prompts)), format_(format) {}
+  Answer answer(const Conversation& conversation, const map::SemanticMap& map) override;
   std::string describe() const override { return model_.describe(); }
   // The chat sent for a conversation (the record/replay key is made from it).
   Chat chat(const Conversation& conversation, const map::SemanticMap& map) const;
@@ -55,6 +66,7 @@ class ModelStepWriter : public StepWriter {
  private:
   LanguageModel& model_;
   Prompts prompts_;
+  AnswerFormat format_;
 };
 
 struct ReasonHooks {
@@ -65,13 +77,15 @@ struct ReasonHooks {
 };
 
 struct Reasoning {
-  std::vector<std::string> steps;      // filtered and checked; empty on failure
-  std::vector<std::string> answers;    // every answer of the writer, in order
-  std::vector<std::string> notes;      // "asked: ...", "re-asked: ..." for the run's report
+  std::vector<std::string> steps;    // filtered and checked; empty on failure
+  std::vector<std::string> answers;  // every answer of the writer, in order
+  // "asked: ...", "re-asked: ...", a refused format, a JSON answer read as text: for the record
+  std::vector<std::string> notes;
   std::optional<std::string> failure;  // why there are no steps
 };
 
-// ModelError from the writer passes through.
+// ModelError from the writer passes through. A JSON answer that is not the object asked for is
+// read as text (a note says so).
 Reasoning reason(StepWriter& writer, const TextFilter& filter, const std::string& request,
                  const map::SemanticMap& map, const ReasonHooks& hooks);
 

@@ -43,6 +43,9 @@ class TextFilter {
   TextFilter& operator=(TextFilter&&) noexcept;
 
   FilteredAnswer filter(std::string_view answer) const;
+  // One step given on its own (an item of a JSON answer) without its list marker ("1.",
+  // "Step 1:", "-") and markdown; "" for a note.
+  std::string step(std::string_view item) const;
 
  private:
   std::unique_ptr<FilterWords> words_;
