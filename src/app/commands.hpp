@@ -40,6 +40,7 @@ Perception load_perception();
 // The Reasoning options of `reason` and `run --request`.
 struct ReasoningArgs {
   std::string request, llm = "auto", record, replay;
+  std::string format = "text";  // --llm-format: "text" or "json"
   double timeout_seconds = 60;
   bool no_ask = false;
   // A benchmark's run: nothing on stderr, and a model fault is this request's failure, not

@@ -31,6 +31,11 @@ void add_reasoning_options(CLI::App* cmd, ReasoningArgs& args) {
       cmd->add_option("--replay", args.replay, "answer from a --record FILE instead of a server");
   record->excludes(replay);
   replay->excludes(record);
+  cmd->add_option("--llm-format", args.format,
+                  "what the model answers in: text (numbered steps), or json (a JSON object "
+                  "under a schema, as response_format where the server takes it)")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
   cmd->add_option("--llm-timeout", args.timeout_seconds, "seconds to wait for one reply")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -60,6 +65,8 @@ std::unique_ptr<StepWriter> make_writer(const ReasoningArgs& args, const parser:
       (args.llm == "offline" || (args.llm == "auto" && !std::getenv("LLMBT_LLM_URL")));
   if (offline && !args.record.empty())
     throw InputError("--record", 0, "the offline step writer uses no language model to record");
+  if (offline && args.format == "json")
+    throw InputError("--llm-format", 0, "the offline step writer answers in text only");
   UserPlaces users = load_user_places((fs::path(data) / "scenes" / "users.yaml").string());
   if (offline)
     return std::make_unique<OfflineStepWriter>(
@@ -77,7 +84,9 @@ std::unique_ptr<StepWriter> make_writer(const ReasoningArgs& args, const parser:
     keep.push_back(std::make_unique<RecordingModel>(*keep.back(), args.record));
   Prompts prompts = load_prompts((fs::path(data) / "prompts").string());
   prompts.user_places = std::move(users);
-  return std::make_unique<ModelStepWriter>(*keep.back(), std::move(prompts));
+  return std::make_unique<ModelStepWriter>(
+      *keep.back(), std::move(prompts),
+      args.format == "json" ? AnswerFormat::Json : AnswerFormat::Text);
 }
 
 }  // namespace
