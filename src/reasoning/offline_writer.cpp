@@ -610,8 +610,8 @@ OfflineStepWriter::~OfflineStepWriter() = default;
 // Where the user is: the place they last said they are at, else the scene's (users.yaml). The
 // request: the clauses of the latest turn that asks for something, so an answer that only says
 // where the user is ("I'm at the table") completes the request before it.
-std::string OfflineStepWriter::answer(const Conversation& conversation,
-                                      const map::SemanticMap& map) {
+std::string OfflineStepWriter::write(const Conversation& conversation,
+                                     const map::SemanticMap& map) const {
   const Reader reader(*words_, grounding_, map);
   std::optional<Grounded> user_at;
   if (const auto user = user_places_.find(map.scene); user != user_places_.end())
