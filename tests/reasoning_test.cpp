@@ -791,6 +791,11 @@ TEST(OfflineStepWriter, TheParserReadsItsStepsBackAsTheIntendedGoals) {
             "On(light, desk); On(orange_juice, desk)"},
            {"common_words", "I'm in the kitchen, get me the box", "On(box, kitchen)"},
            {"common_words", "take the glass", "Holding(glass)"},
+           // Names the tagger has never seen, found by keyword parsing in the map.
+           {"common_words", "can you bring me the can", "On(can, desk)"},
+           {"common_words", "put the soda can and the cup on the table",
+            "On(soda_can, table); On(cup, table)"},
+           {"common_words", "I'm at the table, bring me the toy robot", "On(toy_robot, table)"},
        })
     EXPECT_EQ(round_trip(scene_name, request), goals) << request;
 }

@@ -6,8 +6,13 @@ ignored: [the, a, an, my, your, this, that, these, those]
 # Words of a verb phrase after the verb ("pick up"): not part of what it names.
 particles: [up, down, out, off, over, back, away]
 # A step ends at the end of its sentence (and of its line): names after it are no part of it,
-# and no name runs across one (a table cell's "|" too).
-sentence_ends: [".", "!", "?", "|"]
+# and no name runs across one.
+sentence_ends: [".", "!", "?"]
+# A table cell ends a name, not its row's step ("| Place | milk | top of the desk |").
+cell_ends: ["|"]
+# Words that join two steps of a sentence ("go to the table and hand it over"): an action word
+# the tagger missed after one is looked for anew.
+step_joiners: [and, then, ",", ";"]
 # Verbs of state: never an action, and an unknown word after one is a state ("is empty").
 states: [is, are, was, were, be, been, being, am, stays, remains]
 # An unknown verb after one of these tells what is, it asks for nothing ("it sits at the end").
@@ -39,7 +44,7 @@ list_words: [step, task, action]
 # A target that is one of these means the last target named before it ...
 pronouns: [it]
 # ... and one of these all the targets of the last step that named any ("them").
-plural_pronouns: [them]
+plural_pronouns: [them, both]
 
 # The action word (labeled B-Action) names an action lemma. A word under several lemmas
 # ("move") takes the first whose condition has all its roles in the step.

@@ -106,16 +106,18 @@ void label_untagged_names(const LabeledText& text, const map::SemanticMap& map,
   }
 }
 
-// The action words the tagger missed: where a name on a line has no action before it, the
-// nearest action word of the spec before it on that line is one ("Step two: fetch the
-// candy" with only "candy" tagged). Names with no action word before them stay what they
+// The action words the tagger missed: where a name on a line has no action before it (since
+// the line's start or a step joiner), the nearest action word of the spec before it on that
+// line is one ("Step two: fetch the candy" with only "candy" tagged, "go to the table and hand
+// it over"). Names with no action word before them stay what they
 // were: part of an explanation.
 std::vector<bool> missed_actions(const LabeledText& text, const std::vector<Label>& labels,
                                  const std::vector<bool>& names, const KeywordSpec& spec) {
   std::vector<bool> missed(text.words.size(), false);
-  bool action_on_line = false;
+  bool action_on_line = false;  // since the line's start or a step joiner ("and", ",")
   for (std::size_t i = 0; i < text.words.size() && i < labels.size(); ++i) {
-    if (i > 0 && text.line_of(i) != text.line_of(i - 1)) action_on_line = false;
+    if (i > 0 && (text.line_of(i) != text.line_of(i - 1) || spec.step_joiners.count(text.lower(i))))
+      action_on_line = false;
     if (labels[i] == Label::BAction) action_on_line = true;
     if (labels[i] == Label::O || labels[i] == Label::BAction || action_on_line) continue;
     for (std::size_t j = i; j-- > 0 && text.line_of(j) == text.line_of(i);)
@@ -188,7 +190,8 @@ std::vector<Keyword> keywords_of(const LabeledText& text, const std::vector<Labe
     const int line = text.line_of(i);
     const std::string w = text.lower(i);
     if (open && out.back().line != line) open = absorbing = false;
-    if (spec.sentence_ends.count(w) || opens_bracket(w) || closes_bracket(w)) {
+    if (spec.sentence_ends.count(w) || spec.cell_ends.count(w) || opens_bracket(w) ||
+        closes_bracket(w)) {
       open = absorbing = false;
       continue;
     }

@@ -89,11 +89,15 @@ void StepReader::read(StepKeywords step, const std::string& where) {
 // after a known verb are what the map lacks. False when the step is read no further.
 bool StepReader::read_untagged(StepKeywords& step, const std::string& where) {
   if (step.spans.count("target")) return true;
-  const std::string untagged = untagged_object(text_, step.word, spec_);
-  if (is_pronoun(first_word(untagged), spec_)) {
-    step.spans["target"] = {{first_word(untagged), step.word + 1, step.word + 2, {}}};
+  // "and place both on ...": a pronoun right after the verb (or its particle).
+  std::size_t next = step.word + 1;
+  while (next < text_.words.size() && spec_.particles.count(text_.lower(next))) ++next;
+  if (next < text_.words.size() && text_.line_of(next) == step.line &&
+      is_pronoun(text_.lower(next), spec_)) {
+    step.spans["target"] = {{text_.lower(next), next, next + 1, {}}};
     return true;
   }
+  const std::string untagged = untagged_object(text_, step.word, spec_);
   if (!step.spans.empty()) return true;
   const auto ids = untagged.empty() ? std::vector<std::string>{} : candidates(untagged);
   if (!ids.empty() &&
