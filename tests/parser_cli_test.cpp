@@ -37,6 +37,17 @@ TEST_F(ParserCli, ParseJsonHasGoalsWithRoleIdsKeywordsAndErrors) {
       << r.out;
 }
 
+TEST_F(ParserCli, AStepAFixedArmCannotDoIsANoteNotAnError) {
+  const auto r = run("parse --map " + scene("cargo_sorting") + " --steps - --json",
+                     "1. Go to the table.\n2. Pick up the green block.\n");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["errors"].empty()) << r.out;
+  ASSERT_EQ(j["notes"].size(), 1u) << r.out;
+  EXPECT_NE(j["notes"][0].get<std::string>().find("line 1 (go)"), std::string::npos);
+  EXPECT_EQ(j["goals"][0]["text"], "Holding(object_1)");
+}
+
 TEST_F(ParserCli, UnknownObjectsAndActionsAreReportedNotGuessed) {
   const auto r = run("parse --map " + scene("household_service") + " --json --steps " +
                      file("steps.txt",

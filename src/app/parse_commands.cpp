@@ -72,6 +72,7 @@ std::string parse_json(const parser::ParseResult& result) {
   for (const auto& k : result.keywords)
     j["keywords"].push_back({{"text", k.text}, {"label", k.role}});
   j["errors"] = result.errors;
+  j["notes"] = result.notes;
   return j.dump();
 }
 
@@ -86,6 +87,10 @@ std::string describe_parse(const parser::ParseResult& result) {
   if (!result.errors.empty()) {
     out += "errors:\n";
     for (const auto& e : result.errors) out += "  " + e + "\n";
+  }
+  if (!result.notes.empty()) {
+    out += "notes:\n";
+    for (const auto& n : result.notes) out += "  " + n + "\n";
   }
   return out;
 }
