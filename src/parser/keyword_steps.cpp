@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 
 #include "../common/text.hpp"
 #include "llmbt/map/grounding.hpp"
@@ -12,6 +13,8 @@ namespace {
 
 constexpr std::size_t kLongestName = 8;         // words a name the tagger missed may take
 constexpr std::size_t kLongestApposition = 12;  // words between brackets after a phrase
+
+bool is_name_label(Label l) { return l != Label::O && l != Label::BAction; }
 
 bool opens_bracket(const std::string& w) { return w == "(" || w == "["; }
 bool closes_bracket(const std::string& w) { return w == ")" || w == "]"; }
@@ -62,7 +65,7 @@ std::size_t untagged_name_at(const LabeledText& text, const std::vector<Label>& 
   std::size_t before = i;
   while (before > 0 && spec.words.ignored.count(text.lower(before - 1))) --before;
   const bool continues_span = before > 0 && text.sentences[before - 1] == text.sentences[i] &&
-                              (labels[before - 1] != Label::O || text.lower(before - 1) == "of");
+                              (is_name_label(labels[before - 1]) || text.lower(before - 1) == "of");
   if (labels[i] != Label::O || !starts_with_letter(first) || first == "of" || continues_span ||
       spec.words.ignored.count(first) || spec.words.relations.count(first) ||
       is_pronoun(first, spec) || (is_action_word(first, spec) && !numbered) || !naming.count(first))
@@ -103,6 +106,87 @@ void label_untagged_names(const LabeledText& text, const map::SemanticMap& map,
       labels[j] = objects ? (j == i ? Label::BTarget : Label::ITarget)
                           : (j == i ? Label::BDestination : Label::IDestination);
     i += n - 1;
+  }
+}
+
+Label inside(Label begin) {
+  return begin == Label::BTarget        ? Label::ITarget
+         : begin == Label::BDestination ? Label::IDestination
+                                        : Label::ILocation;
+}
+
+std::string words_between(const LabeledText& text, std::size_t from, std::size_t to) {
+  std::string out;
+  for (std::size_t i = from; i < to; ++i) out += (out.empty() ? "" : " ") + text.lower(i);
+  return out;
+}
+
+// Whether a phrase is, word for word, the name or id of something of the map.
+bool is_exact_name(const map::SemanticMap& map, const std::string& phrase) {
+  const auto words = basic_tokenize(phrase);
+  auto same = [&](const std::string& name) { return basic_tokenize(name) == words; };
+  return std::any_of(map.objects.begin(), map.objects.end(),
+                     [&](const auto& o) { return same(o.name) || same(o.id); }) ||
+         std::any_of(map.locations.begin(), map.locations.end(),
+                     [&](const auto& l) { return same(l.name) || same(l.id); });
+}
+
+// The widest phrase around a span [first, end) that names the map more exactly than the span
+// alone: "pantry / shelf" (O B), "white / cup" (B O), "kitchen / counter" (B B), "bread / bin"
+// (B O). Words taken in are the map's words, untagged or of another name span, in the span's
+// sentence. {first, end} when none does.
+std::pair<std::size_t, std::size_t> widened(const LabeledText& text,
+                                            const std::vector<Label>& labels, std::size_t first,
+                                            std::size_t end, const map::SemanticMap& map,
+                                            const std::set<std::string>& known,
+                                            const KeywordSpec& spec) {
+  constexpr std::size_t kWiden = 3;  // words taken in on either side
+  auto can_take = [&](std::size_t i) {
+    const std::string w = text.lower(i);
+    return i < labels.size() && labels[i] != Label::BAction &&
+           text.sentences[i] == text.sentences[first] && known.count(w) &&
+           !spec.words.ignored.count(w) && !spec.words.relations.count(w) && w != "of" &&
+           !is_pronoun(w, spec);
+  };
+  std::size_t before = 0, after = 0;
+  while (before < kWiden && first > before && can_take(first - before - 1)) ++before;
+  while (after < kWiden && end + after < text.words.size() && can_take(end + after)) ++after;
+  const std::size_t alone = map::ground(map, words_between(text, first, end), spec.words).size();
+  std::pair<std::size_t, std::size_t> best{first, end};
+  std::size_t fewest = alone == 0 ? SIZE_MAX : alone;
+  for (std::size_t b = 0; b <= before; ++b)
+    for (std::size_t a = 0; a <= after; ++a) {
+      if (a == 0 && b == 0) continue;
+      const std::string phrase = words_between(text, first - b, end + a);
+      const std::size_t fits = map::ground(map, phrase, spec.words).size();
+      if (fits == 0) continue;
+      if (fits < fewest || (fits == fewest && is_exact_name(map, phrase))) {
+        best = {first - b, end + a};
+        fewest = fits;
+      }
+    }
+  return best;
+}
+
+void widen_to_map_names(const LabeledText& text, const map::SemanticMap& map,
+                        const KeywordSpec& spec, std::vector<Label>& labels) {
+  const std::set<std::string> known = map_words(map);
+  for (std::size_t i = 0; i < labels.size() && i < text.words.size();) {
+    if (!is_name_label(labels[i])) {
+      ++i;
+      continue;
+    }
+    const Label begin = labels[i] == Label::ITarget        ? Label::BTarget
+                        : labels[i] == Label::IDestination ? Label::BDestination
+                        : labels[i] == Label::ILocation    ? Label::BLocation
+                                                           : labels[i];
+    std::size_t end = i + 1;
+    while (end < labels.size() && labels[end] == inside(begin) &&
+           text.sentences[end] == text.sentences[i])
+      ++end;
+    const auto [from, to] = widened(text, labels, i, end, map, known, spec);
+    for (std::size_t j = from; j < to; ++j) labels[j] = j == from ? begin : inside(begin);
+    i = std::max(to, end);
   }
 }
 
@@ -170,6 +254,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   inferred = missed_actions(text, mended, names, spec);
   for (std::size_t i = 0; i < inferred.size() && i < mended.size(); ++i)
     if (inferred[i]) mended[i] = Label::BAction;
+  widen_to_map_names(text, map, spec, mended);
   label_untagged_names(text, map, spec, mended);
   return mended;
 }
@@ -206,7 +291,8 @@ std::vector<Keyword> keywords_of(const LabeledText& text, const std::vector<Labe
     const bool continues =
         open && role != "Action" &&
         (absorbing || is_number(w) || w == "of" || (out.back().role == role && label[0] == 'I'));
-    absorbing = continues && w == "of";  // "position 1 of" goes on
+    // "position 1 of" and "position 1 of the" go on
+    absorbing = continues && (w == "of" || (absorbing && spec.words.ignored.count(w)));
     if (continues) {
       out.back().text += " " + text.words[i];
     } else {
@@ -273,7 +359,9 @@ std::string untagged_object(const LabeledText& text, std::size_t verb, const Key
   for (std::size_t i = verb + 1; i < text.words.size(); ++i) {
     if (!same_line(i)) break;
     const std::string w = text.lower(i);
-    if (!has_alnum(w) || w == "to" || spec.words.relations.count(w)) break;
+    if (!has_alnum(w) || w == "to" || spec.words.relations.count(w) || spec.step_joiners.count(w) ||
+        is_action_word(w, spec))
+      break;
     if (spec.words.ignored.count(w) || (out.empty() && spec.particles.count(w))) continue;
     out += (out.empty() ? "" : " ") + text.words[i];
   }

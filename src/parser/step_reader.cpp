@@ -100,8 +100,7 @@ bool StepReader::read_untagged(StepKeywords& step, const std::string& where) {
   const std::string untagged = untagged_object(text_, step.word, spec_);
   if (!step.spans.empty()) return true;
   const auto ids = untagged.empty() ? std::vector<std::string>{} : candidates(untagged);
-  if (!ids.empty() &&
-      std::all_of(ids.begin(), ids.end(), [&](const auto& id) { return map_.find_object(id); })) {
+  if (!ids.empty()) {
     step.spans["target"] = {{untagged, step.word + 1, step.word + 1, {}}};
     return true;
   }
@@ -143,6 +142,18 @@ void StepReader::split_target_place(StepKeywords& step, const atl::Atom& conditi
   }
 }
 
+// "Open / the cupboard" with the container tagged as a place: the condition's target when it
+// names no other place.
+void StepReader::place_as_target(StepKeywords& step, const atl::Atom& condition) const {
+  if (!uses(condition, "target") || step.spans.count("target")) return;
+  for (const char* role : {"destination", "location"})
+    if (auto it = step.spans.find(role); it != step.spans.end() && !uses(condition, role)) {
+      step.spans["target"] = it->second;
+      step.spans.erase(it);
+      return;
+    }
+}
+
 // The first lemma of the verb whose condition finds all its roles in the step. Destination
 // and location are both places: a step that names one where its condition wants the other
 // ("head to the kitchen" tagged as a destination) fills it with it; a place tagged as a second
@@ -162,6 +173,7 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
       if (pass == 0 && step.spans.count("target") && !uses(c, "target")) continue;
       if (pass == 1) {
         split_target_place(step, c);
+        place_as_target(step, c);
         for (const auto& [want, have] :
              {std::pair{"destination", "location"}, {"location", "destination"}})
           if (uses(c, want) && !step.spans.count(want) && step.spans.count(have))
@@ -259,7 +271,7 @@ std::vector<std::string> StepReader::ordinal_place(const std::string& phrase) co
   const std::string noun = words[1];
   std::vector<std::string> within;
   if (words.size() > 3 && words[2] == "of") {
-    within = map::ground(state_.world, joined({words.begin() + 3, words.end()}), spec_.words);
+    within = candidates(joined({words.begin() + 3, words.end()}));  // "of the bottom shelf"
     if (within.size() != 1) return {};
   }
   std::vector<const map::Location*> places;

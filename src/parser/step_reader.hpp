@@ -37,6 +37,7 @@ class StepReader {
   const atl::Atom* condition_for(StepKeywords& step, bool& known) const;
   void drop_sources(std::vector<StepPhrase>& places) const;
   void split_target_place(StepKeywords& step, const atl::Atom& condition) const;
+  void place_as_target(StepKeywords& step, const atl::Atom& condition) const;
   bool tells_a_state(const StepKeywords& step) const;
   bool leads_into_list(std::size_t i) const;
   bool read_untagged(StepKeywords& step, const std::string& where);
