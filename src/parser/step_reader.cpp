@@ -142,12 +142,17 @@ void StepReader::split_target_place(StepKeywords& step, const atl::Atom& conditi
   }
 }
 
-// "Open / the cupboard" with the container tagged as a place: the condition's target when it
-// names no other place.
+// "Open / the cupboard" with the container tagged as a place: the condition's target, when
+// the place is what the verb acts on (right after it) and the condition uses no place.
 void StepReader::place_as_target(StepKeywords& step, const atl::Atom& condition) const {
   if (!uses(condition, "target") || step.spans.count("target")) return;
+  std::size_t object = step.word + 1;
+  while (object < text_.words.size() && (spec_.particles.count(text_.lower(object)) ||
+                                         spec_.words.ignored.count(text_.lower(object))))
+    ++object;
   for (const char* role : {"destination", "location"})
-    if (auto it = step.spans.find(role); it != step.spans.end() && !uses(condition, role)) {
+    if (auto it = step.spans.find(role);
+        it != step.spans.end() && !uses(condition, role) && it->second.front().first == object) {
       step.spans["target"] = it->second;
       step.spans.erase(it);
       return;
