@@ -226,6 +226,28 @@ std::string apposition_at(const LabeledText& text, std::size_t end) {
   return "";  // never closed: no apposition
 }
 
+// A list item whose words the tagger left all untagged ("5. Place the sponge on the kitchen
+// counter. (That's where ...)"): a verb of the spec opening it is its action.
+void list_item_verbs(const LabeledText& text, std::vector<Label>& labels,
+                     std::vector<bool>& inferred, const KeywordSpec& spec) {
+  for (std::size_t first = 0; first < text.words.size() && first < labels.size();) {
+    std::size_t end = first;
+    while (end < text.words.size() && text.line_of(end) == text.line_of(first)) ++end;
+    std::size_t verb = first;
+    while (verb < end && !starts_with_letter(text.words[verb])) ++verb;
+    const bool marked = verb > first;
+    const bool tagged =
+        std::any_of(labels.begin() + static_cast<long>(first),
+                    labels.begin() + static_cast<long>(std::min(end, labels.size())),
+                    [](Label l) { return l != Label::O; });
+    if (marked && !tagged && verb < end && is_listed_verb(text.lower(verb), spec)) {
+      labels[verb] = Label::BAction;
+      inferred[verb] = true;
+    }
+    first = end;
+  }
+}
+
 }  // namespace
 
 LabeledText::LabeledText(const std::vector<std::string>& w, const std::vector<int>& l,
@@ -254,6 +276,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   inferred = missed_actions(text, mended, names, spec);
   for (std::size_t i = 0; i < inferred.size() && i < mended.size(); ++i)
     if (inferred[i]) mended[i] = Label::BAction;
+  list_item_verbs(text, mended, inferred, spec);
   widen_to_map_names(text, map, spec, mended);
   label_untagged_names(text, map, spec, mended);
   return mended;
@@ -303,6 +326,34 @@ std::vector<Keyword> keywords_of(const LabeledText& text, const std::vector<Labe
   return out;
 }
 
+namespace {
+
+// "the second / position of layer 3", "the second position of / layer 2": an ordinal the
+// tagger left out, with the noun and "of" after it, is part of the name.
+void extend_by_ordinal(const LabeledText& text, StepPhrase& p, const KeywordSpec& spec) {
+  auto ordinal = [&](std::size_t i) {
+    return spec.ordinals.count(text.lower(i)) || spec.extremes.count(text.lower(i));
+  };
+  std::size_t at = p.first;
+  if (at > 0 && ordinal(at - 1)) {
+    at -= 1;
+  } else {
+    std::size_t i = at;
+    while (i > 0 && spec.words.ignored.count(text.lower(i - 1))) --i;
+    if (i < 3 || text.lower(i - 1) != "of" || !starts_with_letter(text.words[i - 2]) ||
+        !ordinal(i - 3))
+      return;
+    at = i - 3;
+  }
+  if (text.sentences[at] != text.sentences[p.first]) return;
+  std::string words;
+  for (std::size_t i = at; i < p.first; ++i) words += text.words[i] + " ";
+  p.text = words + p.text;
+  p.first = at;
+}
+
+}  // namespace
+
 std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
                                        const LabeledText& text, const map::SemanticMap& map,
                                        const KeywordSpec& spec) {
@@ -337,12 +388,7 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
         std::none_of(words.begin(), words.end(), [&](const auto& w) { return known.count(w); }))
       continue;
     StepPhrase p{k.text, k.word, k.word + word_count(k.text), {}};
-    // "the second / position of layer 3": an ordinal the tagger left out is part of the name.
-    if (const std::string before = p.first > 0 ? text.lower(p.first - 1) : "";
-        spec.ordinals.count(before) || spec.extremes.count(before)) {
-      p.text = text.words[p.first - 1] + " " + p.text;
-      --p.first;
-    }
+    extend_by_ordinal(text, p, spec);
     p.apposition = apposition_at(text, p.end);
     if (!p.apposition.empty()) bracket_end = p.end + word_count(p.apposition) + 2;
     phrases.push_back(std::move(p));
@@ -352,9 +398,12 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
 
 std::string untagged_object(const LabeledText& text, std::size_t verb, const KeywordSpec& spec) {
   auto same_line = [&](std::size_t i) { return text.line_of(i) == text.line_of(verb); };
-  // Only a verb that opens its clause: at the line's start (after a list marker) or after
-  // punctuation, not one inside a sentence ("the ball goes up to the shelf").
-  if (verb > 0 && same_line(verb - 1) && has_alnum(text.words[verb - 1])) return "";
+  // Only a verb that opens its clause: at the line's start (after a list marker), after
+  // punctuation or a step joiner ("then get the ketchup"), not one inside a sentence ("the
+  // ball goes up to the shelf").
+  if (verb > 0 && same_line(verb - 1) && has_alnum(text.words[verb - 1]) &&
+      !spec.step_joiners.count(text.lower(verb - 1)))
+    return "";
   std::string out;
   for (std::size_t i = verb + 1; i < text.words.size(); ++i) {
     if (!same_line(i)) break;

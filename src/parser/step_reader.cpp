@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <set>
 
 #include "../common/text.hpp"
 #include "llmbt/error.hpp"
@@ -47,7 +48,7 @@ StepReader::StepReader(const KeywordSpec& spec, const LabeledText& text,
       library_(library),
       never_(library.unachievable_predicates()),
       result_(result),
-      state_{map, std::nullopt, {}, false, {}} {}
+      state_{map, std::nullopt, {}, false, {}, std::nullopt} {}
 
 void StepReader::read(StepKeywords step, const std::string& where) {
   const std::size_t errors_before = result_.errors.size();
@@ -74,10 +75,12 @@ void StepReader::read(StepKeywords step, const std::string& where) {
     }
   }
   // A verb in another form than the spec's ("once it is holding the ball", "the robot got the
-  // juice"), or on a line that leads into the list ("so I'd store it in the fridge:"), tells
-  // instead of asking: when such a step does not work out, it is no step.
-  const bool narrates = is_action_word(step.verb, spec_) &&
-                        (!is_listed_verb(step.verb, spec_) || leads_into_list(step.word));
+  // juice"), on a line that leads into the list ("so I'd store it in the fridge:") or before
+  // the list ("I'll move the two round items ..."), tells instead of asking: when such a step
+  // does not work out, it is no step.
+  const bool narrates =
+      is_action_word(step.verb, spec_) &&
+      (!is_listed_verb(step.verb, spec_) || leads_into_list(step.word) || before_list(step));
   if (narrates && result_.errors.size() > errors_before) {
     result_.errors.resize(errors_before);
     state_ = before;
@@ -202,6 +205,17 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
         return &c;
     }
   return nullptr;
+}
+
+// Whether a step stands on a line before the answer's first list item, not being one.
+bool StepReader::before_list(const StepKeywords& step) const {
+  for (std::size_t i = 0; i < text_.words.size(); ++i) {
+    if (i > 0 && text_.line_of(i) == text_.line_of(i - 1)) continue;
+    if (is_number(text_.words[i]) && i + 1 < text_.words.size() &&
+        text_.line_of(i + 1) == text_.line_of(i) && !has_alnum(text_.words[i + 1]))
+      return text_.line_of(i) > step.line;  // the first line opening "1." or "2)"
+  }
+  return false;
 }
 
 // Whether the line of word `i` ends with ":", leading into what follows.
@@ -365,6 +379,24 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
   return ids;
 }
 
+// Whether every word of a phrase is a word of an object's id, name, color, shape or category.
+bool StepReader::describes(const std::string& id, const std::string& phrase) const {
+  const map::Object* o = map_.find_object(id);
+  if (!o) return false;
+  std::set<std::string> words;
+  for (const std::string* t : {&o->id, &o->name, &o->color, &o->shape})
+    for (auto& w : basic_tokenize(*t)) words.insert(std::move(w));
+  if (o->category)
+    for (auto& w : basic_tokenize(*o->category)) words.insert(std::move(w));
+  bool any = false;
+  for (const auto& w : basic_tokenize(trimmed(phrase))) {
+    if (spec_.words.ignored.count(w)) continue;
+    if (!words.count(w)) return false;
+    any = true;
+  }
+  return any;
+}
+
 std::string StepReader::describe(const std::string& id) const {
   if (const auto* o = map_.find_object(id)) return o->color + " " + o->name + " (" + id + ")";
   const auto* l = map_.find_location(id);
@@ -385,12 +417,18 @@ std::vector<std::string> StepReader::ground(const StepPhrase& phrase, bool targe
       result_.errors.push_back(where + ": '" + phrase.text + "' refers to what the map lacks");
       return {};
     }
+    // "Go to the cupboard and open it": with no thing named yet, the place.
+    if (state_.last_targets.empty() && state_.last_place) return {*state_.last_place};
     if (state_.last_targets.empty())
       result_.errors.push_back(where + ": '" + phrase.text + "' refers to nothing yet");
     if (state_.last_targets.empty() || spec_.plural_pronouns.count(word))
       return state_.last_targets;
     return {state_.last_targets.back()};
   }
+  // "Carry the can" while holding the soda can: the one in hand, even over a thing named so.
+  if (target && state_.held && condition.name != spec_.in_hand &&
+      describes(*state_.held, phrase.text))
+    return {*state_.held};
   auto ids = candidates(phrase.text);
   if (ids.size() > 1) ids = narrowed(std::move(ids), phrase, step, condition);
   if (ids.empty()) {
@@ -450,10 +488,12 @@ void StepReader::read_condition(const StepKeywords& step, const atl::Atom& condi
   for (const std::string& role : condition.args) {
     if (role == "target") continue;
     const auto ids = ground(step.spans.at(role).front(), false, step, condition, where);
-    if (ids.empty())
+    if (ids.empty()) {
       grounded = false;
-    else
+    } else {
       others[role] = ids.front();
+      state_.last_place = ids.front();
+    }
   }
   if (!grounded) return;
   for (const std::string& target : targets) {

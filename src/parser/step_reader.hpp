@@ -21,6 +21,7 @@ struct StepState {
   std::vector<std::string> last_targets;  // of the last step that named a target
   bool last_unknown = false;              // ... and it named something the map lacks
   std::vector<std::string> mentioned;     // every id the steps named, in order
+  std::optional<std::string> last_place;  // the last place a step named
 };
 
 class StepReader {
@@ -40,6 +41,8 @@ class StepReader {
   void place_as_target(StepKeywords& step, const atl::Atom& condition) const;
   bool tells_a_state(const StepKeywords& step) const;
   bool leads_into_list(std::size_t i) const;
+  bool before_list(const StepKeywords& step) const;
+  bool describes(const std::string& id, const std::string& phrase) const;
   bool read_untagged(StepKeywords& step, const std::string& where);
   std::vector<std::string> candidates(const std::string& phrase) const;
   std::vector<std::string> ordinal_place(const std::string& phrase) const;
