@@ -314,8 +314,9 @@ std::vector<Keyword> keywords_of(const LabeledText& text, const std::vector<Labe
     const bool continues =
         open && role != "Action" &&
         (absorbing || is_number(w) || w == "of" || (out.back().role == role && label[0] == 'I'));
-    // "position 1 of" and "position 1 of the" go on
-    absorbing = continues && (w == "of" || (absorbing && spec.words.ignored.count(w)));
+    // "position 1 of", "position 1 of the" and "the third" go on
+    absorbing = (continues && (w == "of" || (absorbing && spec.words.ignored.count(w)))) ||
+                spec.ordinals.count(w) || spec.extremes.count(w);
     if (continues) {
       out.back().text += " " + text.words[i];
     } else {
@@ -350,6 +351,21 @@ void extend_by_ordinal(const LabeledText& text, StepPhrase& p, const KeywordSpec
   for (std::size_t i = at; i < p.first; ++i) words += text.words[i] + " ";
   p.text = words + p.text;
   p.first = at;
+}
+
+// "the red soda / can (soda_can_red)": map words between a phrase and a bracket after it are
+// part of the phrase the bracket says more about.
+void extend_to_bracket(const LabeledText& text, StepPhrase& p, const std::set<std::string>& known) {
+  constexpr std::size_t kGap = 2;
+  for (std::size_t i = p.end; i < text.words.size() && i - p.end <= kGap; ++i) {
+    if (text.sentences[i] != text.sentences[p.first]) return;
+    if (opens_bracket(text.words[i])) {
+      for (std::size_t j = p.end; j < i; ++j) p.text += " " + text.words[j];
+      p.end = i;
+      return;
+    }
+    if (!known.count(text.lower(i))) return;
+  }
 }
 
 }  // namespace
@@ -389,6 +405,7 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
       continue;
     StepPhrase p{k.text, k.word, k.word + word_count(k.text), {}};
     extend_by_ordinal(text, p, spec);
+    extend_to_bracket(text, p, known);
     p.apposition = apposition_at(text, p.end);
     if (!p.apposition.empty()) bracket_end = p.end + word_count(p.apposition) + 2;
     phrases.push_back(std::move(p));
@@ -408,6 +425,7 @@ std::string untagged_object(const LabeledText& text, std::size_t verb, const Key
   for (std::size_t i = verb + 1; i < text.words.size(); ++i) {
     if (!same_line(i)) break;
     const std::string w = text.lower(i);
+    if (out.empty() && w == "to") continue;  // "go to the hallway"
     if (!has_alnum(w) || w == "to" || spec.words.relations.count(w) || spec.step_joiners.count(w) ||
         is_action_word(w, spec))
       break;

@@ -83,3 +83,20 @@ lists:
       {"steps": ["Go to the bar.", "Pick up the water.", "Go to the desk.", "Place it on the top of the desk."]}
       ```
     goals: ["On(water, desk_top)"]
+  - id: ctx_house_14_it_after_a_place
+    steps: |
+      1. Go to the fridge and open it.
+      2. Pick up the juice.
+    goals: ["Open(fridge)", "Holding(juice)"]
+  - id: ctx_house_15_unknown_place_after_go
+    steps: |
+      1. Pick up the milk.
+      2. Then go to the garage.
+    goals: ["Holding(milk)"]
+    errors: true
+  - id: ctx_house_16_preamble_that_fails
+    steps: |
+      I'll move the two snacks from the table to the desk.
+      1. Pick up the nut.
+      2. Place it on the top of the desk.
+    goals: ["On(nut, desk_top)"]

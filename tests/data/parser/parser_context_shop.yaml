@@ -48,3 +48,17 @@ lists:
       1. Approach the counter.
       2. Pick up the hot sauce.
     goals: ["Holding(item_6)"]
+  - id: ctx_shop_10_held_over_a_thing_named_alike
+    steps: |
+      1. Pick up the soda can.
+      2. Carry the can to spot 3 of the counter.
+    goals: ["On(item_1, counter_spot_3)"]
+  - id: ctx_shop_11_bare_list_item
+    steps: |
+      1. Pick up the cup.
+      2. Place the cup on spot 2 of the counter. (That's where it's handy.)
+    goals: ["On(item_7, counter_spot_2)"]
+  - id: ctx_shop_12_widened_name
+    steps: |
+      1. Take the silver can (item_2) and put it on the third slot of shelf 2.
+    goals: ["On(item_2, rack_slot_23)"]
