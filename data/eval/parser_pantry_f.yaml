@@ -1,4 +1,4 @@
-scene: eval/sealed/maps/pantry.xml
+scene: eval/parser_maps/pantry.xml
 lists:
   - id: pantry_f_01_terse
     steps: |
