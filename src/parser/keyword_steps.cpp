@@ -459,9 +459,16 @@ std::vector<std::string> unknown_imperatives(const LabeledText& text,
         !spec.words.ignored.count(text.lower(verb)) && !is_action_word(words[verb], spec)) {
       // What follows names one thing of the map: "it", or the words up to some point of the
       // clause ("Push the brown box aside", "Swap the green ball and the yellow cylinder").
-      bool names = is_pronoun(text.lower(verb + 1), spec);
+      // "**Push** the ...", "Plug in the ...": markup and particles before what it acts on;
+      // "**Note:** ..." is a label.
+      std::size_t from = verb + 1;
+      bool label = false;
+      while (from < end && (!has_alnum(words[from]) || spec.particles.count(text.lower(from)) ||
+                            spec.words.relations.count(text.lower(from))))
+        label = (words[from++] == ":") || label;
+      bool names = !label && from < end && is_pronoun(text.lower(from), spec);
       std::string rest;
-      for (std::size_t i = verb + 1; i < end && starts_with_letter(words[i]) && !names; ++i) {
+      for (std::size_t i = from; i < end && !label && starts_with_letter(words[i]) && !names; ++i) {
         rest += " " + words[i];
         names = map::ground(map, rest, spec.words).size() == 1;
       }

@@ -104,7 +104,16 @@ bool StepReader::read_untagged(StepKeywords& step, const std::string& where) {
   if (!step.spans.empty()) return true;
   const auto ids = untagged.empty() ? std::vector<std::string>{} : candidates(untagged);
   if (!ids.empty()) {
-    step.spans["target"] = {{untagged, step.word + 1, step.word + 1, {}}};
+    // A place is the step's location ("go to the trolley"); condition_for moves it where the
+    // condition wants it ("open the cupboard").
+    const bool places =
+        std::none_of(ids.begin(), ids.end(), [&](const auto& id) { return map_.find_object(id); });
+    std::size_t first = step.word + 1;
+    while (first < text_.words.size() &&
+           (spec_.particles.count(text_.lower(first)) ||
+            spec_.words.ignored.count(text_.lower(first)) || text_.lower(first) == "to"))
+      ++first;
+    step.spans[places ? "location" : "target"] = {{untagged, first, first, {}}};
     return true;
   }
   if (!step.inferred && !untagged.empty() && is_action_word(step.verb, spec_))
@@ -120,6 +129,19 @@ void StepReader::drop_sources(std::vector<StepPhrase>& places) const {
   };
   if (places.size() > 1 && !std::all_of(places.begin(), places.end(), source))
     std::erase_if(places, source);
+}
+
+// "Relocate the cylinder from position 21 to the bin" with only the source tagged: the step
+// does not say where it goes (and the untagged rest is reported), the source is no destination.
+void StepReader::drop_lone_source(StepKeywords& step, const atl::Atom& condition) const {
+  auto it = step.spans.find("destination");
+  if (!uses(condition, "destination") || it == step.spans.end() || it->second.size() != 1) return;
+  const StepPhrase& p = it->second.front();
+  if (p.first == 0 || !spec_.sources.count(text_.lower(p.first - 1))) return;
+  const std::size_t after = p.end;
+  if (after < text_.words.size() && text_.sentences[after] == text_.sentences[p.first] &&
+      text_.lower(after) == "to")
+    step.spans.erase(it);
 }
 
 // "Place / the block on position 2 of layer 3" tagged as one target: the place after a
@@ -162,6 +184,21 @@ void StepReader::place_as_target(StepKeywords& step, const atl::Atom& condition)
     }
 }
 
+// "Go to / the trolley" with the place tagged as a target: the condition's place, when it
+// acts on no target.
+void StepReader::target_as_place(StepKeywords& step, const atl::Atom& condition) const {
+  auto targets = step.spans.find("target");
+  if (uses(condition, "target") || targets == step.spans.end()) return;
+  for (const char* role : {"location", "destination"}) {
+    if (!uses(condition, role) || step.spans.count(role)) continue;
+    const auto ids = candidates(targets->second.front().text);
+    if (ids.empty() || map_.find_object(ids.front())) return;
+    step.spans[role] = targets->second;
+    step.spans.erase(targets);
+    return;
+  }
+}
+
 // The first lemma of the verb whose condition finds all its roles in the step. Destination
 // and location are both places: a step that names one where its condition wants the other
 // ("head to the kitchen" tagged as a destination) fills it with it; a place tagged as a second
@@ -182,6 +219,7 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
       if (pass == 1) {
         split_target_place(step, c);
         place_as_target(step, c);
+        target_as_place(step, c);
         for (const auto& [want, have] :
              {std::pair{"destination", "location"}, {"location", "destination"}})
           if (uses(c, want) && !step.spans.count(want) && step.spans.count(have))
@@ -200,6 +238,7 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
       // "move the tea from the bar to the counter"
       for (const char* role : {"destination", "location"})
         if (auto it = step.spans.find(role); it != step.spans.end()) drop_sources(it->second);
+      if (pass == 1) drop_lone_source(step, c);
       if (std::all_of(c.args.begin(), c.args.end(),
                       [&](const auto& r) { return step.spans.count(r); }))
         return &c;

@@ -37,8 +37,10 @@ class StepReader {
  private:
   const atl::Atom* condition_for(StepKeywords& step, bool& known) const;
   void drop_sources(std::vector<StepPhrase>& places) const;
+  void drop_lone_source(StepKeywords& step, const atl::Atom& condition) const;
   void split_target_place(StepKeywords& step, const atl::Atom& condition) const;
   void place_as_target(StepKeywords& step, const atl::Atom& condition) const;
+  void target_as_place(StepKeywords& step, const atl::Atom& condition) const;
   bool tells_a_state(const StepKeywords& step) const;
   bool leads_into_list(std::size_t i) const;
   bool before_list(const StepKeywords& step) const;
