@@ -64,7 +64,8 @@ void StepReader::read(StepKeywords step, const std::string& where) {
         result_.errors.push_back(where + ": unknown action '" + step.verb + "'");
     } else if (condition) {
       read_condition(step, *condition, where);
-    } else if (!step.inferred) {  // a verb we supplied that fits nothing was a word of prose
+    } else if (!step.inferred || opens_line(step.word)) {
+      // A verb we supplied that fits nothing was a word of prose, unless it opens its line.
       const std::string untagged = untagged_object(text_, step.word, spec_);
       if (!untagged.empty() && !step.spans.count("target")) {
         result_.errors.push_back(where + ": the map has nothing called '" + untagged + "'");
@@ -255,6 +256,13 @@ bool StepReader::before_list(const StepKeywords& step) const {
       return text_.line_of(i) > step.line;  // the first line opening "1." or "2)"
   }
   return false;
+}
+
+// Whether only a list marker stands before word `i` on its line ("2. Relocate ...").
+bool StepReader::opens_line(std::size_t i) const {
+  for (std::size_t j = i; j-- > 0 && text_.line_of(j) == text_.line_of(i);)
+    if (starts_with_letter(text_.words[j])) return false;
+  return true;
 }
 
 // Whether the line of word `i` ends with ":", leading into what follows.

@@ -43,6 +43,7 @@ class StepReader {
   void target_as_place(StepKeywords& step, const atl::Atom& condition) const;
   bool tells_a_state(const StepKeywords& step) const;
   bool leads_into_list(std::size_t i) const;
+  bool opens_line(std::size_t i) const;
   bool before_list(const StepKeywords& step) const;
   bool describes(const std::string& id, const std::string& phrase) const;
   bool read_untagged(StepKeywords& step, const std::string& where);

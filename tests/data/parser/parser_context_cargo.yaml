@@ -123,3 +123,15 @@ lists:
       1. Pick up the green block (it is light).
       2. Place it on position 4 of layer 1 (the free one).
     goals: ["On(object_1, position_14)"]
+  - id: ctx_cargo_23_bold_unknown_verb
+    steps: |
+      ## Plan
+      1. **Push** the red ball to the back of layer 3.
+      2. **Pick up** the green block.
+    goals: ["Holding(object_1)"]
+    errors: true
+  - id: ctx_cargo_24_bold_label_is_no_verb
+    steps: |
+      1. Pick up the green block.
+      2. **Note:** the red ball stays on layer 3.
+    goals: ["Holding(object_1)"]

@@ -100,3 +100,9 @@ lists:
       1. Pick up the nut.
       2. Place it on the top of the desk.
     goals: ["On(nut, desk_top)"]
+  - id: ctx_house_17_lone_source_is_no_destination
+    steps: |
+      1. Go to the shelf.
+      2. Relocate the green block from position 12 to the garage.
+    goals: []
+    errors: true

@@ -1,4 +1,4 @@
-scene: eval/sealed_g/maps/workshop.xml
+scene: eval/parser_maps/workshop.xml
 lists:
   - id: workshop_g_01_terse
     steps: |
