@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <sstream>
 
 #include "llmbt/atl/atl.hpp"
+#include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
 #include "llmbt/parser/evaluation.hpp"
 #include "llmbt/parser/keywords.hpp"
@@ -385,6 +387,25 @@ TEST(Keywords, StepsTextPassesOverReasoningAndReadsJsonLists) {
             "1. Open the fridge.\n");
   // Not a list of strings: read as it is.
   EXPECT_EQ(parser().steps_text("[1, 2]"), "[1, 2]");
+}
+
+TEST(Keywords, ABadSpecValueIsAnErrorWithItsLine) {
+  const std::string base =
+      "ignored: [the]\nrelations: [on]\npronouns: [it]\nplural_pronouns: [them]\n"
+      "transient: []\nparticles: []\nstates: []\nsentence_ends: [.]\nsubjects: []\n"
+      "suffixes: {}\nirregular: {}\nactions: {pick: [pick]}\n"
+      "conditions: {pick: 'Holding(target)'}\n";
+  for (const std::string bad :
+       {"ordinals: {first: [1]}", "in_hand: [Holding]", "extremes: {top: {a: b}}"}) {
+    const std::string path = ::testing::TempDir() + "/bad_keywords.yaml";
+    std::ofstream(path) << base << bad << "\n";
+    try {
+      KeywordParser{path};
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("bad_keywords.yaml:14"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Keywords, GoldLabelsOfTheGeneratedTestSplitGiveExactlyTheIntendedGoals) {

@@ -76,8 +76,8 @@ struct Correction {
   bool restarts_list = false;  // a list begun again at 1 follows it
 };
 
-std::vector<Correction> corrections_of(const LabeledText& text, const KeywordSpec& spec) {
-  const std::map<int, int> numbers = item_numbers(text, spec);
+std::vector<Correction> corrections_of(const LabeledText& text, const KeywordSpec& spec,
+                                       const std::map<int, int>& numbers) {
   std::vector<Correction> out;
   for (std::size_t i = 0; i < text.words.size(); ++i) {
     const std::size_t n = correction_at(text, i, spec);
@@ -112,7 +112,7 @@ std::vector<StepKeywords> take_back_corrections(std::vector<StepKeywords> steps,
   std::vector<bool> kept(steps.size(), true);
   std::vector<std::pair<std::size_t, std::vector<std::size_t>>> moves;  // to, steps moved
   std::size_t last_taken_back_by = 0;  // the correction that took back a step, +1
-  for (const Correction& c : corrections_of(text, spec)) {
+  for (const Correction& c : corrections_of(text, spec, numbers)) {
     const auto after =
         std::find_if(steps.begin(), steps.end(), [&](const auto& s) { return s.word > c.word; });
     if (after == steps.end()) break;  // nothing follows: nothing is taken back

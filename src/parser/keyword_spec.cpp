@@ -57,7 +57,11 @@ void read_word_lists(const YAML::Node& root, const std::string& path, KeywordSpe
   spec.politeness = optional_list(root, "politeness", path);
   spec.corrections = optional_list(root, "corrections", path);
   spec.reasoning_labels = optional_list(root, "reasoning_labels", path);
-  if (root["in_hand"]) spec.in_hand = root["in_hand"].as<std::string>();
+  if (const YAML::Node in_hand = root["in_hand"]) {
+    if (!in_hand.IsScalar())
+      throw InputError(path, in_hand.Mark().line + 1, "'in_hand' must be a predicate name");
+    spec.in_hand = in_hand.as<std::string>();
+  }
 }
 
 void read_inflections(const YAML::Node& root, const std::string& path, KeywordSpec& spec) {
@@ -71,15 +75,16 @@ void read_inflections(const YAML::Node& root, const std::string& path, KeywordSp
 void read_ordinals(const YAML::Node& root, const std::string& path, KeywordSpec& spec) {
   if (const YAML::Node ordinals = mapping(root, "ordinals", path, false))
     for (const auto& entry : ordinals) {
-      const int n = entry.second.as<int>();
-      if (n == 0 || n < -1)
+      int n = 0;
+      if (!entry.second.IsScalar() || !YAML::convert<int>::decode(entry.second, n) || n == 0 ||
+          n < -1)
         throw InputError(path, entry.second.Mark().line + 1,
                          "an ordinal is a position from 1, or -1 for the last");
       spec.ordinals[lower(entry.first.as<std::string>())] = n;
     }
   if (const YAML::Node extremes = mapping(root, "extremes", path, false))
     for (const auto& entry : extremes) {
-      const std::string side = entry.second.as<std::string>();
+      const std::string side = entry.second.IsScalar() ? entry.second.as<std::string>() : "";
       if (side != "highest" && side != "lowest")
         throw InputError(path, entry.second.Mark().line + 1, "an extreme is highest or lowest");
       spec.extremes[lower(entry.first.as<std::string>())] = side == "highest";

@@ -47,6 +47,7 @@ StepReader::StepReader(const KeywordSpec& spec, const LabeledText& text,
       map_(map),
       library_(library),
       never_(library.unachievable_predicates()),
+      first_list_line_(first_list_line()),
       result_(result),
       state_{map, std::nullopt, {}, false, {}, std::nullopt} {}
 
@@ -79,9 +80,9 @@ void StepReader::read(StepKeywords step, const std::string& where) {
   // juice"), on a line that leads into the list ("so I'd store it in the fridge:") or before
   // the list ("I'll move the two round items ..."), tells instead of asking: when such a step
   // does not work out, it is no step.
-  const bool narrates =
-      is_action_word(step.verb, spec_) &&
-      (!is_listed_verb(step.verb, spec_) || leads_into_list(step.word) || before_list(step));
+  const bool narrates = is_action_word(step.verb, spec_) &&
+                        (!is_listed_verb(step.verb, spec_) || leads_into_list(step.word) ||
+                         step.line < first_list_line_);
   if (narrates && result_.errors.size() > errors_before) {
     result_.errors.resize(errors_before);
     state_ = before;
@@ -247,15 +248,15 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
   return nullptr;
 }
 
-// Whether a step stands on a line before the answer's first list item, not being one.
-bool StepReader::before_list(const StepKeywords& step) const {
+// The line of the answer's first numbered item ("1." or "2)"), 0 when it has none.
+int StepReader::first_list_line() const {
   for (std::size_t i = 0; i < text_.words.size(); ++i) {
     if (i > 0 && text_.line_of(i) == text_.line_of(i - 1)) continue;
     if (is_number(text_.words[i]) && i + 1 < text_.words.size() &&
         text_.line_of(i + 1) == text_.line_of(i) && !has_alnum(text_.words[i + 1]))
-      return text_.line_of(i) > step.line;  // the first line opening "1." or "2)"
+      return text_.line_of(i);
   }
-  return false;
+  return 0;
 }
 
 // Whether only a list marker stands before word `i` on its line ("2. Relocate ...").

@@ -44,7 +44,7 @@ class StepReader {
   bool tells_a_state(const StepKeywords& step) const;
   bool leads_into_list(std::size_t i) const;
   bool opens_line(std::size_t i) const;
-  bool before_list(const StepKeywords& step) const;
+  int first_list_line() const;
   bool describes(const std::string& id, const std::string& phrase) const;
   bool read_untagged(StepKeywords& step, const std::string& where);
   std::vector<std::string> candidates(const std::string& phrase) const;
@@ -67,6 +67,7 @@ class StepReader {
   const map::SemanticMap& map_;
   const atl::Library& library_;
   const std::vector<std::string> never_;  // predicates no action achieves
+  const int first_list_line_;             // steps on lines before it are preamble (0: no list)
   ParseResult& result_;
   StepState state_;
 };
