@@ -287,6 +287,12 @@ TEST(Keywords, AnUnknownListVerbIsFoundBeforeWordsThatNameNothing) {
   EXPECT_NE(r.errors[0].find("line 1 (push): unknown action 'push'"), std::string::npos)
       << r.errors[0];
   EXPECT_EQ(goals_of(r), Texts{"Holding(milk)"});
+  // A joiner before the verb ("3. Then sweep ...") still opens the item.
+  const ParseResult joined =
+      parse("household_service", "1 . Grasp/A the milk/T . | 2 . Then wipe the desk .");
+  ASSERT_EQ(joined.errors.size(), 1u);
+  EXPECT_NE(joined.errors[0].find("line 2 (wipe): unknown action 'wipe'"), std::string::npos)
+      << joined.errors[0];
 }
 
 TEST(Keywords, ACorrectionTakesBackTheStepBeforeIt) {
@@ -308,6 +314,12 @@ TEST(Keywords, ACorrectionTakesBackTheStepBeforeIt) {
                "1 . Pick/A up object/T 1/t . | 2 . Place/A it/T on position/D 12/d . | "
                "Correction : step 1 should be Pick/A up object/T 3/t .",
                {"On(object_3, position_12)"});
+  // ... and one that names two items replaces each of them.
+  expect_goals("cargo_sorting",
+               "1 . Pick/A up object/T 1/t . | 2 . Place/A it/T on position/D 12/d . | "
+               "Correction : step 1 should be Pick/A up object/T 3/t , and step 2 should be "
+               "Place/A it/T on position/D 13/d .",
+               {"On(object_3, position_13)"});
   // "Instead of" is no correction; nothing after a correction leaves everything standing.
   expect_goals("cargo_sorting",
                "Pick/A up object/T 1/t . Instead of layer 1 , place/A it/T on position/D 23/d .",
@@ -320,6 +332,11 @@ TEST(Keywords, WhatTheAnswerSaysAboutAThingSaysWhichOneItIs) {
   expect_goals("cargo_sorting",
                "Pick/A up the block/T ( object 4 ) . Place/A it/T on layer/D 3/d .",
                {"On(object_4, layer_3)"});
+  // ... or the map's id in brackets, and where it stands tagged as a second target.
+  expect_goals("household_service",
+               "Grasp/A the potato/T chips/t ( potato chips ) on/T position/t 6/t of/t the/t "
+               "table/t .",
+               {"Holding(potato_chips)"});
   // Where it stands, after "from" or "at" or "on", untagged.
   expect_goals("cargo_sorting", "Take/A the ball/T from position 3 .", {"Holding(object_3)"});
   expect_goals("cargo_sorting", "Take/A the ball/T at position 2 of layer 3 .",
@@ -351,6 +368,26 @@ TEST(Keywords, OrdinalPlaces) {
                {"On(object_1, layer_3)"});
   expect_goals("household_service", "Pick/A up the milk/T . Put/A it/T on the bottom/D shelf/d .",
                {"On(milk, layer_1)"});
+  // An ordinal within an extreme, the noun tagged as a verb, the place as a second target.
+  expect_goals("cargo_sorting",
+               "Pick/A up object/T 1/t . Place/A it/T on the first position/A of/D the/d "
+               "top/d layer/d .",
+               {"On(object_1, position_31)"});
+  expect_goals("cargo_sorting",
+               "Pick/A up object/T 1/t . Place/A it/T on the fourth/T position/t of/t the/t "
+               "top/t layer/t .",
+               {"On(object_1, position_34)"});
+}
+
+TEST(Keywords, AMapWordTaggedAsAVerbIsAName) {
+  // After "to" it is where the thing goes; a verb of the spec stays a verb.
+  expect_goals("household_service", "Pick/A up the milk/T and carry/A it/T to the bar/A .",
+               {"On(milk, bar)"});
+  // A place after a verb of placing whose "it" the tagger missed: the object in hand goes there.
+  expect_goals("household_service", "Pick/A up the milk/T . Put/A it on the bar/T .",
+               {"On(milk, bar)"});
+  // With nothing in hand, it is no place to put anything.
+  EXPECT_FALSE(parse("household_service", "Put/A it on the bar/T .").errors.empty());
 }
 
 TEST(Keywords, GoingSomewhereIsANoteToARobotThatCannotDrive) {
@@ -371,22 +408,27 @@ TEST(Keywords, PolitenessIsPartOfNoName) {
 }
 
 TEST(Keywords, StepsTextPassesOverReasoningAndReadsJsonLists) {
+  auto steps = [](const std::string& answer) {
+    return parser().steps_text(answer, scene("cargo_sorting").map);
+  };
   const std::string thought =
-      parser().steps_text("<think>\nPick up the ball?\n</think>\n1. Pick up object 1.\n");
+      steps("<think>\nPick up the ball?\n</think>\n1. Pick up object 1.\n");
   EXPECT_EQ(thought.find("ball"), std::string::npos);
   EXPECT_EQ(std::count(thought.begin(), thought.end(), '\n'), 4);  // lines keep their numbers
   EXPECT_NE(thought.find("1. Pick up object 1."), std::string::npos);
-  EXPECT_EQ(parser()
-                .steps_text("Reasoning: the ball is red, so pick it up.\n1. Pick up "
+  EXPECT_EQ(steps("Reasoning: the ball is red, so pick it up.\n1. Pick up "
                             "object 1.\n")
                 .find("ball"),
             std::string::npos);
-  EXPECT_EQ(parser().steps_text(R"(["Pick up object 1.", "Place it on layer 2."])"),
+  EXPECT_EQ(steps(R"(["Pick up object 1.", "Place it on layer 2."])"),
             "1. Pick up object 1.\n2. Place it on layer 2.\n");
-  EXPECT_EQ(parser().steps_text("```json\n{\"steps\": [\"Open the fridge.\"]}\n```"),
+  EXPECT_EQ(steps("```json\n{\"steps\": [\"Open the fridge.\"]}\n```"),
             "1. Open the fridge.\n");
   // Not a list of strings: read as it is.
-  EXPECT_EQ(parser().steps_text("[1, 2]"), "[1, 2]");
+  EXPECT_EQ(steps("[1, 2]"), "[1, 2]");
+  // The map's ids written as they are read with spaces; other underscores stay.
+  EXPECT_EQ(steps("1. Pick up the ball (object_9) and place it on position_34, not_an_id."),
+            "1. Pick up the ball (object 9) and place it on position 34, not_an_id.");
 }
 
 TEST(Keywords, ABadSpecValueIsAnErrorWithItsLine) {

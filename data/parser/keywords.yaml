@@ -16,7 +16,7 @@ step_joiners: [and, then, ",", ";"]
 # Verbs of state: never an action, and an unknown word after one is a state ("is empty").
 states: [is, are, was, were, be, been, being, am, stays, remains]
 # An unknown verb after one of these tells what is, it asks for nothing ("it sits at the end").
-subjects: [it, they, there, which, that, who]
+subjects: [it, they, there, which, that, who, you, we, i]
 # "X on Y" narrows X to what rests on or in Y ("the ball at position 3" too).
 relations: [on, in, from, inside, onto, into, at]
 # "X from Y" says where X stands, never where it goes ("move the tea from the bar to the

@@ -104,6 +104,25 @@ std::vector<std::size_t> steps_of_item(const std::vector<StepKeywords>& steps, i
   return out;
 }
 
+// The new steps of each list item a correction names, by item: "Correction: step 2 should be
+// ..., and step 4 should be ...": the steps on its line from `first` on, each under the last
+// item named before it.
+std::vector<std::pair<int, std::vector<std::size_t>>> named_items(
+    const std::vector<StepKeywords>& steps, std::size_t first, const Correction& c,
+    const LabeledText& text, const KeywordSpec& spec, const std::vector<bool>& kept) {
+  std::vector<std::pair<int, std::vector<std::size_t>>> items{{c.names_item, {}}};
+  std::size_t word = c.asks;
+  for (std::size_t s = first; s < steps.size() && steps[s].line == text.line_of(c.word); ++s) {
+    for (; word < steps[s].word; ++word)
+      if (const int item = spec.list_words.count(text.lower(word)) ? number_at(text, word, spec)
+                                                                    : 0;
+          item > 0 && word > c.asks)
+        items.push_back({item, {}});
+    if (kept[s]) items.back().second.push_back(s);
+  }
+  return items;
+}
+
 }  // namespace
 
 std::vector<StepKeywords> take_back_corrections(std::vector<StepKeywords> steps,
@@ -127,12 +146,11 @@ std::vector<StepKeywords> take_back_corrections(std::vector<StepKeywords> steps,
     if (c.restarts_list) {
       std::fill(kept.begin(), kept.begin() + static_cast<long>(before), false);
     } else if (c.names_item > 0) {
-      const auto replaced = steps_of_item(steps, c.names_item, c.word, numbers);
-      for (const std::size_t s : replaced) kept[s] = false;
-      std::vector<std::size_t> replacement;
-      for (std::size_t s = before; s < steps.size() && steps[s].line == text.line_of(c.word); ++s)
-        if (kept[s]) replacement.push_back(s);
-      if (!replaced.empty()) moves.emplace_back(replaced.front(), replacement);
+      for (const auto& [item, replacement] : named_items(steps, before, c, text, spec, kept)) {
+        const auto replaced = steps_of_item(steps, item, c.word, numbers);
+        for (const std::size_t s : replaced) kept[s] = false;
+        if (!replaced.empty()) moves.emplace_back(replaced.front(), replacement);
+      }
     } else {
       // One correction or a run of them ("Wait - ... Instead: ...") takes back the last step.
       bool step_since = false;  // a step still standing since the last correction

@@ -115,6 +115,42 @@ Label inside(Label begin) {
                                         : Label::ILocation;
 }
 
+Label begin_of(Label l) {
+  return l == Label::ITarget        ? Label::BTarget
+         : l == Label::IDestination ? Label::BDestination
+         : l == Label::ILocation    ? Label::BLocation
+                                    : l;
+}
+
+// "position" in "the first position / of the top layer": a map word tagged as an action right
+// before a name span that opens with "of" begins that span (a verb takes no "of" after it).
+void names_before_of(const LabeledText& text, const std::set<std::string>& known,
+                     std::vector<Label>& labels) {
+  for (std::size_t i = 0; i + 1 < text.words.size() && i + 1 < labels.size(); ++i) {
+    if (labels[i] != Label::BAction || !is_name_label(labels[i + 1]) ||
+        !known.count(text.lower(i)) || text.lower(i + 1) != "of" || text.line_of(i + 1) != text.line_of(i))
+      continue;
+    labels[i] = begin_of(labels[i + 1]);
+    labels[i + 1] = inside(labels[i]);
+  }
+}
+
+// "carry it to the workbench" with "workbench" tagged as an action: a map word that is no verb
+// of the spec names something; after "to" it is where a thing goes, after "from" where it is.
+void names_tagged_as_actions(const LabeledText& text, const std::set<std::string>& known,
+                             const KeywordSpec& spec, std::vector<Label>& labels) {
+  for (std::size_t i = 1; i < text.words.size() && i < labels.size(); ++i) {
+    if (labels[i] != Label::BAction || !known.count(text.lower(i)) ||
+        is_action_word(text.words[i], spec) || text.line_of(i - 1) != text.line_of(i))
+      continue;
+    const std::string before = text.lower(i - 1) == "the" && i > 1 ? text.lower(i - 2)
+                                                                    : text.lower(i - 1);
+    labels[i] = before == "from" || before == "at" ? Label::BLocation
+                : spec.words.relations.count(before) || before == "to" ? Label::BDestination
+                                                                        : Label::BTarget;
+  }
+}
+
 std::string words_between(const LabeledText& text, std::size_t from, std::size_t to) {
   std::string out;
   for (std::size_t i = from; i < to; ++i) out += (out.empty() ? "" : " ") + text.lower(i);
@@ -272,7 +308,10 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
                                std::vector<bool>& inferred) {
   std::vector<Label> mended = labels;
   std::vector<bool> names(text.words.size(), false);
-  names_before_numbers(text, map_words(map), spec, mended, names);
+  const std::set<std::string> known = map_words(map);
+  names_before_numbers(text, known, spec, mended, names);
+  names_before_of(text, known, mended);
+  names_tagged_as_actions(text, known, spec, mended);
   inferred = missed_actions(text, mended, names, spec);
   for (std::size_t i = 0; i < inferred.size() && i < mended.size(); ++i)
     if (inferred[i]) mended[i] = Label::BAction;
@@ -399,7 +438,13 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
     // A further phrase of a role without one word of the map's names is a word the tagger
     // took for a name ("put it on layer 2 until it is steady"); the first phrase of a role
     // always counts, so "grab the banana" is reported.
-    auto& phrases = spans[detail::lower(k.role)];
+    // "the chips (potato_chips) / on position 6": a further target opening with a relation
+    // says where the first one stands.
+    std::string role = detail::lower(k.role);
+    if (role == "target" && spans.count("target") && !spans.count("location") &&
+        spec.words.relations.count(words.front()))
+      role = "location";
+    auto& phrases = spans[role];
     if (!phrases.empty() &&
         std::none_of(words.begin(), words.end(), [&](const auto& w) { return known.count(w); }))
       continue;
@@ -451,11 +496,14 @@ std::vector<std::string> unknown_imperatives(const LabeledText& text,
         !std::isdigit(static_cast<unsigned char>(words[verb + 2][0])))
       verb += 3;
     const bool marked = verb > first;  // "4 .", "-", "*", "•", "(b)" before the first word
+    // "3. Then sweep the bench": a joiner opening the item leaves the verb after it in lower case.
+    const bool joined = verb + 2 < end && spec.step_joiners.count(text.lower(verb));
+    if (joined) ++verb;
     const bool any_action = std::any_of(labels.begin() + static_cast<long>(first),
                                         labels.begin() + static_cast<long>(end),
                                         [](Label l) { return l == Label::BAction; });
     if (marked && !any_action && verb + 1 < end &&
-        std::isupper(static_cast<unsigned char>(words[verb][0])) &&
+        (joined || std::isupper(static_cast<unsigned char>(words[verb][0]))) &&
         !spec.words.ignored.count(text.lower(verb)) && !is_action_word(words[verb], spec)) {
       // What follows names one thing of the map: "it", or the words up to some point of the
       // clause ("Push the brown box aside", "Swap the green ball and the yellow cylinder").

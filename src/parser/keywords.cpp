@@ -40,8 +40,33 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
   return result;
 }
 
-std::string KeywordParser::steps_text(std::string_view answer) const {
-  return detail::answer_text(answer, spec_->reasoning_labels);
+namespace {
+
+// "(screwdriver_red)" -> "(screwdriver red)": the tagger reads words, and an id read with
+// spaces grounds like a name. Only the map's own ids change; other underscores stay.
+std::string spaced_ids(std::string text, const map::SemanticMap& map) {
+  auto is_word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (std::size_t i = 0; i < text.size();) {
+    std::size_t end = i;
+    while (end < text.size() && is_word(text[end])) ++end;
+    if (end == i) {
+      ++i;
+      continue;
+    }
+    const std::string word = text.substr(i, end - i);
+    if (word.find('_') != std::string::npos && (map.find_object(word) || map.find_location(word)))
+      std::replace(text.begin() + static_cast<long>(i), text.begin() + static_cast<long>(end),
+                   '_', ' ');
+    i = end;
+  }
+  return text;
+}
+
+}  // namespace
+
+std::string KeywordParser::steps_text(std::string_view answer,
+                                      const map::SemanticMap& map) const {
+  return spaced_ids(detail::answer_text(answer, spec_->reasoning_labels), map);
 }
 
 bool KeywordParser::means_an_action(const std::string& word) const {

@@ -187,10 +187,22 @@ void StepReader::place_as_target(StepKeywords& step, const atl::Atom& condition)
 }
 
 // "Go to / the trolley" with the place tagged as a target: the condition's place, when it
-// acts on no target.
+// acts on no target. "put (it) / on slot 2" with the hand full and the pronoun untagged: the
+// place is where the object in hand goes.
 void StepReader::target_as_place(StepKeywords& step, const atl::Atom& condition) const {
   auto targets = step.spans.find("target");
-  if (uses(condition, "target") || targets == step.spans.end()) return;
+  if (targets == step.spans.end()) return;
+  if (uses(condition, "target")) {
+    if (!state_.held || targets->second.size() != 1 || !uses(condition, "destination") ||
+        step.spans.count("destination"))
+      return;
+    const auto ids = candidates(targets->second.front().text);
+    if (ids.size() != 1 || map_.find_object(ids.front())) return;
+    step.spans["destination"] = targets->second;
+    targets->second = {StepPhrase{spec_.pronouns.empty() ? "it" : *spec_.pronouns.begin(),
+                                  step.word, step.word, {}}};
+    return;
+  }
   for (const char* role : {"location", "destination"}) {
     if (!uses(condition, role) || step.spans.count(role)) continue;
     const auto ids = candidates(targets->second.front().text);
@@ -229,7 +241,7 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
         auto& targets = step.spans["target"];
         for (const char* want : {"destination", "location"})
           for (std::size_t i = 1; i < targets.size() && !step.spans.count(want); ++i) {
-            const auto ids = map::ground(map_, trimmed(targets[i].text), spec_.words);
+            const auto ids = candidates(targets[i].text);
             if (uses(c, want) && ids.size() == 1 && !map_.find_object(ids.front())) {
               step.spans[want] = {targets[i]};
               targets.erase(targets.begin() + static_cast<long>(i));

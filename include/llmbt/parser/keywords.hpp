@@ -65,8 +65,9 @@ class KeywordParser {
 
   // The answer as the tagger should read it: a reasoning model's <think> blocks and a
   // paragraph opened by a reasoning label ("Reasoning:") blanked (lines keep their numbers), a
-  // JSON list of steps (`["...", ...]`, `{"steps": [...]}`) one numbered line per step.
-  std::string steps_text(std::string_view answer) const;
+  // JSON list of steps (`["...", ...]`, `{"steps": [...]}`) one numbered line per step; a
+  // map id written as is ("screwdriver_red") read with spaces, as the map's names are.
+  std::string steps_text(std::string_view answer, const map::SemanticMap& map) const;
 
   // Whether a word (any case, any inflection: "grabbing") is an action word of the spec; the
   // text filter uses it to find steps in prose.

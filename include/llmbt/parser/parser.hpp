@@ -23,7 +23,7 @@ class Parser {
 
   ParseResult parse(std::string_view steps, const map::SemanticMap& map,
                     const atl::Library& library) const {
-    const TaggedText tagged = tagger_.tag(keywords_.steps_text(steps));
+    const TaggedText tagged = tagger_.tag(keywords_.steps_text(steps, map));
     return keywords_.parse(tagged.words, tagged.labels, map, library, tagged.lines);
   }
 
