@@ -24,9 +24,10 @@ TEST(Library, ShippedFilesLoadAndCoverEveryActionTheScenesNeed) {
   EXPECT_EQ(fixed.find_action("MakeRoomIn")->skill, "PlaceIn");  // a variant of one skill
   EXPECT_EQ(fixed.find_action("Pick")->skill, "Pick");
   EXPECT_NE(mobile.find_action("OpenDoor"), nullptr);
+  EXPECT_NE(fixed.find_action("OpenDoor"), nullptr);  // a drawer within the arm's reach
   EXPECT_EQ(fixed.find_predicate("Holding")->type, fixed.find_predicate("HandEmpty")->type);
   EXPECT_EQ(fixed.unachievable_predicates(),
-            (std::vector<std::string>{"Blocks", "Aside", "OutOfWay", "Within", "Near", "Open"}));
+            (std::vector<std::string>{"Blocks", "Aside", "OutOfWay", "Within", "Near"}));
   EXPECT_EQ(mobile.unachievable_predicates(),
             (std::vector<std::string>{"Blocks", "Aside", "OutOfWay", "Within"}));
 }
@@ -166,7 +167,7 @@ TEST(Grounding, ChoosesFreeParametersFromTheMapNearestFirstAndAvoidsGoalPlaces) 
   ASSERT_EQ(found.actions.size(), 1u);
   // position_12 is next to position_13 and free, but a goal's place: position_14 instead.
   EXPECT_EQ(found.actions[0].action.text(), "MoveAway(object_5, position_13, position_14)");
-  EXPECT_EQ(found.actions[0].pre[1].text(), "Reachable(object_5)");
+  EXPECT_EQ(found.actions[0].pre[2].text(), "Reachable(object_5)");
 }
 
 // MoveAway(object_5, position_13, to): the free spots are ordered by how often the action

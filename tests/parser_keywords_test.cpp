@@ -388,6 +388,26 @@ TEST(Keywords, AMapWordTaggedAsAVerbIsAName) {
                {"On(milk, bar)"});
   // With nothing in hand, it is no place to put anything.
   EXPECT_FALSE(parse("household_service", "Put/A it on the bar/T .").errors.empty());
+  // Two places after a verb of placing, the first an object: that is what is placed.
+  expect_goals("household_service", "Pick/A up the milk/T . Place/A the milk/D in the fridge/D .",
+               {"On(milk, fridge)"});
+}
+
+TEST(Keywords, WhatAStepActsOnWithoutATag) {
+  // A thing named before the line's first action is what its pronoun means.
+  expect_goals("household_service", "1 . Then the juice/T : grab/A it/T .", {"Holding(juice)"});
+  // A verb of carrying with no destination takes the thing; with one it places it.
+  expect_goals("household_service", "Carry/A the nut/T over .", {"Holding(nut)"});
+  expect_goals("household_service", "Carry/A the nut/T over and drop/A it/T on the desk/D .",
+               {"On(nut, desk)"});
+  // Untagged words before where the thing comes from still name the thing, or nothing.
+  const ParseResult r = parse("household_service",
+                              "Move/A the beer from the bar/L to position/D 9/d of/d the/d "
+                              "table/d .");
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_NE(r.errors[0].find("the map has nothing called 'beer'"), std::string::npos)
+      << r.errors[0];
+  EXPECT_TRUE(r.goals.empty());
 }
 
 TEST(Keywords, GoingSomewhereIsANoteToARobotThatCannotDrive) {
@@ -411,19 +431,17 @@ TEST(Keywords, StepsTextPassesOverReasoningAndReadsJsonLists) {
   auto steps = [](const std::string& answer) {
     return parser().steps_text(answer, scene("cargo_sorting").map);
   };
-  const std::string thought =
-      steps("<think>\nPick up the ball?\n</think>\n1. Pick up object 1.\n");
+  const std::string thought = steps("<think>\nPick up the ball?\n</think>\n1. Pick up object 1.\n");
   EXPECT_EQ(thought.find("ball"), std::string::npos);
   EXPECT_EQ(std::count(thought.begin(), thought.end(), '\n'), 4);  // lines keep their numbers
   EXPECT_NE(thought.find("1. Pick up object 1."), std::string::npos);
   EXPECT_EQ(steps("Reasoning: the ball is red, so pick it up.\n1. Pick up "
-                            "object 1.\n")
+                  "object 1.\n")
                 .find("ball"),
             std::string::npos);
   EXPECT_EQ(steps(R"(["Pick up object 1.", "Place it on layer 2."])"),
             "1. Pick up object 1.\n2. Place it on layer 2.\n");
-  EXPECT_EQ(steps("```json\n{\"steps\": [\"Open the fridge.\"]}\n```"),
-            "1. Open the fridge.\n");
+  EXPECT_EQ(steps("```json\n{\"steps\": [\"Open the fridge.\"]}\n```"), "1. Open the fridge.\n");
   // Not a list of strings: read as it is.
   EXPECT_EQ(steps("[1, 2]"), "[1, 2]");
   // The map's ids written as they are read with spaces; other underscores stay.

@@ -191,5 +191,24 @@ TEST(Unblock, MakesRoomOutOfTheWayWhenEveryFreeSpotStillBlocks) {
   EXPECT_GE(out.result.expansions, 4);  // MoveAway, MakeRoomToUnblock, its MoveAway, ...
 }
 
+// A drawer under the table's top, closed, holding a pen; a mat lies on the top right above it.
+// The arm opens the drawer to take the pen out and to put the box in; the mat above takes none
+// of the drawer's room, and a drawer that shuts again is opened again.
+TEST(FixedArm, OpensADrawerWithinReach) {
+  const map::SemanticMap m = table_with(
+      slot("s1", 0.32, -0.24) + slot("s2", 0.47, -0.24) +
+      R"(  <location id="drawer" name="drawer" kind="container" parent="table" x="0.4" y="0.2" z="-0.2" size_x="0.3" size_y="0.3" size_z="0.15" open="false"/>
+)" + thing("pen", "drawer", 0.4, 0.2, R"(z="-0.19" size_x="0.12" size_y="0.02" size_z="0.02")") +
+      thing("mat", "table", 0.4, 0.2, R"(z="0.01" size_x="0.32" size_y="0.32" size_z="0.02")") +
+      thing("box", "s1", 0.32, -0.24, R"(z="0.03" size_x="0.05" size_y="0.05" size_z="0.06")"));
+  for (const char* disturbance : {"", "close:drawer@done:OpenDoor"}) {
+    const Outcome out = run_map(m, "On(pen, s2); On(box, drawer)",
+                                *disturbance ? world::parse_disturbances(disturbance, "test")
+                                             : std::vector<world::Disturbance>{});
+    EXPECT_EQ(out.result.verdict, update::Verdict::Success) << disturbance << out.result.reason;
+    EXPECT_EQ(out.final_map.find_object("mat")->on, std::optional<std::string>("table"));
+  }
+}
+
 }  // namespace
 }  // namespace llmbt

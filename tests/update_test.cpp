@@ -73,7 +73,7 @@ TEST(Expand, BuildsAFallbackOfTheConditionAndEveryAchievingAction) {
   EXPECT_EQ(e.actions[0].action.text(), "Place(a, q)");
   auto alternatives = e.alternatives(cargo_atl());
   ASSERT_EQ(alternatives.size(), 1u);
-  EXPECT_EQ(shape(*alternatives[0]), "→(Holding(a) Clear(q) [Place(a, q)])");
+  EXPECT_EQ(shape(*alternatives[0]), "→(Holding(a) Open(q) Clear(q) [Place(a, q)])");
 }
 
 TEST(Expand, ListsAllCandidatesCheapestFirstAndBindsFreeParametersFromTheWorld) {
@@ -99,7 +99,7 @@ TEST(Expand, BindsTheObstacleThatStandsOnThePlace) {
   const Expansion e = expand(cargo_atl(), atom("Clear(p)"), view_of(w, m, {"p"}));
   ASSERT_EQ(e.actions.size(), 1u);
   EXPECT_EQ(e.actions[0].action.text(), "MoveAway(b, p, q)");
-  EXPECT_EQ(e.actions[0].pre.size(), 2u);
+  EXPECT_EQ(e.actions[0].pre.size(), 3u);  // HandEmpty, Open(b), Reachable(b)
 }
 
 TEST(Expand, ReportsWhyNothingAchievesACondition) {
@@ -127,7 +127,7 @@ TEST(Insert, WithoutConflictReplacesTheFailedCondition) {
   const Insertion ins =
       insert(tree, cargo_atl(), on, expand(cargo_atl(), atom("On(a, p)"), view_of(w, m, {})));
   EXPECT_EQ(ins.mode, Insertion::Mode::Replaced);
-  EXPECT_EQ(shape(tree.root()), "→(?(On(a, p) →(Holding(a) Clear(p) [Place(a, p)])))");
+  EXPECT_EQ(shape(tree.root()), "→(?(On(a, p) →(Holding(a) Open(p) Clear(p) [Place(a, p)])))");
   EXPECT_EQ(tree.root().children()[0]->children()[0]->id(), on);
 }
 
@@ -152,11 +152,14 @@ TEST(Insert, WithConflictGoesBeforeTheConflictingCondition) {
   const Insertion ins = insert(tree, cargo_atl(), clear,
                                expand(cargo_atl(), atom("Clear(p)"), view_of(w, m, {"a", "p"})));
   EXPECT_EQ(ins.mode, Insertion::Mode::InsertedBefore);
-  ASSERT_EQ(ins.conflicts.size(), 1u);
+  // Holding(a) shares the hand with HandEmpty(), Open(p) the doors with Open(b): the expansion
+  // goes before the first of them.
+  ASSERT_EQ(ins.conflicts.size(), 2u);
   EXPECT_EQ(static_cast<const bt::Leaf*>(tree.find(ins.conflicts[0]))->label(), "Holding(a)");
+  EXPECT_EQ(static_cast<const bt::Leaf*>(tree.find(ins.conflicts[1]))->label(), "Open(p)");
   EXPECT_EQ(shape(tree.root()),
-            "→(?(On(a, p) →(?(Clear(p) →(HandEmpty() Reachable(b) [MoveAway(b, p, q)])) "
-            "Holding(a) Clear(p) [Place(a, p)])))");
+            "→(?(On(a, p) →(?(Clear(p) →(HandEmpty() Open(b) Reachable(b) [MoveAway(b, p, q)])) "
+            "Holding(a) Open(p) Clear(p) [Place(a, p)])))");
   EXPECT_NE(tree.find(clear), nullptr);  // the original stays, with its id
 }
 

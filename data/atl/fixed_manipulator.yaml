@@ -1,4 +1,5 @@
-# Action Template Library: a fixed arm that sorts cargo between a table and a shelf.
+# Action Template Library: a fixed arm that sorts cargo between a table and a shelf, and opens
+# the drawers and cabinets within its reach.
 #
 # types       which entities of the semantic map a parameter of that type ranges over
 # predicates  typed parameters and a conflict `type`: Insert puts an expanded subtree before
@@ -15,9 +16,10 @@ domain: fixed_manipulator
 types:
   object: {objects: true}
   spot: {locations: [slot, surface]}  # where one object can be set down
-  area: {locations: [layer, furniture]}  # holds spots: On(o, layer_2) is on one of them
-  place: {locations: [slot, surface, layer, furniture]}
-  entity: {objects: true, locations: [slot, surface, layer, furniture]}
+  area: {locations: [layer, furniture, container]}  # holds spots: On(o, layer_2) is on one of them
+  place: {locations: [slot, surface, layer, furniture, container]}
+  container: {locations: [container]}
+  entity: {objects: true, locations: [slot, surface, layer, furniture, container]}
 
 predicates:
   On: {params: [{object: object}, {place: place}], type: placement}
@@ -32,21 +34,22 @@ predicates:
   Aside: {params: [{object: object}, {place: spot}], type: access}
   # Set down on a spot of `to`, taken or not, the obstacle would no longer block the object.
   OutOfWay: {params: [{obstacle: object}, {object: object}, {to: spot}], type: access}
-  Within: {params: [{target: place}, {location: place}], type: placement}
+  Within: {params: [{target: entity}, {location: place}], type: placement}
   # The arm cannot drive: what is out of its reach stays out of it (a `where` term, so that an
   # out-of-reach place is rejected with its reason and a free spot is chosen within reach).
   Near: {params: [{target: entity}], type: access}
-  # Nor open a door: what is in a closed container is out of the arm's use.
-  Open: {params: [{target: entity}], type: access}
+  # A container's door or drawer within reach the arm opens (OpenDoor); what stands in it is
+  # out of the arm's use until then.
+  Open: {params: [{target: entity}], type: door}
 
 actions:
   Pick:
     params: [{object: object}]
     where:
       - Near(object)
-      - Open(object)
     pre:
       - HandEmpty()
+      - Open(object)
       - Reachable(object)
     post:
       - Holding(object)
@@ -57,9 +60,9 @@ actions:
     params: [{object: object}, {place: spot}]
     where:
       - Near(place)
-      - Open(place)
     pre:
       - Holding(object)
+      - Open(place)
       - Clear(place)
     post:
       - On(object, place)
@@ -68,17 +71,17 @@ actions:
       - Holding(object)
       - Clear(place)
     cost: 1
-  PlaceIn:  # place on a free spot of a layer or a piece of furniture
+  PlaceIn:  # place on a free spot of a layer, a piece of furniture or a container
     params: [{object: object}, {area: area}, {place: spot}]
     where:
       - Within(place, area)
       - Clear(place)
       - Near(place)
-      - Open(place)
     prefer:
       - Aside(object, place)
     pre:
       - Holding(object)
+      - Open(place)
       - Clear(place)
     post:
       - On(object, area)
@@ -92,9 +95,9 @@ actions:
     where:
       - Within(place, area)
       - Near(place)
-      - Open(place)
     pre:
       - Holding(object)
+      - Open(place)
       - Clear(place)
     post:
       - On(object, area)
@@ -130,6 +133,7 @@ actions:
       - Aside(obstacle, to)
     pre:
       - HandEmpty()
+      - Open(obstacle)  # it may stand in a container whose door closed
       - Reachable(obstacle)
     post:
       - Clear(place)
@@ -148,6 +152,7 @@ actions:
       - Aside(obstacle, to)
     pre:
       - HandEmpty()
+      - Open(obstacle)  # it may stand in a container whose door closed
       - Reachable(obstacle)
     post:
       - Reachable(object)
@@ -165,9 +170,20 @@ actions:
     pre:
       - HandEmpty()
       - Clear(to)
+      - Open(obstacle)  # it may stand in a container whose door closed
       - Reachable(obstacle)
     post:
       - Reachable(object)
     del:
       - Clear(to)
     cost: 5
+  OpenDoor:  # open the container a target is in (or the container itself), within reach
+    params: [{target: entity}, {container: container}]
+    where:
+      - Within(target, container)
+      - Near(container)
+    pre:
+      - HandEmpty()
+    post:
+      - Open(target)
+    cost: 2

@@ -47,11 +47,13 @@ pronouns: [it]
 plural_pronouns: [them, both]
 
 # The action word (labeled B-Action) names an action lemma. A word under several lemmas
-# ("move") takes the first whose condition has all its roles in the step.
+# ("move") takes the first whose condition has all its roles in the step: "carry the nut to
+# the desk" places it, "carry the nut over" takes it.
 actions:
-  pick: [pick, grab, grasp, take, lift, fetch, get, retrieve, collect, hold, seize, snatch]
   place: [place, put, set, drop, lay, move, bring, deliver, leave, carry, transfer, return,
           position, deposit, relocate, hand, stash, store, stow, shift, insert, load]
+  pick: [pick, grab, grasp, take, lift, fetch, get, retrieve, collect, hold, seize, snatch,
+         carry, bring]
   move_to: [go, move, navigate, drive, head, walk, come, proceed, travel, approach, return,
             roll]
   open: [open]

@@ -114,8 +114,8 @@ std::vector<std::pair<int, std::vector<std::size_t>>> named_items(
   std::size_t word = c.asks;
   for (std::size_t s = first; s < steps.size() && steps[s].line == text.line_of(c.word); ++s) {
     for (; word < steps[s].word; ++word)
-      if (const int item = spec.list_words.count(text.lower(word)) ? number_at(text, word, spec)
-                                                                    : 0;
+      if (const int item =
+              spec.list_words.count(text.lower(word)) ? number_at(text, word, spec) : 0;
           item > 0 && word > c.asks)
         items.push_back({item, {}});
     if (kept[s]) items.back().second.push_back(s);

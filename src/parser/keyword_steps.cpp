@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <optional>
+#include <utility>
 
 #include "../common/text.hpp"
 #include "llmbt/map/grounding.hpp"
@@ -128,7 +130,8 @@ void names_before_of(const LabeledText& text, const std::set<std::string>& known
                      std::vector<Label>& labels) {
   for (std::size_t i = 0; i + 1 < text.words.size() && i + 1 < labels.size(); ++i) {
     if (labels[i] != Label::BAction || !is_name_label(labels[i + 1]) ||
-        !known.count(text.lower(i)) || text.lower(i + 1) != "of" || text.line_of(i + 1) != text.line_of(i))
+        !known.count(text.lower(i)) || text.lower(i + 1) != "of" ||
+        text.line_of(i + 1) != text.line_of(i))
       continue;
     labels[i] = begin_of(labels[i + 1]);
     labels[i + 1] = inside(labels[i]);
@@ -143,11 +146,11 @@ void names_tagged_as_actions(const LabeledText& text, const std::set<std::string
     if (labels[i] != Label::BAction || !known.count(text.lower(i)) ||
         is_action_word(text.words[i], spec) || text.line_of(i - 1) != text.line_of(i))
       continue;
-    const std::string before = text.lower(i - 1) == "the" && i > 1 ? text.lower(i - 2)
-                                                                    : text.lower(i - 1);
-    labels[i] = before == "from" || before == "at" ? Label::BLocation
+    const std::string before =
+        text.lower(i - 1) == "the" && i > 1 ? text.lower(i - 2) : text.lower(i - 1);
+    labels[i] = before == "from" || before == "at"                     ? Label::BLocation
                 : spec.words.relations.count(before) || before == "to" ? Label::BDestination
-                                                                        : Label::BTarget;
+                                                                       : Label::BTarget;
   }
 }
 
@@ -415,10 +418,22 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
   const std::set<std::string> known = map_words(map);
   std::vector<StepKeywords> steps;
   std::size_t bracket_end = 0;  // words before this are the last phrase's apposition
+  // "2. Then the glass [glass]: grab it": a thing named before the line's first action is
+  // what the pronoun of that action means.
+  std::optional<StepPhrase> topic;
+  int topic_line = -1;
   for (const Keyword& k : keywords) {
     if (k.role == "Action") {
       steps.push_back({detail::lower(k.text), k.line, k.inferred, k.word, {}});
+      if (topic_line != k.line) topic.reset();
+      topic_line = -1;
       continue;
+    }
+    const bool before_first_action = steps.empty() || steps.back().line != k.line;
+    if (before_first_action && k.role == "Target" && k.word >= bracket_end && !topic) {
+      topic = StepPhrase{k.text, k.word, k.word + word_count(k.text), {}};
+      topic->apposition = apposition_at(text, topic->end);
+      topic_line = k.line;
     }
     // A name in an explanation ("the cup is on the table") is no part of a step, nor is what
     // stands in brackets after a phrase: that says which thing the phrase means.
@@ -448,6 +463,11 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
     if (!phrases.empty() &&
         std::none_of(words.begin(), words.end(), [&](const auto& w) { return known.count(w); }))
       continue;
+    if (topic && role == "target" && phrases.empty() && spec.pronouns.count(words.front())) {
+      phrases.push_back(*std::exchange(topic, std::nullopt));
+      continue;
+    }
+    topic.reset();
     StepPhrase p{k.text, k.word, k.word + word_count(k.text), {}};
     extend_by_ordinal(text, p, spec);
     extend_to_bracket(text, p, known);

@@ -55,8 +55,8 @@ std::string spaced_ids(std::string text, const map::SemanticMap& map) {
     }
     const std::string word = text.substr(i, end - i);
     if (word.find('_') != std::string::npos && (map.find_object(word) || map.find_location(word)))
-      std::replace(text.begin() + static_cast<long>(i), text.begin() + static_cast<long>(end),
-                   '_', ' ');
+      std::replace(text.begin() + static_cast<long>(i), text.begin() + static_cast<long>(end), '_',
+                   ' ');
     i = end;
   }
   return text;
@@ -64,8 +64,7 @@ std::string spaced_ids(std::string text, const map::SemanticMap& map) {
 
 }  // namespace
 
-std::string KeywordParser::steps_text(std::string_view answer,
-                                      const map::SemanticMap& map) const {
+std::string KeywordParser::steps_text(std::string_view answer, const map::SemanticMap& map) const {
   return spaced_ids(detail::answer_text(answer, spec_->reasoning_labels), map);
 }
 

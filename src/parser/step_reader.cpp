@@ -103,7 +103,9 @@ bool StepReader::read_untagged(StepKeywords& step, const std::string& where) {
     return true;
   }
   const std::string untagged = untagged_object(text_, step.word, spec_);
-  if (!step.spans.empty()) return true;
+  // "Move the beer from the bar to ...": with the places tagged, words before where the thing
+  // comes from still name the thing.
+  if (!step.spans.empty() && (untagged.empty() || !names_a_source(step))) return true;
   const auto ids = untagged.empty() ? std::vector<std::string>{} : candidates(untagged);
   if (!ids.empty()) {
     // A place is the step's location ("go to the trolley"); condition_for moves it where the
@@ -121,6 +123,17 @@ bool StepReader::read_untagged(StepKeywords& step, const std::string& where) {
   if (!step.inferred && !untagged.empty() && is_action_word(step.verb, spec_))
     result_.errors.push_back(where + ": the map has nothing called '" + untagged + "'");
   return false;
+}
+
+// Whether the step names a place as where its thing comes from ("from the bar").
+bool StepReader::names_a_source(const StepKeywords& step) const {
+  return std::any_of(step.spans.begin(), step.spans.end(), [&](const auto& role) {
+    return std::any_of(role.second.begin(), role.second.end(), [&](const StepPhrase& p) {
+      std::size_t before = p.first;
+      while (before > step.word + 1 && spec_.words.ignored.count(text_.lower(before - 1))) --before;
+      return before > step.word + 1 && spec_.sources.count(text_.lower(before - 1)) > 0;
+    });
+  });
 }
 
 // Of several places, those said to be where the target comes from ("from the bar") are not
@@ -170,20 +183,30 @@ void StepReader::split_target_place(StepKeywords& step, const atl::Atom& conditi
 }
 
 // "Open / the cupboard" with the container tagged as a place: the condition's target, when
-// the place is what the verb acts on (right after it) and the condition uses no place.
+// the place is what the verb acts on (right after it) and the condition uses no place. "Place /
+// the black marker / in the drawer" with both tagged as places: the first, an object, is the
+// target.
 void StepReader::place_as_target(StepKeywords& step, const atl::Atom& condition) const {
   if (!uses(condition, "target") || step.spans.count("target")) return;
   std::size_t object = step.word + 1;
   while (object < text_.words.size() && (spec_.particles.count(text_.lower(object)) ||
                                          spec_.words.ignored.count(text_.lower(object))))
     ++object;
-  for (const char* role : {"destination", "location"})
-    if (auto it = step.spans.find(role);
-        it != step.spans.end() && !uses(condition, role) && it->second.front().first == object) {
+  for (const char* role : {"destination", "location"}) {
+    auto it = step.spans.find(role);
+    if (it == step.spans.end() || it->second.front().first != object) continue;
+    if (!uses(condition, role)) {
       step.spans["target"] = it->second;
       step.spans.erase(it);
       return;
     }
+    const auto ids = candidates(it->second.front().text);
+    if (it->second.size() > 1 && !ids.empty() && map_.find_object(ids.front())) {
+      step.spans["target"] = {it->second.front()};
+      it->second.erase(it->second.begin());
+      return;
+    }
+  }
 }
 
 // "Go to / the trolley" with the place tagged as a target: the condition's place, when it
@@ -199,8 +222,8 @@ void StepReader::target_as_place(StepKeywords& step, const atl::Atom& condition)
     const auto ids = candidates(targets->second.front().text);
     if (ids.size() != 1 || map_.find_object(ids.front())) return;
     step.spans["destination"] = targets->second;
-    targets->second = {StepPhrase{spec_.pronouns.empty() ? "it" : *spec_.pronouns.begin(),
-                                  step.word, step.word, {}}};
+    targets->second = {StepPhrase{
+        spec_.pronouns.empty() ? "it" : *spec_.pronouns.begin(), step.word, step.word, {}}};
     return;
   }
   for (const char* role : {"location", "destination"}) {

@@ -41,6 +41,7 @@ class StepReader {
   void split_target_place(StepKeywords& step, const atl::Atom& condition) const;
   void place_as_target(StepKeywords& step, const atl::Atom& condition) const;
   void target_as_place(StepKeywords& step, const atl::Atom& condition) const;
+  bool names_a_source(const StepKeywords& step) const;
   bool tells_a_state(const StepKeywords& step) const;
   bool leads_into_list(std::size_t i) const;
   bool opens_line(std::size_t i) const;

@@ -38,9 +38,12 @@ std::string spot_id(const SemanticMap& m, const Location& place, int& n) {
   return place.id + "_spot_" + std::to_string(n);
 }
 
-// Adds a generated slot of `place` with its base at `at`.
+// Adds a generated slot of `place` with its base at `at`. Its room ends at a container's top:
+// what stands on the bench above a drawer does not take the drawer's spots.
 void add_spot(SemanticMap& m, const Location& place, const Vec3& at, const Vec3& size,
               double free_height) {
+  if (place.kind == map::LocationKind::Container && place.size)
+    free_height = std::min(free_height, std::max(place.position.z + place.size->z - at.z, 0.0));
   int n = 1;
   Location s;
   s.id = spot_id(m, place, n);
