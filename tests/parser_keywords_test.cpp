@@ -320,6 +320,12 @@ TEST(Keywords, ACorrectionTakesBackTheStepBeforeIt) {
                "Correction : step 1 should be Pick/A up object/T 3/t , and step 2 should be "
                "Place/A it/T on position/D 13/d .",
                {"On(object_3, position_13)"});
+  // After the reason, a clause's punctuation opens the corrected step.
+  expect_goals("household_service",
+               "Pick/A up the coke/T . | Place/A it/T on position/D 2/d of/d the/d table/d . | "
+               "Actually , position/T 2/t has/A the bread/T on it - put/A it/T on "
+               "position/D 9/d of/d the/d table/d instead .",
+               {"On(coke, table_position_9)"});
   // "Instead of" is no correction; nothing after a correction leaves everything standing.
   expect_goals("cargo_sorting",
                "Pick/A up object/T 1/t . Instead of layer 1 , place/A it/T on position/D 23/d .",
@@ -393,6 +399,31 @@ TEST(Keywords, AMapWordTaggedAsAVerbIsAName) {
                {"On(milk, fridge)"});
 }
 
+TEST(Keywords, APlaceNamedByTheThingsAroundIt) {
+  // In front of an object: in front of its place.
+  expect_goals("household_service",
+               "Pick/A up the water/T . Set/A it/T down on the free spot in front/D of/d the/d "
+               "coke/d .",
+               {"On(water, bar_front_1)"});
+  // Between two objects: the spot on the line between their places, nearest its middle.
+  expect_goals("cargo_sorting",
+               "Pick/A up object/T 7/t . Place/A it/T in the empty slot/D between/d the/d "
+               "green/d block/d and/d the/d blue/d ball/d .",
+               {"On(object_7, position_2)"});
+}
+
+TEST(Keywords, BelowTheListAVerbInsideALineTellsWhatTheListDid) {
+  expect_goals("household_service",
+               "1 . Pick/A up the juice/T . | 2 . Place/A it/T on the desk/D . | | All set/A , "
+               "the juice/T will be waiting at the bar/D .",
+               {"On(juice, desk)"});
+  // Without a blank line, or opening its line, it is a step.
+  expect_goals("household_service",
+               "1 . Pick/A up the juice/T . | 2 . Place/A it/T on the desk/D . | | Then "
+               "put/A it/T on the bar/D .",
+               {"On(juice, bar)"});
+}
+
 TEST(Keywords, WhatAStepActsOnWithoutATag) {
   // A thing named before the line's first action is what its pronoun means.
   expect_goals("household_service", "1 . Then the juice/T : grab/A it/T .", {"Holding(juice)"});
@@ -400,6 +431,11 @@ TEST(Keywords, WhatAStepActsOnWithoutATag) {
   expect_goals("household_service", "Carry/A the nut/T over .", {"Holding(nut)"});
   expect_goals("household_service", "Carry/A the nut/T over and drop/A it/T on the desk/D .",
                {"On(nut, desk)"});
+  // ... and untagged words after "to" the map lacks are reported.
+  const ParseResult sofa = parse("household_service", "Carry/A the chips/T to the sofa .");
+  ASSERT_EQ(sofa.errors.size(), 1u);
+  EXPECT_NE(sofa.errors[0].find("the map has nothing called 'sofa'"), std::string::npos)
+      << sofa.errors[0];
   // Untagged words before where the thing comes from still name the thing, or nothing.
   const ParseResult r = parse("household_service",
                               "Move/A the beer from the bar/L to position/D 9/d of/d the/d "

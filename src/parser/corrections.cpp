@@ -135,12 +135,13 @@ std::vector<StepKeywords> take_back_corrections(std::vector<StepKeywords> steps,
     const auto after =
         std::find_if(steps.begin(), steps.end(), [&](const auto& s) { return s.word > c.word; });
     if (after == steps.end()) break;  // nothing follows: nothing is taken back
-    // In the correction's own sentence only the step right after it asks for something:
-    // "Wait, position 2 holds the bread." says why. One that names a list item is followed
-    // by that item's new words.
+    // In the correction's own sentence only the step right after it, or after a clause's
+    // punctuation, asks for something: "Wait, position 2 holds the bread." says why, "...
+    // holds the bread - put it on 9 instead" asks. One that names a list item is followed by
+    // that item's new words.
     for (std::size_t s = 0; s < steps.size() && c.names_item == 0; ++s)
       if (steps[s].word > c.word && text.sentences[steps[s].word] == text.sentences[c.word] &&
-          steps[s].word != c.asks)
+          steps[s].word != c.asks && has_alnum(text.words[steps[s].word - 1]))
         kept[s] = false;
     const auto before = static_cast<std::size_t>(after - steps.begin());
     if (c.restarts_list) {

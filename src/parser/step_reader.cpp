@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <set>
 
 #include "../common/text.hpp"
@@ -49,9 +50,14 @@ StepReader::StepReader(const KeywordSpec& spec, const LabeledText& text,
       never_(library.unachievable_predicates()),
       first_list_line_(first_list_line()),
       result_(result),
-      state_{map, std::nullopt, {}, false, {}, std::nullopt} {}
+      state_{map, std::nullopt, {}, false, {}, std::nullopt} {
+  find_list_lines();
+}
 
 void StepReader::read(StepKeywords step, const std::string& where) {
+  // "All set, the juice will be waiting at the bar.": below the list, past a blank line, a
+  // verb that does not open its line tells what the list did.
+  if (closes_the_list(step) && !opens_line(step.word, true)) return;
   const std::size_t errors_before = result_.errors.size();
   const StepState before = state_;
   // Any later step ends a transient condition, even one that turns out faulty.
@@ -63,6 +69,11 @@ void StepReader::read(StepKeywords step, const std::string& where) {
     if (!known) {
       if (!tells_a_state(step))
         result_.errors.push_back(where + ": unknown action '" + step.verb + "'");
+    } else if (condition && !untagged_destination(step, *condition).empty()) {
+      // "Carry the chips to the sofa": a verb of carrying that also places, with words after
+      // "to" the tagger left out and the map lacks, is no mere pick.
+      result_.errors.push_back(where + ": the map has nothing called '" +
+                               untagged_destination(step, *condition) + "'");
     } else if (condition) {
       read_condition(step, *condition, where);
     } else if (!step.inferred || opens_line(step.word)) {
@@ -123,6 +134,41 @@ bool StepReader::read_untagged(StepKeywords& step, const std::string& where) {
   if (!step.inferred && !untagged.empty() && is_action_word(step.verb, spec_))
     result_.errors.push_back(where + ": the map has nothing called '" + untagged + "'");
   return false;
+}
+
+// For a condition without a destination, of a verb that also places things: the untagged
+// words after "to" in the step's clause when they name nothing of the map, else "".
+std::string StepReader::untagged_destination(const StepKeywords& step,
+                                             const atl::Atom& condition) const {
+  if (!uses(condition, "target") || uses(condition, "destination") ||
+      step.spans.count("destination") || step.spans.count("location"))
+    return "";
+  auto tagged = [&](std::size_t i) {
+    return std::any_of(step.spans.begin(), step.spans.end(), [&](const auto& role) {
+      return std::any_of(role.second.begin(), role.second.end(),
+                         [&](const StepPhrase& p) { return p.first <= i && i < p.end; });
+    });
+  };
+  const std::vector<std::string> forms = verb_forms(step.verb, spec_);
+  const bool places = std::any_of(spec_.actions.begin(), spec_.actions.end(), [&](const auto& a) {
+    return uses(spec_.conditions.at(a.first), "destination") &&
+           std::any_of(forms.begin(), forms.end(), [&](const auto& f) {
+             return std::find(a.second.begin(), a.second.end(), f) != a.second.end();
+           });
+  });
+  if (!places) return "";
+  std::string words;
+  bool after_to = false;
+  for (std::size_t i = step.word + 1; i < text_.words.size() && text_.line_of(i) == step.line;
+       ++i) {
+    const std::string w = text_.lower(i);
+    if (!has_alnum(w) || spec_.step_joiners.count(w) ||
+        (after_to && (tagged(i) || is_action_word(w, spec_))))
+      break;
+    if (after_to && !spec_.words.ignored.count(w)) words += (words.empty() ? "" : " ") + w;
+    after_to = after_to || w == "to";
+  }
+  return !words.empty() && candidates(words).empty() ? words : "";
 }
 
 // Whether the step names a place as where its thing comes from ("from the bar").
@@ -294,10 +340,36 @@ int StepReader::first_list_line() const {
   return 0;
 }
 
-// Whether only a list marker stands before word `i` on its line ("2. Relocate ...").
-bool StepReader::opens_line(std::size_t i) const {
+// Whether the step stands below the answer's numbered list with a blank line between.
+bool StepReader::closes_the_list(const StepKeywords& step) const {
+  const auto after_item = std::lower_bound(item_lines_.begin(), item_lines_.end(), step.line);
+  if (after_item == item_lines_.begin()) return false;
+  const int last_item = *std::prev(after_item);
+  const auto blank = blank_lines_.upper_bound(last_item);
+  return blank != blank_lines_.end() && *blank < step.line;
+}
+
+// The lines that open with a list number, in order, and the lines without a word between.
+void StepReader::find_list_lines() {
+  std::set<int> worded;
+  for (std::size_t i = 0; i < text_.words.size(); ++i) {
+    worded.insert(text_.line_of(i));
+    const bool opens = i == 0 || text_.line_of(i) != text_.line_of(i - 1);
+    if (opens && is_number(text_.words[i]) && i + 1 < text_.words.size() &&
+        text_.line_of(i + 1) == text_.line_of(i) && !has_alnum(text_.words[i + 1]))
+      item_lines_.push_back(text_.line_of(i));
+  }
+  for (int line = 1; !worded.empty() && line < *worded.rbegin(); ++line)
+    if (!worded.count(line)) blank_lines_.insert(line);
+}
+
+// Whether only a list marker stands before word `i` on its line ("2. Relocate ..."), or also
+// step joiners ("Then put ...") when `after_joiners`.
+bool StepReader::opens_line(std::size_t i, bool after_joiners) const {
   for (std::size_t j = i; j-- > 0 && text_.line_of(j) == text_.line_of(i);)
-    if (starts_with_letter(text_.words[j])) return false;
+    if (starts_with_letter(text_.words[j]) &&
+        !(after_joiners && spec_.step_joiners.count(text_.lower(j))))
+      return false;
   return true;
 }
 
@@ -355,7 +427,75 @@ std::vector<std::string> StepReader::candidates(const std::string& phrase) const
     ids = std::move(now);
   if (ids.size() != 1)
     if (auto place = ordinal_place(trimmed(phrase)); place.size() == 1) return place;
+  if (ids.size() != 1)
+    if (auto place = relative_place(trimmed(phrase)); place.size() == 1) return place;
   return ids;
+}
+
+// Where a thing stands now: its place's base point, else its own position.
+std::optional<map::Vec3> StepReader::where_now(const std::string& id) const {
+  if (const auto* o = state_.world.find_object(id)) {
+    if (o->on)
+      if (const auto* l = state_.world.find_location(*o->on)) return l->position;
+    return o->position;
+  }
+  if (const auto* l = state_.world.find_location(id)) return l->position;
+  return std::nullopt;
+}
+
+// A place named by the things around it: "the free spot in front of the coke" is the one in
+// front of the coke's place; "the empty slot between the yellow block and the red block" the
+// spot on the line between their places, nearest its middle.
+std::vector<std::string> StepReader::relative_place(const std::string& phrase) const {
+  const auto words = basic_tokenize(phrase);
+  auto one = [&](std::size_t from, std::size_t to) {
+    auto ids = map::ground(
+        state_.world,
+        joined({words.begin() + static_cast<long>(from), words.begin() + static_cast<long>(to)}),
+        spec_.words);
+    return ids.size() == 1 ? std::optional<std::string>(ids.front()) : std::nullopt;
+  };
+  for (std::size_t i = 0; i + 1 < words.size(); ++i) {
+    if (words[i] == "of") {
+      const auto object = one(i + 1, words.size());
+      const auto* o = object ? state_.world.find_object(*object) : nullptr;
+      const auto* at = o && o->on ? state_.world.find_location(*o->on) : nullptr;
+      if (!at) continue;
+      std::vector<std::string> rebuilt(words.begin(), words.begin() + static_cast<long>(i) + 1);
+      rebuilt.push_back(at->name);
+      if (auto ids = map::ground(state_.world, joined(rebuilt), spec_.words); ids.size() == 1)
+        return ids;
+    }
+    if (words[i] != "between") continue;
+    const auto split = std::find(words.begin() + static_cast<long>(i), words.end(), "and");
+    const auto and_at = static_cast<std::size_t>(split - words.begin());
+    const auto a = one(i + 1, and_at),
+               b = and_at < words.size() ? one(and_at + 1, words.size()) : std::nullopt;
+    const auto pa = a ? where_now(*a) : std::nullopt, pb = b ? where_now(*b) : std::nullopt;
+    if (pa && pb) return spot_between(*pa, *pb);
+  }
+  return {};
+}
+
+// The slot or surface on the segment from `a` to `b` (not at either end), nearest its middle.
+std::vector<std::string> StepReader::spot_between(const map::Vec3& a, const map::Vec3& b) const {
+  auto distance = [](const map::Vec3& p, const map::Vec3& q) {
+    return std::hypot(p.x - q.x, p.y - q.y, p.z - q.z);
+  };
+  const double span = distance(a, b);
+  const map::Vec3 middle{(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2};
+  std::string best;
+  double best_distance = 0;
+  for (const auto& l : state_.world.locations) {
+    if (l.kind != map::LocationKind::Slot && l.kind != map::LocationKind::Surface) continue;
+    const double to_a = distance(l.position, a), to_b = distance(l.position, b);
+    if (to_a < 1e-6 || to_b < 1e-6 || to_a + to_b > span * 1.05 + 0.01) continue;
+    if (best.empty() || distance(l.position, middle) < best_distance) {
+      best = l.id;
+      best_distance = distance(l.position, middle);
+    }
+  }
+  return best.empty() ? std::vector<std::string>{} : std::vector<std::string>{best};
 }
 
 // "the second position of layer 3": the places whose name opens with the word after the

@@ -4,6 +4,7 @@
 // goals that still hold after it. Private to the parser module.
 
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -42,14 +43,20 @@ class StepReader {
   void place_as_target(StepKeywords& step, const atl::Atom& condition) const;
   void target_as_place(StepKeywords& step, const atl::Atom& condition) const;
   bool names_a_source(const StepKeywords& step) const;
+  std::string untagged_destination(const StepKeywords& step, const atl::Atom& condition) const;
   bool tells_a_state(const StepKeywords& step) const;
   bool leads_into_list(std::size_t i) const;
-  bool opens_line(std::size_t i) const;
+  bool opens_line(std::size_t i, bool after_joiners = false) const;
   int first_list_line() const;
+  bool closes_the_list(const StepKeywords& step) const;
+  void find_list_lines();
   bool describes(const std::string& id, const std::string& phrase) const;
   bool read_untagged(StepKeywords& step, const std::string& where);
   std::vector<std::string> candidates(const std::string& phrase) const;
   std::vector<std::string> ordinal_place(const std::string& phrase) const;
+  std::vector<std::string> relative_place(const std::string& phrase) const;
+  std::optional<map::Vec3> where_now(const std::string& id) const;
+  std::vector<std::string> spot_between(const map::Vec3& a, const map::Vec3& b) const;
   std::vector<std::string> narrowed(std::vector<std::string> ids, const StepPhrase& phrase,
                                     const StepKeywords& step, const atl::Atom& condition) const;
   std::vector<std::string> ground(const StepPhrase& phrase, bool target, const StepKeywords& step,
@@ -69,6 +76,8 @@ class StepReader {
   const atl::Library& library_;
   const std::vector<std::string> never_;  // predicates no action achieves
   const int first_list_line_;             // steps on lines before it are preamble (0: no list)
+  std::vector<int> item_lines_;           // lines opening with a list number, in order
+  std::set<int> blank_lines_;             // lines without a word, before the last worded one
   ParseResult& result_;
   StepState state_;
 };
