@@ -83,6 +83,7 @@ add_library(llmbt SHARED
   src/parser/spec.cpp
   src/parser/wordpiece.cpp
   src/parser/keywords.cpp
+  src/parser/limits.cpp
   src/parser/keyword_spec.cpp
   src/parser/keyword_steps.cpp
   src/parser/corrections.cpp

@@ -94,7 +94,7 @@ TEST_P(LibraryRejects, WithFileLineAndReason) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, LibraryRejects,
     ::testing::Values(
-        Bad{"malformed", "domain: [x\n", 2, "malformed YAML"}, Bad{"empty", "", 0, "empty"},
+        Bad{"malformed", "domain: [x\n", 2, "malformed YAML"}, Bad{"empty", "", 1, "empty"},
         Bad{"unknown top key", "domain: d\nplans: {}\n", 2, "unknown key 'plans'"},
         Bad{"no actions", kHead, 1, "needs a mapping 'actions'"},
         Bad{"unknown kind", "domain: d\ntypes:\n  place: {locations: [shelfish]}\n", 3,

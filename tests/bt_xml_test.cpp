@@ -183,7 +183,7 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, XmlRejects,
     ::testing::Values(
         Malformed{"not xml", "<root BTCPP_format=\"4\">\n<BehaviorTree>\n</root>", 2, "not closed"},
-        Malformed{"empty", "", 0, "empty"}, Malformed{"wrong root", "<tree/>", 1, "must be <root>"},
+        Malformed{"empty", "", 1, "empty"}, Malformed{"wrong root", "<tree/>", 1, "must be <root>"},
         Malformed{"no format", "<root>\n</root>", 1, "BTCPP_format=\"4\""},
         Malformed{"format 3", "<root BTCPP_format=\"3\"/>", 1, "BTCPP_format=\"4\""},
         Malformed{"no tree", "<root BTCPP_format=\"4\"/>", 1, "no <BehaviorTree>"},

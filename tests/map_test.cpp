@@ -415,7 +415,7 @@ INSTANTIATE_TEST_SUITE_P(
                 {"malformed XML", "duplicate attribute", "location"}},
         BadCase{"unquoted_attribute", doc({"", "<location id=a/>"}), 5, {"malformed XML"}},
         BadCase{"text_after_root", doc({}) + "trailing", 5, {"malformed XML"}},
-        BadCase{"empty_input", "  \n", 0, {"empty"}},
+        BadCase{"empty_input", "  \n", 1, {"empty"}},
         BadCase{"nul_byte", doc({}) + std::string(1, '\0'), 5, {"NUL"}},
         BadCase{"wrong_root",
                 "<?xml version=\"1.0\"?>\n\n<map version=\"1\"/>\n",

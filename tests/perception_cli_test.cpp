@@ -43,7 +43,7 @@ TEST_F(PerceptionCli, CameraThenRecognizeGivesTheSceneBack) {
 
 TEST_F(PerceptionCli, BadCloudsAreOneLineAndExitTwo) {
   expect_bad_input(run("recognize " + file("empty.pcd", "") + " --places cargo_sorting"),
-                   "empty.pcd: the file is empty");
+                   "empty.pcd:1: the file is empty");
   expect_bad_input(run("recognize " +
                        file("trunc.pcd",
                             "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"

@@ -623,40 +623,42 @@ std::string bench_report_html(const std::vector<BenchReport>& reports) {
 }
 
 BenchSuite load_bench_suite(const std::string& path) {
-  const YAML::Node root = detail::read_yaml_file(path);
-  if (!root.IsMap()) throw InputError(path, 1, "a bench suite is a mapping");
-  BenchSuite s;
-  s.name = fs::path(path).stem().string();
-  s.map = map::read_map_file(scene_path(scalar(root, "scene", path)));
-  const atl::Library library = atl::load_library(default_atl_path(s.map));
-  const YAML::Node cases = root["cases"];
-  if (!cases || !cases.IsSequence() || cases.size() == 0)
-    throw InputError(path, line_of(root), "'cases' must be a list");
-  for (const YAML::Node& cn : cases) {
-    BenchCase c;
-    c.id = scalar(cn, "id", path);
-    c.title = scalar(cn, "title", path);
-    for (const std::string& k : detail::read_strings(cn, "disturbances", path))
-      c.kinds.push_back(kind_of(k, path, line_of(cn["disturbances"])));
-    const YAML::Node requests = cn["requests"];
-    if (!requests || !requests.IsSequence() || requests.size() == 0)
-      throw InputError(path, line_of(cn), "'requests' must be a list");
-    for (const YAML::Node& rn : requests) {
-      BenchRequest q;
-      q.text = scalar(rn, "text", path);
-      q.line = line_of(rn);
-      for (const std::string& g : detail::read_strings(rn, "goals", path)) {
-        const std::vector<atl::Atom> atoms = atl::parse_atoms(g, path, line_of(rn["goals"]));
-        for (const auto& a : atoms) library.check_goal(a, &s.map, path, line_of(rn["goals"]));
-        if (q.goal_sets.empty()) q.first_goals = atoms;
-        q.goal_sets.push_back(goal_set(atoms));
+  return detail::yaml_errors_as_input(path, [&]() -> BenchSuite {
+    const YAML::Node root = detail::read_yaml_file(path);
+    if (!root.IsMap()) throw InputError(path, 1, "a bench suite is a mapping");
+    BenchSuite s;
+    s.name = fs::path(path).stem().string();
+    s.map = map::read_map_file(scene_path(scalar(root, "scene", path)));
+    const atl::Library library = atl::load_library(default_atl_path(s.map));
+    const YAML::Node cases = root["cases"];
+    if (!cases || !cases.IsSequence() || cases.size() == 0)
+      throw InputError(path, line_of(root), "'cases' must be a list");
+    for (const YAML::Node& cn : cases) {
+      BenchCase c;
+      c.id = scalar(cn, "id", path);
+      c.title = scalar(cn, "title", path);
+      for (const std::string& k : detail::read_strings(cn, "disturbances", path))
+        c.kinds.push_back(kind_of(k, path, line_of(cn["disturbances"])));
+      const YAML::Node requests = cn["requests"];
+      if (!requests || !requests.IsSequence() || requests.size() == 0)
+        throw InputError(path, line_of(cn), "'requests' must be a list");
+      for (const YAML::Node& rn : requests) {
+        BenchRequest q;
+        q.text = scalar(rn, "text", path);
+        q.line = line_of(rn);
+        for (const std::string& g : detail::read_strings(rn, "goals", path)) {
+          const std::vector<atl::Atom> atoms = atl::parse_atoms(g, path, line_of(rn["goals"]));
+          for (const auto& a : atoms) library.check_goal(a, &s.map, path, line_of(rn["goals"]));
+          if (q.goal_sets.empty()) q.first_goals = atoms;
+          q.goal_sets.push_back(goal_set(atoms));
+        }
+        if (q.goal_sets.empty()) throw InputError(path, q.line, "a request needs a goal set");
+        c.requests.push_back(std::move(q));
       }
-      if (q.goal_sets.empty()) throw InputError(path, q.line, "a request needs a goal set");
-      c.requests.push_back(std::move(q));
+      s.cases.push_back(std::move(c));
     }
-    s.cases.push_back(std::move(c));
-  }
-  return s;
+    return s;
+  });
 }
 
 void add_bench_command(CLI::App& app) {

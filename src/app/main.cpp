@@ -28,7 +28,9 @@ int main(int argc, char** argv) {
     const auto known =
         app.get_subcommands([&](CLI::App* sub) { return argc > 1 && sub->check_name(argv[1]); });
     if (argc > 1 && argv[1][0] != '-' && known.empty()) {
-      std::cerr << "llmbt: unknown command '" << argv[1] << "' (see llmbt --help)\n";
+      std::cerr << llmbt::one_line("llmbt: unknown command '" + std::string(argv[1]) +
+                                   "' (see llmbt --help)")
+                << "\n";
       return 2;
     }
     app.parse(argc, argv);
@@ -40,7 +42,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "llmbt: " << e.what() << " (see llmbt --help)\n";
+    std::cerr << llmbt::one_line(std::string("llmbt: ") + e.what() + " (see llmbt --help)") << "\n";
     return 2;
   } catch (const llmbt::app::TaskFailed& e) {
     return e.exit_code;
@@ -48,7 +50,7 @@ int main(int argc, char** argv) {
     std::cerr << "llmbt: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "llmbt: internal error: " << e.what() << "\n";
+    std::cerr << llmbt::one_line(std::string("llmbt: internal error: ") + e.what()) << "\n";
     return 1;
   }
 }

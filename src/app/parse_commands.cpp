@@ -22,9 +22,6 @@
 namespace llmbt::app {
 namespace fs = std::filesystem;
 
-// Steps longer than this are no language model's answer.
-constexpr std::size_t kMaxStepBytes = 1 << 20;
-
 std::string read_steps(const std::string& file) {
   const std::string source = file == "-" ? "<stdin>" : file;
   std::ifstream opened;
@@ -35,13 +32,13 @@ std::string read_steps(const std::string& file) {
   }
   std::istream& in = file == "-" ? std::cin : opened;
   // One byte past the limit tells an overlong input, without reading all of it.
-  std::string text(kMaxStepBytes + 1, '\0');
+  std::string text(parser::kMostStepBytes + 1, '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw InputError(source, 0, "cannot read the input");
   text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxStepBytes) throw InputError(source, 0, "more than 1 MiB of steps");
+  parser::check_steps(text, source);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
-    throw InputError(source, 0, "no steps (the input is empty)");
+    throw InputError(source, 1, "no steps (the input is empty)");
   return text;
 }
 
@@ -117,9 +114,10 @@ int parse(const ParseArgs& args) {
                 << bt::to_text(update::initial_tree(library, goal_atoms(result)));
   }
   if (!result.errors.empty()) {
-    std::cerr << "llmbt: parse: " << result.errors.size()
-              << (result.errors.size() == 1 ? " problem" : " problems")
-              << " in the steps: " << result.errors.front() << "\n";
+    std::cerr << one_line("llmbt: parse: " + std::to_string(result.errors.size()) +
+                          (result.errors.size() == 1 ? " problem" : " problems") +
+                          " in the steps: " + result.errors.front())
+              << "\n";
     return 1;
   }
   if (result.goals.empty()) {

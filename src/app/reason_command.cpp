@@ -118,7 +118,7 @@ Reasoning reason_steps(const ReasoningArgs& args, const map::SemanticMap& map,
       r.failure = std::string("language model: ") + e.what();
       return r;
     }
-    std::cerr << "llmbt: language model: " << e.what() << "\n";
+    std::cerr << one_line(std::string("llmbt: language model: ") + e.what()) << "\n";
     throw TaskFailed{1};
   }
 }
@@ -150,7 +150,7 @@ void add_reason_command(CLI::App& app) {
         load_parser(args->model.empty() ? default_model_dir() : args->model);
     const Reasoning r = reason_steps(args->reasoning, map, library, parser);
     if (r.failure) {
-      std::cerr << "llmbt: " << *r.failure << "\n";
+      std::cerr << one_line("llmbt: " + *r.failure) << "\n";
       throw TaskFailed{1};
     }
     std::cout << numbered(r.steps);

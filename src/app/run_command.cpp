@@ -177,7 +177,7 @@ int run(const RunArgs& args) {
       report.steps = r.steps;
       if (!args.report.empty()) report.writer = describe_writer(args.reasoning, parser);
       if (r.failure) {
-        std::cerr << "llmbt: " << *r.failure << "\n";
+        std::cerr << one_line("llmbt: " + *r.failure) << "\n";
         return 1;
       }
       steps = reasoning::numbered(r.steps);
@@ -189,9 +189,9 @@ int run(const RunArgs& args) {
     report.keywords = parsed.keywords;
     if (!args.json) std::cout << describe_parse(parsed);
     if (!parsed.errors.empty() || parsed.goals.empty()) {
-      std::cerr << "llmbt: the steps cannot become a task: "
-                << (parsed.errors.empty() ? "they name no action the robot can do"
-                                          : parsed.errors.front())
+      std::cerr << one_line("llmbt: the steps cannot become a task: " +
+                            (parsed.errors.empty() ? "they name no action the robot can do"
+                                                   : parsed.errors.front()))
                 << "\n";
       return 1;
     }
@@ -298,7 +298,7 @@ int run(const RunArgs& args) {
                 << j["median_ms"] << " ms\n";
     }
   }
-  if (!ok) std::cerr << "llmbt: task failed: " << result.reason << "\n";
+  if (!ok) std::cerr << one_line("llmbt: task failed: " + result.reason) << "\n";
   return ok ? 0 : 1;
 }
 

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "../common/read_file.hpp"
+#include "../common/yaml_file.hpp"
 #include "llmbt/atl/atl.hpp"
 #include "llmbt/error.hpp"
 
@@ -135,16 +136,14 @@ void check_term(const Library& lib, const ActionTemplate& action, const Term& te
   }
 }
 
-}  // namespace
-
-Library parse_library(std::string_view yaml, const std::string& source) {
+Library read_library(std::string_view yaml, const std::string& source) {
   YAML::Node root;
   try {
     root = YAML::Load(std::string(yaml));
   } catch (const YAML::Exception& e) {
     throw InputError(source, e.mark.line + 1, "malformed YAML: " + e.msg);
   }
-  if (!root || root.IsNull()) throw InputError(source, 0, "the file is empty");
+  if (!root || root.IsNull()) throw InputError(source, 1, "the file is empty");
   Reader r(source);
   r.expect_keys(root, {"domain", "types", "predicates", "actions"}, "the library");
 
@@ -163,6 +162,8 @@ Library parse_library(std::string_view yaml, const std::string& source) {
   for (const auto& entry : section("predicates")) {
     const std::string name = entry.first.as<std::string>();
     r.expect_keys(entry.second, {"params", "type"}, "predicate " + name);
+    if (!entry.second["type"])
+      r.fail(entry.first, "predicate " + name + " needs a type (type: <conflict type>)");
     if (lib.find_predicate(name)) r.fail(entry.first, "predicate " + name + " is declared twice");
     lib.predicates.push_back({name, r.read_params(entry.second["params"], lib, name),
                               r.scalar(entry.second["type"], "the type of " + name),
@@ -214,6 +215,12 @@ Library parse_library(std::string_view yaml, const std::string& source) {
     lib.actions.push_back(std::move(a));
   }
   return lib;
+}
+
+}  // namespace
+
+Library parse_library(std::string_view yaml, const std::string& source) {
+  return detail::yaml_errors_as_input(source, [&] { return read_library(yaml, source); });
 }
 
 Library load_library(const std::string& path) {

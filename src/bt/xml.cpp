@@ -218,6 +218,7 @@ LoadedTree parse_xml(std::string_view xml, const std::string& source) {
     throw detail::xml_parse_error(doc, source, "root");
   Reader reader(source);
   const XMLElement* root = doc.RootElement();
+  if (!root) throw InputError(source, 1, "no <root> element (expected BehaviorTree.CPP v4 XML)");
   if (std::string(root->Name()) != "root")
     reader.fail(root, "the root element must be <root>, not <" + std::string(root->Name()) + ">");
   const char* format = root->Attribute("BTCPP_format");

@@ -1,5 +1,6 @@
 #include "xml_parse_error.hpp"
 
+#include <algorithm>
 #include <string_view>
 
 namespace llmbt::detail {
@@ -51,7 +52,7 @@ InputError xml_parse_error(const tinyxml2::XMLDocument& doc, const std::string& 
     what += " in <" + detail.substr(kElement.size()) + ">";
   else if (!detail.empty() && doc.ErrorID() != tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED)
     what += " (" + detail + ")";
-  return InputError(source, doc.ErrorLineNum(), "malformed XML: " + what);
+  return InputError(source, std::max(doc.ErrorLineNum(), 1), "malformed XML: " + what);
 }
 
 }  // namespace llmbt::detail

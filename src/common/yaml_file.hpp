@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,23 @@ inline YAML::Node read_yaml_file(const std::string& path) {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(path, e.mark.line + 1, "malformed YAML: " + e.msg);
+  }
+}
+
+// Runs `read` over a file's YAML nodes; a node of the wrong kind or a key that is missing,
+// which yaml-cpp throws about while converting, becomes the file's InputError with its line.
+template <typename Read>
+auto yaml_errors_as_input(const std::string& path, Read&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const YAML::InvalidNode& e) {
+    const auto key = e.msg.find('"');
+    throw InputError(
+        path, std::max(e.mark.line + 1, 1),
+        "a needed key is missing" + (key == std::string::npos ? "" : ": " + e.msg.substr(key, 80)));
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, std::max(e.mark.line + 1, 1),
+                     "a value of the wrong kind (" + e.msg.substr(0, 80) + ")");
   }
 }
 

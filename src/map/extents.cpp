@@ -183,36 +183,38 @@ std::vector<Inference> complete_extents(SemanticMap& m, const ExtentRules& rules
 }
 
 ExtentRules load_extent_rules(const std::string& path) {
-  const YAML::Node root = llmbt::detail::read_yaml_file(path);
-  ExtentRules rules;
-  if (root.IsNull()) return rules;
-  const ConfigReader r(path);
-  for (const auto& entry : r.mapping(root, "the extent rules")) {
-    const std::string key = r.key(entry.first);
-    if (key == "by_kind") {
-      for (const auto& k : r.mapping(entry.second, "by_kind")) {
-        const std::string name = r.key(k.first);
-        auto kind = kind_key(name);
-        if (!kind)
-          r.fail(k.first,
-                 "unknown location kind '" + name + "' (" + allowed_location_kinds() + ")");
-        auto v = r.lengths(k.second, name, 3);
-        rules.by_kind[*kind] = {v[0], v[1], v[2]};
+  return llmbt::detail::yaml_errors_as_input(path, [&]() -> ExtentRules {
+    const YAML::Node root = llmbt::detail::read_yaml_file(path);
+    ExtentRules rules;
+    if (root.IsNull()) return rules;
+    const ConfigReader r(path);
+    for (const auto& entry : r.mapping(root, "the extent rules")) {
+      const std::string key = r.key(entry.first);
+      if (key == "by_kind") {
+        for (const auto& k : r.mapping(entry.second, "by_kind")) {
+          const std::string name = r.key(k.first);
+          auto kind = kind_key(name);
+          if (!kind)
+            r.fail(k.first,
+                   "unknown location kind '" + name + "' (" + allowed_location_kinds() + ")");
+          auto v = r.lengths(k.second, name, 3);
+          rules.by_kind[*kind] = {v[0], v[1], v[2]};
+        }
+      } else if (key == "object_size") {
+        auto v = r.lengths(entry.second, key, 3);
+        rules.object_size = {v[0], v[1], v[2]};
+      } else if (key == "margin") {
+        rules.margin = r.positive(entry.second, key);
+      } else if (key == "plane_distance") {
+        rules.plane_distance = r.positive(entry.second, key);
+      } else if (key == "plane_height") {
+        rules.plane_height = r.positive(entry.second, key);
+      } else {
+        r.fail(entry.first, "unknown setting '" + key + "'");
       }
-    } else if (key == "object_size") {
-      auto v = r.lengths(entry.second, key, 3);
-      rules.object_size = {v[0], v[1], v[2]};
-    } else if (key == "margin") {
-      rules.margin = r.positive(entry.second, key);
-    } else if (key == "plane_distance") {
-      rules.plane_distance = r.positive(entry.second, key);
-    } else if (key == "plane_height") {
-      rules.plane_height = r.positive(entry.second, key);
-    } else {
-      r.fail(entry.first, "unknown setting '" + key + "'");
     }
-  }
-  return rules;
+    return rules;
+  });
 }
 
 }  // namespace llmbt::map

@@ -337,7 +337,7 @@ SemanticMap parse_map(std::string_view xml, const std::string& source) {
     throw InputError(source, line,
                      "malformed XML: the input contains a NUL byte (UTF-16 or binary file?)");
   }
-  if (blank(xml)) throw InputError(source, 0, "empty input (expected a <semantic_map> document)");
+  if (blank(xml)) throw InputError(source, 1, "empty input (expected a <semantic_map> document)");
 
   XMLDocument doc;
   doc.Parse(xml.data(), xml.size());
@@ -354,7 +354,7 @@ SemanticMap parse_map(std::string_view xml, const std::string& source) {
     }
     root = e;
   }
-  if (!root) throw InputError(source, 0, "no root element (expected <semantic_map>)");
+  if (!root) throw InputError(source, 1, "no root element (expected <semantic_map>)");
   if (std::string_view(root->Name()) != "semantic_map") {
     throw InputError(
         source, root->GetLineNum(),

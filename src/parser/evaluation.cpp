@@ -10,29 +10,31 @@
 namespace llmbt::parser {
 
 EvalSet read_eval_set(const std::string& path) {
-  const YAML::Node root = detail::read_yaml_file(path);
-  auto fail = [&](const YAML::Node& at, const std::string& reason) {
-    return InputError(path, at.Mark().line + 1, reason);
-  };
-  if (!root.IsMap() || !root["scene"] || !root["scene"].IsScalar() || !root["lists"] ||
-      !root["lists"].IsSequence())
-    throw InputError(path, 1, "expected `scene:` and a list under `lists:`");
-  EvalSet set{path, root["scene"].as<std::string>(), {}};
-  for (const auto& item : root["lists"]) {
-    if (!item.IsMap() || !item["id"] || !item["steps"] || !item["goals"] ||
-        !item["goals"].IsSequence())
-      throw fail(item, "each list needs id, steps and goals (a list)");
-    EvalList list{item["id"].as<std::string>(),
-                  item.Mark().line + 1,
-                  item["steps"].as<std::string>(),
-                  {},
-                  item["errors"] && item["errors"].as<bool>()};
-    for (const auto& goal : item["goals"])
-      list.goals.push_back(atl::parse_atom(goal.as<std::string>(), path, goal.Mark().line + 1));
-    set.lists.push_back(std::move(list));
-  }
-  if (set.lists.empty()) throw InputError(path, 1, "no lists");
-  return set;
+  return detail::yaml_errors_as_input(path, [&]() -> EvalSet {
+    const YAML::Node root = detail::read_yaml_file(path);
+    auto fail = [&](const YAML::Node& at, const std::string& reason) {
+      return InputError(path, at.Mark().line + 1, reason);
+    };
+    if (!root.IsMap() || !root["scene"] || !root["scene"].IsScalar() || !root["lists"] ||
+        !root["lists"].IsSequence())
+      throw InputError(path, 1, "expected `scene:` and a list under `lists:`");
+    EvalSet set{path, root["scene"].as<std::string>(), {}};
+    for (const auto& item : root["lists"]) {
+      if (!item.IsMap() || !item["id"] || !item["steps"] || !item["goals"] ||
+          !item["goals"].IsSequence())
+        throw fail(item, "each list needs id, steps and goals (a list)");
+      EvalList list{item["id"].as<std::string>(),
+                    item.Mark().line + 1,
+                    item["steps"].as<std::string>(),
+                    {},
+                    item["errors"] && item["errors"].as<bool>()};
+      for (const auto& goal : item["goals"])
+        list.goals.push_back(atl::parse_atom(goal.as<std::string>(), path, goal.Mark().line + 1));
+      set.lists.push_back(std::move(list));
+    }
+    if (set.lists.empty()) throw InputError(path, 1, "no lists");
+    return set;
+  });
 }
 
 std::vector<std::string> intended_goals(const Example& example) {

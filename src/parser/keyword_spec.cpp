@@ -121,14 +121,16 @@ bool any_form_in(const std::vector<std::string>& forms, const std::vector<std::s
 }  // namespace
 
 KeywordSpec read_spec(const std::string& path) {
-  const YAML::Node root = detail::read_yaml_file(path);
-  if (!root.IsMap()) throw InputError(path, 1, "the keyword spec must be a mapping");
-  KeywordSpec spec;
-  read_word_lists(root, path, spec);
-  read_inflections(root, path, spec);
-  read_ordinals(root, path, spec);
-  read_actions(root, path, spec);
-  return spec;
+  return detail::yaml_errors_as_input(path, [&]() -> KeywordSpec {
+    const YAML::Node root = detail::read_yaml_file(path);
+    if (!root.IsMap()) throw InputError(path, 1, "the keyword spec must be a mapping");
+    KeywordSpec spec;
+    read_word_lists(root, path, spec);
+    read_inflections(root, path, spec);
+    read_ordinals(root, path, spec);
+    read_actions(root, path, spec);
+    return spec;
+  });
 }
 
 std::vector<std::string> verb_forms(const std::string& word, const KeywordSpec& spec) {

@@ -230,78 +230,80 @@ const ActionSpec& CorpusSpec::action(const std::string& id) const {
 }
 
 CorpusSpec read_corpus_spec(const std::string& path, const std::string& data_dir) {
-  const YAML::Node root = detail::read_yaml_file(path);
-  if (!root.IsMap()) throw InputError(path, 0, "expected a mapping at the top");
-  const Reader r(path);
-  CorpusSpec spec;
-  auto words = [&](const YAML::Node& node, const char* key) {
-    return r.strings(r.get(node, key), key);
-  };
-  auto templates = [&](const char* key, const std::set<std::string>& names,
-                       const std::string& what) {
-    std::vector<std::vector<Segment>> out;
-    for (const auto& item : r.get(root, key)) out.push_back(r.segments(item, names, what));
-    return out;
-  };
-  spec.determiners = words(root, "determiners");
-  spec.pronouns = words(root, "pronouns");
-  spec.plural_pronouns = words(root, "plural_pronouns");
-  spec.conjunctions = words(root, "conjunctions");
-  spec.joiners = words(root, "step_joiners");
-  spec.connectors = words(root, "prose_connectors");
-  spec.asides = templates("asides", {"object"}, "an aside");
-  spec.explanations = templates("explanations", {"object", "location"}, "an explanation");
-  spec.subjects = words(root, "prose_subjects");
-  spec.step_endings = words(root, "step_endings");
-  spec.unknown_verbs = words(root, "unknown_verbs");
-  spec.unknown_objects = words(root, "unknown_objects");
-  spec.preambles = words(root, "preambles");
-  spec.closings = words(root, "closings");
-  for (const auto& item : r.get(root, "list_markers")) {
-    const YAML::Node text_node = r.get(item, "text");
-    spec.markers.push_back({r.scalar(text_node, "a list marker"),
-                            r.segments(text_node, {"n"}, "a list marker"), r.held_out(item)});
-  }
-  const YAML::Node composed = r.get(root, "composed_markers");
-  spec.marker_openings = words(composed, "openings");
-  spec.marker_closings = words(composed, "closings");
-  spec.bullets = words(composed, "bullets");
-  spec.number_words = words(composed, "number_words");
-  spec.step_prefixes = words(root, "step_prefixes");
-  spec.gerund_openers = words(root, "gerund_openers");
-  spec.gerund_connectors = words(root, "gerund_connectors");
-  spec.header_markers = templates("header_markers", {"n"}, "a header marker");
-  const auto object_phrases = phrase_list(r, r.get(root, "object_phrases"), "object_phrases");
-  std::map<std::string, std::vector<std::vector<Segment>>> location_phrases;
-  for (const auto& entry : r.get(root, "location_phrases")) {
-    const std::string kind = entry.first.as<std::string>();
-    if (kind != "default" && !map::location_kind_from_string(kind))
-      r.fail(entry.first, "unknown location kind " + kind);
-    location_phrases[kind] = phrase_list(r, entry.second, "location_phrases." + kind);
-  }
-  if (!location_phrases.count("default"))
-    r.fail(root["location_phrases"], "location_phrases needs a `default` list");
-  for (const auto& entry : r.get(root, "actions"))
-    spec.actions.push_back(read_action(r, entry.first.as<std::string>(), entry.second));
-  spec.max_tasks = r.get(root, "max_tasks").as<int>();
-  if (spec.max_tasks < 1) r.fail(root["max_tasks"], "max_tasks must be at least 1");
-  const YAML::Node plans = r.get(root, "plans");
-  for (const auto& item : r.get(root, "scenes")) {
-    SceneSpec scene = read_scene(data_dir + "/" + r.scalar(item, "a scene"), spec.determiners,
-                                 object_phrases, location_phrases);
-    const YAML::Node kind_plans = plans[map::to_string(scene.map.robot.kind)];
-    if (!kind_plans)
-      r.fail(plans, "no plans for robot kind " + map::to_string(scene.map.robot.kind));
-    for (const auto& plan : kind_plans) {
-      scene.plans.push_back(r.strings(plan, "a plan"));
-      for (const auto& id : scene.plans.back())
-        if (std::none_of(spec.actions.begin(), spec.actions.end(),
-                         [&](const auto& a) { return a.id == id; }))
-          r.fail(plan, "unknown action " + id + " in a plan");
+  return detail::yaml_errors_as_input(path, [&]() -> CorpusSpec {
+    const YAML::Node root = detail::read_yaml_file(path);
+    if (!root.IsMap()) throw InputError(path, 0, "expected a mapping at the top");
+    const Reader r(path);
+    CorpusSpec spec;
+    auto words = [&](const YAML::Node& node, const char* key) {
+      return r.strings(r.get(node, key), key);
+    };
+    auto templates = [&](const char* key, const std::set<std::string>& names,
+                         const std::string& what) {
+      std::vector<std::vector<Segment>> out;
+      for (const auto& item : r.get(root, key)) out.push_back(r.segments(item, names, what));
+      return out;
+    };
+    spec.determiners = words(root, "determiners");
+    spec.pronouns = words(root, "pronouns");
+    spec.plural_pronouns = words(root, "plural_pronouns");
+    spec.conjunctions = words(root, "conjunctions");
+    spec.joiners = words(root, "step_joiners");
+    spec.connectors = words(root, "prose_connectors");
+    spec.asides = templates("asides", {"object"}, "an aside");
+    spec.explanations = templates("explanations", {"object", "location"}, "an explanation");
+    spec.subjects = words(root, "prose_subjects");
+    spec.step_endings = words(root, "step_endings");
+    spec.unknown_verbs = words(root, "unknown_verbs");
+    spec.unknown_objects = words(root, "unknown_objects");
+    spec.preambles = words(root, "preambles");
+    spec.closings = words(root, "closings");
+    for (const auto& item : r.get(root, "list_markers")) {
+      const YAML::Node text_node = r.get(item, "text");
+      spec.markers.push_back({r.scalar(text_node, "a list marker"),
+                              r.segments(text_node, {"n"}, "a list marker"), r.held_out(item)});
     }
-    spec.scenes.push_back(std::move(scene));
-  }
-  return spec;
+    const YAML::Node composed = r.get(root, "composed_markers");
+    spec.marker_openings = words(composed, "openings");
+    spec.marker_closings = words(composed, "closings");
+    spec.bullets = words(composed, "bullets");
+    spec.number_words = words(composed, "number_words");
+    spec.step_prefixes = words(root, "step_prefixes");
+    spec.gerund_openers = words(root, "gerund_openers");
+    spec.gerund_connectors = words(root, "gerund_connectors");
+    spec.header_markers = templates("header_markers", {"n"}, "a header marker");
+    const auto object_phrases = phrase_list(r, r.get(root, "object_phrases"), "object_phrases");
+    std::map<std::string, std::vector<std::vector<Segment>>> location_phrases;
+    for (const auto& entry : r.get(root, "location_phrases")) {
+      const std::string kind = entry.first.as<std::string>();
+      if (kind != "default" && !map::location_kind_from_string(kind))
+        r.fail(entry.first, "unknown location kind " + kind);
+      location_phrases[kind] = phrase_list(r, entry.second, "location_phrases." + kind);
+    }
+    if (!location_phrases.count("default"))
+      r.fail(root["location_phrases"], "location_phrases needs a `default` list");
+    for (const auto& entry : r.get(root, "actions"))
+      spec.actions.push_back(read_action(r, entry.first.as<std::string>(), entry.second));
+    spec.max_tasks = r.get(root, "max_tasks").as<int>();
+    if (spec.max_tasks < 1) r.fail(root["max_tasks"], "max_tasks must be at least 1");
+    const YAML::Node plans = r.get(root, "plans");
+    for (const auto& item : r.get(root, "scenes")) {
+      SceneSpec scene = read_scene(data_dir + "/" + r.scalar(item, "a scene"), spec.determiners,
+                                   object_phrases, location_phrases);
+      const YAML::Node kind_plans = plans[map::to_string(scene.map.robot.kind)];
+      if (!kind_plans)
+        r.fail(plans, "no plans for robot kind " + map::to_string(scene.map.robot.kind));
+      for (const auto& plan : kind_plans) {
+        scene.plans.push_back(r.strings(plan, "a plan"));
+        for (const auto& id : scene.plans.back())
+          if (std::none_of(spec.actions.begin(), spec.actions.end(),
+                           [&](const auto& a) { return a.id == id; }))
+            r.fail(plan, "unknown action " + id + " in a plan");
+      }
+      spec.scenes.push_back(std::move(scene));
+    }
+    return spec;
+  });
 }
 
 }  // namespace llmbt::parser

@@ -292,60 +292,62 @@ std::array<std::uint8_t, 3> rgb_setting(const llmbt::detail::ConfigReader& r, co
 }  // namespace
 
 CameraSettings load_camera_settings(const std::string& path) {
-  const YAML::Node root = llmbt::detail::read_yaml_file(path);
-  CameraSettings s;
-  if (root.IsNull()) return s;
-  const llmbt::detail::ConfigReader r(path);
-  auto vec = [&](const YAML::Node& n, std::string_view what) {
-    const std::vector<double> v = r.numbers(n, what, 3);
-    return Vec3{v[0], v[1], v[2]};
-  };
-  for (const auto& entry : r.mapping(root, "the camera settings")) {
-    const std::string key = r.key(entry.first);
-    const YAML::Node& v = entry.second;
-    if (key == "resolution") {
-      if (!v.IsSequence() || v.size() != 2) r.fail(v, "resolution: expected [width, height]");
-      s.width = r.positive_int(v[0], "width");
-      s.height = r.positive_int(v[1], "height");
-      if (s.width > 4096 || s.height > 4096) r.fail(v, "resolution: at most 4096 x 4096");
-    } else if (key == "fov_y_deg") {
-      s.fov_y_deg = r.between(v, key, 1, 170);
-    } else if (key == "range") {
-      const std::vector<double> range = r.lengths(v, key, 2);
-      s.min_range = range[0];
-      s.max_range = range[1];
-      if (s.min_range >= s.max_range) r.fail(v, "range: the near end must be below the far end");
-    } else if (key == "depth_noise" || key == "color_noise") {
-      (key == "depth_noise" ? s.depth_noise : s.color_noise) = r.between(v, key, 0, 1e3);
-    } else if (key == "shading") {
-      s.shading = r.between(v, key, 0, 1);
-    } else if (key == "board_thickness") {
-      s.board_thickness = r.positive(v, key);
-    } else if (key == "furniture_rgb" || key == "floor_rgb") {
-      (key == "furniture_rgb" ? s.furniture_rgb : s.floor_rgb) = rgb_setting(r, v, key);
-    } else if (key == "fixed_mount") {
-      for (const auto& m : r.mapping(v, key)) {
-        const std::string k = r.key(m.first);
-        if (k == "position")
-          s.fixed_mount.position = vec(m.second, k);
-        else if (k == "look_at")
-          s.fixed_mount.look_at = vec(m.second, k);
-        else
-          r.fail(m.first, "unknown fixed_mount setting '" + k + "' (position, look_at)");
+  return llmbt::detail::yaml_errors_as_input(path, [&]() -> CameraSettings {
+    const YAML::Node root = llmbt::detail::read_yaml_file(path);
+    CameraSettings s;
+    if (root.IsNull()) return s;
+    const llmbt::detail::ConfigReader r(path);
+    auto vec = [&](const YAML::Node& n, std::string_view what) {
+      const std::vector<double> v = r.numbers(n, what, 3);
+      return Vec3{v[0], v[1], v[2]};
+    };
+    for (const auto& entry : r.mapping(root, "the camera settings")) {
+      const std::string key = r.key(entry.first);
+      const YAML::Node& v = entry.second;
+      if (key == "resolution") {
+        if (!v.IsSequence() || v.size() != 2) r.fail(v, "resolution: expected [width, height]");
+        s.width = r.positive_int(v[0], "width");
+        s.height = r.positive_int(v[1], "height");
+        if (s.width > 4096 || s.height > 4096) r.fail(v, "resolution: at most 4096 x 4096");
+      } else if (key == "fov_y_deg") {
+        s.fov_y_deg = r.between(v, key, 1, 170);
+      } else if (key == "range") {
+        const std::vector<double> range = r.lengths(v, key, 2);
+        s.min_range = range[0];
+        s.max_range = range[1];
+        if (s.min_range >= s.max_range) r.fail(v, "range: the near end must be below the far end");
+      } else if (key == "depth_noise" || key == "color_noise") {
+        (key == "depth_noise" ? s.depth_noise : s.color_noise) = r.between(v, key, 0, 1e3);
+      } else if (key == "shading") {
+        s.shading = r.between(v, key, 0, 1);
+      } else if (key == "board_thickness") {
+        s.board_thickness = r.positive(v, key);
+      } else if (key == "furniture_rgb" || key == "floor_rgb") {
+        (key == "furniture_rgb" ? s.furniture_rgb : s.floor_rgb) = rgb_setting(r, v, key);
+      } else if (key == "fixed_mount") {
+        for (const auto& m : r.mapping(v, key)) {
+          const std::string k = r.key(m.first);
+          if (k == "position")
+            s.fixed_mount.position = vec(m.second, k);
+          else if (k == "look_at")
+            s.fixed_mount.look_at = vec(m.second, k);
+          else
+            r.fail(m.first, "unknown fixed_mount setting '" + k + "' (position, look_at)");
+        }
+      } else if (key == "mobile_height" || key == "look_range" || key == "view_above" ||
+                 key == "view_distance") {
+        (key == "mobile_height" ? s.mobile_height
+         : key == "look_range"  ? s.look_range
+         : key == "view_above"  ? s.view_above
+                                : s.view_distance) = r.positive(v, key);
+      } else if (key == "max_views") {
+        s.max_views = r.positive_int(v, key);
+      } else {
+        r.fail(entry.first, "unknown camera setting '" + key + "'");
       }
-    } else if (key == "mobile_height" || key == "look_range" || key == "view_above" ||
-               key == "view_distance") {
-      (key == "mobile_height" ? s.mobile_height
-       : key == "look_range"  ? s.look_range
-       : key == "view_above"  ? s.view_above
-                              : s.view_distance) = r.positive(v, key);
-    } else if (key == "max_views") {
-      s.max_views = r.positive_int(v, key);
-    } else {
-      r.fail(entry.first, "unknown camera setting '" + key + "'");
     }
-  }
-  return s;
+    return s;
+  });
 }
 
 Camera::Camera(CameraSettings settings, Catalog catalog, map::ExtentRules extents)

@@ -162,30 +162,32 @@ const KnownObject* Catalog::identify(ShapeClass shape, std::string_view color,
 }
 
 Catalog load_catalog(const std::string& path) {
-  const YAML::Node root = detail::read_yaml_file(path);
-  const ConfigReader r(path);
-  Catalog c;
-  r.mapping(root, "the catalog");
-  for (const char* key : {"colors", "shapes", "objects"})
-    if (!root[key]) r.fail(root, std::string("the catalog has no '") + key + "'");
-  for (const auto& entry : root) {
-    const std::string key = r.key(entry.first);
-    if (key != "colors" && key != "shapes" && key != "objects")
-      r.fail(entry.first, "unknown catalog section '" + key + "'");
-  }
-  const YAML::Node colors = root["colors"];
-  if (!colors.IsSequence() || colors.size() == 0) r.fail(colors, "colors: expected a list");
-  for (const auto& n : colors) c.colors.push_back(read_color(r, n));
-  const YAML::Node shapes = root["shapes"];
-  for (const auto& entry : r.mapping(shapes, "shapes")) {
-    const ShapeClass k = read_class(r, entry.first);
-    if (!entry.second.IsSequence()) r.fail(entry.second, "shapes: expected a list of words");
-    for (const auto& w : entry.second) c.shapes.emplace_back(r.text(w, "shape"), k);
-  }
-  const YAML::Node objects = root["objects"];
-  if (!objects.IsSequence()) r.fail(objects, "objects: expected a list");
-  for (const auto& n : objects) c.objects.push_back(read_object(r, n, c));
-  return c;
+  return detail::yaml_errors_as_input(path, [&]() -> Catalog {
+    const YAML::Node root = detail::read_yaml_file(path);
+    const ConfigReader r(path);
+    Catalog c;
+    r.mapping(root, "the catalog");
+    for (const char* key : {"colors", "shapes", "objects"})
+      if (!root[key]) r.fail(root, std::string("the catalog has no '") + key + "'");
+    for (const auto& entry : root) {
+      const std::string key = r.key(entry.first);
+      if (key != "colors" && key != "shapes" && key != "objects")
+        r.fail(entry.first, "unknown catalog section '" + key + "'");
+    }
+    const YAML::Node colors = root["colors"];
+    if (!colors.IsSequence() || colors.size() == 0) r.fail(colors, "colors: expected a list");
+    for (const auto& n : colors) c.colors.push_back(read_color(r, n));
+    const YAML::Node shapes = root["shapes"];
+    for (const auto& entry : r.mapping(shapes, "shapes")) {
+      const ShapeClass k = read_class(r, entry.first);
+      if (!entry.second.IsSequence()) r.fail(entry.second, "shapes: expected a list of words");
+      for (const auto& w : entry.second) c.shapes.emplace_back(r.text(w, "shape"), k);
+    }
+    const YAML::Node objects = root["objects"];
+    if (!objects.IsSequence()) r.fail(objects, "objects: expected a list");
+    for (const auto& n : objects) c.objects.push_back(read_object(r, n, c));
+    return c;
+  });
 }
 
 }  // namespace llmbt::perception

@@ -53,12 +53,28 @@ double number(const std::string& word, const std::string& source, int line) {
   return v;
 }
 
+constexpr std::uint64_t kMostCount = 1'000'000'000;  // points, vertices, WIDTH, COUNT
+
 std::uint64_t count(const std::string& word, const std::string& source, int line,
                     const std::string& what) {
   const double v = number(word, source, line);
-  if (v < 0 || v != std::floor(v) || v > 1e9)
+  if (v < 0 || v != std::floor(v))
     throw InputError(source, line, what + " must be a whole number, not '" + word + "'");
+  if (v > kMostCount)
+    throw InputError(source, line,
+                     what + " " + word.substr(0, 24) + " is more than this reader takes (" +
+                         std::to_string(kMostCount) + "); downsample the cloud first");
   return static_cast<std::uint64_t>(v);
+}
+
+// Binary records of `record` bytes: a header that claims more than the file holds is refused
+// before the cloud is allocated for it. (Ascii points are read one by one, each with its line.)
+void check_room(std::uint64_t points, std::size_t record, std::size_t bytes_left,
+                const std::string& source, int line, const std::string& what) {
+  if (points > bytes_left / record)
+    throw InputError(source, line,
+                     "the binary data holds " + std::to_string(bytes_left / record) + " of " +
+                         std::to_string(points) + " " + what);
 }
 
 // One scalar field of a record: where it is and how to read it.
@@ -218,13 +234,10 @@ PointCloud parse_pcd(const std::string& bytes, const std::string& source) {
   if (rgb && (rgb->size != 4 || rgb->count != 1))
     throw InputError(source, fields_line, "field '" + rgb->name + "' must be 4 bytes");
 
-  cloud.points.resize(points);
   if (data == "binary") {
     const std::size_t begin = lines.offset();
-    if (bytes.size() - begin < points * record)
-      throw InputError(source, lines.number(),
-                       "the binary data holds " + std::to_string((bytes.size() - begin) / record) +
-                           " of " + std::to_string(points) + " points");
+    check_room(points, record, bytes.size() - begin, source, lines.number(), "points");
+    cloud.points.resize(points);
     for (std::size_t i = 0; i < points; ++i) {
       const char* r = bytes.data() + begin + i * record;
       Point& p = cloud.points[i];
@@ -254,7 +267,7 @@ PointCloud parse_pcd(const std::string& bytes, const std::string& source) {
       if (s == "nan" || s == "NaN") return std::numeric_limits<double>::quiet_NaN();
       return number(s, source, lines.number());
     };
-    Point& p = cloud.points[i];
+    Point& p = cloud.points.emplace_back();
     p.x = static_cast<float>(value(*x));
     p.y = static_cast<float>(value(*y));
     p.z = static_cast<float>(value(*z));
@@ -369,7 +382,6 @@ PointCloud parse_ply(const std::string& bytes, const std::string& source) {
 
   PointCloud cloud;
   cloud.width = static_cast<std::uint32_t>(vertices);
-  cloud.points.resize(vertices);
   auto set = [&](Point& p, auto&& value) {
     p.x = static_cast<float>(value(*x));
     p.y = static_cast<float>(value(*y));
@@ -380,10 +392,8 @@ PointCloud parse_ply(const std::string& bytes, const std::string& source) {
   };
   if (format == "binary_little_endian") {
     const std::size_t begin = lines.offset();
-    if (bytes.size() - begin < vertices * record)
-      throw InputError(source, header_end,
-                       "the binary data holds " + std::to_string((bytes.size() - begin) / record) +
-                           " of " + std::to_string(vertices) + " vertices");
+    check_room(vertices, record, bytes.size() - begin, source, header_end, "vertices");
+    cloud.points.resize(vertices);
     for (std::size_t i = 0; i < vertices; ++i) {
       const char* r = bytes.data() + begin + i * record;
       set(cloud.points[i], [r](const Field& f) { return read_binary(r + f.offset, f); });
@@ -403,7 +413,8 @@ PointCloud parse_ply(const std::string& bytes, const std::string& source) {
                        "a vertex has " + std::to_string(v.size()) + " values, the header " +
                            std::to_string(fields.size()));
     const int n = lines.number();
-    set(cloud.points[i], [&](const Field& f) { return number(v[f.column], source, n); });
+    set(cloud.points.emplace_back(),
+        [&](const Field& f) { return number(v[f.column], source, n); });
   }
   return cloud;
 }
@@ -435,8 +446,9 @@ PointCloud read_cloud(const std::string& path) {
   const bool pcd = has_extension(path, ".pcd");
   if (!pcd && !has_extension(path, ".ply"))
     throw InputError(path, 0, "a point cloud file must end in .pcd or .ply");
-  const std::string bytes = detail::read_text_file(path);
-  if (bytes.empty()) throw InputError(path, 0, "the file is empty");
+  // 2 GiB: 100 million binary points of x, y, z and rgb, more than recognition is meant for.
+  const std::string bytes = detail::read_text_file(path, std::uintmax_t{2} << 30);
+  if (bytes.empty()) throw InputError(path, 1, "the file is empty");
   PointCloud cloud = pcd ? parse_pcd(bytes, path) : parse_ply(bytes, path);
   if (cloud.valid_points() == 0) throw InputError(path, 0, "the cloud has no valid point");
   return cloud;

@@ -739,51 +739,54 @@ bool lacks_extents(const SemanticMap& m) {
 }  // namespace
 
 RecognizerSettings load_recognizer_settings(const std::string& path) {
-  const YAML::Node root = llmbt::detail::read_yaml_file(path);
-  RecognizerSettings s;
-  if (root.IsNull()) return s;
-  const llmbt::detail::ConfigReader r(path);
-  const std::vector<std::pair<std::string_view, double RecognizerSettings::*>> lengths{
-      {"voxel_leaf", &RecognizerSettings::voxel_leaf},
-      {"support_band", &RecognizerSettings::support_band},
-      {"wall_margin", &RecognizerSettings::wall_margin},
-      {"max_object_height", &RecognizerSettings::max_object_height},
-      {"plane_distance", &RecognizerSettings::plane_distance},
-      {"plane_angle_deg", &RecognizerSettings::plane_angle_deg},
-      {"cluster_tolerance", &RecognizerSettings::cluster_tolerance},
-      {"chromaticity_distance", &RecognizerSettings::chromaticity_distance},
-      {"brightness_ratio", &RecognizerSettings::brightness_ratio},
-      {"max_object_size", &RecognizerSettings::max_object_size},
-      {"support_tolerance", &RecognizerSettings::support_tolerance},
-      {"stack_tolerance", &RecognizerSettings::stack_tolerance},
-      {"fragment_gap", &RecognizerSettings::fragment_gap},
-      {"stack_gap", &RecognizerSettings::stack_gap},
-      {"min_object_height", &RecognizerSettings::min_object_height},
-      {"fit_distance", &RecognizerSettings::fit_distance},
-      {"min_inlier_share", &RecognizerSettings::min_inlier_share},
-      {"min_radius", &RecognizerSettings::min_radius},
-      {"max_radius", &RecognizerSettings::max_radius},
-      {"survey_leaf", &RecognizerSettings::survey_leaf},
-      {"plane_gap", &RecognizerSettings::plane_gap},
-      {"min_plane_side", &RecognizerSettings::min_plane_side},
-  };
-  for (const auto& entry : r.mapping(root, "the recognizer settings")) {
-    const std::string key = r.key(entry.first);
-    auto it = std::find_if(lengths.begin(), lengths.end(), [&](auto& k) { return k.first == key; });
-    if (it != lengths.end()) {
-      s.*(it->second) = r.positive(entry.second, key);
-    } else if (key == "plane_min_points") {
-      s.plane_min_points = r.positive_int(entry.second, key);
-    } else if (key == "cluster_min_points") {
-      s.cluster_min_points = r.positive_int(entry.second, key);
-    } else {
-      r.fail(entry.first, "unknown recognizer setting '" + key + "'");
+  return llmbt::detail::yaml_errors_as_input(path, [&]() -> RecognizerSettings {
+    const YAML::Node root = llmbt::detail::read_yaml_file(path);
+    RecognizerSettings s;
+    if (root.IsNull()) return s;
+    const llmbt::detail::ConfigReader r(path);
+    const std::vector<std::pair<std::string_view, double RecognizerSettings::*>> lengths{
+        {"voxel_leaf", &RecognizerSettings::voxel_leaf},
+        {"support_band", &RecognizerSettings::support_band},
+        {"wall_margin", &RecognizerSettings::wall_margin},
+        {"max_object_height", &RecognizerSettings::max_object_height},
+        {"plane_distance", &RecognizerSettings::plane_distance},
+        {"plane_angle_deg", &RecognizerSettings::plane_angle_deg},
+        {"cluster_tolerance", &RecognizerSettings::cluster_tolerance},
+        {"chromaticity_distance", &RecognizerSettings::chromaticity_distance},
+        {"brightness_ratio", &RecognizerSettings::brightness_ratio},
+        {"max_object_size", &RecognizerSettings::max_object_size},
+        {"support_tolerance", &RecognizerSettings::support_tolerance},
+        {"stack_tolerance", &RecognizerSettings::stack_tolerance},
+        {"fragment_gap", &RecognizerSettings::fragment_gap},
+        {"stack_gap", &RecognizerSettings::stack_gap},
+        {"min_object_height", &RecognizerSettings::min_object_height},
+        {"fit_distance", &RecognizerSettings::fit_distance},
+        {"min_inlier_share", &RecognizerSettings::min_inlier_share},
+        {"min_radius", &RecognizerSettings::min_radius},
+        {"max_radius", &RecognizerSettings::max_radius},
+        {"survey_leaf", &RecognizerSettings::survey_leaf},
+        {"plane_gap", &RecognizerSettings::plane_gap},
+        {"min_plane_side", &RecognizerSettings::min_plane_side},
+    };
+    for (const auto& entry : r.mapping(root, "the recognizer settings")) {
+      const std::string key = r.key(entry.first);
+      auto it =
+          std::find_if(lengths.begin(), lengths.end(), [&](auto& k) { return k.first == key; });
+      if (it != lengths.end()) {
+        s.*(it->second) = r.positive(entry.second, key);
+      } else if (key == "plane_min_points") {
+        s.plane_min_points = r.positive_int(entry.second, key);
+      } else if (key == "cluster_min_points") {
+        s.cluster_min_points = r.positive_int(entry.second, key);
+      } else {
+        r.fail(entry.first, "unknown recognizer setting '" + key + "'");
+      }
     }
-  }
-  if (s.min_inlier_share > 1) r.fail(root["min_inlier_share"], "min_inlier_share: at most 1");
-  if (s.brightness_ratio > 1) r.fail(root["brightness_ratio"], "brightness_ratio: at most 1");
-  if (s.min_radius >= s.max_radius) r.fail(root, "min_radius must be below max_radius");
-  return s;
+    if (s.min_inlier_share > 1) r.fail(root["min_inlier_share"], "min_inlier_share: at most 1");
+    if (s.brightness_ratio > 1) r.fail(root["brightness_ratio"], "brightness_ratio: at most 1");
+    if (s.min_radius >= s.max_radius) r.fail(root, "min_radius must be below max_radius");
+    return s;
+  });
 }
 
 Recognizer::Recognizer(RecognizerSettings settings, Catalog catalog, map::ExtentRules extents)

@@ -9,36 +9,38 @@
 namespace llmbt::perception {
 
 Sampling load_sampling(const std::string& path) {
-  const YAML::Node root = llmbt::detail::read_yaml_file(path);
-  const llmbt::detail::ConfigReader r(path);
-  Sampling s;
-  for (const auto& entry : r.mapping(root, "the sampling")) {
-    const std::string key = r.key(entry.first);
-    const YAML::Node& v = entry.second;
-    if (key == "objects") {
-      if (!v.IsSequence() || v.size() != 2) r.fail(v, "objects: expected [fewest, most]");
-      s.objects = {r.positive_int(v[0], key), r.positive_int(v[1], key)};
-      if (s.objects[0] > s.objects[1]) r.fail(v, "objects: the fewest is above the most");
-    } else if (key == "kinds") {
-      s.kinds.clear();
-      for (const auto& k : r.mapping(v, key))
-        s.kinds.push_back({r.key(k.first), r.text(k.second, "the name of " + r.key(k.first))});
-      if (s.kinds.empty()) r.fail(v, "kinds: expected at least one shape");
-    } else if (key == "colors") {
-      s.colors.clear();
-      if (!v.IsSequence() || v.size() == 0) r.fail(v, "colors: expected a list of names");
-      for (const auto& c : v) s.colors.push_back(r.text(c, "color"));
-    } else if (key == "size") {
-      const std::vector<double> range = r.lengths(v, key, 2);
-      s.size = {range[0], range[1]};
-      if (s.size[0] > s.size[1]) r.fail(v, "size: the low end is above the high end");
-    } else if (key == "category") {
-      s.category = r.text(v, key);
-    } else {
-      r.fail(entry.first, "unknown sampling setting '" + key + "'");
+  return llmbt::detail::yaml_errors_as_input(path, [&]() -> Sampling {
+    const YAML::Node root = llmbt::detail::read_yaml_file(path);
+    const llmbt::detail::ConfigReader r(path);
+    Sampling s;
+    for (const auto& entry : r.mapping(root, "the sampling")) {
+      const std::string key = r.key(entry.first);
+      const YAML::Node& v = entry.second;
+      if (key == "objects") {
+        if (!v.IsSequence() || v.size() != 2) r.fail(v, "objects: expected [fewest, most]");
+        s.objects = {r.positive_int(v[0], key), r.positive_int(v[1], key)};
+        if (s.objects[0] > s.objects[1]) r.fail(v, "objects: the fewest is above the most");
+      } else if (key == "kinds") {
+        s.kinds.clear();
+        for (const auto& k : r.mapping(v, key))
+          s.kinds.push_back({r.key(k.first), r.text(k.second, "the name of " + r.key(k.first))});
+        if (s.kinds.empty()) r.fail(v, "kinds: expected at least one shape");
+      } else if (key == "colors") {
+        s.colors.clear();
+        if (!v.IsSequence() || v.size() == 0) r.fail(v, "colors: expected a list of names");
+        for (const auto& c : v) s.colors.push_back(r.text(c, "color"));
+      } else if (key == "size") {
+        const std::vector<double> range = r.lengths(v, key, 2);
+        s.size = {range[0], range[1]};
+        if (s.size[0] > s.size[1]) r.fail(v, "size: the low end is above the high end");
+      } else if (key == "category") {
+        s.category = r.text(v, key);
+      } else {
+        r.fail(entry.first, "unknown sampling setting '" + key + "'");
+      }
     }
-  }
-  return s;
+    return s;
+  });
 }
 
 map::SemanticMap sample_scene(const map::SemanticMap& places, const Sampling& s,

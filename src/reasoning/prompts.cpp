@@ -51,16 +51,18 @@ std::string fill(std::string text, const std::map<std::string, std::string>& val
 }
 
 UserPlaces load_user_places(const std::string& path) {
-  const YAML::Node root = detail::read_yaml_file(path);
-  UserPlaces places;
-  if (!root.IsMap()) throw InputError(path, root.Mark().line + 1, "must be a mapping");
-  for (const auto& entry : root) {
-    if (!entry.second.IsScalar() || entry.second.Scalar().empty())
-      throw InputError(path, entry.second.Mark().line + 1,
-                       "'" + entry.first.as<std::string>() + "' must name a location id");
-    places[entry.first.as<std::string>()] = entry.second.Scalar();
-  }
-  return places;
+  return detail::yaml_errors_as_input(path, [&]() -> UserPlaces {
+    const YAML::Node root = detail::read_yaml_file(path);
+    UserPlaces places;
+    if (!root.IsMap()) throw InputError(path, root.Mark().line + 1, "must be a mapping");
+    for (const auto& entry : root) {
+      if (!entry.second.IsScalar() || entry.second.Scalar().empty())
+        throw InputError(path, entry.second.Mark().line + 1,
+                         "'" + entry.first.as<std::string>() + "' must name a location id");
+      places[entry.first.as<std::string>()] = entry.second.Scalar();
+    }
+    return places;
+  });
 }
 
 Prompts load_prompts(const std::string& dir) {

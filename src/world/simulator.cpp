@@ -301,34 +301,36 @@ void put(Object& o, const Rest& r) {
 }  // namespace
 
 SimulatorConfig load_simulator_config(const std::string& path) {
-  const YAML::Node root = llmbt::detail::read_yaml_file(path);
-  SimulatorConfig c;
-  if (root.IsNull()) return c;
-  const ConfigReader r(path);
-  for (const auto& entry : r.mapping(root, "the simulator configuration")) {
-    const std::string key = r.key(entry.first);
-    auto number =
-        std::find_if(kNumbers.begin(), kNumbers.end(), [&](auto& k) { return k.first == key; });
-    if (number != kNumbers.end()) {
-      c.*(number->second) = r.positive(entry.second, key);
-    } else if (key == "skill_ticks") {
-      read_skill_ticks(r, entry.second, c);
-    } else if (key == "placement_margin") {
-      c.placement.margin = r.positive(entry.second, key);
-    } else if (key == "placement_grid") {
-      c.placement.grid = r.positive(entry.second, key);
-    } else if (key == "obstacle") {
-      read_obstacle(r, entry.second, c.obstacle);
-    } else {
-      r.fail(entry.first, "unknown setting '" + key + "'");
+  return llmbt::detail::yaml_errors_as_input(path, [&]() -> SimulatorConfig {
+    const YAML::Node root = llmbt::detail::read_yaml_file(path);
+    SimulatorConfig c;
+    if (root.IsNull()) return c;
+    const ConfigReader r(path);
+    for (const auto& entry : r.mapping(root, "the simulator configuration")) {
+      const std::string key = r.key(entry.first);
+      auto number =
+          std::find_if(kNumbers.begin(), kNumbers.end(), [&](auto& k) { return k.first == key; });
+      if (number != kNumbers.end()) {
+        c.*(number->second) = r.positive(entry.second, key);
+      } else if (key == "skill_ticks") {
+        read_skill_ticks(r, entry.second, c);
+      } else if (key == "placement_margin") {
+        c.placement.margin = r.positive(entry.second, key);
+      } else if (key == "placement_grid") {
+        c.placement.grid = r.positive(entry.second, key);
+      } else if (key == "obstacle") {
+        read_obstacle(r, entry.second, c.obstacle);
+      } else {
+        r.fail(entry.first, "unknown setting '" + key + "'");
+      }
     }
-  }
-  // MoveTo must end within reach, or Near could never become true.
-  const YAML::Node& settings = root;  // const: looking a key up must not add it
-  if (c.standoff >= c.arm_reach)
-    r.fail(settings["standoff"] ? settings["standoff"] : settings,
-           "standoff must be less than arm_reach");
-  return c;
+    // MoveTo must end within reach, or Near could never become true.
+    const YAML::Node& settings = root;  // const: looking a key up must not add it
+    if (c.standoff >= c.arm_reach)
+      r.fail(settings["standoff"] ? settings["standoff"] : settings,
+             "standoff must be less than arm_reach");
+    return c;
+  });
 }
 
 // --- KinematicSimulator -------------------------------------------------------------------------
