@@ -27,6 +27,7 @@ add_executable(llmbt_tests
   parser_cli_test.cpp
   reasoning_test.cpp
   reasoning_cli_test.cpp
+  hostile_input_test.cpp
   perception_test.cpp
   perception_cli_test.cpp
   perception_extents_test.cpp

@@ -98,7 +98,12 @@ Reasoning reason_steps(const ReasoningArgs& args, const map::SemanticMap& map,
       [&](const std::string& w) { return parser.keywords().means_an_action(w); });
   ReasonHooks hooks;
   hooks.check = [&](const std::string& steps) -> std::optional<std::string> {
-    const parser::ParseResult parsed = parser.parse(steps, map, library);
+    parser::ParseResult parsed;
+    try {
+      parsed = parser.parse(steps, map, library, "the model's steps");
+    } catch (const InputError& e) {  // a reply too large to read is the model's fault, not input
+      return e.what();
+    }
     if (!parsed.errors.empty()) return parsed.errors.front();
     if (parsed.goals.empty()) return "the steps name no action the robot can do";
     return std::nullopt;

@@ -57,6 +57,29 @@ std::size_t on_header(char* data, std::size_t size, std::size_t n, void* user) {
   return size * n;
 }
 
+// `text` with every copy of the key replaced by ***: whatever a server sends back (an echo of
+// the request's header, an error that quotes it) never reaches an answer, a message or a file.
+std::string redacted(std::string text, const std::string& key) {
+  if (key.empty()) return text;
+  for (std::size_t at; (at = text.find(key)) != std::string::npos;)
+    text.replace(at, key.size(), "***");
+  return text;
+}
+
+// The URL as llmbt prints it: credentials in it ("http://user:secret@host", "?api_key=...")
+// replaced by ***.
+std::string shown_url(const std::string& url) {
+  std::string out = url;
+  const std::size_t scheme = out.find("://");
+  const std::size_t host = scheme == std::string::npos ? 0 : scheme + 3;
+  const std::size_t path = out.find('/', host);
+  const std::size_t at = out.rfind('@', path == std::string::npos ? out.size() : path);
+  if (at != std::string::npos && at >= host) out.replace(host, at - host, "***");
+  if (const std::size_t query = out.find('?'); query != std::string::npos)
+    out.replace(query + 1, std::string::npos, "***");
+  return out;
+}
+
 // One line of what the server said about an error, with the key blanked if it echoes it.
 std::string server_message(const std::string& body, const std::string& key) {
   std::string message;
@@ -72,10 +95,8 @@ std::string server_message(const std::string& body, const std::string& key) {
   } catch (const nlohmann::json::exception&) {
   }
   if (message.empty()) message = body.substr(0, body.find('\n'));
+  message = redacted(std::move(message), key);  // before the cut: no part of the key is left
   if (message.size() > 200) message = message.substr(0, 200) + "...";
-  if (!key.empty())
-    for (std::size_t at; (at = message.find(key)) != std::string::npos;)
-      message.replace(at, key.size(), "***");
   std::replace_if(
       message.begin(), message.end(), [](char c) { return c == '\r' || c == '\n'; }, ' ');
   return message;
@@ -151,12 +172,13 @@ Response perform(const ClientSettings& settings, const std::string& url, const s
   curl_easy_setopt(curl.get(), CURLOPT_HEADERFUNCTION, on_header);
   curl_easy_setopt(curl.get(), CURLOPT_HEADERDATA, &response);
   const CURLcode code = curl_easy_perform(curl.get());
-  if (response.too_large) throw ModelError("the reply from " + url + " is larger than 8 MiB");
+  const std::string shown = shown_url(url);
+  if (response.too_large) throw ModelError("the reply from " + shown + " is larger than 8 MiB");
   if (code == CURLE_OPERATION_TIMEDOUT)
-    throw ModelError("no reply from " + url + " within " + seconds_text(timeout_ms / 1000.0) +
+    throw ModelError("no reply from " + shown + " within " + seconds_text(timeout_ms / 1000.0) +
                      " s (raise --llm-timeout for a slow model)");
   if (code != CURLE_OK)
-    throw ModelError("cannot reach " + url + ": " + curl_easy_strerror(code) +
+    throw ModelError("cannot reach " + shown + ": " + curl_easy_strerror(code) +
                      " (is the server running? see LLMBT_LLM_URL)");
   curl_easy_getinfo(curl.get(), CURLINFO_RESPONSE_CODE, &response.status);
   return response;
@@ -188,7 +210,7 @@ Response post(const ClientSettings& settings, const std::string& url, const std:
     settings.sleep(wait_ms);
   }
   throw ModelError("the server answered " + last_fault + " " + std::to_string(settings.attempts) +
-                   " times at " + url + "; giving up");
+                   " times at " + shown_url(url) + "; giving up");
 }
 
 // The answer of a 200; ModelError for anything else the server said.
@@ -202,7 +224,7 @@ std::string content_of(const Response& response, const std::string& url, const s
       if (!content.is_string()) throw ModelError("content is not text");
       return content.get<std::string>();
     } catch (const std::exception&) {
-      throw ModelError("malformed reply from " + url +
+      throw ModelError("malformed reply from " + shown_url(url) +
                        ": not a chat completion (no choices[0].message.content text)");
     }
   }
@@ -212,9 +234,10 @@ std::string content_of(const Response& response, const std::string& url, const s
         "the server refused " + std::string(key.empty() ? "a request without a key" : "the key") +
         " (" + std::to_string(status) + "): set OPENAI_API_KEY or LLMBT_LLM_KEY to a valid key");
   if (status == 404)
-    throw ModelError("not found (404) at " + url + ": check LLMBT_LLM_URL and the model '" + model +
-                     "'" + (said.empty() ? "" : " (" + said + ")"));
-  throw ModelError("the server answered " + std::to_string(status) + " at " + url +
+    throw ModelError("not found (404) at " + shown_url(url) +
+                     ": check LLMBT_LLM_URL and the model '" + model + "'" +
+                     (said.empty() ? "" : " (" + said + ")"));
+  throw ModelError("the server answered " + std::to_string(status) + " at " + shown_url(url) +
                    (said.empty() ? "" : ": " + said));
 }
 
@@ -242,7 +265,8 @@ OpenAIClient::OpenAIClient(ClientSettings settings) : settings_(std::move(settin
 }
 
 std::string OpenAIClient::describe() const {
-  return "openai-compatible server at " + settings_.base_url + " (model " + settings_.model + ")";
+  return "openai-compatible server at " + shown_url(settings_.base_url) + " (model " +
+         settings_.model + ")";
 }
 
 Reply OpenAIClient::reply(const Chat& chat) {
@@ -263,7 +287,7 @@ Reply OpenAIClient::reply(const Chat& chat) {
     request.erase("response_format");
     response = post(settings_, url, request.dump(), deadline, false);
   }
-  reply.content = content_of(response, url, settings_.key, model);
+  reply.content = redacted(content_of(response, url, settings_.key, model), settings_.key);
   return reply;
 }
 
