@@ -169,6 +169,23 @@ TEST_F(BadInput, ATreeFileWithoutARootElement) {
   }
 }
 
+TEST_F(BadInput, ATreeTooLargeToDrawIsRefusedForPicturesOnly) {
+  std::string leaves;
+  for (int i = 0; i < 2'500; ++i)
+    leaves += "<On object=\"o" + std::to_string(i) + "\" place=\"p\"/>";
+  const std::string f =
+      file("big.xml",
+           "<root BTCPP_format=\"4\" main_tree_to_execute=\"M\"><BehaviorTree ID=\"M\">"
+           "<ReactiveSequence>" +
+               leaves +
+               "</ReactiveSequence></BehaviorTree><TreeNodesModel>"
+               "<Condition ID=\"On\"><input_port name=\"object\"/><input_port name=\"place\"/>"
+               "</Condition></TreeNodesModel></root>");
+  expect_one_line(run("bt render " + f + " -o " + (dir_ / "big.svg").string()),
+                  "big.xml: the tree has 2501 nodes; pictures are drawn for at most 2000");
+  EXPECT_EQ(run("bt render " + f + " -o " + (dir_ / "big.txt").string()).exit_code, 0);
+}
+
 TEST_F(BadInput, ACloudHeaderThatClaimsMoreThanTheFileHolds) {
   auto pcd = [](const std::string& width, const std::string& points) {
     return "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " + width +

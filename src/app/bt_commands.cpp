@@ -57,6 +57,11 @@ void render(const std::string& path, const std::string& out, bool ids) {
     content = bt::write_xml(loaded.tree, loaded.tree_id);
   else if (ext == ".dot")
     content = bt::to_dot(loaded.tree, options);
+  else if ((ext == ".svg" || ext == ".png") && loaded.tree.size() > bt::kMostPictureNodes)
+    throw InputError(path, 0,
+                     "the tree has " + std::to_string(loaded.tree.size()) +
+                         " nodes; pictures are drawn for at most " +
+                         std::to_string(bt::kMostPictureNodes) + " (render .txt, .dot or .xml)");
   else if (ext == ".svg" || ext == ".png")
     content = bt::render_graphviz(bt::to_dot(loaded.tree, options), ext.substr(1));
   else if (ext == ".txt")

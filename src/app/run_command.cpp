@@ -29,7 +29,11 @@
 
 namespace llmbt::app {
 namespace {
+
 namespace fs = std::filesystem;
+
+// Trees larger than this are summed up in one line on the terminal, not drawn node by node.
+constexpr std::size_t kMostPrintedNodes = 300;
 
 struct RunArgs {
   std::string scene, goals, steps, model, atl, disturb, out, sim_config;
@@ -54,6 +58,7 @@ class Display : public update::Observer {
   // The picture of a tree for the report: the nodes added since the last picture outlined, and
   // so is `failed`, the condition they expand, where it now stands under a new node.
   std::string picture(const bt::Tree& tree, const std::string& failed = {}) {
+    if (tree.size() > bt::kMostPictureNodes) return too_large_to_draw(tree);
     std::set<bt::NodeId> now;
     tree.visit([&](const bt::Node& n, int) { now.insert(n.id()); });
     bt::RenderOptions options;
@@ -90,8 +95,13 @@ class Display : public update::Observer {
     clear_line();
     bt::RenderOptions options;
     options.color = isatty(STDOUT_FILENO) != 0;
-    std::cout << "update " << updates_ << " at tick " << tick << ": " << what << "\n"
-              << bt::to_text(tree, options);
+    std::cout << "update " << updates_ << " at tick " << tick << ": " << what << "\n";
+    // Printing every tree of a run that grows to thousands of nodes took minutes.
+    if (tree.size() <= kMostPrintedNodes)
+      std::cout << bt::to_text(tree, options);
+    else
+      std::cout << "  (a tree of " << tree.size() << " nodes, not printed"
+                << (out_.empty() ? "" : "; its XML is in " + out_) << ")\n";
   }
   void save(const bt::Tree& tree) {
     if (out_.empty()) return;
@@ -99,7 +109,16 @@ class Display : public update::Observer {
     std::snprintf(name, sizeof name, "tree_%03d", updates_);
     const fs::path base = fs::path(out_) / name;
     write_file_atomically(base.string() + ".xml", bt::write_xml(tree));
-    write_file_atomically(base.string() + ".svg", bt::render_graphviz(bt::to_dot(tree), "svg"));
+    write_file_atomically(base.string() + ".svg",
+                          tree.size() > bt::kMostPictureNodes
+                              ? too_large_to_draw(tree)
+                              : bt::render_graphviz(bt::to_dot(tree), "svg"));
+  }
+  // The picture of a tree too large to lay out: a line that says so (its XML is beside it).
+  static std::string too_large_to_draw(const bt::Tree& tree) {
+    return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"520\" height=\"40\"><text x=\"8\" "
+           "y=\"25\" font-family=\"sans-serif\" font-size=\"14\">a tree of " +
+           std::to_string(tree.size()) + " nodes: too large to draw (see its XML)</text></svg>\n";
   }
   void clear_line() {
     if (live_) std::cerr << "\r\033[K" << std::flush;
