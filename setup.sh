@@ -19,6 +19,9 @@ packages=(
   chromium
   # the parser's trainer only (llmbt-train-parser); OpenBLAS, else torch runs ~20x slower
   libtorch-dev libopenblas0-openmp
+  # the fuzz targets (scripts/fuzz.sh): clang with libFuzzer and the sanitizers' runtime; the
+  # seed corpus is cut out of the YAML evaluation sets
+  clang libclang-rt-14-dev python3-yaml
 )
 
 missing=()

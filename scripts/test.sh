@@ -2,7 +2,7 @@
 # The whole test suite, as CI runs it:
 #   1. formatting, 2. Release build + tests (warnings are errors), 3. the same tests under
 #   AddressSanitizer and UndefinedBehaviorSanitizer, 4. install, then build and run a tiny
-#   consumer project against the installed package.
+#   consumer project against the installed package, 5. every fuzz target for a short while.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -30,3 +30,6 @@ cmake --build build/consumer >/dev/null
 build/consumer/consumer >/dev/null
 "$prefix/bin/llmbt" map check "$prefix/share/llmbt/data/scenes/cargo_sorting.xml" >/dev/null
 echo "installed package: library, headers, find_package(llmbt), llmbt and data/ all work"
+
+echo "== fuzz targets (libFuzzer, a fixed number of inputs each, seed 1)"
+scripts/fuzz.sh --ci

@@ -1,6 +1,7 @@
 // WordPiece: basic tokenization, greedy pieces, [UNK], vocab.txt, vocabulary building, labels.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "llmbt/error.hpp"
@@ -44,6 +45,15 @@ TEST(WordPiece, EncodeReportsWordsAndAlignsLabels) {
   EXPECT_EQ(e.word_index, (std::vector<int>{-1, 0, 1, 1, 1, 2, -1}));
   EXPECT_EQ(e.ids.front(), 2);
   EXPECT_EQ(align_labels(e, {1, 2, 0}), (std::vector<int>{-100, 1, 2, -100, -100, 0, -100}));
+}
+
+// Found by fuzz_steps: a word the basic tokenizer keeps nothing of (here a control byte) had no
+// piece, so every later word took its neighbour's label and the parser read past the labels.
+TEST(WordPiece, AWordOfNothingTheTokenizerKeepsIsUnk) {
+  const WordPiece wp(hand_vocab());
+  const Encoding e = wp.encode_words({"pick", "\x01\x02", "red"});
+  EXPECT_EQ(e.pieces, (Strings{"[CLS]", "pick", "[UNK]", "red", "[SEP]"}));
+  EXPECT_EQ(std::count(e.word_start.begin(), e.word_start.end(), true), 3);
 }
 
 TEST(WordPiece, VocabRoundTrip) {

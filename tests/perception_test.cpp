@@ -128,6 +128,25 @@ TEST(CloudFiles, AsciiPcdAndPlyAsOtherToolsWriteThem) {
   EXPECT_EQ(ply.points[1].b, 60);
 }
 
+// Found by fuzz_cloud: an ascii rgb past 32 bits was cast to one (undefined behaviour), and so
+// was a coordinate past float's range.
+TEST(CloudFiles, ValuesBeyondTheirTypeAreRefusedOrNoPoint) {
+  const std::string header =
+      "VERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\nWIDTH 2\n"
+      "HEIGHT 1\nPOINTS 2\nDATA ascii\n";
+  try {
+    parse_pcd(header + "0.5 0.1 0.75 0\n0.5 0.1 0.75 7156711680\n", "big.pcd");
+    ADD_FAILURE() << "a 33-bit color was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 11) << e.what();
+    EXPECT_NE(e.reason().find("no packed color"), std::string::npos) << e.what();
+  }
+  const PointCloud far = parse_pcd(header + "1e300 0 0 0\n0.5 0.1 0.75 255\n", "far.pcd");
+  ASSERT_EQ(far.points.size(), 2u);
+  EXPECT_FALSE(far.points[0].valid());
+  EXPECT_TRUE(far.points[1].valid());
+}
+
 struct Malformed {
   std::string text;
   int line;

@@ -28,8 +28,11 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
                                  const atl::Library& library, const std::vector<int>& lines) const {
   ParseResult result;
   const LabeledText text(words, lines, *spec_);
+  // One label per word, whoever labeled them: the passes index both by word.
+  std::vector<Label> given = labels;
+  given.resize(words.size(), Label::O);
   std::vector<bool> inferred;
-  const std::vector<Label> mended = mend_labels(text, labels, map, *spec_, inferred);
+  const std::vector<Label> mended = mend_labels(text, given, map, *spec_, inferred);
   result.keywords = keywords_of(text, mended, *spec_);
   for (auto& k : result.keywords) k.inferred = inferred[k.word];
   std::vector<StepKeywords> steps =

@@ -290,7 +290,7 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
   const std::vector<std::string> forms = verb_forms(step.verb, spec_);
   for (int pass = 0; pass < 2; ++pass)
     for (const auto& [lemma, verbs] : spec_.actions) {
-      if (std::none_of(forms.begin(), forms.end(), [&](const auto& f) {
+      if (std::none_of(forms.begin(), forms.end(), [&verbs = verbs](const auto& f) {
             return std::find(verbs.begin(), verbs.end(), f) != verbs.end();
           }))
         continue;

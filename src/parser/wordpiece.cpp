@@ -200,6 +200,9 @@ Encoding WordPiece::encode_words(const std::vector<std::string>& words, bool add
         start = false;
       }
     }
+    // A word of nothing the tokenizer keeps (control or invalid bytes) is still a word: one
+    // label per word keeps every later word's label its own (found by fuzz_steps).
+    if (start) add(std::string(kUnk), static_cast<int>(w), true);
   }
   if (add_special) add(std::string(kSep), -1, false);
   return encoding;

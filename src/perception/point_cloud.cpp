@@ -114,6 +114,14 @@ void unpack_rgb(std::uint32_t packed, Point& p) {
   p.b = static_cast<std::uint8_t>(packed);
 }
 
+// A coordinate as the cloud stores it: one beyond float's range is no point (NaN), as a
+// missing return is.
+float coordinate(double v) {
+  return std::isfinite(v) && std::abs(v) <= std::numeric_limits<float>::max()
+             ? static_cast<float>(v)
+             : std::numeric_limits<float>::quiet_NaN();
+}
+
 std::uint8_t to_byte(double v, bool unit_range) {
   if (unit_range) v *= 255.0;
   return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
@@ -241,9 +249,9 @@ PointCloud parse_pcd(const std::string& bytes, const std::string& source) {
     for (std::size_t i = 0; i < points; ++i) {
       const char* r = bytes.data() + begin + i * record;
       Point& p = cloud.points[i];
-      p.x = static_cast<float>(read_binary(r + x->offset, *x));
-      p.y = static_cast<float>(read_binary(r + y->offset, *y));
-      p.z = static_cast<float>(read_binary(r + z->offset, *z));
+      p.x = coordinate(read_binary(r + x->offset, *x));
+      p.y = coordinate(read_binary(r + y->offset, *y));
+      p.z = coordinate(read_binary(r + z->offset, *z));
       if (rgb) {
         std::uint32_t packed;
         std::memcpy(&packed, r + rgb->offset, 4);
@@ -268,12 +276,18 @@ PointCloud parse_pcd(const std::string& bytes, const std::string& source) {
       return number(s, source, lines.number());
     };
     Point& p = cloud.points.emplace_back();
-    p.x = static_cast<float>(value(*x));
-    p.y = static_cast<float>(value(*y));
-    p.z = static_cast<float>(value(*z));
+    p.x = coordinate(value(*x));
+    p.y = coordinate(value(*y));
+    p.z = coordinate(value(*z));
     if (rgb) {
       // ascii rgb is the float (F) or integer (U) whose bits hold the packed color
       const double c = value(*rgb);
+      const bool fits = rgb->type == 'F' ? std::isnan(c) || std::isfinite(coordinate(c))
+                                         : c >= 0 && c <= 4294967295.0 && c == std::floor(c);
+      if (!fits)
+        throw InputError(source, lines.number(),
+                         "the " + rgb->name + " value is no packed color (" +
+                             (rgb->type == 'F' ? "a float" : "0 to 4294967295") + ")");
       std::uint32_t packed;
       if (rgb->type == 'F') {
         const auto f = static_cast<float>(c);
@@ -383,9 +397,9 @@ PointCloud parse_ply(const std::string& bytes, const std::string& source) {
   PointCloud cloud;
   cloud.width = static_cast<std::uint32_t>(vertices);
   auto set = [&](Point& p, auto&& value) {
-    p.x = static_cast<float>(value(*x));
-    p.y = static_cast<float>(value(*y));
-    p.z = static_cast<float>(value(*z));
+    p.x = coordinate(value(*x));
+    p.y = coordinate(value(*y));
+    p.z = coordinate(value(*z));
     if (!has_color) return;
     std::uint8_t* out[3] = {&p.r, &p.g, &p.b};
     for (int c = 0; c < 3; ++c) *out[c] = to_byte(value(*color[c]), color[c]->type == 'F');

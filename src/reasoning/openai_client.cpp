@@ -218,15 +218,9 @@ std::string content_of(const Response& response, const std::string& url, const s
                        const std::string& model) {
   const long status = response.status;
   if (status == 200) {
-    try {
-      const auto j = nlohmann::json::parse(response.body);
-      const auto& content = j.at("choices").at(0).at("message").at("content");
-      if (!content.is_string()) throw ModelError("content is not text");
-      return content.get<std::string>();
-    } catch (const std::exception&) {
-      throw ModelError("malformed reply from " + shown_url(url) +
-                       ": not a chat completion (no choices[0].message.content text)");
-    }
+    if (auto content = completion_content(response.body)) return *content;
+    throw ModelError("malformed reply from " + shown_url(url) +
+                     ": not a chat completion (no choices[0].message.content text)");
   }
   const std::string said = server_message(response.body, key);
   if (status == 401 || status == 403)
@@ -242,6 +236,17 @@ std::string content_of(const Response& response, const std::string& url, const s
 }
 
 }  // namespace
+
+std::optional<std::string> completion_content(const std::string& body) {
+  const auto j = nlohmann::json::parse(body, nullptr, false);  // no exception: discarded
+  if (j.is_discarded() || !j.is_object() || !j.contains("choices")) return std::nullopt;
+  const auto& choices = j["choices"];
+  if (!choices.is_array() || choices.empty() || !choices[0].is_object()) return std::nullopt;
+  const auto& message = choices[0].value("message", nlohmann::json());
+  if (!message.is_object() || !message.contains("content") || !message["content"].is_string())
+    return std::nullopt;
+  return message["content"].get<std::string>();
+}
 
 ClientSettings settings_from_environment() {
   ClientSettings s;

@@ -19,6 +19,7 @@
 
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "llmbt/reasoning/language_model.hpp"
@@ -37,6 +38,10 @@ struct ClientSettings {
   // How the client waits between tries; tests record the waits instead of sleeping.
   std::function<void(std::chrono::milliseconds)> sleep;
 };
+
+// The answer in a chat-completion body (`choices[0].message.content`), nullopt when the body
+// is no chat completion: whatever a server sends, this never throws.
+std::optional<std::string> completion_content(const std::string& body);
 
 // LLMBT_LLM_URL (required), LLMBT_LLM_MODEL (required), OPENAI_API_KEY or LLMBT_LLM_KEY
 // (optional). ModelError naming the missing variable.
