@@ -424,6 +424,15 @@ TEST(Keywords, BelowTheListAVerbInsideALineTellsWhatTheListDid) {
                {"On(juice, bar)"});
 }
 
+TEST(Keywords, WordsInBracketsAndAfterAndSayWhichThingsAStepTakes) {
+  // "(the blue one)": the words in brackets that tell the candidates apart.
+  expect_goals("cargo_sorting", "Grab/A the ball/T ( the red one ) .", {"Holding(object_9)"});
+  // An object after "and", tagged as a place, for a step that takes things: one more target.
+  expect_goals("household_service",
+               "Grab/A the milk/T and the juice/D . Put/A them/T on the desk/D .",
+               {"On(milk, desk)", "On(juice, desk)"});
+}
+
 TEST(Keywords, WhatAStepActsOnWithoutATag) {
   // A thing named before the line's first action is what its pronoun means.
   expect_goals("household_service", "1 . Then the juice/T : grab/A it/T .", {"Holding(juice)"});

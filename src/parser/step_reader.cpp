@@ -255,6 +255,26 @@ void StepReader::place_as_target(StepKeywords& step, const atl::Atom& condition)
   }
 }
 
+// "grab the tape and / the bottle of water" with the second thing tagged as a place, for a
+// condition with no place: after "and", an object is one more target.
+void StepReader::places_as_further_targets(StepKeywords& step, const atl::Atom& condition) const {
+  if (!uses(condition, "target") || !step.spans.count("target")) return;
+  for (const char* role : {"destination", "location"}) {
+    auto it = step.spans.find(role);
+    if (it == step.spans.end() || uses(condition, role)) continue;
+    std::erase_if(it->second, [&](const StepPhrase& p) {
+      std::size_t before = p.first;
+      while (before > 0 && spec_.words.ignored.count(text_.lower(before - 1))) --before;
+      const auto ids = candidates(p.text);
+      const bool another = before > 0 && text_.lower(before - 1) == "and" && ids.size() == 1 &&
+                           map_.find_object(ids.front());
+      if (another) step.spans["target"].push_back(p);
+      return another;
+    });
+    if (it->second.empty()) step.spans.erase(it);
+  }
+}
+
 // "Go to / the trolley" with the place tagged as a target: the condition's place, when it
 // acts on no target. "put (it) / on slot 2" with the hand full and the pronoun untagged: the
 // place is where the object in hand goes.
@@ -296,6 +316,7 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
         continue;
       known = true;
       const atl::Atom& c = spec_.conditions.at(lemma);
+      places_as_further_targets(step, c);
       // "move the block to position 5": of a verb's lemmas, one that acts on the target the
       // step names comes before one that ignores it (driving).
       if (pass == 0 && step.spans.count("target") && !uses(c, "target")) continue;
@@ -559,10 +580,20 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
     return out;
   };
   // "the block (object 4)": the id or name in brackets.
-  if (!phrase.apposition.empty())
+  if (!phrase.apposition.empty()) {
     if (auto said = one_of(map::ground(state_.world, phrase.apposition, spec_.words));
         said.size() == 1)
       return said;
+    // "the vial (the blue one)": the words in brackets that tell the candidates apart.
+    std::vector<std::string> fit = ids;
+    for (const auto& w : basic_tokenize(phrase.apposition)) {
+      std::vector<std::string> with;
+      for (const auto& id : fit)
+        if (describes(id, w)) with.push_back(id);
+      if (!with.empty()) fit = std::move(with);
+    }
+    if (fit.size() == 1) return fit;
+  }
   // "Place the blue cube on position 14" after picking one: the one in hand.
   if (state_.held && condition.name != spec_.in_hand && contains(ids, *state_.held))
     return {*state_.held};
