@@ -75,6 +75,20 @@ TEST_F(HostileServer, AnEchoedKeyIsInNothingLlmbtWrites) {
   expect_no_secret(everything(r));
 }
 
+TEST_F(HostileServer, AKeyInTheUrlItselfIsNeverPrinted) {
+  MockLlmServer server([](const httplib::Request&, httplib::Response& res) {
+    res.status = 404;
+    res.set_content("{}", "application/json");
+  });
+  use(server);
+  // Found by a tester's campaign: the key in the URL's path (and a fragment) was printed.
+  const std::string url = server.url() + "/" + kKey + "#" + kKey;
+  setenv("LLMBT_LLM_URL", url.c_str(), 1);
+  const auto r = run(task());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  expect_no_secret(everything(r));
+}
+
 TEST_F(HostileServer, AKeyQuotedInAnErrorIsBlankedBeforeTheMessageIsCut) {
   MockLlmServer server([](const httplib::Request& req, httplib::Response& res) {
     res.status = 400;
@@ -214,6 +228,39 @@ TEST_F(BadInput, StepsBeyondTheParsersBounds) {
                   "many.txt:5001: more than 5000 lines of steps");
   expect_one_line(run("parse" + map + file("long.txt", std::string(30'000, 'a') + "\n")),
                   "long.txt:1: a line of 30000 characters");
+  // Exactly at the bound, a final newline included, is read.
+  std::string at_bound;
+  for (int i = 1; i <= 5'000; ++i) at_bound += "Go to the table.\n";
+  EXPECT_NE(run("parse" + map + file("5000.txt", at_bound)).exit_code, 2);
+}
+
+// Found by a tester's campaign: a chain of 2,000 parents took more than 10 s to check.
+TEST_F(BadInput, AMapNestedTooDeepOrTooLarge) {
+  std::string chain =
+      "<semantic_map version=\"1\" scene=\"s\" frame=\"world\" unit=\"m\">\n"
+      "  <robot id=\"robot\" kind=\"fixed_manipulator\" x=\"0\" y=\"0\" z=\"0\"/>\n"
+      "  <location id=\"l0\" name=\"l0\" kind=\"furniture\" x=\"0.4\" y=\"0\" z=\"0\"/>\n";
+  std::string wide = chain;
+  for (int i = 1; i <= 3'000; ++i) {
+    chain += "  <location id=\"l" + std::to_string(i) + "\" name=\"l" + std::to_string(i) +
+             "\" kind=\"layer\" parent=\"l" + std::to_string(i - 1) +
+             "\" x=\"0.4\" y=\"0\" z=\"0.1\"/>\n";
+  }
+  for (int i = 1; i <= 5'001; ++i)
+    wide += "  <location id=\"s" + std::to_string(i) + "\" name=\"s" + std::to_string(i) +
+            "\" kind=\"slot\" parent=\"l0\" x=\"0.4\" y=\"0\" z=\"0.7\"/>\n";
+  expect_one_line(run("map check " + file("deep.xml", chain + "</semantic_map>\n")),
+                  "nested more than 32 parents deep");
+  expect_one_line(run("map check " + file("wide.xml", wide + "</semantic_map>\n")),
+                  "wide.xml:5003: more than 5000 locations");
+}
+
+TEST_F(BadInput, InvalidUtf8InTheStepsIsNoInternalError) {
+  const auto r = run("parse --map " + data("scenes/household_service.xml") + " --steps " +
+                     file("bad.txt", "1. Take the ju\xf4ice.\n") + " --json");
+  EXPECT_EQ(r.exit_code, 1) << r.err;  // a problem in the steps, reported
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  EXPECT_TRUE(nlohmann::json::accept(r.out)) << r.out;
 }
 
 TEST_F(BadInput, YamlOfTheWrongShapeNamesItsLine) {
@@ -238,6 +285,13 @@ TEST_F(BadInput, AHugeValueIsClippedInTheMessage) {
   EXPECT_EQ(r.exit_code, 2) << r.err.substr(0, 200);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
   EXPECT_LE(r.err.size(), 400u) << r.err.substr(0, 400);
+  // A value of 1,000 spaces, too (found by a tester's campaign: spaces were kept).
+  std::string spaces = map;
+  spaces.replace(spaces.find(id), id.size(), "l0");
+  spaces.replace(spaces.find("x=\"0.4\""), 7, "x=\"" + std::string(1000, ' ') + "\"");
+  const auto s = run("map check " + file("spaces.xml", spaces));
+  EXPECT_EQ(s.exit_code, 2);
+  EXPECT_LE(s.err.size(), 400u) << s.err.size();
 }
 
 }  // namespace

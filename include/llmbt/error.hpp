@@ -28,6 +28,7 @@ inline std::string one_line(const std::string& reason) {
   char quote = 0;  // inside a '...' or "..." opened at a word's start, a value runs to its end
   for (char c : reason) {
     if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+    if (c == ' ' && !quote && !out.empty() && out.back() == ' ' && run.empty()) continue;
     const bool opens = !quote && run.empty() && (c == '\'' || c == '"') &&
                        (out.empty() || out.back() == ' ' || out.back() == '(');
     if (opens || (quote && c == quote) || (!quote && c == ' ')) {

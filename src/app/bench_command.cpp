@@ -532,7 +532,9 @@ int bench(const BenchArgs& args) {
   if (args.json) {
     nlohmann::ordered_json j = nlohmann::ordered_json::array();
     for (const auto& r : reports) j.push_back(to_json(r));
-    std::cout << (reports.size() == 1 ? j[0] : j).dump(2) << "\n";
+    std::cout << (reports.size() == 1 ? j[0] : j)
+                     .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+              << "\n";
     return 0;
   }
   for (const BenchReport& report : reports) {

@@ -70,7 +70,7 @@ std::string parse_json(const parser::ParseResult& result) {
     j["keywords"].push_back({{"text", k.text}, {"label", k.role}});
   j["errors"] = result.errors;
   j["notes"] = result.notes;
-  return j.dump();
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string describe_parse(const parser::ParseResult& result) {
@@ -295,7 +295,7 @@ int eval_parser(const EvalArgs& args) {
       report["test_split"]["labels"][label] = {
           {"precision", s.precision()}, {"recall", s.recall()}, {"f1", s.f1()}};
     report["hand_written"] = hand_written;
-    std::cout << report.dump() << "\n";
+    std::cout << report.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   std::printf("generated test split: %d answers (corpus seed %llu)\n", split.answers,

@@ -171,7 +171,7 @@ int eval_recognition(const EvalArgs& args) {
     for (int k = 0; k < 6; ++k)
       j["ms"][names[k]] = {{"median", quantile(stage[k], 0.5)}, {"p95", quantile(stage[k], 0.95)}};
     j["misses"] = score.misses;
-    std::cout << j.dump(2) << "\n";
+    std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   const perception::CameraSettings& c = p.camera.settings();
@@ -252,7 +252,9 @@ void add_perception_commands(CLI::App& app) {
     const map::SemanticMap m = perception::to_semantic_map(seen, places);
     if (!rec->out.empty()) write_file_atomically(rec->out, map::write_map(m));
     if (rec->json) {
-      std::cout << recognition_json(seen, m).dump(2) << "\n";
+      std::cout << recognition_json(seen, m).dump(2, ' ', false,
+                                                  nlohmann::json::error_handler_t::replace)
+                << "\n";
     } else if (rec->out.empty()) {
       std::cout << map::write_map(m);
     } else {

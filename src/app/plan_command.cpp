@@ -72,7 +72,7 @@ int plan_task(PlanArgs args) {
 
   const plan::Result r = plan::search(library, sim, goals, args.bounds);
   if (args.json) {
-    std::cout << to_json(r).dump() << "\n";
+    std::cout << to_json(r).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } else {
     for (std::size_t i = 0; i < r.plan.size(); ++i)
       std::cout << i + 1 << ". " << r.plan[i].text() << "\n";

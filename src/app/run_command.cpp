@@ -142,7 +142,8 @@ void save_reasoning(const std::string& out, const reasoning::Reasoning& r) {
   j["notes"] = r.notes;
   j["steps"] = r.steps;
   j["failure"] = r.failure ? nlohmann::ordered_json(*r.failure) : nlohmann::ordered_json(nullptr);
-  write_file_atomically((fs::path(out) / "reasoning.json").string(), j.dump(2) + "\n");
+  write_file_atomically((fs::path(out) / "reasoning.json").string(),
+                        j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 nlohmann::ordered_json perception_json(const perception::LoopStats& stats) {
@@ -305,7 +306,7 @@ int run(const RunArgs& args) {
     for (const auto& d : disturbances) j["disturbances"].push_back(world::to_string(d));
     j["not_applied"] = sim.pending_disturbances();
     if (seeing) j["perception"] = perception_json(seeing->stats());
-    std::cout << j.dump() << "\n";
+    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } else {
     std::cout << "verdict: " << update::to_string(result.verdict) << ": " << result.reason << " ("
               << result.ticks << " ticks, " << result.expansions << " expansions, max "

@@ -107,11 +107,15 @@ std::string describe(std::string_view element, const std::string& id) {
   return std::string(element) + " " + in_quotes(id);
 }
 
+constexpr std::size_t kMostEntities = 5000;  // locations, and objects, in one map
+constexpr std::size_t kMostNesting = 32;     // parents above a location
+
 class Checker {
  public:
   explicit Checker(const SemanticMap& map) : map_(map) {}
 
   void run() {
+    if (!check_size()) return;
     check_root();
     check_robot(map_.robot);
     for (const auto& l : map_.locations) check_location(l);
@@ -294,18 +298,38 @@ class Checker {
     }
   }
 
+  // A map is a scene, not a city: past these counts every check and every later use (grounding,
+  // geometry, the simulator) would take quadratic time for nothing.
+  bool check_size() {
+    const auto too_many = [&](const auto& entities, const char* what) {
+      if (entities.size() <= kMostEntities) return false;
+      add(entities[kMostEntities].line, "more than " + std::to_string(kMostEntities) + " " + what +
+                                            " (a semantic map holds one scene)");
+      return true;
+    };
+    return !too_many(map_.locations, "locations") && !too_many(map_.objects, "objects");
+  }
+
   void check_cycles() {
+    std::map<std::string_view, const Location*> by_id;
+    for (const auto& l : map_.locations) by_id.emplace(l.id, &l);
     std::set<const Location*> reported;
     for (const auto& start : map_.locations) {
       if (reported.count(&start)) continue;
-      // Follow parents; a chain longer than the number of locations must loop.
+      // Follow parents, at most kMostNesting of them: deeper is no scene, and a loop.
       std::vector<const Location*> chain{&start};
       const Location* cur = &start;
       bool cycle = false;
-      for (std::size_t step = 0; step <= map_.locations.size(); ++step) {
+      for (std::size_t step = 0; step <= kMostNesting; ++step) {
         if (!cur->parent || *cur->parent == cur->id) break;  // self-parent reported elsewhere
-        const Location* next = map_.find_location(*cur->parent);
+        const auto found = by_id.find(*cur->parent);
+        const Location* next = found == by_id.end() ? nullptr : found->second;
         if (!next) break;
+        if (step == kMostNesting) {
+          add(start.line, describe("location", start.id) + ": nested more than " +
+                              std::to_string(kMostNesting) + " parents deep");
+          break;
+        }
         if (next == &start) {
           cycle = true;
           break;

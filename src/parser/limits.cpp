@@ -13,8 +13,10 @@ void check_steps(std::string_view steps, const std::string& source) {
                      "more than " + std::to_string(kMostStepBytes >> 20) + " MiB of steps");
   int line = 1;
   std::size_t line_start = 0;
-  for (std::size_t i = 0; i <= steps.size(); ++i) {
-    if (i < steps.size() && steps[i] != '\n') continue;
+  // Up to the last line: a final newline opens no line of its own.
+  const std::size_t end = !steps.empty() && steps.back() == '\n' ? steps.size() - 1 : steps.size();
+  for (std::size_t i = 0; i <= end; ++i) {
+    if (i < end && steps[i] != '\n') continue;
     if (i - line_start > kMostLineBytes)
       throw InputError(source, line,
                        "a line of " + std::to_string(i - line_start) + " characters (at most " +

@@ -36,7 +36,8 @@ JsonFormat steps_format() {
         {"question", {{"type", "string"}}}}},
       {"required", {"steps", "question"}},
       {"additionalProperties", false}};
-  return {"descriptive_steps", schema.dump()};
+  return {"descriptive_steps",
+          schema.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)};
 }
 
 std::optional<FilteredAnswer> read_json_answer(std::string_view answer, const TextFilter& filter) {

@@ -66,16 +66,16 @@ std::string redacted(std::string text, const std::string& key) {
   return text;
 }
 
-// The URL as llmbt prints it: credentials in it ("http://user:secret@host", "?api_key=...")
-// replaced by ***.
-std::string shown_url(const std::string& url) {
-  std::string out = url;
+// The URL as llmbt prints it: credentials in it ("http://user:secret@host", "?api_key=...",
+// a "#fragment", the key anywhere) replaced by ***.
+std::string shown_url(const std::string& url, const std::string& key) {
+  std::string out = redacted(url, key);
   const std::size_t scheme = out.find("://");
   const std::size_t host = scheme == std::string::npos ? 0 : scheme + 3;
   const std::size_t path = out.find('/', host);
   const std::size_t at = out.rfind('@', path == std::string::npos ? out.size() : path);
   if (at != std::string::npos && at >= host) out.replace(host, at - host, "***");
-  if (const std::size_t query = out.find('?'); query != std::string::npos)
+  if (const std::size_t query = out.find_first_of("?#"); query != std::string::npos)
     out.replace(query + 1, std::string::npos, "***");
   return out;
 }
@@ -172,7 +172,7 @@ Response perform(const ClientSettings& settings, const std::string& url, const s
   curl_easy_setopt(curl.get(), CURLOPT_HEADERFUNCTION, on_header);
   curl_easy_setopt(curl.get(), CURLOPT_HEADERDATA, &response);
   const CURLcode code = curl_easy_perform(curl.get());
-  const std::string shown = shown_url(url);
+  const std::string shown = shown_url(url, settings.key);
   if (response.too_large) throw ModelError("the reply from " + shown + " is larger than 8 MiB");
   if (code == CURLE_OPERATION_TIMEDOUT)
     throw ModelError("no reply from " + shown + " within " + seconds_text(timeout_ms / 1000.0) +
@@ -210,7 +210,7 @@ Response post(const ClientSettings& settings, const std::string& url, const std:
     settings.sleep(wait_ms);
   }
   throw ModelError("the server answered " + last_fault + " " + std::to_string(settings.attempts) +
-                   " times at " + shown_url(url) + "; giving up");
+                   " times at " + shown_url(url, settings.key) + "; giving up");
 }
 
 // The answer of a 200; ModelError for anything else the server said.
@@ -219,7 +219,7 @@ std::string content_of(const Response& response, const std::string& url, const s
   const long status = response.status;
   if (status == 200) {
     if (auto content = completion_content(response.body)) return *content;
-    throw ModelError("malformed reply from " + shown_url(url) +
+    throw ModelError("malformed reply from " + shown_url(url, key) +
                      ": not a chat completion (no choices[0].message.content text)");
   }
   const std::string said = server_message(response.body, key);
@@ -228,10 +228,10 @@ std::string content_of(const Response& response, const std::string& url, const s
         "the server refused " + std::string(key.empty() ? "a request without a key" : "the key") +
         " (" + std::to_string(status) + "): set OPENAI_API_KEY or LLMBT_LLM_KEY to a valid key");
   if (status == 404)
-    throw ModelError("not found (404) at " + shown_url(url) +
+    throw ModelError("not found (404) at " + shown_url(url, key) +
                      ": check LLMBT_LLM_URL and the model '" + model + "'" +
                      (said.empty() ? "" : " (" + said + ")"));
-  throw ModelError("the server answered " + std::to_string(status) + " at " + shown_url(url) +
+  throw ModelError("the server answered " + std::to_string(status) + " at " + shown_url(url, key) +
                    (said.empty() ? "" : ": " + said));
 }
 
@@ -270,8 +270,8 @@ OpenAIClient::OpenAIClient(ClientSettings settings) : settings_(std::move(settin
 }
 
 std::string OpenAIClient::describe() const {
-  return "openai-compatible server at " + shown_url(settings_.base_url) + " (model " +
-         settings_.model + ")";
+  return "openai-compatible server at " + shown_url(settings_.base_url, settings_.key) +
+         " (model " + settings_.model + ")";
 }
 
 Reply OpenAIClient::reply(const Chat& chat) {
@@ -281,7 +281,9 @@ Reply OpenAIClient::reply(const Chat& chat) {
       Clock::now() + std::chrono::milliseconds(std::llround(settings_.deadline_seconds * 1000));
   nlohmann::ordered_json request = request_json(chat, settings_.model);
   const std::string model = request["model"];
-  Response response = post(settings_, url, request.dump(), deadline, chat.json.has_value());
+  Response response =
+      post(settings_, url, request.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+           deadline, chat.json.has_value());
   Reply reply;
   const std::string said =
       chat.json && response.status != 200 ? server_message(response.body, settings_.key) : "";
@@ -290,7 +292,9 @@ Reply OpenAIClient::reply(const Chat& chat) {
     reply.note = "the server refused response_format (" + std::to_string(response.status) +
                  (said.empty() ? "" : ": " + said) + "): asked again without it";
     request.erase("response_format");
-    response = post(settings_, url, request.dump(), deadline, false);
+    response =
+        post(settings_, url, request.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+             deadline, false);
   }
   reply.content = redacted(content_of(response, url, settings_.key, model), settings_.key);
   return reply;

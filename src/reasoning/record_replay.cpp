@@ -30,7 +30,8 @@ nlohmann::ordered_json chat_json(const Chat& chat) {
 std::string chat_key(const Chat& chat) {
   // FNV-1a, 64 bits, over the chat's canonical JSON: stable across runs and machines.
   std::uint64_t h = 14695981039346656037ull;
-  for (const unsigned char c : chat_json(chat).dump()) {
+  for (const unsigned char c :
+       chat_json(chat).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) {
     h ^= c;
     h *= 1099511628211ull;
   }
@@ -53,7 +54,7 @@ Reply RecordingModel::reply(const Chat& chat) {
   line["reply"] = answer.content;
   if (answer.note) line["note"] = *answer.note;
   std::ofstream out(path_, std::ios::app);
-  out << line.dump() << "\n";
+  out << line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   if (!out) throw ModelError("cannot write the record file " + path_);
   return answer;
 }

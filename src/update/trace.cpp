@@ -40,7 +40,7 @@ void Trace::write(unsigned long long tick, const std::string& event,
         break;
     }
   }
-  *out_ << line.dump() << '\n';
+  *out_ << line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
 }
 
 }  // namespace llmbt::update
