@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -53,6 +54,15 @@ class CliTest : public ::testing::Test {
     return p.string();
   }
   static std::string data(const std::string& rel) { return std::string(LLMBT_DATA) + "/" + rel; }
+
+  // Bad input as the README promises it: exit 2 and one short line that says `needle`.
+  static void expect_bad_input(const Outcome& r, const std::string& needle) {
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_LE(r.err.size(), 400u) << r.err.substr(0, 400);
+    EXPECT_EQ(r.err.find("terminate"), std::string::npos);
+  }
 
   fs::path dir_;
 };

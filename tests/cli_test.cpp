@@ -20,12 +20,6 @@ using llmbt_test::slurp;
 class Cli : public llmbt_test::CliTest {
  protected:
   // Exit 2 with exactly one line on stderr that contains `needle`.
-  void expect_bad_input(const Outcome& r, const std::string& needle) {
-    EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_EQ(r.err.find("terminate"), std::string::npos);
-  }
 };
 
 TEST_F(Cli, VersionAndHelp) {

@@ -21,8 +21,7 @@ class HostileServer : public llmbt_test::CliTest {
  protected:
   void SetUp() override {
     CliTest::SetUp();
-    for (const char* v : {"LLMBT_LLM_URL", "LLMBT_LLM_MODEL", "OPENAI_API_KEY", "LLMBT_LLM_KEY"})
-      unsetenv(v);
+    llmbt_test::clear_llm_environment();
   }
   // The server's URL with credentials in it, as a user might set LLMBT_LLM_URL.
   void use(const MockLlmServer& server) {
@@ -163,23 +162,15 @@ TEST_F(HostileServer, StepsOutsideTheAtlNeverBecomeActions) {
 
 // --- generated bad input: one line, exit 2, within a bound -------------------------------------
 
-class BadInput : public llmbt_test::CliTest {
- protected:
-  void expect_one_line(const llmbt_test::Outcome& r, const std::string& says) {
-    EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
-    EXPECT_LE(r.err.size(), 400u) << r.err;
-  }
-};
+class BadInput : public llmbt_test::CliTest {};
 
 TEST_F(BadInput, ATreeFileWithoutARootElement) {
   for (const std::string text : {"<?xml version=\"1.0\"?>\n", "<!-- nothing -->\n",
                                  "<?xml version=\"1.0\"?>\n<!-- c -->\n"}) {
     const std::string f = file("tree.xml", text);
-    expect_one_line(run("bt check " + f), "tree.xml:1: no <root> element");
-    expect_one_line(run("bt render " + f + " -o " + (dir_ / "t.svg").string()),
-                    "tree.xml:1: no <root> element");
+    expect_bad_input(run("bt check " + f), "tree.xml:1: no <root> element");
+    expect_bad_input(run("bt render " + f + " -o " + (dir_ / "t.svg").string()),
+                     "tree.xml:1: no <root> element");
   }
 }
 
@@ -195,8 +186,8 @@ TEST_F(BadInput, ATreeTooLargeToDrawIsRefusedForPicturesOnly) {
                "</ReactiveSequence></BehaviorTree><TreeNodesModel>"
                "<Condition ID=\"On\"><input_port name=\"object\"/><input_port name=\"place\"/>"
                "</Condition></TreeNodesModel></root>");
-  expect_one_line(run("bt render " + f + " -o " + (dir_ / "big.svg").string()),
-                  "big.xml: the tree has 2501 nodes; pictures are drawn for at most 2000");
+  expect_bad_input(run("bt render " + f + " -o " + (dir_ / "big.svg").string()),
+                   "big.xml: the tree has 2501 nodes; pictures are drawn for at most 2000");
   EXPECT_EQ(run("bt render " + f + " -o " + (dir_ / "big.txt").string()).exit_code, 0);
 }
 
@@ -207,27 +198,27 @@ TEST_F(BadInput, ACloudHeaderThatClaimsMoreThanTheFileHolds) {
            std::string(12 * 100, '\0');
   };
   const std::string places = " --places cargo_sorting";
-  expect_one_line(run("recognize " + file("a.pcd", pcd("1000000000", "1000000000")) + places),
-                  "a.pcd:10: the binary data holds 100 of 1000000000 points");
-  expect_one_line(
+  expect_bad_input(run("recognize " + file("a.pcd", pcd("1000000000", "1000000000")) + places),
+                   "a.pcd:10: the binary data holds 100 of 1000000000 points");
+  expect_bad_input(
       run("recognize " + file("b.pcd", pcd("4611686018427387904", "4611686018427387904")) + places),
       "b.pcd:6: WIDTH 4611686018427387904 is more than this reader takes");
   const std::string ply =
       "ply\nformat binary_little_endian 1.0\nelement vertex 50000000\nproperty float x\n"
       "property float y\nproperty float z\nend_header\n" +
       std::string(1200, '\0');
-  expect_one_line(run("recognize " + file("c.ply", ply) + places),
-                  "c.ply:7: the binary data holds 100 of 50000000 vertices");
+  expect_bad_input(run("recognize " + file("c.ply", ply) + places),
+                   "c.ply:7: the binary data holds 100 of 50000000 vertices");
 }
 
 TEST_F(BadInput, StepsBeyondTheParsersBounds) {
   std::string empty_items;
   for (int i = 1; i <= 6'000; ++i) empty_items += std::to_string(i) + ".\n";
   const std::string map = " --map " + data("scenes/cargo_sorting.xml") + " --steps ";
-  expect_one_line(run("parse" + map + file("many.txt", empty_items)),
-                  "many.txt:5001: more than 5000 lines of steps");
-  expect_one_line(run("parse" + map + file("long.txt", std::string(30'000, 'a') + "\n")),
-                  "long.txt:1: a line of 30000 characters");
+  expect_bad_input(run("parse" + map + file("many.txt", empty_items)),
+                   "many.txt:5001: more than 5000 lines of steps");
+  expect_bad_input(run("parse" + map + file("long.txt", std::string(30'000, 'a') + "\n")),
+                   "long.txt:1: a line of 30000 characters");
   // Exactly at the bound, a final newline included, is read.
   std::string at_bound;
   for (int i = 1; i <= 5'000; ++i) at_bound += "Go to the table.\n";
@@ -249,10 +240,10 @@ TEST_F(BadInput, AMapNestedTooDeepOrTooLarge) {
   for (int i = 1; i <= 5'001; ++i)
     wide += "  <location id=\"s" + std::to_string(i) + "\" name=\"s" + std::to_string(i) +
             "\" kind=\"slot\" parent=\"l0\" x=\"0.4\" y=\"0\" z=\"0.7\"/>\n";
-  expect_one_line(run("map check " + file("deep.xml", chain + "</semantic_map>\n")),
-                  "nested more than 32 parents deep");
-  expect_one_line(run("map check " + file("wide.xml", wide + "</semantic_map>\n")),
-                  "wide.xml:5003: more than 5000 locations");
+  expect_bad_input(run("map check " + file("deep.xml", chain + "</semantic_map>\n")),
+                   "nested more than 32 parents deep");
+  expect_bad_input(run("map check " + file("wide.xml", wide + "</semantic_map>\n")),
+                   "wide.xml:5003: more than 5000 locations");
 }
 
 TEST_F(BadInput, InvalidUtf8InTheStepsIsNoInternalError) {
@@ -264,14 +255,14 @@ TEST_F(BadInput, InvalidUtf8InTheStepsIsNoInternalError) {
 }
 
 TEST_F(BadInput, YamlOfTheWrongShapeNamesItsLine) {
-  expect_one_line(run("atl check " + file("complex.yaml", "? [a, b]\n: c\n")),
-                  "complex.yaml:1: a value of the wrong kind");
+  expect_bad_input(run("atl check " + file("complex.yaml", "? [a, b]\n: c\n")),
+                   "complex.yaml:1: a value of the wrong kind");
   const std::string atl =
       "domain: d\ntypes:\n  object: {objects: true}\npredicates:\n"
       "  Holding: {params: [{object: object}]}\nactions: {}\n";
-  expect_one_line(run("atl check " + file("notype.yaml", atl)),
-                  "notype.yaml:5: predicate Holding needs a type");
-  expect_one_line(run("atl check " + file("empty.yaml", "")), "empty.yaml:1: the file is empty");
+  expect_bad_input(run("atl check " + file("notype.yaml", atl)),
+                   "notype.yaml:5: predicate Holding needs a type");
+  expect_bad_input(run("atl check " + file("empty.yaml", "")), "empty.yaml:1: the file is empty");
 }
 
 TEST_F(BadInput, AHugeValueIsClippedInTheMessage) {

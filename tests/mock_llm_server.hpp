@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <cstdlib>
 #include <functional>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -17,6 +18,12 @@
 #include <thread>
 
 namespace llmbt_test {
+
+// No model server settings from the machine running the tests: each test sets its own.
+inline void clear_llm_environment() {
+  for (const char* v : {"LLMBT_LLM_URL", "LLMBT_LLM_MODEL", "OPENAI_API_KEY", "LLMBT_LLM_KEY"})
+    unsetenv(v);
+}
 
 class MockLlmServer {
  public:

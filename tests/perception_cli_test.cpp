@@ -10,14 +10,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class PerceptionCli : public llmbt_test::CliTest {
- protected:
-  void expect_bad_input(const llmbt_test::Outcome& r, const std::string& says) {
-    EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
-  }
-};
+class PerceptionCli : public llmbt_test::CliTest {};
 
 TEST_F(PerceptionCli, CameraThenRecognizeGivesTheSceneBack) {
   for (const char* ext : {".pcd", ".ply"}) {

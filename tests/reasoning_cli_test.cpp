@@ -17,8 +17,7 @@ class ReasoningCli : public llmbt_test::CliTest {
  protected:
   void SetUp() override {
     CliTest::SetUp();
-    for (const char* v : {"LLMBT_LLM_URL", "LLMBT_LLM_MODEL", "OPENAI_API_KEY", "LLMBT_LLM_KEY"})
-      unsetenv(v);
+    llmbt_test::clear_llm_environment();
   }
   void use(const MockLlmServer& server) {
     setenv("LLMBT_LLM_URL", server.url().c_str(), 1);
