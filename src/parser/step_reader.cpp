@@ -584,9 +584,12 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
     if (auto said = one_of(map::ground(state_.world, phrase.apposition, spec_.words));
         said.size() == 1)
       return said;
-    // "the vial (the blue one)": the words in brackets that tell the candidates apart.
+    // "the vial (the blue one)": the words in brackets that tell the candidates apart, up to
+    // a relation ("the one on layer 1" says where, not which by name; a number is no color).
     std::vector<std::string> fit = ids;
     for (const auto& w : basic_tokenize(phrase.apposition)) {
+      if (spec_.words.relations.count(w) || spec_.sources.count(w)) break;
+      if (is_number(w)) continue;
       std::vector<std::string> with;
       for (const auto& id : fit)
         if (describes(id, w)) with.push_back(id);
