@@ -191,6 +191,38 @@ TEST_F(BadInput, ATreeTooLargeToDrawIsRefusedForPicturesOnly) {
   EXPECT_EQ(run("bt render " + f + " -o " + (dir_ / "big.txt").string()).exit_code, 0);
 }
 
+// Found by a tester's campaign: PNGs past cairo's largest bitmap were "internal error" with
+// the libraries' warnings on stderr; a coordinate of 1e308 drew "-nan" into the map's SVG.
+TEST_F(BadInput, PicturesTooLargeForAPngAndScenesTooLargeForAMap) {
+  std::string leaves;
+  for (int i = 0; i < 600; ++i)
+    leaves += "<On object=\"" + std::string(300, 'x') + std::to_string(i) + "\" place=\"p\"/>";
+  const std::string tree =
+      file("wide.xml",
+           "<root BTCPP_format=\"4\" main_tree_to_execute=\"M\"><BehaviorTree ID=\"M\">"
+           "<ReactiveSequence>" +
+               leaves +
+               "</ReactiveSequence></BehaviorTree><TreeNodesModel><Condition ID=\"On\">"
+               "<input_port name=\"object\"/><input_port name=\"place\"/></Condition>"
+               "</TreeNodesModel></root>");
+  expect_bad_input(run("bt render " + tree + " -o " + (dir_ / "wide.png").string()),
+                   "more than a PNG holds");
+  std::string map = llmbt_test::slurp(data("scenes/cargo_sorting.xml"));
+  std::string objects;
+  for (int i = 0; i < 3000; ++i)
+    objects += "  <object id=\"extra_" + std::to_string(i) +
+               "\" name=\"block\" color=\"red\" shape=\"cube\" x=\"0.3\" y=\"0.1\" "
+               "z=\"0.5\" on=\"layer_3\"/>\n";
+  std::string tall = map;
+  tall.insert(tall.find("</semantic_map>"), objects);
+  expect_bad_input(
+      run("map render " + file("tall.xml", tall) + " -o " + (dir_ / "tall.png").string()),
+      "a PNG is at most 32767 high");
+  std::string far = map;
+  far.replace(far.find("x=\"0.3\""), 7, "x=\"1e308\"");
+  expect_bad_input(run("map check " + file("far.xml", far)), "m from 0 (a map holds one scene)");
+}
+
 TEST_F(BadInput, ACloudHeaderThatClaimsMoreThanTheFileHolds) {
   auto pcd = [](const std::string& width, const std::string& points) {
     return "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " + width +

@@ -133,6 +133,23 @@ TEST(OpenAIClient, SendsTheChatAndReturnsTheAnswer) {
   EXPECT_EQ(client.describe().find("sk-secret"), std::string::npos);
 }
 
+// Found by a tester's campaign: a query in the base URL took the path inside it.
+TEST(OpenAIClient, AQueryInTheBaseUrlStaysAfterThePath) {
+  std::string path, token;
+  MockLlmServer server([&](const httplib::Request& req, httplib::Response& res) {
+    path = req.path;
+    token = req.has_param("token") ? req.get_param_value("token") : "";
+    res.set_content(MockLlmServer::completion("ok"), "application/json");
+  });
+  ClientSettings s = settings_for(server);
+  s.base_url += "/?token=t1";
+  OpenAIClient client(s);
+  EXPECT_EQ(client.reply(hello()).content, "ok");
+  EXPECT_EQ(path, "/v1/chat/completions");
+  EXPECT_EQ(token, "t1");
+  EXPECT_EQ(client.describe().find("t1"), std::string::npos);  // shown as ?***
+}
+
 TEST(OpenAIClient, RetriesA429AfterItsRetryAfter) {
   MockLlmServer server([&](const httplib::Request&, httplib::Response& res) {
     if (server.requests() == 1) {

@@ -42,6 +42,19 @@ void check(const std::string& path) {
   for (const auto& w : warnings) std::cout << "  warning: " << w << "\n";
 }
 
+// The tree drawn by Graphviz; a picture it cannot draw (a PNG past cairo's largest bitmap) is
+// the input's problem, said in one line.
+std::string picture_of(const bt::Tree& tree, const bt::RenderOptions& options,
+                       const std::string& format, const std::string& path) {
+  try {
+    return bt::render_graphviz(bt::to_dot(tree, options), format);
+  } catch (const std::runtime_error& e) {
+    throw InputError(path, 0,
+                     "the tree of " + std::to_string(tree.size()) + " nodes cannot be drawn as " +
+                         format + " (" + e.what() + "); write .svg, .dot or .txt");
+  }
+}
+
 void render(const std::string& path, const std::string& out, bool ids) {
   const bt::LoadedTree loaded = bt::read_xml_file(path);
   bt::RenderOptions options;
@@ -63,7 +76,7 @@ void render(const std::string& path, const std::string& out, bool ids) {
                          " nodes; pictures are drawn for at most " +
                          std::to_string(bt::kMostPictureNodes) + " (render .txt, .dot or .xml)");
   else if (ext == ".svg" || ext == ".png")
-    content = bt::render_graphviz(bt::to_dot(loaded.tree, options), ext.substr(1));
+    content = picture_of(loaded.tree, options, ext.substr(1), path);
   else if (ext == ".txt")
     content = bt::to_text(loaded.tree, options);
   else

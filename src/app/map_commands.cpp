@@ -34,7 +34,15 @@ void render(const RenderArgs& args) {
     std::cout << svg;
     return;
   }
-  write_file_atomically(args.out, ext == ".png" ? svg_to_png(svg, args.width) : svg);
+  std::string content = svg;
+  if (ext == ".png") {
+    try {
+      content = svg_to_png(svg, args.width);
+    } catch (const std::exception& e) {  // too tall a bitmap, or librsvg refusing to draw it
+      throw InputError(args.path, 0, std::string("cannot draw the map as a PNG: ") + e.what());
+    }
+  }
+  write_file_atomically(args.out, content);
   std::cout << "wrote " << args.out << " (" << m.locations.size() << " locations, "
             << m.objects.size() << " objects)\n";
 }

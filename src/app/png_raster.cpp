@@ -41,7 +41,13 @@ std::string svg_to_png(const std::string& svg, int width) {
   double w = 0, h = 0;
   if (!rsvg_handle_get_intrinsic_size_in_pixels(handle.get(), &w, &h) || w <= 0)
     fail("the SVG has no size", nullptr);
-  const int height = std::max(1, static_cast<int>(std::lround(width * h / w)));
+  const double tall = width * h / w;
+  // cairo draws images of at most 32767 pixels a side; past that rendering fails late and loud.
+  if (!(tall <= 32767))
+    throw std::length_error("the picture would be " + std::to_string(width) + " x " +
+                            std::to_string(std::lround(tall)) +
+                            " pixels; a PNG is at most 32767 high (write .svg)");
+  const int height = std::max(1, static_cast<int>(std::lround(tall)));
 
   std::unique_ptr<cairo_surface_t, SurfaceFree> surface(
       cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height));

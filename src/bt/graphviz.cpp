@@ -1,13 +1,14 @@
 // The only file that talks to Graphviz's C library.
 #include <graphviz/gvc.h>
 
+#include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "llmbt/bt/render.hpp"
 
 namespace llmbt::bt {
-
 std::string render_graphviz(const std::string& dot, const std::string& format) {
   if (format != "svg" && format != "png")
     throw std::invalid_argument("Graphviz output must be svg or png, not " + format);
@@ -23,6 +24,16 @@ std::string render_graphviz(const std::string& dot, const std::string& format) {
   if (gvLayout(context, graph.get(), "dot") != 0)
     throw std::runtime_error("Graphviz: layout failed");
 
+  // cairo's bitmaps are at most 32767 pixels a side (Graphviz lays out at 72 points an inch
+  // and draws PNGs at 96 dots an inch); past it Graphviz shrinks the picture to nothing and
+  // says so on stderr.
+  const boxf box = GD_bb(graph.get());
+  const double wide = (box.UR.x - box.LL.x) * 96 / 72, high = (box.UR.y - box.LL.y) * 96 / 72;
+  if (format == "png" && (wide > 32767 || high > 32767)) {
+    gvFreeLayout(context, graph.get());
+    throw std::runtime_error("the picture would be " + std::to_string(std::lround(wide)) + " x " +
+                             std::to_string(std::lround(high)) + " pixels, more than a PNG holds");
+  }
   char* data = nullptr;
   unsigned int length = 0;
   const int rc = gvRenderData(context, graph.get(), format.c_str(), &data, &length);
@@ -31,7 +42,7 @@ std::string render_graphviz(const std::string& dot, const std::string& format) {
   gvFreeLayout(context, graph.get());
   if (rc != 0 || out.empty())
     throw std::runtime_error("Graphviz: cannot render " + format +
-                             (format == "png" ? " (is the cairo plugin installed?)" : ""));
+                             (format == "png" ? " (too large a picture, or no cairo plugin)" : ""));
   return out;
 }
 

@@ -16,6 +16,8 @@ namespace llmbt::map {
 
 namespace {
 
+constexpr double kLargestMetres = 100'000;  // any coordinate or size
+
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 using tinyxml2::XMLNode;
@@ -131,6 +133,10 @@ class ElementReader {
     if (ec == std::errc::result_out_of_range) fail(what + " is not a finite number (out of range)");
     if (ec != std::errc() || ptr != end) fail(what + " is not a number");
     if (!std::isfinite(value)) fail(what + " is not a finite number");
+    // Positions and sizes in metres: a scene is far smaller than this (1e308 drew "-nan").
+    if (std::abs(value) > kLargestMetres)
+      fail(what + " is more than " + std::to_string(static_cast<int>(kLargestMetres)) +
+           " m from 0 (a map holds one scene)");
     return value;
   }
 

@@ -263,8 +263,10 @@ ClientSettings settings_from_environment() {
 }
 
 OpenAIClient::OpenAIClient(ClientSettings settings) : settings_(std::move(settings)) {
-  while (!settings_.base_url.empty() && settings_.base_url.back() == '/')
-    settings_.base_url.pop_back();
+  // "http://host/v1/" and "http://host/v1/?token=x": no slash before the path's end.
+  std::size_t end = settings_.base_url.find_first_of("?#");
+  if (end == std::string::npos) end = settings_.base_url.size();
+  while (end > 0 && settings_.base_url[end - 1] == '/') settings_.base_url.erase(--end, 1);
   if (!settings_.sleep)
     settings_.sleep = [](std::chrono::milliseconds ms) { std::this_thread::sleep_for(ms); };
 }
@@ -276,7 +278,12 @@ std::string OpenAIClient::describe() const {
 
 Reply OpenAIClient::reply(const Chat& chat) {
   static CurlGlobal global;
-  const std::string url = settings_.base_url + "/chat/completions";
+  // "/chat/completions" goes on the path, before a query the base URL may carry ("?token=").
+  const std::size_t query = settings_.base_url.find_first_of("?#");
+  const std::string url = query == std::string::npos
+                              ? settings_.base_url + "/chat/completions"
+                              : settings_.base_url.substr(0, query) + "/chat/completions" +
+                                    settings_.base_url.substr(query);
   const auto deadline =
       Clock::now() + std::chrono::milliseconds(std::llround(settings_.deadline_seconds * 1000));
   nlohmann::ordered_json request = request_json(chat, settings_.model);
