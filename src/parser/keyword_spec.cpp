@@ -111,14 +111,13 @@ void read_actions(const YAML::Node& root, const std::string& path, KeywordSpec& 
                        "action " + lemma + " has no entry under 'conditions'");
 }
 
-// Whether one of the forms is among the verbs of a lemma.
+}  // namespace
+
 bool any_form_in(const std::vector<std::string>& forms, const std::vector<std::string>& verbs) {
   return std::any_of(forms.begin(), forms.end(), [&](const auto& f) {
     return std::find(verbs.begin(), verbs.end(), f) != verbs.end();
   });
 }
-
-}  // namespace
 
 KeywordSpec read_spec(const std::string& path) {
   return detail::yaml_errors_as_input(path, [&]() -> KeywordSpec {

@@ -43,6 +43,8 @@ KeywordSpec read_spec(const std::string& path);
 
 // The word, then what it may be an inflection of: "places" -> place, "took" -> take.
 std::vector<std::string> verb_forms(const std::string& word, const KeywordSpec& spec);
+// Whether one of the forms is among the verbs of a lemma.
+bool any_form_in(const std::vector<std::string>& forms, const std::vector<std::string>& verbs);
 // Whether a word (any case, any inflection) is one of the spec's action words.
 bool is_action_word(const std::string& word, const KeywordSpec& spec);
 // Whether the word is a verb of the spec as written, not only an inflection of one.

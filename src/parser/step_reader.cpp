@@ -48,7 +48,6 @@ StepReader::StepReader(const KeywordSpec& spec, const LabeledText& text,
       map_(map),
       library_(library),
       never_(library.unachievable_predicates()),
-      first_list_line_(first_list_line()),
       result_(result),
       state_{map, std::nullopt, {}, false, {}, std::nullopt} {
   find_list_lines();
@@ -69,13 +68,13 @@ void StepReader::read(StepKeywords step, const std::string& where) {
     if (!known) {
       if (!tells_a_state(step))
         result_.errors.push_back(where + ": unknown action '" + step.verb + "'");
-    } else if (condition && !untagged_destination(step, *condition).empty()) {
+    } else if (condition) {
       // "Carry the chips to the sofa": a verb of carrying that also places, with words after
       // "to" the tagger left out and the map lacks, is no mere pick.
-      result_.errors.push_back(where + ": the map has nothing called '" +
-                               untagged_destination(step, *condition) + "'");
-    } else if (condition) {
-      read_condition(step, *condition, where);
+      if (const std::string lacking = untagged_destination(step, *condition); !lacking.empty())
+        result_.errors.push_back(where + ": the map has nothing called '" + lacking + "'");
+      else
+        read_condition(step, *condition, where);
     } else if (!step.inferred || opens_line(step.word)) {
       // A verb we supplied that fits nothing was a word of prose, unless it opens its line.
       const std::string untagged = untagged_object(text_, step.word, spec_);
@@ -93,7 +92,7 @@ void StepReader::read(StepKeywords step, const std::string& where) {
   // does not work out, it is no step.
   const bool narrates = is_action_word(step.verb, spec_) &&
                         (!is_listed_verb(step.verb, spec_) || leads_into_list(step.word) ||
-                         step.line < first_list_line_);
+                         step.line < first_list_line());
   if (narrates && result_.errors.size() > errors_before) {
     result_.errors.resize(errors_before);
     state_ = before;
@@ -151,10 +150,7 @@ std::string StepReader::untagged_destination(const StepKeywords& step,
   };
   const std::vector<std::string> forms = verb_forms(step.verb, spec_);
   const bool places = std::any_of(spec_.actions.begin(), spec_.actions.end(), [&](const auto& a) {
-    return uses(spec_.conditions.at(a.first), "destination") &&
-           std::any_of(forms.begin(), forms.end(), [&](const auto& f) {
-             return std::find(a.second.begin(), a.second.end(), f) != a.second.end();
-           });
+    return uses(spec_.conditions.at(a.first), "destination") && any_form_in(forms, a.second);
   });
   if (!places) return "";
   std::string words;
@@ -310,10 +306,7 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
   const std::vector<std::string> forms = verb_forms(step.verb, spec_);
   for (int pass = 0; pass < 2; ++pass)
     for (const auto& [lemma, verbs] : spec_.actions) {
-      if (std::none_of(forms.begin(), forms.end(), [&verbs = verbs](const auto& f) {
-            return std::find(verbs.begin(), verbs.end(), f) != verbs.end();
-          }))
-        continue;
+      if (!any_form_in(forms, verbs)) continue;
       known = true;
       const atl::Atom& c = spec_.conditions.at(lemma);
       places_as_further_targets(step, c);
@@ -348,17 +341,6 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
         return &c;
     }
   return nullptr;
-}
-
-// The line of the answer's first numbered item ("1." or "2)"), 0 when it has none.
-int StepReader::first_list_line() const {
-  for (std::size_t i = 0; i < text_.words.size(); ++i) {
-    if (i > 0 && text_.line_of(i) == text_.line_of(i - 1)) continue;
-    if (is_number(text_.words[i]) && i + 1 < text_.words.size() &&
-        text_.line_of(i + 1) == text_.line_of(i) && !has_alnum(text_.words[i + 1]))
-      return text_.line_of(i);
-  }
-  return 0;
 }
 
 // Whether the step stands below the answer's numbered list with a blank line between.

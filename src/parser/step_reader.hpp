@@ -48,7 +48,8 @@ class StepReader {
   bool tells_a_state(const StepKeywords& step) const;
   bool leads_into_list(std::size_t i) const;
   bool opens_line(std::size_t i, bool after_joiners = false) const;
-  int first_list_line() const;
+  // The line of the answer's first numbered item ("1." or "2)"), 0 when it has none.
+  int first_list_line() const { return item_lines_.empty() ? 0 : item_lines_.front(); }
   bool closes_the_list(const StepKeywords& step) const;
   void find_list_lines();
   bool describes(const std::string& id, const std::string& phrase) const;
@@ -76,7 +77,6 @@ class StepReader {
   const map::SemanticMap& map_;
   const atl::Library& library_;
   const std::vector<std::string> never_;  // predicates no action achieves
-  const int first_list_line_;             // steps on lines before it are preamble (0: no list)
   std::vector<int> item_lines_;           // lines opening with a list number, in order
   std::set<int> blank_lines_;             // lines without a word, before the last worded one
   ParseResult& result_;
