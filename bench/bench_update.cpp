@@ -101,7 +101,8 @@ void ExpandInsert(benchmark::State& state) {
   const map::SemanticMap scene = cargo_scene(objects);
   const auto goal_atoms = goals_for(goals);
   world::KinematicSimulator sim(scene, config());
-  const atl::WorldView view{scene, [&](const atl::Atom& a) { return sim.holds(a); }, {}, {}, {}};
+  const atl::WorldView view{scene, [&](const atl::Atom& a) { return sim.holds(a); }, {}, {}, {},
+                            {}};
   for (auto _ : state) {
     state.PauseTiming();
     bt::Tree tree = update::initial_tree(library(), goal_atoms);

@@ -100,6 +100,10 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"unknown kind", "domain: d\ntypes:\n  place: {locations: [shelfish]}\n", 3,
             "unknown location kind 'shelfish'"},
         Bad{"empty type", "domain: d\ntypes:\n  nothing: {}\n", 3, "ranges over nothing"},
+        Bad{"robot not a flag",
+            "domain: d\ntypes:\n  object: {objects: true}\npredicates:\n  Holding: {params: "
+            "[{o: object}], type: hand, robot: yes}\n",
+            5, "robot of Holding must be true or false"},
         Bad{"unknown param type",
             "domain: d\ntypes:\n  object: {objects: true}\npredicates:\n  On: {params: [{x: "
             "thing}], type: t}\n",
@@ -162,7 +166,7 @@ TEST(Grounding, ChoosesFreeParametersFromTheMapNearestFirstAndAvoidsGoalPlaces) 
     if (a.name == "Clear") return m.objects_on(a.args[0]).empty();
     return a.name == "Near" || a.name == "Open";  // all within reach, no containers
   };
-  const WorldView view{m, holds, {{"position_12", 1}}, {}, {}};
+  const WorldView view{m, holds, {{"position_12", 1}}, {}, {}, {}};
   const Achievers found = achievers(fixed, parse_atom("Clear(position_13)", "t", 0), view);
   ASSERT_EQ(found.actions.size(), 1u);
   // position_12 is next to position_13 and free, but a goal's place: position_14 instead.
@@ -187,24 +191,61 @@ TEST(Grounding, TriesAnotherChoiceAvoidsUndoingKeptConditionsThenPrefers) {
     const Achievers found = achievers(fixed, parse_atom("Clear(position_13)", "t", 0), view);
     return found.actions.empty() ? std::string("none") : found.actions[0].action.args[2];
   };
-  const std::string nearest = chosen_to({m, holds, {}, {}, {}});
+  const std::string nearest = chosen_to({m, holds, {}, {}, {}, {}});
   // Keeping Clear(nearest) true pushes the choice to another free spot.
-  const std::string second = chosen_to({m, holds, {}, {{"Clear", {nearest}}}, {}});
+  const std::string second = chosen_to({m, holds, {}, {{"Clear", {nearest}}}, {}, {}});
   EXPECT_NE(second, nearest);
   EXPECT_NE(second, "none");
   // A prefer term that holds only for a far free spot wins over distance...
   aside = second == "position_34" ? "position_33" : "position_34";
   ASSERT_TRUE(holds({"Clear", {aside}})) << aside << " is taken in the scene";
-  EXPECT_EQ(chosen_to({m, holds, {}, {}, {}}), aside);
+  EXPECT_EQ(chosen_to({m, holds, {}, {}, {}, {}}), aside);
   // ... but not over a penalty or a kept condition.
-  EXPECT_EQ(chosen_to({m, holds, {{aside, 1}}, {}, {}}), nearest);
-  EXPECT_EQ(chosen_to({m, holds, {}, {{"Clear", {aside}}}, {}}), nearest);
+  EXPECT_EQ(chosen_to({m, holds, {{aside, 1}}, {}, {}, {}}), nearest);
+  EXPECT_EQ(chosen_to({m, holds, {}, {{"Clear", {aside}}}, {}, {}}), nearest);
   // An action that has started already comes after every choice that has not: after a circle
   // the run tries another spot.
   const Atom again{"MoveAway", {"object_5", "position_13", aside}};
-  const std::string other = chosen_to({m, holds, {}, {}, {{again, 1}}});
+  const std::string other = chosen_to({m, holds, {}, {}, {{again, 1}}, {}});
   EXPECT_NE(other, aside);
   EXPECT_NE(other, "none");
+}
+
+// On(object_1, layer_1) when position_14 is the layer's only free spot: PlaceIn takes it and
+// MakeRoomIn makes room on another. When Clear(position_14) is a goal that holds, PlaceIn is
+// left out: in the Fallback it would run first, as soon as the object is held.
+TEST(Grounding, LeavesOutAnAlternativeThatUndoesAKeptConditionWhileAnotherIsLeft) {
+  const Library fixed = load_library(data("atl/fixed_manipulator.yaml"));
+  const map::SemanticMap m = map::read_map_file(data("scenes/cargo_sorting.xml"));
+  auto holds = [&](const Atom& a) {
+    if (a.name == "Within") return m.find_location(a.args[0])->parent == a.args[1];
+    if (a.name == "On") return m.find_object(a.args[0])->on == a.args[1];
+    if (a.name == "Clear") return a.args[0] == "position_14";
+    return a.name == "Near" || a.name == "Open" || a.name == "Aside";
+  };
+  const Atom goal = parse_atom("On(object_1, layer_1)", "t", 0);
+  auto names = [](const Achievers& found) {
+    std::vector<std::string> out;
+    for (const GroundedAction& a : found.actions) out.push_back(a.action.name);
+    return out;
+  };
+  const Achievers free = achievers(fixed, goal, {m, holds, {}, {}, {}, {}});
+  EXPECT_EQ(names(free), (std::vector<std::string>{"PlaceIn", "MakeRoomIn"}));
+  EXPECT_EQ(free.actions[0].action.args[2], "position_14");
+
+  const std::set<Atom> goal_held{{"Clear", {"position_14"}}};
+  const Achievers kept = achievers(fixed, goal, {m, holds, {}, goal_held, {}, goal_held});
+  EXPECT_EQ(names(kept), (std::vector<std::string>{"MakeRoomIn"}));
+  EXPECT_NE(kept.actions[0].action.args[2], "position_14");
+  EXPECT_NE(std::find(kept.rejected.begin(), kept.rejected.end(),
+                      "PlaceIn(object_1, layer_1, position_14) would undo Clear(position_14)"),
+            kept.rejected.end())
+      << testing::PrintToString(kept.rejected);
+
+  // The only achiever stays, whatever it undoes.
+  const Achievers only = achievers(fixed, parse_atom("Clear(position_13)", "t", 0),
+                                   {m, holds, {}, goal_held, {}, goal_held});
+  EXPECT_EQ(names(only), (std::vector<std::string>{"MoveAway"}));
 }
 
 }  // namespace

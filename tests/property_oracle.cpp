@@ -127,20 +127,33 @@ bool starts_with(const std::string& s, const std::string& prefix) {
   return s.compare(0, prefix.size(), prefix) == 0;
 }
 
-// "conflicting goals: A and B undo each other" -> {A, B}; empty when it does not read so.
-std::vector<atl::Atom> conflicting_pair(const std::string& reason) {
+// "conflicting goals: A, B and C undo each other" -> {A, B, C}; empty when it does not read so.
+std::vector<atl::Atom> conflicting_goals(const std::string& reason) {
   const std::string head = "conflicting goals: ", tail = " undo each other";
-  const std::size_t and_at = reason.find(" and ");
-  if (!starts_with(reason, head) || and_at == std::string::npos || reason.size() < tail.size() ||
+  if (!starts_with(reason, head) || reason.size() < head.size() + tail.size() ||
       reason.compare(reason.size() - tail.size(), tail.size(), tail))
     return {};
+  const std::string list = reason.substr(head.size(), reason.size() - tail.size() - head.size());
+  // Split at ", " and " and " outside the brackets of a condition.
+  std::vector<std::string> parts;
+  std::size_t from = 0;
+  int depth = 0;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    depth += list[i] == '(' ? 1 : list[i] == ')' ? -1 : 0;
+    for (const std::string sep : {", ", " and "})
+      if (depth == 0 && list.compare(i, sep.size(), sep) == 0) {
+        parts.push_back(list.substr(from, i - from));
+        from = i + sep.size();
+      }
+  }
+  parts.push_back(list.substr(from));
+  std::vector<atl::Atom> goals;
   try {
-    return {atl::parse_atom(reason.substr(head.size(), and_at - head.size()), "reason", 0),
-            atl::parse_atom(reason.substr(and_at + 5, reason.size() - tail.size() - and_at - 5),
-                            "reason", 0)};
+    for (const std::string& part : parts) goals.push_back(atl::parse_atom(part, "reason", 0));
   } catch (const InputError&) {
     return {};
   }
+  return goals.size() >= 2 ? goals : std::vector<atl::Atom>{};
 }
 
 // "unachievable: C (why)" -> C; nullopt when it names no atom. `action` tells the form
@@ -274,10 +287,10 @@ Naming Oracle::naming_of(const RandomCase& c, const KinematicSimulator& start,
   // impossible together.
   const atl::Library& atl = library(c.kind);
   if (run.verdict == update::Verdict::ConflictingGoals) {
-    const std::vector<atl::Atom> pair = conflicting_pair(run.reason);
-    if (pair.empty()) return Naming::Wrong;
-    if (covers(pair, c.goals)) return Naming::Right;
-    return naming_from(joint_outcome(atl, start, end, pair, bounds));
+    const std::vector<atl::Atom> named = conflicting_goals(run.reason);
+    if (named.empty()) return Naming::Wrong;
+    if (covers(named, c.goals)) return Naming::Right;
+    return naming_from(joint_outcome(atl, start, end, named, bounds));
   }
   bool action = false;
   const std::optional<atl::Atom> named = unachievable_atom(run.reason, action);

@@ -37,12 +37,12 @@ enum class CaseClass {
 // How a verdict of an impossible task names its conditions.
 enum class Naming {
   NotChecked,  // the case is not an impossible one with the right kind of verdict
-  Right,       // the named conditions have no plan (alone, or the pair together)
+  Right,       // the named conditions have no plan (alone, or the named goals together)
   // `unachievable: C` where C alone has a plan: C was judged where the run needed it (a spot
   // to clear when every other spot is taken), which the planner cannot check on its own.
   InContext,
   Unverified,  // a bound stopped the check, or the reason names an action that failed
-  Wrong,       // a conflicting pair that can hold together, or a reason that names nothing
+  Wrong,       // conflicting goals that can hold together, or a reason that names nothing
 };
 
 struct CaseResult {

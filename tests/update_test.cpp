@@ -47,7 +47,7 @@ test::FactWorld hard_case_world() {
 
 atl::WorldView view_of(const test::FactWorld& w, const map::SemanticMap& m,
                        const std::set<std::string>& avoid) {
-  atl::WorldView v{m, [&w](const atl::Atom& a) { return w.holds(a); }, {}, {}, {}};
+  atl::WorldView v{m, [&w](const atl::Atom& a) { return w.holds(a); }, {}, {}, {}, {}};
   for (const auto& id : avoid) v.penalty[id] = 1;
   return v;
 }
@@ -172,6 +172,14 @@ Result run_task(test::FactWorld& w, const std::vector<std::string>& goals, Bound
   return run(tree, w, Task{cargo_atl(), atoms}, bounds, &trace);
 }
 
+// Goals about the robot (`robot: true` in the ATL: Holding, HandEmpty, Near) come last, the
+// others keep their order; the loop still names each goal by its place in the task.
+TEST(InitialTree, PutsTheGoalsAboutTheRobotLast) {
+  const bt::Tree tree = initial_tree(
+      cargo_atl(), {atom("Holding(a)"), atom("On(b, p)"), atom("HandEmpty()"), atom("Clear(q)")});
+  EXPECT_EQ(shape(tree.root()), "→(On(b, p) Clear(q) Holding(a) HandEmpty())");
+}
+
 // The paper's hard case, end to end: set a down, move b away, pick a again, place it.
 TEST(Run, HardCaseSetsDownMovesTheObstaclePicksAgainAndPlaces) {
   test::FactWorld w = hard_case_world();
@@ -256,6 +264,23 @@ TEST(Run, GoalsInAnOrderThatMakesThemFightAreReordered) {
   EXPECT_TRUE(w.holds(atom("On(a, p)")) && w.holds(atom("On(b, q)")));
   EXPECT_NE(trace.str().find(R"("event":"reorder")"), std::string::npos) << trace.str();
   EXPECT_LT(r.ticks, 200u);
+}
+
+// a on s4 is behind s1 and s2, and c on s2 blocks it. The one spot out of a's way is s3,
+// where b stands; b can only go to s1, in front of a again. Every way to make a reachable
+// leads back to a world seen before: the run ends naming the condition, long before the
+// no-progress bound.
+TEST(Run, AConditionMetAgainInTheSameWorldEndsUnachievable) {
+  test::FactWorld w;
+  w.slots = {"s1", "s2", "s3", "s4"};
+  w.on = {{"a", "s4"}, {"b", "s3"}, {"c", "s2"}};
+  w.shadows = {{"s1", {"s4"}}, {"s2", {"s4"}}};
+  std::ostringstream trace;
+  const Result r = run_task(w, {"Holding(a)"}, {}, &trace);
+  EXPECT_EQ(r.verdict, Verdict::Unachievable) << r.reason << trace.str();
+  EXPECT_EQ(r.reason.rfind("unachievable: Reachable(a) (every way to achieve it led back", 0), 0u)
+      << r.reason;
+  EXPECT_LT(r.ticks, 100u);
 }
 
 // A goal that holds at the start and is undone by an earlier goal's actions is not a

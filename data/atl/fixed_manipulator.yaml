@@ -4,7 +4,8 @@
 # types       which entities of the semantic map a parameter of that type ranges over
 # predicates  typed parameters and a conflict `type`: Insert puts an expanded subtree before
 #             a higher-priority condition that holds and shares a type with the new
-#             preconditions (Holding and HandEmpty share `hand`)
+#             preconditions (Holding and HandEmpty share `hand`); `robot: true` marks a
+#             condition about the robot itself, which as a goal comes after the others
 # actions     params, `where` (conditions that choose, from the current world, the parameters
 #             a failed condition does not bind), `prefer` (conditions a free choice should
 #             meet when one can), `pre`, `post` (what Expand matches), `del`,
@@ -24,8 +25,8 @@ types:
 predicates:
   On: {params: [{object: object}, {place: place}], type: placement}
   Clear: {params: [{place: spot}], type: placement}
-  Holding: {params: [{object: object}], type: hand}
-  HandEmpty: {params: [], type: hand}
+  Holding: {params: [{object: object}], type: hand, robot: true}
+  HandEmpty: {params: [], type: hand, robot: true}
   Reachable: {params: [{object: object}], type: access}
   # Relations the world reports but no action makes true: used in `where` only.
   Blocks: {params: [{obstacle: object}, {object: object}], type: access}
@@ -37,7 +38,7 @@ predicates:
   Within: {params: [{target: entity}, {location: place}], type: placement}
   # The arm cannot drive: what is out of its reach stays out of it (a `where` term, so that an
   # out-of-reach place is rejected with its reason and a free spot is chosen within reach).
-  Near: {params: [{target: entity}], type: access}
+  Near: {params: [{target: entity}], type: access, robot: true}
   # A container's door or drawer within reach the arm opens (OpenDoor); what stands in it is
   # out of the arm's use until then.
   Open: {params: [{target: entity}], type: door}
@@ -103,6 +104,7 @@ actions:
       - On(object, area)
     del:
       - Holding(object)
+      - Clear(place)
     cost: 4
   PutDown:  # set the held object down on a free spot
     params: [{object: object}, {place: spot}]
@@ -126,6 +128,7 @@ actions:
     params: [{obstacle: object}, {place: spot}, {to: spot}]
     where:
       - On(obstacle, place)
+      - Near(obstacle)  # out of the arm's reach, it cannot be taken away
       - Clear(to)
       - Near(to)
       - Open(to)
@@ -144,6 +147,7 @@ actions:
     params: [{obstacle: object}, {object: object}, {to: spot}]
     where:
       - Blocks(obstacle, object)
+      - Near(obstacle)
       - Clear(to)
       - OutOfWay(obstacle, object, to)
       - Near(to)
@@ -164,6 +168,7 @@ actions:
     params: [{obstacle: object}, {object: object}, {to: spot}]
     where:
       - Blocks(obstacle, object)
+      - Near(obstacle)
       - OutOfWay(obstacle, object, to)
       - Near(to)
       - Open(to)

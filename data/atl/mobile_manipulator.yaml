@@ -13,10 +13,10 @@ types:
 predicates:
   On: {params: [{object: object}, {place: place}], type: placement}
   Clear: {params: [{place: spot}], type: placement}
-  Holding: {params: [{object: object}], type: hand}
-  HandEmpty: {params: [], type: hand}
+  Holding: {params: [{object: object}], type: hand, robot: true}
+  HandEmpty: {params: [], type: hand, robot: true}
   Reachable: {params: [{object: object}], type: access}
-  Near: {params: [{target: entity}], type: base}
+  Near: {params: [{target: entity}], type: base, robot: true}
   Open: {params: [{target: entity}], type: door}
   # Relations the world reports but no action makes true: used in `where` only.
   Blocks: {params: [{obstacle: object}, {object: object}], type: access}
@@ -86,6 +86,7 @@ actions:
       - On(object, area)
     del:
       - Holding(object)
+      - Clear(place)
     cost: 4
   PutDown:  # set the held object down on a free spot within reach
     params: [{object: object}, {place: spot}]

@@ -39,14 +39,17 @@ class Reader {
     return node.as<std::string>();
   }
 
+  // `true` or `false`; false when absent.
+  bool flag(const YAML::Node& node, const std::string& what) const {
+    if (!node) return false;
+    const std::string v = scalar(node, what);
+    if (v != "true" && v != "false") fail(node, what + " must be true or false");
+    return v == "true";
+  }
+
   TypeSpec read_type(const std::string& name, const YAML::Node& node) const {
     expect_keys(node, {"objects", "locations"}, "type " + name);
-    TypeSpec type{name, false, {}};
-    if (node["objects"]) {
-      const std::string v = scalar(node["objects"], "objects");
-      if (v != "true" && v != "false") fail(node["objects"], "objects must be true or false");
-      type.objects = v == "true";
-    }
+    TypeSpec type{name, flag(node["objects"], "objects"), {}};
     if (const auto kinds = node["locations"]) {
       if (!kinds.IsSequence()) fail(kinds, "locations of type " + name + " must be a list");
       for (const auto& k : kinds) {
@@ -161,12 +164,13 @@ Library read_library(std::string_view yaml, const std::string& source) {
 
   for (const auto& entry : section("predicates")) {
     const std::string name = entry.first.as<std::string>();
-    r.expect_keys(entry.second, {"params", "type"}, "predicate " + name);
+    r.expect_keys(entry.second, {"params", "type", "robot"}, "predicate " + name);
     if (!entry.second["type"])
       r.fail(entry.first, "predicate " + name + " needs a type (type: <conflict type>)");
     if (lib.find_predicate(name)) r.fail(entry.first, "predicate " + name + " is declared twice");
     lib.predicates.push_back({name, r.read_params(entry.second["params"], lib, name),
                               r.scalar(entry.second["type"], "the type of " + name),
+                              r.flag(entry.second["robot"], "robot of " + name),
                               Reader::line(entry.first)});
   }
 

@@ -235,6 +235,33 @@ std::optional<Binding> bind_post(const Library& lib, const ActionTemplate& actio
   return binding;
 }
 
+// The held goal a grounded action's `del` makes false, if any.
+std::optional<Atom> undone_goal(const GroundedAction& grounded, const WorldView& world) {
+  Binding binding;
+  for (std::size_t i = 0; i < grounded.source->params.size(); ++i)
+    binding[grounded.source->params[i].name] = grounded.action.args[i];
+  for (const Term& t : grounded.source->del)
+    if (Atom undone = substitute(t, binding); world.held_goals.count(undone)) return undone;
+  return std::nullopt;
+}
+
+// An alternative that would undo a held goal is left out while another is left: in a Fallback
+// it would run as soon as its preconditions hold, before the others are expanded.
+void drop_undoing(Achievers& found, const WorldView& world) {
+  if (world.held_goals.empty()) return;
+  std::vector<std::string> dropped;
+  std::vector<GroundedAction> others;
+  for (const GroundedAction& a : found.actions) {
+    if (const auto undone = undone_goal(a, world))
+      dropped.push_back(a.action.text() + " would undo " + undone->text());
+    else
+      others.push_back(a);
+  }
+  if (others.empty() || dropped.empty()) return;
+  found.actions = std::move(others);
+  found.rejected.insert(found.rejected.end(), dropped.begin(), dropped.end());
+}
+
 }  // namespace
 
 Achievers achievers(const Library& library, const Atom& condition, const WorldView& world) {
@@ -257,6 +284,7 @@ Achievers achievers(const Library& library, const Atom& condition, const WorldVi
   }
   std::stable_sort(result.actions.begin(), result.actions.end(),
                    [](const auto& a, const auto& b) { return a.cost < b.cost; });
+  drop_undoing(result, world);
   return result;
 }
 

@@ -71,10 +71,17 @@ atl::Atom atom_of(const bt::Leaf& leaf) {
   return atom;
 }
 
+bool about_robot(const atl::Library& library, const atl::Atom& goal) {
+  const atl::Predicate* p = library.find_predicate(goal.name);
+  return p && p->about_robot;
+}
+
 bt::Tree initial_tree(const atl::Library& library, const std::vector<atl::Atom>& goals) {
-  auto root = std::make_unique<bt::Sequence>();
-  for (const auto& goal : goals) root->add(make_condition(library, goal));
   if (goals.empty()) throw std::invalid_argument("a task needs at least one goal");
+  auto root = std::make_unique<bt::Sequence>();
+  for (bool robot : {false, true})
+    for (const auto& goal : goals)
+      if (about_robot(library, goal) == robot) root->add(make_condition(library, goal));
   return bt::Tree(std::move(root));
 }
 

@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "circles.hpp"
+
 namespace llmbt::update {
 namespace {
 
@@ -141,6 +143,12 @@ std::string join(const std::vector<std::string>& items, const std::string& sep) 
   return out;
 }
 
+// How a run ends when it does not succeed.
+struct Stop {
+  Verdict verdict;
+  std::string reason;
+};
+
 class Loop {
  public:
   Loop(bt::Tree& tree, world::World& world, const Task& task, const Bounds& bounds, Trace* trace,
@@ -152,10 +160,9 @@ class Loop {
         trace_(trace),
         observer_(observer),
         executor_(world, task.library, trace) {
-    for (std::size_t i = 0; i < tree.root().children().size(); ++i)
-      origin_[tree.root().children()[i]->id()] = static_cast<int>(i);
     goal_held_.assign(task.goals.size(), false);
-    for (std::size_t i = 0; i < task.goals.size(); ++i) order_.push_back(static_cast<int>(i));
+    undone_at_.assign(task.goals.size(), 0);
+    order_goals_as_in(tree);
   }
 
   Result run() {
@@ -173,7 +180,7 @@ class Loop {
              Trace::number("nodes", static_cast<long long>(tree_.size()))});
       if (observer_) observer_->on_tick(tick, tree_, executor_.running());
 
-      track_progress();
+      track_progress(tick, disturbed);
       // The root's Success checked each goal when it was reached: a later branch may have
       // undone an earlier goal in the same tick (Holding(b) after On(b, p)). Then it goes on.
       if (status == bt::Status::Success &&
@@ -182,7 +189,7 @@ class Loop {
                       "all " + std::to_string(task_.goals.size()) +
                           (task_.goals.size() == 1 ? " goal holds" : " goals hold"));
       if (auto conflict = track_order(tick, disturbed))
-        return finish(Verdict::ConflictingGoals, *conflict);
+        return finish(conflict->verdict, conflict->reason);
       if (reordered_) {  // the statuses of this tick no longer fit the tree
         reordered_ = false;
         continue;
@@ -197,7 +204,7 @@ class Loop {
                                                      std::to_string(bounds_.max_expansions) +
                                                      ") reached" + last_failure_suffix());
         if (auto stop = update(tick); stop && !defer(tick))
-          return finish(Verdict::Unachievable, *stop);
+          return finish(stop->verdict, stop->reason);
       }
       const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;
       if (elapsed.count() > bounds_.max_seconds)
@@ -209,6 +216,24 @@ class Loop {
   }
 
  private:
+  // Which goal each child of the root stands for, and so the goals' order (initial_tree puts
+  // goals about the robot last). Goals the tree does not show come after, in the task's order.
+  void order_goals_as_in(const bt::Tree& tree) {
+    std::vector<bool> placed(task_.goals.size(), false);
+    for (const auto& child : tree.root().children()) {
+      const auto guard = guard_of(*child);
+      for (std::size_t g = 0; guard && g < task_.goals.size(); ++g)
+        if (!placed[g] && task_.goals[g] == *guard) {
+          placed[g] = true;
+          origin_[child->id()] = static_cast<int>(g);
+          order_.push_back(static_cast<int>(g));
+          break;
+        }
+    }
+    for (std::size_t g = 0; g < task_.goals.size(); ++g)
+      if (!placed[g]) order_.push_back(static_cast<int>(g));
+  }
+
   bool apply_disturbances(std::uint64_t tick) {
     const auto events = world_.advance(tick);
     for (const auto& e : events) {
@@ -219,12 +244,16 @@ class Loop {
   }
 
   // One Expand + Insert for the first failed leaf that allows it; a reason to stop otherwise.
-  std::optional<std::string> update(std::uint64_t tick) {
+  std::optional<Stop> update(std::uint64_t tick) {
     const std::vector<const bt::Leaf*> failed = failed_leaves(tree_);
-    std::optional<std::string> first_reason;
+    std::optional<Stop> first_reason;
     for (const bt::Leaf* leaf : failed) {
+      // An action that finished later in the tick made it true (Unblock took away what stood
+      // on the place MoveAway was to clear): the next tick goes past it.
+      if (leaf->kind() == bt::NodeKind::Condition && world_.holds(atom_of(*leaf)))
+        return std::nullopt;
       const bt::Action* stale = stale_action_of(*leaf);
-      std::optional<std::string> reason =
+      std::optional<Stop> reason =
           leaf->kind() == bt::NodeKind::Action
               ? reground(tick, static_cast<const bt::Action&>(*leaf), !executor_.refused_stale())
           : stale ? reground(tick, *stale, false)
@@ -232,7 +261,8 @@ class Loop {
       if (!reason) return std::nullopt;
       if (!first_reason) first_reason = reason;
     }
-    return first_reason ? *first_reason : "the tree failed with no failed leaf";
+    return first_reason ? *first_reason
+                        : Stop{Verdict::Unachievable, "the tree failed with no failed leaf"};
   }
 
   // The action a failed precondition belongs to, when the world no longer fits the `where`
@@ -249,10 +279,13 @@ class Loop {
     return executor_.stale_where(action).empty() ? nullptr : &action;
   }
 
-  std::optional<std::string> expand_condition(std::uint64_t tick, const bt::Leaf& condition) {
+  std::optional<Stop> expand_condition(std::uint64_t tick, const bt::Leaf& condition) {
     const bt::NodeId id = condition.id();
     const int origin = origin_of(condition);
-    Expansion expansion = expand(task_.library, atom_of(condition), view(condition));
+    const atl::WorldView world = view(condition);
+    if (const auto since = circles_.visit(atom_of(condition), map_, order_, tick))
+      return went_round(*since, atom_of(condition), origin);
+    Expansion expansion = expand(task_.library, atom_of(condition), world);
     trace_expansion(tick, expansion, id);
     if (expansion.actions.empty()) return unachievable(expansion);
     const Insertion insertion = insert(tree_, task_.library, id, expansion);
@@ -266,21 +299,28 @@ class Loop {
   // in case the world changed under its arguments. Give up after the world failed it
   // kMaxActionFailures times; a stale action (`failed` false, or refused by the executor) does
   // not count: its arguments, not the world, were wrong.
-  std::optional<std::string> reground(std::uint64_t tick, const bt::Action& action, bool failed) {
+  std::optional<Stop> reground(std::uint64_t tick, const bt::Action& action, bool failed) {
     const std::string label = action.label();
     if (failed && ++failures_[label] >= kMaxActionFailures)
-      return "unachievable: " + label + " failed " + std::to_string(kMaxActionFailures) +
-             " times (" + executor_.last_failure() + ")";
+      return Stop{Verdict::Unachievable, "unachievable: " + label + " failed " +
+                                             std::to_string(kMaxActionFailures) + " times (" +
+                                             executor_.last_failure() + ")"};
     const bt::Node* fallback = action.parent();
     while (fallback && !(fallback->kind() == bt::NodeKind::Fallback &&
                          fallback->children().front()->kind() == bt::NodeKind::Condition))
       fallback = fallback->parent();
-    if (!fallback) return "action " + label + " failed: " + executor_.last_failure();
+    if (!fallback)
+      return Stop{Verdict::Unachievable,
+                  "action " + label + " failed: " + executor_.last_failure()};
 
     const auto& served = static_cast<const bt::Leaf&>(*fallback->children().front());
+    if (world_.holds(atom_of(served))) return std::nullopt;  // as for a failed condition
     const int origin = origin_of(*fallback);
     const bool helper = helpers_.count(fallback->id()) != 0;
-    Expansion expansion = expand(task_.library, atom_of(served), view(served));
+    const atl::WorldView world = view(served);
+    if (const auto since = circles_.visit(atom_of(served), map_, order_, tick))
+      return went_round(*since, atom_of(served), origin);
+    Expansion expansion = expand(task_.library, atom_of(served), world);
     trace_expansion(tick, expansion, served.id());
     if (expansion.actions.empty()) return unachievable(expansion);
     const bt::Node& placed = tree_.replace(fallback->id(), [&](std::unique_ptr<bt::Node>) {
@@ -296,10 +336,27 @@ class Loop {
     return std::nullopt;
   }
 
-  std::string unachievable(const Expansion& expansion) const {
+  static Stop unachievable(const Expansion& expansion) {
     const std::string why =
         expansion.rejected.empty() ? "no action achieves it" : join(expansion.rejected, "; ");
-    return "unachievable: " + expansion.condition.text() + " (" + why + ")";
+    return {Verdict::Unachievable,
+            "unachievable: " + expansion.condition.text() + " (" + why + ")"};
+  }
+
+  // `condition`, serving goal `goal`, failed for the third time in a world just as it was at
+  // tick `since` (Circles): what was done since led back there. Goals that the loop's actions
+  // undid on the way cannot hold together with `goal`; with none, the condition cannot be
+  // achieved from this world.
+  Stop went_round(std::uint64_t since, const atl::Atom& condition, int goal) const {
+    std::vector<int> named;
+    for (int g : order_)
+      if (g == goal || undone_at_[static_cast<std::size_t>(g)] > since) named.push_back(g);
+    if (named.size() >= 2)
+      return {Verdict::ConflictingGoals,
+              "conflicting goals: " + goals_text(named) + " undo each other"};
+    return {Verdict::Unachievable, "unachievable: " + condition.text() +
+                                       " (every way to achieve it led back to the world of tick " +
+                                       std::to_string(since) + ")"};
   }
 
   void trace_expansion(std::uint64_t tick, const Expansion& expansion, bt::NodeId node) {
@@ -333,10 +390,14 @@ class Loop {
     }
   }
 
-  // Progress: more goals hold than ever before in this run.
-  void track_progress() {
-    for (std::size_t i = 0; i < task_.goals.size(); ++i)
-      goal_held_[i] = world_.holds(task_.goals[i]);
+  // Progress: more goals hold than ever before in this run. A goal that stops holding in a
+  // tick without a disturbance was undone by the loop's own action.
+  void track_progress(std::uint64_t tick, bool disturbed) {
+    for (std::size_t i = 0; i < task_.goals.size(); ++i) {
+      const bool held = world_.holds(task_.goals[i]);
+      if (goal_held_[i] && !held && !disturbed) undone_at_[i] = tick;
+      goal_held_[i] = held;
+    }
     const auto holding =
         static_cast<std::size_t>(std::count(goal_held_.begin(), goal_held_.end(), true));
     if (holding > most_goals_held_) {
@@ -352,7 +413,7 @@ class Loop {
   // of the root undone by an action in a later child serving another goal says the two goals
   // are in an order that makes them fight (a later guard undone is not: the tree had not
   // reached it yet).
-  std::optional<std::string> track_order(std::uint64_t tick, bool disturbed) {
+  std::optional<Stop> track_order(std::uint64_t tick, bool disturbed) {
     const bt::Node* culprit = tree_.find(executor_.last_effective_action());
     std::map<bt::NodeId, bool> held;
     auto undone = [&](const bt::Node& guarded, const atl::Atom& guard) {
@@ -390,8 +451,7 @@ class Loop {
   // goal, lost it to another action of that goal: it did its part, and enforcing it now would
   // undo what was done (clear the slot MakeRoomIn just filled, set down the object just picked
   // again). The condition stays where Insert found it.
-  std::optional<std::string> retire(std::uint64_t tick, const bt::Node& branch,
-                                    const atl::Atom& guard) {
+  std::optional<Stop> retire(std::uint64_t tick, const bt::Node& branch, const atl::Atom& guard) {
     const bt::NodeId id = branch.id();
     tree_.remove(id);
     helpers_.erase(id);
@@ -408,7 +468,7 @@ class Loop {
   // `undone` around `by` (part of it after `by`'s first branch), the tree is built again with
   // `undone` first; otherwise with `by` first. Each order of a pair is tried once; undone again,
   // the two cannot hold together.
-  std::optional<std::string> reorder(std::uint64_t tick, int undone, int by) {
+  std::optional<Stop> reorder(std::uint64_t tick, int undone, int by) {
     const bool split = first_branch(undone, first_branch(by)) < tree_.root().children().size();
     // Not split, `undone` before `by` is the order that just failed.
     if (tried_orders_.insert({undone, by}).second && split) {
@@ -416,8 +476,14 @@ class Loop {
     } else if (tried_orders_.insert({by, undone}).second) {
       rebuild(tick, by, undone);
     } else if (++undone_[{undone, by}] >= kMaxUndone) {
-      return "conflicting goals: " + goal_text(undone) + " and " + goal_text(by) +
-             " undo each other";
+      // The conflict may take a third goal (three objects for a layer with room for two):
+      // every goal the loop has undone in the run is named.
+      std::vector<int> named;
+      for (int g : order_)
+        if (g == undone || g == by || undone_at_[static_cast<std::size_t>(g)] > 0)
+          named.push_back(g);
+      return Stop{Verdict::ConflictingGoals,
+                  "conflicting goals: " + goals_text(named) + " undo each other"};
     }
     return std::nullopt;
   }
@@ -493,6 +559,14 @@ class Loop {
     return task_.goals[static_cast<std::size_t>(goal)].text();
   }
 
+  // "A and B", "A, B and C".
+  std::string goals_text(const std::vector<int>& goals) const {
+    std::string out;
+    for (std::size_t i = 0; i < goals.size(); ++i)
+      out += (i == 0 ? "" : i + 1 == goals.size() ? " and " : ", ") + goal_text(goals[i]);
+    return out;
+  }
+
   int origin_of(const bt::Node& node) const {
     for (const bt::Node* n = &node; n; n = n->parent())
       if (auto it = origin_.find(n->id()); it != origin_.end()) return it->second;
@@ -505,9 +579,14 @@ class Loop {
   // goal names. What the expansion of `failed` must not undo is kept (see kept_for).
   atl::WorldView view(const bt::Node& failed) {
     map_ = world_.observe();
-    atl::WorldView v{map_, [this](const atl::Atom& a) { return world_.holds(a); }, {}, {}, {}};
+    atl::WorldView v{map_, [this](const atl::Atom& a) { return world_.holds(a); }, {}, {}, {}, {}};
     v.keep = kept_for(failed);
     v.started = executor_.starts();
+    for (std::size_t g = 0; g < task_.goals.size(); ++g)
+      if (goal_held_[g]) {
+        v.held_goals.insert(task_.goals[g]);
+        v.keep.insert(task_.goals[g]);
+      }
     for (const auto& goal : task_.goals)
       for (const auto& arg : goal.args) {
         v.penalty[arg] = 2;
@@ -584,11 +663,13 @@ class Loop {
   std::map<bt::NodeId, bool> guard_held_;       // child of the root -> its guard held
   std::set<std::pair<int, int>> tried_orders_;  // (goal, goal) put first before the second
   std::map<std::pair<int, int>, int> undone_;   // (goal, by goal) -> undone in both orders
-  bool reordered_ = false;                      // in this tick
-  std::set<int> deferred_;                      // goals put last once they were unachievable
-  std::vector<int> order_;                      // the goals' order in the tree
-  std::set<bt::NodeId> helpers_;                // subtrees Insert put before a conflict
-  std::map<std::string, int> failures_;         // action label -> failures so far
+  std::vector<std::uint64_t> undone_at_;        // goal -> the last tick an action undid it, or 0
+  Circles circles_;
+  bool reordered_ = false;               // in this tick
+  std::set<int> deferred_;               // goals put last once they were unachievable
+  std::vector<int> order_;               // the goals' order in the tree
+  std::set<bt::NodeId> helpers_;         // subtrees Insert put before a conflict
+  std::map<std::string, int> failures_;  // action label -> failures so far
 };
 
 }  // namespace

@@ -38,6 +38,9 @@ struct Predicate {
   std::string name;
   std::vector<Parameter> params;
   std::string type;  // the conflict type, e.g. `hand`
+  // About the robot itself (what it holds, where it stands): as a goal it comes after the goals
+  // about the world in the initial tree, since reaching those uses the hand and the base.
+  bool about_robot = false;
   int line = 0;
 };
 

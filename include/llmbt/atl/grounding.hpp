@@ -28,6 +28,9 @@ struct WorldView {
   // choices that complete an action, the least started comes first, so that a choice that
   // led round in a circle is not made again while another is left.
   std::map<Atom, int> started;
+  // Goals of the task that hold: an alternative whose `del` would make one false is left out
+  // while another is left (in a Fallback it would run as soon as its preconditions hold).
+  std::set<Atom> held_goals;
 };
 
 struct GroundedAction {

@@ -27,7 +27,11 @@ std::unique_ptr<bt::Action> make_action(const atl::Library& library, const atl::
 // The grounded atom a leaf stands for: its type and its port values in order.
 atl::Atom atom_of(const bt::Leaf& leaf);
 
+// The goals in one Sequence, those whose predicate is `about_robot` (Holding, Near) after the
+// others in their given order: the robot picks up or drives last, once the world is set.
 bt::Tree initial_tree(const atl::Library& library, const std::vector<atl::Atom>& goals);
+// Whether the goal's predicate is declared `robot: true` in the library.
+bool about_robot(const atl::Library& library, const atl::Atom& goal);
 
 // GetFailedNode after a tick that returned Failure, read from the statuses of that tick:
 // a failed Sequence leads to its failed child; a failed Fallback that expands a condition

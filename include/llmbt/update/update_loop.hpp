@@ -11,6 +11,8 @@
 // - a condition no action can achieve ends the task ("unachievable: c");
 // - goals whose actions undo each other are tried in the other order, and end the task when
 //   they undo each other in both ("conflicting goals: a and b");
+// - a condition that fails a third time in a world just as it was before has had its ways
+//   tried: the task ends naming it, or the goals undone on the way round;
 // - a branch Insert added is removed once its own goal undid its condition;
 // - branches that keep preempting each other end it ("no progress: Water(fern) started 10 times
 //   without more goals holding");
