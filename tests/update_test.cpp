@@ -222,7 +222,7 @@ TEST(Run, ConditionNoActionAchievesEndsTheTaskNamingIt) {
   const Result r = run_task(w, {"Blocks(a, b)"});
   EXPECT_EQ(r.verdict, Verdict::Unachievable);
   EXPECT_EQ(r.reason, "unachievable: Blocks(a, b) (no action achieves it)");
-  EXPECT_EQ(r.ticks, 1u);
+  EXPECT_EQ(r.ticks, 3u);  // the first way and the two tries again, a tick each
 }
 
 TEST(Run, AnObjectMissingFromTheWorldIsUnachievable) {
@@ -237,11 +237,21 @@ TEST(Run, GoalsThatUndoEachOtherEndInAFailureNamingThem) {
   test::FactWorld w;
   w.slots = {"s", "t", "u"};
   w.on = {{"a", "s"}, {"b", "t"}};
-  const Result r = run_task(w, {"Holding(a)", "Holding(b)"});
+  std::ostringstream trace;
+  const Result r = run_task(w, {"Holding(a)", "Holding(b)"}, {}, &trace);
   EXPECT_EQ(r.verdict, Verdict::ConflictingGoals) << r.reason;
-  EXPECT_NE(r.reason.find("Holding(a)"), std::string::npos);
-  EXPECT_NE(r.reason.find("Holding(b)"), std::string::npos);
-  EXPECT_LT(r.ticks, 200u);
+  EXPECT_NE(r.reason.find("Holding(a)"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("Holding(b)"), std::string::npos) << r.reason;
+  EXPECT_LT(r.ticks, 300u);
+  // Before the verdict the run tried twice more, the second time in the reverse order.
+  std::vector<nlohmann::json> retries;
+  std::istringstream lines(trace.str());
+  for (std::string line; std::getline(lines, line);)
+    if (auto j = nlohmann::json::parse(line); j["event"] == "retry") retries.push_back(j);
+  ASSERT_EQ(retries.size(), 2u) << trace.str();
+  EXPECT_EQ(retries[0]["verdict"], "conflicting_goals");
+  EXPECT_EQ(retries[0]["order"], nlohmann::json::array({"Holding(a)", "Holding(b)"}));
+  EXPECT_EQ(retries[1]["order"], nlohmann::json::array({"Holding(b)", "Holding(a)"}));
 }
 
 // b set down on q stands in front of a on y. a is placed first, and b's branch goes before

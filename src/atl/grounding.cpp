@@ -18,6 +18,7 @@ constexpr int kMaxChecks = 200000;
 // Above every penalty a WorldView gives: undoing what the tree relies on is worse than using a
 // place a goal names.
 constexpr int kUndoesKept = 1000;
+constexpr int kUndoesForAWhile = 500;
 
 std::optional<map::Vec3> position_of(const map::SemanticMap& m, const std::string& id) {
   if (const auto* o = m.find_object(id)) return o->position;
@@ -145,12 +146,12 @@ class Grounder {
     auto add = [&](const std::string& id, const map::Vec3& position) {
       with[param.name] = id;
       const auto penalty = world_.penalty.find(id);
-      candidates.push_back({times_started(with),
-                            undoes_kept(param.name, with)     ? kUndoesKept
-                            : penalty == world_.penalty.end() ? 0
-                                                              : penalty->second,
-                            unmet_preferences(param.name, with),
-                            anchor ? distance(*anchor, position) : 0.0, id});
+      candidates.push_back(
+          {times_started(with),
+           std::max(undo_cost(param.name, with),
+                    penalty == world_.penalty.end() ? 0 : penalty->second),
+           unmet_preferences(param.name, with),
+           anchor ? (world_.far_first ? -1 : 1) * distance(*anchor, position) : 0.0, id});
     };
     if (type.objects)
       for (const auto& o : m.objects) add(o.id, o.position);
@@ -183,12 +184,23 @@ class Grounder {
     return it == world_.started.end() ? 0 : it->second;
   }
 
-  // Whether choosing `param` completes a `del` term that names a kept condition.
-  bool undoes_kept(const std::string& param, const Binding& with) const {
+  // What it costs the tree that choosing `param` completes `del` terms naming kept conditions:
+  // 0 for none, kUndoesForAWhile when each is a held goal and the action moves an object a goal
+  // is about (it will be moved again), kUndoesKept otherwise.
+  int undo_cost(const std::string& param, const Binding& with) const {
     const auto completed = completed_by(param, with);
-    return std::any_of(action_.del.begin(), action_.del.end(), [&](const Term& t) {
-      return completed(t) && world_.keep.count(substitute(t, with));
+    const bool moves_goal_object = std::any_of(with.begin(), with.end(), [&](const auto& bound) {
+      return world_.goal_objects.count(bound.second) != 0;
     });
+    int cost = 0;
+    for (const Term& t : action_.del) {
+      if (!completed(t)) continue;
+      const Atom undone = substitute(t, with);
+      if (!world_.keep.count(undone)) continue;
+      cost = std::max(cost, moves_goal_object && world_.held_goals.count(undone) ? kUndoesForAWhile
+                                                                                 : kUndoesKept);
+    }
+    return cost;
   }
 
   // The `prefer` terms that choosing `param` completes and that do not hold.
@@ -250,16 +262,20 @@ std::optional<Atom> undone_goal(const GroundedAction& grounded, const WorldView&
 void drop_undoing(Achievers& found, const WorldView& world) {
   if (world.held_goals.empty()) return;
   std::vector<std::string> dropped;
+  std::vector<Atom> spared;
   std::vector<GroundedAction> others;
   for (const GroundedAction& a : found.actions) {
-    if (const auto undone = undone_goal(a, world))
+    if (const auto undone = undone_goal(a, world)) {
       dropped.push_back(a.action.text() + " would undo " + undone->text());
-    else
+      spared.push_back(*undone);
+    } else {
       others.push_back(a);
+    }
   }
   if (others.empty() || dropped.empty()) return;
   found.actions = std::move(others);
   found.rejected.insert(found.rejected.end(), dropped.begin(), dropped.end());
+  found.spared = std::move(spared);
 }
 
 }  // namespace

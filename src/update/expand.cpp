@@ -122,7 +122,8 @@ std::vector<std::unique_ptr<bt::Node>> Expansion::alternatives(const atl::Librar
 Expansion expand(const atl::Library& library, const atl::Atom& failed,
                  const atl::WorldView& world) {
   atl::Achievers found = atl::achievers(library, failed, world);
-  return Expansion{failed, std::move(found.actions), std::move(found.rejected)};
+  return Expansion{failed, std::move(found.actions), std::move(found.rejected),
+                   std::move(found.spared)};
 }
 
 Insertion insert(bt::Tree& tree, const atl::Library& library, bt::NodeId failed_id,

@@ -16,6 +16,8 @@ namespace {
 constexpr int kMaxActionFailures = 3;
 // A goal undone this many times by the actions of another goal: the goals conflict.
 constexpr int kMaxUndone = 2;
+// A run that would end without success tries again this many times, each a different way.
+constexpr int kMaxAttempts = 2;
 // An action started this many times while no more goals hold than before: branches that
 // keep preempting each other.
 constexpr int kMaxRestarts = 10;
@@ -162,6 +164,8 @@ class Loop {
         executor_(world, task.library, trace) {
     goal_held_.assign(task.goals.size(), false);
     undone_at_.assign(task.goals.size(), 0);
+    ever_held_.assign(task.goals.size(), false);
+    involved_.assign(task.goals.size(), false);
     order_goals_as_in(tree);
   }
 
@@ -188,24 +192,23 @@ class Loop {
         return finish(Verdict::Success,
                       "all " + std::to_string(task_.goals.size()) +
                           (task_.goals.size() == 1 ? " goal holds" : " goals hold"));
-      if (auto conflict = track_order(tick, disturbed))
-        return finish(conflict->verdict, conflict->reason);
-      if (reordered_) {  // the statuses of this tick no longer fit the tree
+      std::optional<Stop> stop = track_order(tick, disturbed);
+      if (!stop && reordered_) {  // the statuses of this tick no longer fit the tree
         reordered_ = false;
         continue;
       }
-      if (const auto [label, starts] = executor_.most_restarted(); starts >= kMaxRestarts)
-        return finish(Verdict::NoProgress, "no progress: " + label + " started " +
-                                               std::to_string(starts) +
-                                               " times without more goals holding");
-      if (status == bt::Status::Failure) {
+      if (const auto [label, starts] = executor_.most_restarted(); !stop && starts >= kMaxRestarts)
+        stop = Stop{Verdict::NoProgress, "no progress: " + label + " started " +
+                                             std::to_string(starts) +
+                                             " times without more goals holding"};
+      if (!stop && status == bt::Status::Failure) {
         if (result_.expansions >= bounds_.max_expansions)
           return finish(Verdict::ExpansionLimit, "expansion limit (" +
                                                      std::to_string(bounds_.max_expansions) +
                                                      ") reached" + last_failure_suffix());
-        if (auto stop = update(tick); stop && !defer(tick))
-          return finish(stop->verdict, stop->reason);
+        if (stop = update(tick); stop && defer(tick)) stop.reset();
       }
+      if (stop && !try_again(tick, *stop)) return finish(stop->verdict, stop->reason);
       const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;
       if (elapsed.count() > bounds_.max_seconds)
         return finish(Verdict::TimeLimit, "time limit (" + seconds_text(bounds_.max_seconds) +
@@ -232,6 +235,7 @@ class Loop {
     }
     for (std::size_t g = 0; g < task_.goals.size(); ++g)
       if (!placed[g]) order_.push_back(static_cast<int>(g));
+    first_order_ = order_;
   }
 
   bool apply_disturbances(std::uint64_t tick) {
@@ -348,18 +352,19 @@ class Loop {
   // undid on the way cannot hold together with `goal`; with none, the condition cannot be
   // achieved from this world.
   Stop went_round(std::uint64_t since, const atl::Atom& condition, int goal) const {
-    std::vector<int> named;
+    std::vector<int> undone{goal};
     for (int g : order_)
-      if (g == goal || undone_at_[static_cast<std::size_t>(g)] > since) named.push_back(g);
-    if (named.size() >= 2)
+      if (g != goal && undone_at_[static_cast<std::size_t>(g)] > since) undone.push_back(g);
+    if (undone.size() >= 2)
       return {Verdict::ConflictingGoals,
-              "conflicting goals: " + goals_text(named) + " undo each other"};
+              "conflicting goals: " + goals_text(involved_with(undone)) + " undo each other"};
     return {Verdict::Unachievable, "unachievable: " + condition.text() +
                                        " (every way to achieve it led back to the world of tick " +
                                        std::to_string(since) + ")"};
   }
 
   void trace_expansion(std::uint64_t tick, const Expansion& expansion, bt::NodeId node) {
+    for (const atl::Atom& goal : expansion.spared) involve(goal);
     std::vector<std::string> actions;
     for (const auto& a : expansion.actions) actions.push_back(a.action.text());
     write(tick, "expansion",
@@ -397,6 +402,7 @@ class Loop {
       const bool held = world_.holds(task_.goals[i]);
       if (goal_held_[i] && !held && !disturbed) undone_at_[i] = tick;
       goal_held_[i] = held;
+      if (held) ever_held_[i] = true;
     }
     const auto holding =
         static_cast<std::size_t>(std::count(goal_held_.begin(), goal_held_.end(), true));
@@ -476,14 +482,9 @@ class Loop {
     } else if (tried_orders_.insert({by, undone}).second) {
       rebuild(tick, by, undone);
     } else if (++undone_[{undone, by}] >= kMaxUndone) {
-      // The conflict may take a third goal (three objects for a layer with room for two):
-      // every goal the loop has undone in the run is named.
-      std::vector<int> named;
-      for (int g : order_)
-        if (g == undone || g == by || undone_at_[static_cast<std::size_t>(g)] > 0)
-          named.push_back(g);
-      return Stop{Verdict::ConflictingGoals,
-                  "conflicting goals: " + goals_text(named) + " undo each other"};
+      return Stop{
+          Verdict::ConflictingGoals,
+          "conflicting goals: " + goals_text(involved_with({undone, by})) + " undo each other"};
     }
     return std::nullopt;
   }
@@ -533,6 +534,17 @@ class Loop {
     order_.erase(std::find(order_.begin(), order_.end(), goal));
     order_.insert(before == kLast ? order_.end() : std::find(order_.begin(), order_.end(), before),
                   goal);
+    const std::vector<std::string> texts = build_from_order();
+    write(tick, "reorder",
+          {Trace::text("goal", goal_text(goal)),
+           before == kLast ? Trace::null("before") : Trace::text("before", goal_text(before)),
+           Trace::list("order", texts),
+           Trace::number("nodes", static_cast<long long>(tree_.size()))});
+    if (observer_) observer_->on_update(tick, tree_, "goals in a new order: " + join(texts, "; "));
+  }
+
+  // The tree of the goals alone in `order_`; returns their texts in that order.
+  std::vector<std::string> build_from_order() {
     auto root = std::make_unique<bt::Sequence>();
     std::vector<std::string> texts;
     for (int g : order_) {
@@ -547,16 +559,57 @@ class Loop {
     guard_held_.clear();
     reordered_ = true;
     executor_.reset_restarts();
-    write(tick, "reorder",
-          {Trace::text("goal", goal_text(goal)),
-           before == kLast ? Trace::null("before") : Trace::text("before", goal_text(before)),
+    return texts;
+  }
+
+  // Before a run ends without success it tries once more, from the world as it is: the goals in
+  // their first order with free parameters chosen farthest first instead of nearest, then in
+  // the reverse order; what the loop learnt of the earlier ways (orders tried, circles,
+  // failures) is forgotten. The first way's choices are what most often led a solvable task
+  // into a corner; a task that cannot be done ends the last time with the same kind of verdict.
+  bool try_again(std::uint64_t tick, const Stop& stop) {
+    if (attempt_ >= kMaxAttempts) return false;
+    ++attempt_;
+    far_first_ = attempt_ == 1;
+    order_ = first_order_;
+    if (attempt_ == 2) std::reverse(order_.begin(), order_.end());
+    circles_ = Circles{};
+    tried_orders_.clear();
+    undone_.clear();
+    deferred_.clear();
+    failures_.clear();  // undone_at_ stays: a conflict names the goals undone in every way
+    const std::vector<std::string> texts = build_from_order();
+    reordered_ = false;  // this tick is over: the next one runs the new tree as usual
+    write(tick, "retry",
+          {Trace::text("verdict", to_string(stop.verdict)), Trace::text("reason", stop.reason),
            Trace::list("order", texts),
            Trace::number("nodes", static_cast<long long>(tree_.size()))});
-    if (observer_) observer_->on_update(tick, tree_, "goals in a new order: " + join(texts, "; "));
+    if (observer_) observer_->on_update(tick, tree_, "tried again: " + stop.reason);
+    return true;
   }
 
   std::string goal_text(int goal) const {
     return task_.goals[static_cast<std::size_t>(goal)].text();
+  }
+
+  // The goals that fought, with every other goal the run could not keep out of the fight, in
+  // the tree's order: a conflict may take a third goal (three objects for a layer with room for
+  // two). Those are the goals an action undid, those that never held, and those an
+  // alternative was left out for (kept, they made the others fight).
+  std::vector<int> involved_with(const std::vector<int>& fought) const {
+    std::vector<int> named;
+    for (int g : order_) {
+      const auto i = static_cast<std::size_t>(g);
+      if (std::find(fought.begin(), fought.end(), g) != fought.end() || undone_at_[i] > 0 ||
+          !ever_held_[i] || involved_[i])
+        named.push_back(g);
+    }
+    return named;
+  }
+
+  void involve(const atl::Atom& goal) {
+    for (std::size_t g = 0; g < task_.goals.size(); ++g)
+      if (task_.goals[g] == goal) involved_[g] = true;
   }
 
   // "A and B", "A, B and C".
@@ -579,9 +632,14 @@ class Loop {
   // goal names. What the expansion of `failed` must not undo is kept (see kept_for).
   atl::WorldView view(const bt::Node& failed) {
     map_ = world_.observe();
-    atl::WorldView v{map_, [this](const atl::Atom& a) { return world_.holds(a); }, {}, {}, {}, {}};
+    atl::WorldView v{map_, [this](const atl::Atom& a) { return world_.holds(a); }, {}, {}, {}, {},
+                     {}};
+    v.far_first = far_first_;
     v.keep = kept_for(failed);
     v.started = executor_.starts();
+    for (const atl::Atom& goal : task_.goals)
+      for (const std::string& arg : goal.args)
+        if (map_.find_object(arg)) v.goal_objects.insert(arg);
     for (std::size_t g = 0; g < task_.goals.size(); ++g)
       if (goal_held_[g]) {
         v.held_goals.insert(task_.goals[g]);
@@ -664,10 +722,15 @@ class Loop {
   std::set<std::pair<int, int>> tried_orders_;  // (goal, goal) put first before the second
   std::map<std::pair<int, int>, int> undone_;   // (goal, by goal) -> undone in both orders
   std::vector<std::uint64_t> undone_at_;        // goal -> the last tick an action undid it, or 0
+  std::vector<bool> ever_held_;                 // goal -> it held at some tick of the run
+  std::vector<bool> involved_;  // goal -> an alternative was left out so as not to undo it
   Circles circles_;
   bool reordered_ = false;               // in this tick
   std::set<int> deferred_;               // goals put last once they were unachievable
   std::vector<int> order_;               // the goals' order in the tree
+  std::vector<int> first_order_;         // ... at the start
+  bool far_first_ = false;               // tried again: free choices farthest first
+  int attempt_ = 0;                      // how often the run has tried again
   std::set<bt::NodeId> helpers_;         // subtrees Insert put before a conflict
   std::map<std::string, int> failures_;  // action label -> failures so far
 };

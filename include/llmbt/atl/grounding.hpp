@@ -30,7 +30,14 @@ struct WorldView {
   std::map<Atom, int> started;
   // Goals of the task that hold: an alternative whose `del` would make one false is left out
   // while another is left (in a Fallback it would run as soon as its preconditions hold).
-  std::set<Atom> held_goals;
+  std::set<Atom> held_goals = {};
+  // Objects the task's goals are about. A choice that sets one down where it undoes a held goal
+  // undoes that goal only for a while (the object will be moved again), which is better than
+  // taking the spot an action the tree waits for is to use.
+  std::set<std::string> goal_objects = {};
+  // Free parameters farthest from the action's first bound argument first: another way of
+  // choosing, for a run that tries again.
+  bool far_first = false;
 };
 
 struct GroundedAction {
@@ -43,6 +50,7 @@ struct GroundedAction {
 struct Achievers {
   std::vector<GroundedAction> actions;  // cheapest first; ties keep the library's order
   std::vector<std::string> rejected;    // why each matching template did not ground
+  std::vector<Atom> spared;             // held goals an alternative was left out for
 };
 
 // Every action whose `post` contains `condition`, grounded: the condition binds some

@@ -48,6 +48,7 @@ struct Expansion {
   atl::Atom condition;
   std::vector<atl::GroundedAction> actions;  // cheapest first; empty: unachievable
   std::vector<std::string> rejected;         // why other templates did not ground
+  std::vector<atl::Atom> spared;             // held goals an alternative was left out for
   // Fallback children after c_f: Sequence(pre..., action), or the action alone without pre.
   std::vector<std::unique_ptr<bt::Node>> alternatives(const atl::Library& library) const;
 };

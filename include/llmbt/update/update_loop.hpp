@@ -14,6 +14,8 @@
 // - a condition that fails a third time in a world just as it was before has had its ways
 //   tried: the task ends naming it, or the goals undone on the way round;
 // - a branch Insert added is removed once its own goal undid its condition;
+// - a run that would end without success tries again twice from the world as it is, each time
+//   choosing another way;
 // - branches that keep preempting each other end it ("no progress: Water(fern) started 10 times
 //   without more goals holding");
 // - expansions, ticks and wall time are bounded, each bound ending the run with its reason.
