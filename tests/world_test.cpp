@@ -207,6 +207,28 @@ TEST(Conditions, OnNeedsTheBottomAtTheSupportHeightAndTheCentreOverTheFootprint)
   EXPECT_FALSE(holds(KinematicSimulator(beside), "On(cup, table)"));
 }
 
+// A slot is taken by whatever stands on part of it, and that thing is on it: the slot that an
+// obstacle set down across its edge keeps from being Clear is one MoveAway can clear.
+TEST(Conditions, WhatStandsAcrossASlotsEdgeIsOnTheSlot) {
+  SemanticMap m = small_map();
+  m.objects.clear();
+  m.locations.push_back(location("slot_a", LocationKind::Slot, {0.5, 0, 0.7}, Vec3{0.1, 0.1, 0.1}));
+  m.locations.back().parent = "table";
+  m.locations.push_back(
+      location("slot_b", LocationKind::Slot, {0.5, 0.12, 0.7}, Vec3{0.1, 0.1, 0.1}));
+  m.locations.back().parent = "table";
+  // Centred 0.07 from slot_a, its 0.06 width reaches 0.04 from slot_a's centre: inside it.
+  m.objects = {thing("box", {0.5, 0.07, 0.73}, {0.06, 0.06, 0.06}, "table")};
+  const KinematicSimulator sim(m);
+  EXPECT_FALSE(holds(sim, "Clear(slot_a)"));
+  EXPECT_TRUE(holds(sim, "On(box, slot_a)"));
+  EXPECT_TRUE(holds(sim, "On(box, slot_b)"));  // its centre is over slot_b
+  SemanticMap apart = m;
+  apart.objects[0].position.y = 0.12;  // on slot_b alone
+  EXPECT_TRUE(holds(KinematicSimulator(apart), "Clear(slot_a)"));
+  EXPECT_FALSE(holds(KinematicSimulator(apart), "On(box, slot_a)"));
+}
+
 TEST(Conditions, ALocationWithoutASizeGetsTheExtentOfItsKind) {
   const SemanticMap m =
       with(small_map(), thing("pen", {0.2, 0.4, 0.51}, {0.02, 0.02, 0.02}, "tray"));

@@ -120,9 +120,11 @@ bool Geometry::rests_on(const Object& o, const Location& l) const {
   if (o.holder) return false;
   if (!l.size) return o.on == l.id;
   if (std::abs(bottom_of(o) - support_height(l)) > c_.height_tolerance) return false;
-  // A generated slot is an area of free space: whatever stands on part of it is on it, so
-  // that MoveAway can clear it of an object that landed across its edge.
-  if (l.generated) return overlap_xy(box_of(o), box_around(l.position, {l.size->x, l.size->y, 0}));
+  // Whatever stands on part of a slot is on it, as it takes the slot's room (free): MoveAway
+  // can then clear the slot of an object that landed across its edge, or of an obstacle set
+  // down in front of the object on the next one.
+  if (l.generated || l.kind == map::LocationKind::Slot)
+    return overlap_xy(box_of(o), box_around(l.position, {l.size->x, l.size->y, 0}));
   return over_footprint(l, o.position.x, o.position.y);
 }
 
