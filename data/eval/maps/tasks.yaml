@@ -50,8 +50,10 @@
   why: "shampoo moves to the grey tote, parcel into the blue tote"
 - map: parcel_sorting.xml
   goals: "On(small_parcel, rejects_bin)"
-  expect: unachievable
-  why: "the rejects bin is a closed container; the fixed arm cannot open it or place into containers"
+  expect: success
+  # Was `unachievable` (the fixed ATL knew no containers) until the ATL gained OpenDoor within
+  # reach (issue 14); the expectation, not the run, was wrong.
+  why: "the rejects bin is a closed container within the arm's reach: it opens it and puts the parcel in"
 
 # --- parts_tray_crowded.xml (fixed arm, small crowded tray) ---
 - map: parts_tray_crowded.xml
