@@ -323,7 +323,7 @@ class Loop {
     const bool helper = helpers_.count(fallback->id()) != 0;
     const atl::WorldView world = view(served);
     if (const auto since = circles_.visit(atom_of(served), map_, order_, tick))
-      return went_round(*since, atom_of(served), origin);
+      return went_round(*since, atom_of(served), origin, failed ? executor_.last_failure() : "");
     Expansion expansion = expand(task_.library, atom_of(served), world);
     trace_expansion(tick, expansion, served.id());
     if (expansion.actions.empty()) return unachievable(expansion);
@@ -347,20 +347,22 @@ class Loop {
             "unachievable: " + expansion.condition.text() + " (" + why + ")"};
   }
 
-  // `condition`, serving goal `goal`, failed for the third time in a world just as it was at
-  // tick `since` (Circles): what was done since led back there. Goals that the loop's actions
-  // undid on the way cannot hold together with `goal`; with none, the condition cannot be
-  // achieved from this world.
-  Stop went_round(std::uint64_t since, const atl::Atom& condition, int goal) const {
-    std::vector<int> undone{goal};
+  // `condition`, serving goal `goal` (-1: none), failed for the third time in a world just as
+  // it was at tick `since` (Circles): what was done since led back there. Goals that the loop's
+  // actions undid on the way cannot hold together with `goal`; with none, the condition cannot
+  // be achieved from this world. `failure`: the action failure that brought it back, if any.
+  Stop went_round(std::uint64_t since, const atl::Atom& condition, int goal,
+                  const std::string& failure = "") const {
+    std::vector<int> undone;
     for (int g : order_)
-      if (g != goal && undone_at_[static_cast<std::size_t>(g)] > since) undone.push_back(g);
+      if (g == goal || undone_at_[static_cast<std::size_t>(g)] > since) undone.push_back(g);
     if (undone.size() >= 2)
       return {Verdict::ConflictingGoals,
               "conflicting goals: " + goals_text(involved_with(undone)) + " undo each other"};
     return {Verdict::Unachievable, "unachievable: " + condition.text() +
                                        " (every way to achieve it led back to the world of tick " +
-                                       std::to_string(since) + ")"};
+                                       std::to_string(since) +
+                                       (failure.empty() ? "" : "; last failure: " + failure) + ")"};
   }
 
   void trace_expansion(std::uint64_t tick, const Expansion& expansion, bt::NodeId node) {
