@@ -332,6 +332,22 @@ TEST(Run, AnActionWhoseWhereNoLongerHoldsIsGroundedAgain) {
   EXPECT_NE(trace.str().find("where On(b, p) no longer holds"), std::string::npos);
 }
 
+// A world that names the action in its reason, as the simulator does: the reason says it once.
+TEST(Run, AFailureReasonNamesTheActionOnce) {
+  struct NamingWorld : test::FactWorld {
+    std::string failure_reason() const override {
+      return "Pick(a): " + test::FactWorld::failure_reason();
+    }
+  } w;
+  w.slots = {"s"};
+  w.on = {{"a", "s"}};
+  w.fail_once = {"Pick(a)"};
+  Bounds bounds;
+  bounds.max_ticks = 3;
+  const Result r = run_task(w, {"Holding(a)"}, bounds);
+  EXPECT_EQ(r.reason, "tick limit (3) reached; last failure: Pick(a): scripted failure");
+}
+
 TEST(Run, EveryBoundEndsTheRunWithItsReason) {
   test::FactWorld w = hard_case_world();
   Bounds few_ticks;

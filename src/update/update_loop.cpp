@@ -108,7 +108,9 @@ class WorldExecutor : public bt::LeafExecutor {
     if (s == bt::Status::Success) finished_ = a.id();
     std::vector<Trace::Field> fields{Trace::text("status", std::string(bt::to_string(s)))};
     if (s == bt::Status::Failure) {
-      last_failure_ = a.label() + ": " + failure_reason();
+      // A world may name the action itself ("Pick(cup): cup is blocked by box"): once is enough.
+      const std::string prefix = a.label() + ": ", why = failure_reason();
+      last_failure_ = why.rfind(prefix, 0) == 0 ? why : prefix + why;
       fields.push_back(Trace::text("why", failure_reason()));
     }
     log("finish", a, fields);
