@@ -189,16 +189,18 @@ class Grounder {
   // is about (it will be moved again), kUndoesKept otherwise.
   int undo_cost(const std::string& param, const Binding& with) const {
     const auto completed = completed_by(param, with);
-    const bool moves_goal_object = std::any_of(with.begin(), with.end(), [&](const auto& bound) {
-      return world_.goal_objects.count(bound.second) != 0;
-    });
+    auto moves_goal_object = [&] {
+      return std::any_of(with.begin(), with.end(), [&](const auto& bound) {
+        return world_.goal_objects.count(bound.second) != 0;
+      });
+    };
     int cost = 0;
     for (const Term& t : action_.del) {
       if (!completed(t)) continue;
       const Atom undone = substitute(t, with);
       if (!world_.keep.count(undone)) continue;
-      cost = std::max(cost, moves_goal_object && world_.held_goals.count(undone) ? kUndoesForAWhile
-                                                                                 : kUndoesKept);
+      if (!world_.held_goals.count(undone) || !moves_goal_object()) return kUndoesKept;
+      cost = kUndoesForAWhile;
     }
     return cost;
   }
@@ -249,11 +251,9 @@ std::optional<Binding> bind_post(const Library& lib, const ActionTemplate& actio
 
 // The held goal a grounded action's `del` makes false, if any.
 std::optional<Atom> undone_goal(const GroundedAction& grounded, const WorldView& world) {
-  Binding binding;
-  for (std::size_t i = 0; i < grounded.source->params.size(); ++i)
-    binding[grounded.source->params[i].name] = grounded.action.args[i];
   for (const Term& t : grounded.source->del)
-    if (Atom undone = substitute(t, binding); world.held_goals.count(undone)) return undone;
+    if (Atom undone = grounded.source->ground(t, grounded.action); world.held_goals.count(undone))
+      return undone;
   return std::nullopt;
 }
 

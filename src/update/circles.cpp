@@ -29,7 +29,7 @@ std::optional<std::uint64_t> Circles::visit(const atl::Atom& condition,
                                             const std::vector<int>& order, std::uint64_t tick) {
   std::string key = condition.text() + "|";
   for (int goal : order) key += std::to_string(goal) + ",";
-  // The whole key is kept hashed: a run makes at most a few hundred expansions.
+  // The world's part is kept hashed: it grows with the map, and a run keeps one per expansion.
   key += "|" + std::to_string(std::hash<std::string>{}(world_key(world)));
   std::vector<std::uint64_t>& ticks = visits_[key];
   ticks.push_back(tick);

@@ -288,12 +288,8 @@ class Loop {
   std::optional<Stop> expand_condition(std::uint64_t tick, const bt::Leaf& condition) {
     const bt::NodeId id = condition.id();
     const int origin = origin_of(condition);
-    const atl::WorldView world = view(condition);
-    if (const auto since = circles_.visit(atom_of(condition), map_, order_, tick))
-      return went_round(*since, atom_of(condition), origin);
-    Expansion expansion = expand(task_.library, atom_of(condition), world);
-    trace_expansion(tick, expansion, id);
-    if (expansion.actions.empty()) return unachievable(expansion);
+    Expansion expansion;
+    if (auto stop = expand_here(tick, condition, origin, "", expansion)) return stop;
     const Insertion insertion = insert(tree_, task_.library, id, expansion);
     origin_[insertion.subtree] = origin;
     if (insertion.mode == Insertion::Mode::InsertedBefore) helpers_.insert(insertion.subtree);
@@ -323,12 +319,10 @@ class Loop {
     if (world_.holds(atom_of(served))) return std::nullopt;  // as for a failed condition
     const int origin = origin_of(*fallback);
     const bool helper = helpers_.count(fallback->id()) != 0;
-    const atl::WorldView world = view(served);
-    if (const auto since = circles_.visit(atom_of(served), map_, order_, tick))
-      return went_round(*since, atom_of(served), origin, failed ? executor_.last_failure() : "");
-    Expansion expansion = expand(task_.library, atom_of(served), world);
-    trace_expansion(tick, expansion, served.id());
-    if (expansion.actions.empty()) return unachievable(expansion);
+    Expansion expansion;
+    if (auto stop =
+            expand_here(tick, served, origin, failed ? executor_.last_failure() : "", expansion))
+      return stop;
     const bt::Node& placed = tree_.replace(fallback->id(), [&](std::unique_ptr<bt::Node>) {
       auto fresh = std::make_unique<bt::Fallback>();
       fresh->add(make_condition(task_.library, expansion.condition));
@@ -339,6 +333,20 @@ class Loop {
     origin_[placed.id()] = origin;
     if (helper) helpers_.insert(placed.id());
     after_insertion(tick, expansion, {Insertion::Mode::Replaced, placed.id(), {}, 0});
+    return std::nullopt;
+  }
+
+  // Expand `condition`, serving goal `origin`, in the world as it is into `out`. A Stop when the
+  // loop has come round to it in a world seen before (`failure`: the action failure that
+  // brought it back, if any) or when nothing achieves it.
+  std::optional<Stop> expand_here(std::uint64_t tick, const bt::Leaf& condition, int origin,
+                                  const std::string& failure, Expansion& out) {
+    const atl::WorldView world = view(condition);
+    if (const auto since = circles_.visit(atom_of(condition), map_, order_, tick))
+      return went_round(*since, atom_of(condition), origin, failure);
+    out = expand(task_.library, atom_of(condition), world);
+    trace_expansion(tick, out, condition.id());
+    if (out.actions.empty()) return unachievable(out);
     return std::nullopt;
   }
 
@@ -354,7 +362,7 @@ class Loop {
   // actions undid on the way cannot hold together with `goal`; with none, the condition cannot
   // be achieved from this world. `failure`: the action failure that brought it back, if any.
   Stop went_round(std::uint64_t since, const atl::Atom& condition, int goal,
-                  const std::string& failure = "") const {
+                  const std::string& failure) const {
     std::vector<int> undone;
     for (int g : order_)
       if (g == goal || undone_at_[static_cast<std::size_t>(g)] > since) undone.push_back(g);
@@ -566,7 +574,7 @@ class Loop {
     return texts;
   }
 
-  // Before a run ends without success it tries once more, from the world as it is: the goals in
+  // Before a run ends without success it tries again, from the world as it is: the goals in
   // their first order with free parameters chosen farthest first instead of nearest, then in
   // the reverse order; what the loop learnt of the earlier ways (orders tried, circles,
   // failures) is forgotten. The first way's choices are what most often led a solvable task
