@@ -331,6 +331,36 @@ TEST(Keywords, ACorrectionTakesBackTheStepBeforeIt) {
                "Pick/A up object/T 1/t . Instead of layer 1 , place/A it/T on position/D 23/d .",
                {"On(object_1, position_23)"});
   expect_goals("cargo_sorting", "Pick/A up object/T 1/t . Wait .", {"Holding(object_1)"});
+  // A correction that names only a new place repeats the step before with it ...
+  expect_goals("cargo_sorting",
+               "Pick/A up object/T 1/t . | Place/A it/T on position/D 12/d . Actually , make "
+               "that position/D 13/d instead , it is closer .",
+               {"On(object_1, position_13)"});
+  // ... but one that says something of a place is a reason, and the step after it asks.
+  expect_goals("household_service",
+               "Pick/A up the coke/T . | Place/A it/T on position/D 2/d of/d the/d table/d . "
+               "Wait - position/D 2/d is taken . Instead : place/A it/T on "
+               "position/D 9/d of/d the/d table/d .",
+               {"On(coke, table_position_9)"});
+}
+
+TEST(Keywords, WhatStandsInBracketsIsNoStep) {
+  expect_goals("household_service",
+               "Pick/A up the milk/T . | Place/A it/T on the top/D of/d the/d desk/d . "
+               "[ Someone can take/A it/T from there . ]",
+               {"On(milk, desk_top)"});
+  // "(a" and "[ b ." open list items, not notes.
+  expect_goals("cargo_sorting",
+               "( a Pick/A up object/T 1/t . | [ b . Place/A it/T on "
+               "position/D 12/d .",
+               {"On(object_1, position_12)"});
+}
+
+TEST(Keywords, AnObjectAndAPlaceTaggedAsOneDestinationAreBoth) {
+  expect_goals("household_service",
+               "Go/A to the bar/L . | Pick/A up the milk/T . | Go/A to the desk/L . | "
+               "Place/A the milk/D on/d the/d top/d of/d the/d desk/d .",
+               {"On(milk, desk_top)"});
 }
 
 TEST(Keywords, WhatTheAnswerSaysAboutAThingSaysWhichOneItIs) {

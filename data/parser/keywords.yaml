@@ -36,6 +36,9 @@ extremes: {top: highest, topmost: highest, highest: highest, upper: highest, upp
 # in its own sentence asks for something; the rest of that sentence says why.
 corrections: [wait, actually, correction, corrected, instead, oops, sorry, "scratch that",
               "on second thought", "let me correct", "let me fix", "let me redo", hmm, no]
+# A correction whose sentence is only a new phrase, with these words around it, repeats the
+# step before with that phrase ("set it on layer 1. Actually, make that layer 2 instead.").
+rewordings: [make, that, it, rather, i, mean, use, instead, better, no, not]
 # A paragraph opened by one of these and ":" is the model thinking aloud before its list, not
 # steps ("Reasoning: the milk is on the bar, so ..."); <think> blocks are passed over too.
 reasoning_labels: [reasoning, thinking, thoughts, "thought process", analysis, rationale]

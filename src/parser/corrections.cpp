@@ -48,9 +48,8 @@ bool opens_sentence(const LabeledText& text, std::size_t i) {
   return true;
 }
 
-// The number of words of a correction ("Wait -", "Actually,", "Correction:", "scratch that")
-// at word `i`, or 0. It opens its sentence and is followed by punctuation or an action word;
-// "instead of" is no correction.
+}  // namespace
+
 std::size_t correction_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
   if (!starts_with_letter(text.words[i]) || !opens_sentence(text, i)) return 0;
   for (const std::string& phrase : spec.corrections) {
@@ -68,6 +67,8 @@ std::size_t correction_at(const LabeledText& text, std::size_t i, const KeywordS
   }
   return 0;
 }
+
+namespace {
 
 struct Correction {
   std::size_t word = 0;        // where it starts

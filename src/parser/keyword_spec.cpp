@@ -56,6 +56,7 @@ void read_word_lists(const YAML::Node& root, const std::string& path, KeywordSpe
   for (auto& w : optional_list(root, "list_words", path)) spec.list_words.insert(w);
   spec.politeness = optional_list(root, "politeness", path);
   spec.corrections = optional_list(root, "corrections", path);
+  for (auto& w : optional_list(root, "rewordings", path)) spec.rewordings.insert(w);
   spec.reasoning_labels = optional_list(root, "reasoning_labels", path);
   if (const YAML::Node in_hand = root["in_hand"]) {
     if (!in_hand.IsScalar())

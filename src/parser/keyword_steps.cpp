@@ -291,10 +291,23 @@ void list_item_verbs(const LabeledText& text, std::vector<Label>& labels,
 
 LabeledText::LabeledText(const std::vector<std::string>& w, const std::vector<int>& l,
                          const KeywordSpec& spec)
-    : words(w), lines(l), sentences(w.size(), 0) {
+    : words(w), lines(l), sentences(w.size(), 0), bracketed(w.size(), false) {
   for (std::size_t i = 1; i < words.size(); ++i)
     sentences[i] = sentences[i - 1] +
                    (spec.sentence_ends.count(words[i - 1]) || line_of(i) != line_of(i - 1) ? 1 : 0);
+  // Only a bracket closed on its line holds words: "(a" and "[ b ." are list markers.
+  std::vector<std::size_t> open;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (i > 0 && line_of(i) != line_of(i - 1)) open.clear();
+    // '["Pick up ...", ...]': a JSON array of steps is no note.
+    const bool json = words[i] == "[" && i + 1 < words.size() && words[i + 1] == "\"";
+    if (opens_bracket(words[i]) && !json) open.push_back(i);
+    if (closes_bracket(words[i]) && !open.empty()) {
+      std::fill(bracketed.begin() + static_cast<long>(open.back()) + 1,
+                bracketed.begin() + static_cast<long>(i), true);
+      open.pop_back();
+    }
+  }
 }
 
 std::string LabeledText::lower(std::size_t i) const { return detail::lower(words[i]); }
@@ -412,6 +425,73 @@ void extend_to_bracket(const LabeledText& text, StepPhrase& p, const std::set<st
 
 }  // namespace
 
+std::vector<Keyword> split_object_from_place(std::vector<Keyword> keywords,
+                                             const map::SemanticMap& map, const KeywordSpec& spec) {
+  auto names = [&](const std::vector<std::string>& words, std::size_t from, std::size_t to,
+                   bool objects) {
+    std::string phrase;
+    for (std::size_t i = from; i < to; ++i) phrase += " " + words[i];
+    const auto ids = map::ground(map, phrase, spec.words);
+    return !ids.empty() && std::all_of(ids.begin(), ids.end(), [&](const auto& id) {
+      return (map.find_object(id) != nullptr) == objects;
+    });
+  };
+  std::vector<Keyword> out;
+  for (Keyword& k : keywords) {
+    const auto words = basic_tokenize(k.text);
+    std::size_t at = 0;  // the relation word between the object and the place, if any
+    if (k.role == "Destination" && !names(words, 0, words.size(), true) &&
+        !names(words, 0, words.size(), false))
+      for (std::size_t r = 1; r + 1 < words.size() && at == 0; ++r)
+        if (spec.words.relations.count(words[r]) && names(words, 0, r, true) &&
+            names(words, r + 1, words.size(), false))
+          at = r;
+    if (at == 0) {
+      out.push_back(std::move(k));
+      continue;
+    }
+    auto join = [&](std::size_t from, std::size_t to) {
+      std::string text;
+      for (std::size_t i = from; i < to; ++i) text += (text.empty() ? "" : " ") + words[i];
+      return text;
+    };
+    out.push_back({join(0, at), "Target", k.line, k.word, false});
+    out.push_back({join(at + 1, words.size()), "Destination", k.line, k.word + at + 1, false});
+  }
+  return out;
+}
+
+namespace {
+
+// Where the words after a correction begin when the phrase of keyword `k` stands alone in it
+// ("Actually, make that the lower tray instead."), else 0: a correction opens its sentence,
+// and only rewording words, map words and punctuation stand around the phrase up to the
+// sentence's next punctuation.
+std::size_t rewords_last_step(const LabeledText& text, const Keyword& k, const KeywordSpec& spec,
+                              const std::set<std::string>& known) {
+  std::size_t first = k.word;
+  while (first > 0 && text.sentences[first - 1] == text.sentences[k.word]) --first;
+  while (first < k.word && !has_alnum(text.words[first])) ++first;
+  const std::size_t n = correction_at(text, first, spec);
+  if (n == 0) return 0;
+  auto filler = [&](std::size_t i) {
+    const std::string w = text.lower(i);
+    return spec.rewordings.count(w) || spec.words.ignored.count(w) || spec.words.relations.count(w);
+  };
+  std::size_t asks = first + n;
+  while (asks < k.word && !has_alnum(text.words[asks])) ++asks;
+  for (std::size_t i = asks; i < k.word; ++i)
+    if (has_alnum(text.words[i]) && !filler(i) && !known.count(text.lower(i))) return 0;
+  for (std::size_t i = k.word + word_count(k.text);
+       i < text.words.size() && text.sentences[i] == text.sentences[k.word] &&
+       has_alnum(text.words[i]);
+       ++i)
+    if (!filler(i)) return 0;
+  return asks;
+}
+
+}  // namespace
+
 std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
                                        const LabeledText& text, const map::SemanticMap& map,
                                        const KeywordSpec& spec) {
@@ -423,11 +503,26 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
   std::optional<StepPhrase> topic;
   int topic_line = -1;
   for (const Keyword& k : keywords) {
+    // "(Someone can take it from there.)": what stands in brackets is a note, or says which
+    // thing a phrase means (`apposition_at` reads that from the words), never a step.
+    if (text.bracketed[k.word]) continue;
     if (k.role == "Action") {
       steps.push_back({detail::lower(k.text), k.line, k.inferred, k.word, {}});
       if (topic_line != k.line) topic.reset();
       topic_line = -1;
       continue;
+    }
+    if (const std::size_t asks =
+            steps.empty() || text.sentences[steps.back().word] == text.sentences[k.word]
+                ? 0
+                : rewords_last_step(text, k, spec, known)) {
+      // A copy of the step with the new phrase, where the correction asks for it; the
+      // correction takes back the old one.
+      StepKeywords again = steps.back();
+      again.spans.erase(detail::lower(k.role));
+      again.word = asks;
+      again.line = k.line;
+      steps.push_back(std::move(again));
     }
     const bool before_first_action = steps.empty() || steps.back().line != k.line;
     if (before_first_action && k.role == "Target" && k.word >= bracket_end && !topic) {

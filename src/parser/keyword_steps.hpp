@@ -21,6 +21,7 @@ struct LabeledText {
   const std::vector<std::string>& words;
   const std::vector<int>& lines;  // may be empty: one line
   std::vector<int> sentences;     // the sentence of each word (a line ends one too)
+  std::vector<bool> bracketed;    // whether each word stands inside ( ) or [ ]
   int line_of(std::size_t i) const { return i < lines.size() ? lines[i] : 0; }
   std::string lower(std::size_t i) const;
 };
@@ -55,10 +56,21 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
 std::vector<Keyword> keywords_of(const LabeledText& text, const std::vector<Label>& labels,
                                  const KeywordSpec& spec);
 
+// "Place the purple box of gloves on the top of the cart" tagged as one destination: a
+// destination that names nothing as a whole but an object before a relation word and a place
+// after it is two keywords, the step's target and its destination.
+std::vector<Keyword> split_object_from_place(std::vector<Keyword> keywords,
+                                             const map::SemanticMap& map, const KeywordSpec& spec);
+
 // Each action keyword opens a step; the spans after it in its sentence fill it.
 std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
                                        const LabeledText& text, const map::SemanticMap& map,
                                        const KeywordSpec& spec);
+
+// The number of words of a correction ("Wait -", "Actually,", "Correction:", "scratch that")
+// at word `i`, or 0. It opens its sentence and is followed by punctuation or an action word;
+// "instead of" is no correction.
+std::size_t correction_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec);
 
 // The steps that stand after the answer's corrections ("Wait - ... Instead: ...", "Actually,
 // ...", a list begun again at 1, "Correction: step 2 should be ...").

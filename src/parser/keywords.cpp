@@ -33,7 +33,7 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
   given.resize(words.size(), Label::O);
   std::vector<bool> inferred;
   const std::vector<Label> mended = mend_labels(text, given, map, *spec_, inferred);
-  result.keywords = keywords_of(text, mended, *spec_);
+  result.keywords = split_object_from_place(keywords_of(text, mended, *spec_), map, *spec_);
   for (auto& k : result.keywords) k.inferred = inferred[k.word];
   std::vector<StepKeywords> steps =
       take_back_corrections(gather_steps(result.keywords, text, map, *spec_), text, *spec_);
