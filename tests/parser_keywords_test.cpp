@@ -295,6 +295,29 @@ TEST(Keywords, AnUnknownListVerbIsFoundBeforeWordsThatNameNothing) {
       << joined.errors[0];
 }
 
+TEST(Keywords, AnUnknownVerbAfterAStepOfItsSentenceIsAnError) {
+  const ParseResult arrow =
+      parse("cargo_sorting",
+            "1 ) pick/A up object/T 2/t - > turn it upside down - > put/A it/T down "
+            "on position/D 23/d");
+  ASSERT_EQ(arrow.errors.size(), 1u);
+  EXPECT_NE(arrow.errors[0].find("line 1 (turn): unknown action 'turn'"), std::string::npos)
+      << arrow.errors[0];
+  // "**Step 3:** Push ...": markup after the marker; what the verb acts on may follow a relation.
+  const ParseResult push = parse("household_service",
+                                 "- * * Step 3 : * * Push the milk aside . | "
+                                 "2 . Write a note on the milk with it .");
+  ASSERT_EQ(push.errors.size(), 2u);
+  EXPECT_NE(push.errors[0].find("(push)"), std::string::npos) << push.errors[0];
+  EXPECT_NE(push.errors[1].find("(write)"), std::string::npos) << push.errors[1];
+  // Not a clause after a sentence with no step, a word that opens none, or "release".
+  expect_goals("household_service",
+               "The milk is then close to the bar . | 1 . Go/A to the kitchen/L , then to the "
+               "bar . | 2 . Pick/A up the milk/T , put/A it/T on the desk/D and release the "
+               "gripper .",
+               {"On(milk, desk)"});
+}
+
 TEST(Keywords, ACorrectionTakesBackTheStepBeforeIt) {
   // "Wait - ... Instead: ...": one run of corrections takes back one step; the reason given in
   // the correction's own sentence asks for nothing ("holds" is a verb of picking).

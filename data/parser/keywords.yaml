@@ -13,6 +13,14 @@ cell_ends: ["|"]
 # Words that join two steps of a sentence ("go to the table and hand it over"): an action word
 # the tagger missed after one is looked for anew.
 step_joiners: [and, then, ",", ";"]
+# After a step in its sentence, a clause opened by one of these ("pick up the cup -> turn it
+# over", "bring it here & wash it") is a step of its own: one whose word no action means is
+# reported as an unknown action, unless that word is one of `never_verbs`: words that open no
+# clause of their own ("then to the bar") and "release", which ends a place ("place it on
+# layer 1 and release the gripper").
+clause_joiners: [";", "&", ">", then, and]
+never_verbs: [to, towards, toward, for, with, so, as, if, when, while, until, not, also, again,
+              too, both, all, each, one, next, only, just, now, here, there, release, releases]
 # Verbs of state: never an action, and an unknown word after one is a state ("is empty").
 states: [is, are, was, were, be, been, being, am, stays, remains]
 # An unknown verb after one of these tells what is, it asks for nothing ("it sits at the end").

@@ -595,49 +595,119 @@ std::string untagged_object(const LabeledText& text, std::size_t verb, const Key
   return out;
 }
 
+namespace {
+
+// Where a list item's words begin after its marker ("4.", "-", "(b)", "Step 2 —", "**Step 3:**"),
+// or `first` when the line has no marker.
+std::size_t after_marker(const LabeledText& text, std::size_t first, std::size_t end) {
+  const auto& words = text.words;
+  std::size_t verb = first;
+  while (verb < end && !starts_with_letter(words[verb])) ++verb;
+  // "Step 2 —", "Task 3:": a word, a number and punctuation are a marker too.
+  if (verb + 3 < end && std::isdigit(static_cast<unsigned char>(words[verb + 1][0])) &&
+      !starts_with_letter(words[verb + 2]) &&
+      !std::isdigit(static_cast<unsigned char>(words[verb + 2][0]))) {
+    verb += 3;
+    while (verb < end && !starts_with_letter(words[verb])) ++verb;
+  }
+  return verb;
+}
+
+// Whether the clause's words from `from` (up to a clause's end) name one thing of the map:
+// "it" right after the verb, the words after it up to some point ("Push the brown box aside"),
+// or those after a relation word in it ("Write the label on the green test tube with it").
+bool clause_names_something(const LabeledText& text, std::size_t from, std::size_t end,
+                            const map::SemanticMap& map, const KeywordSpec& spec) {
+  const auto& words = text.words;
+  bool label = false;  // "**Note:** ...": a label, not a verb
+  while (from < end && (!has_alnum(words[from]) || spec.particles.count(text.lower(from)) ||
+                        spec.words.relations.count(text.lower(from))))
+    label = (words[from++] == ":") || label;
+  if (label || from >= end) return false;
+  if (is_pronoun(text.lower(from), spec)) return true;
+  for (std::size_t i = from; i < end; ++i) {
+    if (i > from && !spec.words.relations.count(text.lower(i - 1))) continue;
+    std::string run;
+    for (std::size_t j = i; j < end && starts_with_letter(words[j]); ++j) {
+      run += " " + words[j];
+      if (map::ground(map, run, spec.words).size() == 1) return true;
+    }
+  }
+  return false;
+}
+
+// Where the clauses of a line begin: after its marker, and after each clause joiner (";",
+// "&", "->", "then", "and") that follows an action word of its sentence ("pick up the cup -> turn
+// it upside down", "bring it here & wash it"). The second of each pair tells whether the clause
+// opens the line.
+std::vector<std::pair<std::size_t, bool>> clause_starts(const LabeledText& text,
+                                                        const std::vector<Label>& labels,
+                                                        std::size_t first, std::size_t end,
+                                                        const KeywordSpec& spec) {
+  std::vector<std::pair<std::size_t, bool>> out{{after_marker(text, first, end), true}};
+  int acting = -1;  // the sentence of the last action word
+  for (std::size_t i = out.front().first; i + 1 < end; ++i) {
+    if (labels[i] == Label::BAction) acting = text.sentences[i];
+    const std::string w = text.lower(i);
+    if (acting != text.sentences[i] || !spec.clause_joiners.count(w)) continue;
+    std::size_t next = i + 1;
+    if (spec.step_joiners.count(text.lower(next)) && next + 1 < end) ++next;  // "and then"
+    if (starts_with_letter(text.words[next])) out.emplace_back(next, false);
+  }
+  return out;
+}
+
+// The clause starting at `verb` ends at the next clause joiner, sentence end or line end.
+std::size_t clause_end(const LabeledText& text, std::size_t verb, std::size_t end,
+                       const KeywordSpec& spec) {
+  std::size_t i = verb + 1;
+  while (i < end && text.sentences[i] == text.sentences[verb] &&
+         !spec.clause_joiners.count(text.lower(i)))
+    ++i;
+  return i;
+}
+
+}  // namespace
+
 std::vector<std::string> unknown_imperatives(const LabeledText& text,
                                              const std::vector<Label>& labels,
                                              const map::SemanticMap& map, const KeywordSpec& spec) {
   std::vector<std::string> errors;
-  const auto& words = text.words;
-  for (std::size_t first = 0; first < words.size() && !text.lines.empty();) {
+  const std::set<std::string> known = map_words(map);
+  for (std::size_t first = 0; first < text.words.size() && !text.lines.empty();) {
     std::size_t end = first;
-    while (end < words.size() && text.line_of(end) == text.line_of(first)) ++end;
-    std::size_t verb = first;
-    while (verb < end && !starts_with_letter(words[verb])) ++verb;
-    // "Step 2 —", "Task 3:": a word, a number and punctuation are a marker too.
-    if (verb + 3 < end && std::isdigit(static_cast<unsigned char>(words[verb + 1][0])) &&
-        !starts_with_letter(words[verb + 2]) &&
-        !std::isdigit(static_cast<unsigned char>(words[verb + 2][0])))
-      verb += 3;
-    const bool marked = verb > first;  // "4 .", "-", "*", "•", "(b)" before the first word
-    // "3. Then sweep the bench": a joiner opening the item leaves the verb after it in lower case.
-    const bool joined = verb + 2 < end && spec.step_joiners.count(text.lower(verb));
-    if (joined) ++verb;
-    const bool any_action = std::any_of(labels.begin() + static_cast<long>(first),
-                                        labels.begin() + static_cast<long>(end),
-                                        [](Label l) { return l == Label::BAction; });
-    if (marked && !any_action && verb + 1 < end &&
-        (joined || std::isupper(static_cast<unsigned char>(words[verb][0]))) &&
-        !spec.words.ignored.count(text.lower(verb)) && !is_action_word(words[verb], spec)) {
-      // What follows names one thing of the map: "it", or the words up to some point of the
-      // clause ("Push the brown box aside", "Swap the green ball and the yellow cylinder").
-      // "**Push** the ...", "Plug in the ...": markup and particles before what it acts on;
-      // "**Note:** ..." is a label.
-      std::size_t from = verb + 1;
-      bool label = false;
-      while (from < end && (!has_alnum(words[from]) || spec.particles.count(text.lower(from)) ||
-                            spec.words.relations.count(text.lower(from))))
-        label = (words[from++] == ":") || label;
-      bool names = !label && from < end && is_pronoun(text.lower(from), spec);
-      std::string rest;
-      for (std::size_t i = from; i < end && !label && starts_with_letter(words[i]) && !names; ++i) {
-        rest += " " + words[i];
-        names = map::ground(map, rest, spec.words).size() == 1;
-      }
-      if (names)
-        errors.push_back("line " + std::to_string(text.line_of(first)) + " (" + text.lower(verb) +
-                         "): unknown action '" + text.lower(verb) + "'");
+    while (end < text.words.size() && text.line_of(end) == text.line_of(first)) ++end;
+    const bool marked = after_marker(text, first, end) > first;  // "4 .", "-", "(b)" before it
+    // "### 1. Water for the desk": a header is no list item.
+    if (text.words[first] == "#") {
+      first = end;
+      continue;
+    }
+    for (auto [verb, opens_line] : clause_starts(text, labels, first, end, spec)) {
+      if (opens_line && !marked) continue;  // a line of prose, not a list item
+      // "3. Then sweep the bench": a joiner opening the item leaves the verb in lower case.
+      const bool joined = verb + 2 < end && spec.step_joiners.count(text.lower(verb));
+      if (joined) ++verb;
+      if (verb + 1 >= end) continue;
+      const std::size_t stop = clause_end(text, verb, end, spec);
+      const bool any_action = std::any_of(labels.begin() + static_cast<long>(verb),
+                                          labels.begin() + static_cast<long>(stop),
+                                          [](Label l) { return l == Label::BAction; });
+      const std::string w = text.lower(verb);
+      // Inside a line only a word that is nothing else the spec or the map knows is a verb.
+      const bool verb_like =
+          opens_line ? joined || std::isupper(static_cast<unsigned char>(text.words[verb][0]))
+                     : !known.count(w) && !spec.words.relations.count(w) && !is_pronoun(w, spec) &&
+                           !spec.subjects.count(w) && !spec.particles.count(w) &&
+                           !spec.never_verbs.count(w);
+      const bool told = std::any_of(text.words.begin() + static_cast<long>(verb),
+                                    text.words.begin() + static_cast<long>(stop),
+                                    [&](const auto& x) { return spec.states.count(x) > 0; });
+      if (!any_action && verb_like && !told && starts_with_letter(text.words[verb]) &&
+          !spec.words.ignored.count(w) && !is_action_word(text.words[verb], spec) &&
+          clause_names_something(text, verb + 1, stop, map, spec))
+        errors.push_back("line " + std::to_string(text.line_of(first)) + " (" + w +
+                         "): unknown action '" + w + "'");
     }
     first = end;
   }
