@@ -379,6 +379,24 @@ TEST(Keywords, WhatStandsInBracketsIsNoStep) {
                {"On(object_1, position_12)"});
 }
 
+TEST(Keywords, ThereIsTheLastPlaceNamed) {
+  expect_goals("household_service",
+               "Grab/A the milk/T ; bring/A it/T over to the counter/D and set/A it/T down "
+               "there too .",
+               {"On(milk, counter)"});
+}
+
+TEST(Keywords, AnObjectTaggedAsThePlaceAndAPlaceAsTheTargetAreWhatTheyName) {
+  expect_goals("household_service",
+               "Pick/A up the milk/T . | Place/A the milk/D on the top/T of/t the/t desk/t .",
+               {"On(milk, desk_top)"});
+}
+
+TEST(Keywords, AHeadingThatIsANameIsNoUnknownVerb) {
+  expect_goals("household_service", "- * * Living room * * | - Pick/A up the milk/T",
+               {"Holding(milk)"});
+}
+
 TEST(Keywords, AnObjectAndAPlaceTaggedAsOneDestinationAreBoth) {
   expect_goals("household_service",
                "Go/A to the bar/L . | Pick/A up the milk/T . | Go/A to the desk/L . | "

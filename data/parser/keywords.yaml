@@ -21,6 +21,8 @@ step_joiners: [and, then, ",", ";"]
 clause_joiners: [";", "&", ">", then, and]
 never_verbs: [to, towards, toward, for, with, so, as, if, when, while, until, not, also, again,
               too, both, all, each, one, next, only, just, now, here, there, release, releases]
+# A step whose place is one of these ("set it down there") means the last place named.
+place_pronouns: [there]
 # Verbs of state: never an action, and an unknown word after one is a state ("is empty").
 states: [is, are, was, were, be, been, being, am, stays, remains]
 # An unknown verb after one of these tells what is, it asks for nothing ("it sits at the end").

@@ -29,6 +29,7 @@ struct KeywordSpec {
   std::set<std::string> step_joiners;    // "and", ",": a second step of a sentence may follow
   std::set<std::string> clause_joiners;  // ";", "&", "then": a clause after one is a step
   std::set<std::string> never_verbs;     // "to", "so": a clause opened by one is no step
+  std::set<std::string> place_pronouns;  // "there": the last place named
   std::set<std::string> states;          // "is", "are": a verb of state, never an action
   std::set<std::string> subjects;        // "it", "there": a word after one narrates ("it sits")
   std::vector<std::string> politeness;   // "please", "for me": part of no name

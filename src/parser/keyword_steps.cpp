@@ -463,6 +463,25 @@ std::vector<Keyword> split_object_from_place(std::vector<Keyword> keywords,
 
 namespace {
 
+// "| Place | purple box of gloves | position 3 of the top layer |" with the object tagged as
+// the place and the place, after it, as the target: each becomes what it names. True when
+// the target keyword `k` took the place's role.
+bool crossed_roles(const Keyword& k, std::map<std::string, std::vector<StepPhrase>>& spans,
+                   const map::SemanticMap& map, const KeywordSpec& spec) {
+  auto place = spans.find("destination");
+  if (spans.count("target") || place == spans.end() || place->second.size() != 1) return false;
+  auto only = [&](const std::string& phrase, bool objects) {
+    const auto ids = map::ground(map, phrase, spec.words);
+    return !ids.empty() && std::all_of(ids.begin(), ids.end(), [&](const auto& id) {
+      return (map.find_object(id) != nullptr) == objects;
+    });
+  };
+  if (!only(place->second.front().text, true) || !only(k.text, false)) return false;
+  spans["target"] = std::move(place->second);
+  place->second = {StepPhrase{k.text, k.word, k.word + word_count(k.text), {}}};
+  return true;
+}
+
 // Where the words after a correction begin when the phrase of keyword `k` stands alone in it
 // ("Actually, make that the lower tray instead."), else 0: a correction opens its sentence,
 // and only rewording words, map words and punctuation stand around the phrase up to the
@@ -538,6 +557,7 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
     // A name after the step's place ("put it on layer 2, next to the nut") says where, not
     // what: the thing a step acts on comes before its place.
     auto& spans = steps.back().spans;
+    if (k.role == "Target" && crossed_roles(k, spans, map, spec)) continue;
     if (k.role == "Target" && (spans.count("destination") || spans.count("location"))) continue;
     const auto words = basic_tokenize(k.text);
     // "on", "the": words that name nothing are no phrase at all.
@@ -615,7 +635,8 @@ std::size_t after_marker(const LabeledText& text, std::size_t first, std::size_t
 
 // Whether the clause's words from `from` (up to a clause's end) name one thing of the map:
 // "it" right after the verb, the words after it up to some point ("Push the brown box aside"),
-// or those after a relation word in it ("Write the label on the green test tube with it").
+// or those after a relation word or "to" in it ("Write the label on the green test tube with
+// it", "Hang the bag next to bed 1").
 bool clause_names_something(const LabeledText& text, std::size_t from, std::size_t end,
                             const map::SemanticMap& map, const KeywordSpec& spec) {
   const auto& words = text.words;
@@ -626,7 +647,8 @@ bool clause_names_something(const LabeledText& text, std::size_t from, std::size
   if (label || from >= end) return false;
   if (is_pronoun(text.lower(from), spec)) return true;
   for (std::size_t i = from; i < end; ++i) {
-    if (i > from && !spec.words.relations.count(text.lower(i - 1))) continue;
+    if (i > from && !spec.words.relations.count(text.lower(i - 1)) && text.lower(i - 1) != "to")
+      continue;
     std::string run;
     for (std::size_t j = i; j < end && starts_with_letter(words[j]); ++j) {
       run += " " + words[j];
@@ -700,10 +722,16 @@ std::vector<std::string> unknown_imperatives(const LabeledText& text,
                      : !known.count(w) && !spec.words.relations.count(w) && !is_pronoun(w, spec) &&
                            !spec.subjects.count(w) && !spec.particles.count(w) &&
                            !spec.never_verbs.count(w);
-      const bool told = std::any_of(text.words.begin() + static_cast<long>(verb),
-                                    text.words.begin() + static_cast<long>(stop),
-                                    [&](const auto& x) { return spec.states.count(x) > 0; });
-      if (!any_action && verb_like && !told && starts_with_letter(text.words[verb]) &&
+      // "- **Nurse station**": a name of the map, not a verb and what it acts on.
+      std::string words;
+      for (std::size_t i = verb; i < stop; ++i)
+        if (has_alnum(text.words[i])) words += " " + text.words[i];
+      const bool heading = is_exact_name(map, words);
+      const bool told =
+          !heading && std::any_of(text.words.begin() + static_cast<long>(verb),
+                                  text.words.begin() + static_cast<long>(stop),
+                                  [&](const auto& x) { return spec.states.count(x) > 0; });
+      if (!any_action && verb_like && !told && !heading && starts_with_letter(text.words[verb]) &&
           !spec.words.ignored.count(w) && !is_action_word(text.words[verb], spec) &&
           clause_names_something(text, verb + 1, stop, map, spec))
         errors.push_back("line " + std::to_string(text.line_of(first)) + " (" + w +

@@ -63,6 +63,7 @@ void StepReader::read(StepKeywords step, const std::string& where) {
   std::erase_if(result_.goals,
                 [&](const Goal& g) { return spec_.transient.count(g.condition.name); });
   if (read_untagged(step, where)) {
+    place_pronoun(step);
     bool known = false;
     const atl::Atom* condition = condition_for(step, known);
     if (!known) {
@@ -97,6 +98,20 @@ void StepReader::read(StepKeywords step, const std::string& where) {
     result_.errors.resize(errors_before);
     state_ = before;
   }
+}
+
+// "bring it to the counter and set it down there": a step that names no place but "there" in
+// its clause puts the thing on the last place named.
+void StepReader::place_pronoun(StepKeywords& step) const {
+  if (!state_.last_place || step.spans.count("destination") || step.spans.count("location")) return;
+  for (std::size_t i = step.word + 1;
+       i < text_.words.size() && text_.sentences[i] == text_.sentences[step.word] &&
+       !is_action_word(text_.words[i], spec_) && !spec_.clause_joiners.count(text_.lower(i));
+       ++i)
+    if (spec_.place_pronouns.count(text_.lower(i))) {
+      step.spans["destination"] = {{*state_.last_place, i, i + 1, {}}};
+      return;
+    }
 }
 
 // A step the tagger found no name in: the words after its verb name its target when the map

@@ -54,6 +54,7 @@ class StepReader {
   void find_list_lines();
   bool describes(const std::string& id, const std::string& phrase) const;
   bool read_untagged(StepKeywords& step, const std::string& where);
+  void place_pronoun(StepKeywords& step) const;
   std::vector<std::string> candidates(const std::string& phrase) const;
   std::vector<std::string> ordinal_place(const std::string& phrase) const;
   std::vector<std::string> relative_place(const std::string& phrase) const;
