@@ -379,6 +379,18 @@ TEST(Keywords, WhatStandsInBracketsIsNoStep) {
                {"On(object_1, position_12)"});
 }
 
+TEST(Keywords, AClauseOfOnlyToAPlaceIsAMove) {
+  expect_goals("household_service",
+               "1 . grab/A the milk/T | 2 . put/A it/T on the desk/D | 3 . then back to the "
+               "kitchen",
+               {"On(milk, desk)", "Near(kitchen)"});
+  // The fixed arm passes over it with a note, as over "go to".
+  const ParseResult arm = parse("cargo_sorting", "1 . grab/A object/T 1/t ; then to the table");
+  EXPECT_TRUE(arm.errors.empty()) << arm.errors.front();
+  EXPECT_EQ(goals_of(arm), Texts{"Holding(object_1)"});
+  EXPECT_FALSE(arm.notes.empty());
+}
+
 TEST(Keywords, ThereIsTheLastPlaceNamed) {
   expect_goals("household_service",
                "Grab/A the milk/T ; bring/A it/T over to the counter/D and set/A it/T down "
@@ -572,7 +584,8 @@ TEST(Keywords, ABadSpecValueIsAnErrorWithItsLine) {
       "suffixes: {}\nirregular: {}\nactions: {pick: [pick]}\n"
       "conditions: {pick: 'Holding(target)'}\n";
   for (const std::string bad :
-       {"ordinals: {first: [1]}", "in_hand: [Holding]", "extremes: {top: {a: b}}"}) {
+       {"ordinals: {first: [1]}", "in_hand: [Holding]", "extremes: {top: {a: b}}",
+        "elliptic_move: {verb: fly, before: [to]}"}) {
     const std::string path = ::testing::TempDir() + "/bad_keywords.yaml";
     std::ofstream(path) << base << bad << "\n";
     try {

@@ -21,6 +21,9 @@ step_joiners: [and, then, ",", ";"]
 clause_joiners: [";", "&", ">", then, and]
 never_verbs: [to, towards, toward, for, with, so, as, if, when, while, until, not, also, again,
               too, both, all, each, one, next, only, just, now, here, there, release, releases]
+# A clause of only "(then) (back) to <place>" with no verb ("3. then back to the nurse
+# station") is a step of `verb`.
+elliptic_move: {verb: go, before: [to, towards, toward]}
 # A step whose place is one of these ("set it down there") means the last place named.
 place_pronouns: [there]
 # Verbs of state: never an action, and an unknown word after one is a state ("is empty").

@@ -113,6 +113,15 @@ void read_actions(const YAML::Node& root, const std::string& path, KeywordSpec& 
     if (!spec.conditions.count(lemma))
       throw InputError(path, actions.Mark().line + 1,
                        "action " + lemma + " has no entry under 'conditions'");
+  if (const YAML::Node elliptic = root["elliptic_move"]) {
+    const int line = elliptic.Mark().line + 1;
+    if (!elliptic.IsMap() || !elliptic["verb"] || !elliptic["verb"].IsScalar())
+      throw InputError(path, line, "'elliptic_move' must be {verb: V, before: [words]}");
+    spec.elliptic_verb = lower(elliptic["verb"].as<std::string>());
+    if (!is_listed_verb(spec.elliptic_verb, spec))
+      throw InputError(path, line, "'" + spec.elliptic_verb + "' is no verb under 'actions'");
+    for (auto& w : string_list(elliptic, "before", path)) spec.elliptic_before.insert(lower(w));
+  }
 }
 
 }  // namespace

@@ -26,17 +26,19 @@ struct KeywordSpec {
   std::set<std::string> particles;                            // "up" of "pick up"
   std::set<std::string> sentence_ends;                        // ".", "!", "?"
   std::set<std::string> cell_ends;                            // "|": ends a name, not a step
-  std::set<std::string> step_joiners;    // "and", ",": a second step of a sentence may follow
-  std::set<std::string> clause_joiners;  // ";", "&", "then": a clause after one is a step
-  std::set<std::string> never_verbs;     // "to", "so": a clause opened by one is no step
-  std::set<std::string> place_pronouns;  // "there": the last place named
-  std::set<std::string> states;          // "is", "are": a verb of state, never an action
-  std::set<std::string> subjects;        // "it", "there": a word after one narrates ("it sits")
-  std::vector<std::string> politeness;   // "please", "for me": part of no name
-  std::vector<std::string> corrections;  // "wait", "actually": takes back a step
-  std::set<std::string> rewordings;      // "make that": a correction naming only a new phrase
-  std::set<std::string> sources;         // "from": "X from Y" says where X is, not where it goes
-  std::set<std::string> list_words;      // "step" of "Step 3:", a list item's number
+  std::set<std::string> step_joiners;     // "and", ",": a second step of a sentence may follow
+  std::set<std::string> clause_joiners;   // ";", "&", "then": a clause after one is a step
+  std::set<std::string> never_verbs;      // "to", "so": a clause opened by one is no step
+  std::set<std::string> place_pronouns;   // "there": the last place named
+  std::string elliptic_verb;              // "go": the verb of "then back to the kitchen"
+  std::set<std::string> elliptic_before;  // "to": what opens such a clause
+  std::set<std::string> states;           // "is", "are": a verb of state, never an action
+  std::set<std::string> subjects;         // "it", "there": a word after one narrates ("it sits")
+  std::vector<std::string> politeness;    // "please", "for me": part of no name
+  std::vector<std::string> corrections;   // "wait", "actually": takes back a step
+  std::set<std::string> rewordings;       // "make that": a correction naming only a new phrase
+  std::set<std::string> sources;          // "from": "X from Y" says where X is, not where it goes
+  std::set<std::string> list_words;       // "step" of "Step 3:", a list item's number
   std::vector<std::string> reasoning_labels;  // "reasoning": "Reasoning: ..." is no answer
   std::map<std::string, int> ordinals;        // "second" -> 2, "last" -> -1
   std::map<std::string, bool> extremes;       // "top" -> true (highest), "bottom" -> false

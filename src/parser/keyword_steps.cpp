@@ -511,6 +511,117 @@ std::size_t rewords_last_step(const LabeledText& text, const Keyword& k, const K
 
 }  // namespace
 
+namespace {
+
+// Where a list item's words begin after its marker ("4.", "-", "(b)", "Step 2 —", "**Step 3:**"),
+// or `first` when the line has no marker.
+std::size_t after_marker(const LabeledText& text, std::size_t first, std::size_t end) {
+  const auto& words = text.words;
+  std::size_t verb = first;
+  while (verb < end && !starts_with_letter(words[verb])) ++verb;
+  // "Step 2 —", "Task 3:": a word, a number and punctuation are a marker too.
+  if (verb + 3 < end && std::isdigit(static_cast<unsigned char>(words[verb + 1][0])) &&
+      !starts_with_letter(words[verb + 2]) &&
+      !std::isdigit(static_cast<unsigned char>(words[verb + 2][0]))) {
+    verb += 3;
+    while (verb < end && !starts_with_letter(words[verb])) ++verb;
+  }
+  return verb;
+}
+
+// Whether the clause's words from `from` (up to a clause's end) name one thing of the map:
+// "it" right after the verb, the words after it up to some point ("Push the brown box aside"),
+// or those after a relation word or "to" in it ("Write the label on the green test tube with
+// it", "Hang the bag next to bed 1").
+bool clause_names_something(const LabeledText& text, std::size_t from, std::size_t end,
+                            const map::SemanticMap& map, const KeywordSpec& spec) {
+  const auto& words = text.words;
+  bool label = false;  // "**Note:** ...": a label, not a verb
+  while (from < end && (!has_alnum(words[from]) || spec.particles.count(text.lower(from)) ||
+                        spec.words.relations.count(text.lower(from))))
+    label = (words[from++] == ":") || label;
+  if (label || from >= end) return false;
+  if (is_pronoun(text.lower(from), spec)) return true;
+  for (std::size_t i = from; i < end; ++i) {
+    if (i > from && !spec.words.relations.count(text.lower(i - 1)) && text.lower(i - 1) != "to")
+      continue;
+    std::string run;
+    for (std::size_t j = i; j < end && starts_with_letter(words[j]); ++j) {
+      run += " " + words[j];
+      if (map::ground(map, run, spec.words).size() == 1) return true;
+    }
+  }
+  return false;
+}
+
+// Where the clauses of a line begin: after its marker, and after each clause joiner (";",
+// "&", "->", "then", "and") that follows an action word of its sentence ("pick up the cup -> turn
+// it upside down", "bring it here & wash it"). The second of each pair tells whether the clause
+// opens the line.
+std::vector<std::pair<std::size_t, bool>> clause_starts(const LabeledText& text,
+                                                        const std::vector<Label>& labels,
+                                                        std::size_t first, std::size_t end,
+                                                        const KeywordSpec& spec) {
+  std::vector<std::pair<std::size_t, bool>> out{{after_marker(text, first, end), true}};
+  int acting = -1;  // the sentence of the last action word
+  for (std::size_t i = out.front().first; i + 1 < end; ++i) {
+    if (labels[i] == Label::BAction) acting = text.sentences[i];
+    const std::string w = text.lower(i);
+    if (acting != text.sentences[i] || !spec.clause_joiners.count(w)) continue;
+    std::size_t next = i + 1;
+    if (spec.step_joiners.count(text.lower(next)) && next + 1 < end) ++next;  // "and then"
+    if (starts_with_letter(text.words[next])) out.emplace_back(next, false);
+  }
+  return out;
+}
+
+// The clause starting at `verb` ends at the next clause joiner, sentence end or line end.
+std::size_t clause_end(const LabeledText& text, std::size_t verb, std::size_t end,
+                       const KeywordSpec& spec) {
+  std::size_t i = verb + 1;
+  while (i < end && text.sentences[i] == text.sentences[verb] &&
+         !spec.clause_joiners.count(text.lower(i)))
+    ++i;
+  return i;
+}
+
+}  // namespace
+
+std::vector<Keyword> elliptic_moves(std::vector<Keyword> keywords, const LabeledText& text,
+                                    const std::vector<Label>& labels, const map::SemanticMap& map,
+                                    const KeywordSpec& spec) {
+  if (spec.elliptic_verb.empty() || text.lines.empty()) return keywords;
+  std::vector<Keyword> added;
+  for (std::size_t first = 0; first < text.words.size();) {
+    std::size_t end = first;
+    while (end < text.words.size() && text.line_of(end) == text.line_of(first)) ++end;
+    for (auto [start, opens_line] : clause_starts(text, labels, first, end, spec)) {
+      std::size_t to = start;
+      while (to < end &&
+             (spec.step_joiners.count(text.lower(to)) || spec.particles.count(text.lower(to))))
+        ++to;
+      if (to >= end || !spec.elliptic_before.count(text.lower(to))) continue;
+      const std::size_t stop = clause_end(text, to, end, spec);
+      std::string place;
+      for (std::size_t i = to + 1; i < stop; ++i)
+        if (has_alnum(text.words[i])) place += (place.empty() ? "" : " ") + text.words[i];
+      const auto ids = map::ground(map, place, spec.words);
+      const bool acts = std::any_of(labels.begin() + static_cast<long>(start),
+                                    labels.begin() + static_cast<long>(stop),
+                                    [](Label l) { return l == Label::BAction; });
+      if (ids.size() != 1 || map.find_object(ids.front()) || acts) continue;
+      std::erase_if(keywords, [&](const Keyword& k) { return k.word > to && k.word < stop; });
+      added.push_back({spec.elliptic_verb, "Action", text.line_of(to), to, true});
+      added.push_back({place, "Location", text.line_of(to), to + 1, false});
+    }
+    first = end;
+  }
+  keywords.insert(keywords.end(), added.begin(), added.end());
+  std::stable_sort(keywords.begin(), keywords.end(),
+                   [](const Keyword& a, const Keyword& b) { return a.word < b.word; });
+  return keywords;
+}
+
 std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
                                        const LabeledText& text, const map::SemanticMap& map,
                                        const KeywordSpec& spec) {
@@ -615,82 +726,6 @@ std::string untagged_object(const LabeledText& text, std::size_t verb, const Key
   return out;
 }
 
-namespace {
-
-// Where a list item's words begin after its marker ("4.", "-", "(b)", "Step 2 —", "**Step 3:**"),
-// or `first` when the line has no marker.
-std::size_t after_marker(const LabeledText& text, std::size_t first, std::size_t end) {
-  const auto& words = text.words;
-  std::size_t verb = first;
-  while (verb < end && !starts_with_letter(words[verb])) ++verb;
-  // "Step 2 —", "Task 3:": a word, a number and punctuation are a marker too.
-  if (verb + 3 < end && std::isdigit(static_cast<unsigned char>(words[verb + 1][0])) &&
-      !starts_with_letter(words[verb + 2]) &&
-      !std::isdigit(static_cast<unsigned char>(words[verb + 2][0]))) {
-    verb += 3;
-    while (verb < end && !starts_with_letter(words[verb])) ++verb;
-  }
-  return verb;
-}
-
-// Whether the clause's words from `from` (up to a clause's end) name one thing of the map:
-// "it" right after the verb, the words after it up to some point ("Push the brown box aside"),
-// or those after a relation word or "to" in it ("Write the label on the green test tube with
-// it", "Hang the bag next to bed 1").
-bool clause_names_something(const LabeledText& text, std::size_t from, std::size_t end,
-                            const map::SemanticMap& map, const KeywordSpec& spec) {
-  const auto& words = text.words;
-  bool label = false;  // "**Note:** ...": a label, not a verb
-  while (from < end && (!has_alnum(words[from]) || spec.particles.count(text.lower(from)) ||
-                        spec.words.relations.count(text.lower(from))))
-    label = (words[from++] == ":") || label;
-  if (label || from >= end) return false;
-  if (is_pronoun(text.lower(from), spec)) return true;
-  for (std::size_t i = from; i < end; ++i) {
-    if (i > from && !spec.words.relations.count(text.lower(i - 1)) && text.lower(i - 1) != "to")
-      continue;
-    std::string run;
-    for (std::size_t j = i; j < end && starts_with_letter(words[j]); ++j) {
-      run += " " + words[j];
-      if (map::ground(map, run, spec.words).size() == 1) return true;
-    }
-  }
-  return false;
-}
-
-// Where the clauses of a line begin: after its marker, and after each clause joiner (";",
-// "&", "->", "then", "and") that follows an action word of its sentence ("pick up the cup -> turn
-// it upside down", "bring it here & wash it"). The second of each pair tells whether the clause
-// opens the line.
-std::vector<std::pair<std::size_t, bool>> clause_starts(const LabeledText& text,
-                                                        const std::vector<Label>& labels,
-                                                        std::size_t first, std::size_t end,
-                                                        const KeywordSpec& spec) {
-  std::vector<std::pair<std::size_t, bool>> out{{after_marker(text, first, end), true}};
-  int acting = -1;  // the sentence of the last action word
-  for (std::size_t i = out.front().first; i + 1 < end; ++i) {
-    if (labels[i] == Label::BAction) acting = text.sentences[i];
-    const std::string w = text.lower(i);
-    if (acting != text.sentences[i] || !spec.clause_joiners.count(w)) continue;
-    std::size_t next = i + 1;
-    if (spec.step_joiners.count(text.lower(next)) && next + 1 < end) ++next;  // "and then"
-    if (starts_with_letter(text.words[next])) out.emplace_back(next, false);
-  }
-  return out;
-}
-
-// The clause starting at `verb` ends at the next clause joiner, sentence end or line end.
-std::size_t clause_end(const LabeledText& text, std::size_t verb, std::size_t end,
-                       const KeywordSpec& spec) {
-  std::size_t i = verb + 1;
-  while (i < end && text.sentences[i] == text.sentences[verb] &&
-         !spec.clause_joiners.count(text.lower(i)))
-    ++i;
-  return i;
-}
-
-}  // namespace
-
 std::vector<std::string> unknown_imperatives(const LabeledText& text,
                                              const std::vector<Label>& labels,
                                              const map::SemanticMap& map, const KeywordSpec& spec) {
@@ -718,10 +753,10 @@ std::vector<std::string> unknown_imperatives(const LabeledText& text,
       const std::string w = text.lower(verb);
       // Inside a line only a word that is nothing else the spec or the map knows is a verb.
       const bool verb_like =
-          opens_line ? joined || std::isupper(static_cast<unsigned char>(text.words[verb][0]))
-                     : !known.count(w) && !spec.words.relations.count(w) && !is_pronoun(w, spec) &&
-                           !spec.subjects.count(w) && !spec.particles.count(w) &&
-                           !spec.never_verbs.count(w);
+          !spec.particles.count(w) &&
+          (opens_line ? joined || std::isupper(static_cast<unsigned char>(text.words[verb][0]))
+                      : !known.count(w) && !spec.words.relations.count(w) && !is_pronoun(w, spec) &&
+                            !spec.subjects.count(w) && !spec.never_verbs.count(w));
       // "- **Nurse station**": a name of the map, not a verb and what it acts on.
       std::string words;
       for (std::size_t i = verb; i < stop; ++i)

@@ -62,6 +62,12 @@ std::vector<Keyword> keywords_of(const LabeledText& text, const std::vector<Labe
 std::vector<Keyword> split_object_from_place(std::vector<Keyword> keywords,
                                              const map::SemanticMap& map, const KeywordSpec& spec);
 
+// "3. then back to the nurse station": a clause of only a place after "to", with no verb, is
+// a step of the spec's `elliptic_move` verb (an inferred action keyword and a location).
+std::vector<Keyword> elliptic_moves(std::vector<Keyword> keywords, const LabeledText& text,
+                                    const std::vector<Label>& labels, const map::SemanticMap& map,
+                                    const KeywordSpec& spec);
+
 // Each action keyword opens a step; the spans after it in its sentence fill it.
 std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
                                        const LabeledText& text, const map::SemanticMap& map,
