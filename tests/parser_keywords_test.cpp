@@ -391,6 +391,14 @@ TEST(Keywords, AClauseOfOnlyToAPlaceIsAMove) {
   EXPECT_FALSE(arm.notes.empty());
 }
 
+TEST(Keywords, ASpotBetweenTwoThingsTheTaggerSplitIsOnePlace) {
+  // Layer 1 holds the yellow block on position 11 and the red block on position 13.
+  expect_goals("cargo_sorting",
+               "Pick/A up the green/T ball/t . | Place/A it/T in the empty slot between the "
+               "yellow block/T and the red/T block/t .",
+               {"On(object_7, position_12)"});
+}
+
 TEST(Keywords, ThereIsTheLastPlaceNamed) {
   expect_goals("household_service",
                "Grab/A the milk/T ; bring/A it/T over to the counter/D and set/A it/T down "

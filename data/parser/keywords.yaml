@@ -24,6 +24,9 @@ never_verbs: [to, towards, toward, for, with, so, as, if, when, while, until, no
 # A clause of only "(then) (back) to <place>" with no verb ("3. then back to the nurse
 # station") is a step of `verb`.
 elliptic_move: {verb: go, before: [to, towards, toward]}
+# "the empty slot between the yellow block and the red block": a word of these (or of a
+# place's name) right before "between" opens a place named by the things around it.
+spot_words: [slot, spot, gap, space, place, position, room, opening]
 # A step whose place is one of these ("set it down there") means the last place named.
 place_pronouns: [there]
 # Verbs of state: never an action, and an unknown word after one is a state ("is empty").

@@ -229,6 +229,50 @@ void widen_to_map_names(const LabeledText& text, const map::SemanticMap& map,
   }
 }
 
+// "drop it in the free spot / between / the yellow block / and / the red block on layer 1":
+// a spot word before "between" in a step's sentence, with two things after it, is one
+// destination (the reader finds the spot between them).
+void spots_between(const LabeledText& text, const map::SemanticMap& map, const KeywordSpec& spec,
+                   std::vector<Label>& labels) {
+  const std::set<std::string> known = map_words(map);
+  std::set<std::string> spots = spec.spot_words;
+  for (const auto& l : map.locations)
+    for (auto& w : basic_tokenize(l.name)) spots.insert(std::move(w));
+  constexpr std::size_t kAdjectives = 2;  // "the empty / free slot"
+  int acting = -1;                        // the sentence of the last action word
+  for (std::size_t b = 1; b + 1 < text.words.size() && b < labels.size(); ++b) {
+    if (labels[b - 1] == Label::BAction) acting = text.sentences[b - 1];
+    if (text.lower(b) != "between" || acting != text.sentences[b] ||
+        !spots.count(text.lower(b - 1)))
+      continue;
+    std::size_t start = b - 1;
+    while (start > 0 && b - start <= kAdjectives && text.sentences[start - 1] == acting &&
+           starts_with_letter(text.words[start - 1]) && labels[start - 1] != Label::BAction &&
+           !spec.words.relations.count(text.lower(start - 1)) &&
+           !spec.words.ignored.count(text.lower(start - 1)) &&
+           !is_pronoun(text.lower(start - 1), spec))
+      --start;
+    // The second thing ends where the words stop naming: a word that is no name or map word,
+    // no "of", relation or determiner before one.
+    std::size_t end = b + 1;
+    bool second = false;
+    for (; end < text.words.size() && text.sentences[end] == acting; ++end) {
+      const std::string w = text.lower(end);
+      if (w == "and" && !second) {
+        second = true;
+        continue;
+      }
+      if (!is_name_label(labels[end]) && !known.count(w) && !spec.words.ignored.count(w) &&
+          !spec.words.relations.count(w) && w != "of" && !is_number(w))
+        break;
+    }
+    if (!second) continue;
+    for (std::size_t i = start; i < end; ++i)
+      labels[i] = i == start ? Label::BDestination : Label::IDestination;
+    b = end;
+  }
+}
+
 // The action words the tagger missed: where a name on a line has no action before it (since
 // the line's start or a step joiner), the nearest action word of the spec before it on that
 // line is one ("Step two: fetch the candy" with only "candy" tagged, "go to the table and hand
@@ -334,6 +378,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   list_item_verbs(text, mended, inferred, spec);
   widen_to_map_names(text, map, spec, mended);
   label_untagged_names(text, map, spec, mended);
+  spots_between(text, map, spec, mended);
   return mended;
 }
 
