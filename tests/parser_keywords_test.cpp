@@ -399,6 +399,19 @@ TEST(Keywords, ASpotBetweenTwoThingsTheTaggerSplitIsOnePlace) {
                {"On(object_7, position_12)"});
 }
 
+TEST(Keywords, APlaceWithNothingNamedPutsDownWhatTheHandHolds) {
+  expect_goals("cargo_sorting", "1 . Pick/A up object/T 5/t - > place/A on position/D 22/d",
+               {"On(object_5, position_22)"});
+}
+
+TEST(Keywords, AnUnknownVerbOpeningAListItemInLowerCaseIsAnError) {
+  const ParseResult r =
+      parse("household_service", "1 . head/A to the bar/L | 2 . push the box to the side");
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_NE(r.errors[0].find("line 2 (push): unknown action 'push'"), std::string::npos)
+      << r.errors[0];
+}
+
 TEST(Keywords, ThereIsTheLastPlaceNamed) {
   expect_goals("household_service",
                "Grab/A the milk/T ; bring/A it/T over to the counter/D and set/A it/T down "

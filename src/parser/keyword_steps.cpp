@@ -796,12 +796,14 @@ std::vector<std::string> unknown_imperatives(const LabeledText& text,
                                           labels.begin() + static_cast<long>(stop),
                                           [](Label l) { return l == Label::BAction; });
       const std::string w = text.lower(verb);
-      // Inside a line only a word that is nothing else the spec or the map knows is a verb.
+      // Only a word that is nothing else the spec or the map knows is a verb, or one that
+      // opens a list item in capitals ("4. Close the fridge").
+      const bool bare = !known.count(w) && !spec.words.relations.count(w) && !is_pronoun(w, spec) &&
+                        !spec.subjects.count(w) && !spec.never_verbs.count(w);
       const bool verb_like =
           !spec.particles.count(w) &&
-          (opens_line ? joined || std::isupper(static_cast<unsigned char>(text.words[verb][0]))
-                      : !known.count(w) && !spec.words.relations.count(w) && !is_pronoun(w, spec) &&
-                            !spec.subjects.count(w) && !spec.never_verbs.count(w));
+          (bare || (opens_line &&
+                    (joined || std::isupper(static_cast<unsigned char>(text.words[verb][0])))));
       // "- **Nurse station**": a name of the map, not a verb and what it acts on.
       std::string words;
       for (std::size_t i = verb; i < stop; ++i)

@@ -313,6 +313,18 @@ void StepReader::target_as_place(StepKeywords& step, const atl::Atom& condition)
   }
 }
 
+// "pick up object 5 -> place on position 22": a step that names where but not what, for a
+// condition that acts on a target other than taking it, acts on the object in hand.
+void StepReader::held_as_target(StepKeywords& step, const atl::Atom& condition) const {
+  if (!state_.held || condition.name == spec_.in_hand || !uses(condition, "target") ||
+      step.spans.count("target") ||
+      !std::any_of(condition.args.begin(), condition.args.end(),
+                   [&](const auto& role) { return role != "target" && step.spans.count(role); }))
+    return;
+  step.spans["target"] = {StepPhrase{
+      spec_.pronouns.empty() ? "it" : *spec_.pronouns.begin(), step.word, step.word, {}}};
+}
+
 // The first lemma of the verb whose condition finds all its roles in the step. Destination
 // and location are both places: a step that names one where its condition wants the other
 // ("head to the kitchen" tagged as a destination) fills it with it; a place tagged as a second
@@ -332,6 +344,7 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
         split_target_place(step, c);
         place_as_target(step, c);
         target_as_place(step, c);
+        held_as_target(step, c);
         for (const auto& [want, have] :
              {std::pair{"destination", "location"}, {"location", "destination"}})
           if (uses(c, want) && !step.spans.count(want) && step.spans.count(have))
