@@ -576,6 +576,15 @@ TEST(Keywords, PolitenessIsPartOfNoName) {
                {"Holding(potato_chips)"});
 }
 
+TEST(Keywords, AnAnswerThatAsksHasNoSteps) {
+  const auto& map = scene("household_service").map;
+  EXPECT_EQ(parser().steps_text("<think>\nTwo cans.\n</think>\n**Question:** Should I go to the "
+                                "bar for the red one or the blue one?\n",
+                                map),
+            "");
+  EXPECT_NE(parser().steps_text("1. Go to the bar.\n", map), "");
+}
+
 TEST(Keywords, StepsTextPassesOverReasoningAndReadsJsonLists) {
   auto steps = [](const std::string& answer) {
     return parser().steps_text(answer, scene("cargo_sorting").map);

@@ -58,6 +58,9 @@ rewordings: [make, that, it, rather, i, mean, use, instead, better, no, not]
 # A paragraph opened by one of these and ":" is the model thinking aloud before its list, not
 # steps ("Reasoning: the milk is on the bar, so ..."); <think> blocks are passed over too.
 reasoning_labels: [reasoning, thinking, thoughts, "thought process", analysis, rationale]
+# An answer with a line that opens with one of these (markdown aside) asks the user instead of
+# giving steps: it gives no goals (as data/reasoning/filter.yaml's question_markers).
+question_markers: ["QUESTION:", "CLARIFY:"]
 # Words before a list item's number ("Step 3:").
 list_words: [step, task, action]
 # A target that is one of these means the last target named before it ...

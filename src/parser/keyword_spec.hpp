@@ -40,6 +40,7 @@ struct KeywordSpec {
   std::set<std::string> rewordings;       // "make that": a correction naming only a new phrase
   std::set<std::string> sources;          // "from": "X from Y" says where X is, not where it goes
   std::set<std::string> list_words;       // "step" of "Step 3:", a list item's number
+  std::vector<std::string> question_markers;  // "QUESTION:": the answer asks, it gives no steps
   std::vector<std::string> reasoning_labels;  // "reasoning": "Reasoning: ..." is no answer
   std::map<std::string, int> ordinals;        // "second" -> 2, "last" -> -1
   std::map<std::string, bool> extremes;       // "top" -> true (highest), "bottom" -> false

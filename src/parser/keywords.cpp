@@ -1,5 +1,7 @@
 #include "llmbt/parser/keywords.hpp"
 
+#include <sstream>
+
 #include "../common/answer_text.hpp"
 #include "keyword_spec.hpp"
 #include "keyword_steps.hpp"
@@ -66,10 +68,24 @@ std::string spaced_ids(std::string text, const map::SemanticMap& map) {
   return text;
 }
 
+// Whether a line of the text opens with a question marker ("**QUESTION:** Which ..."), in
+// any case.
+bool asks(const std::string& text, const std::vector<std::string>& markers) {
+  std::istringstream lines(detail::lower(text));
+  for (std::string line; std::getline(lines, line);) {
+    const auto first = line.find_first_not_of(" \t*#>_-");
+    if (first == std::string::npos) continue;
+    for (const std::string& marker : markers)
+      if (line.compare(first, marker.size(), detail::lower(marker)) == 0) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string KeywordParser::steps_text(std::string_view answer, const map::SemanticMap& map) const {
-  return spaced_ids(detail::answer_text(answer, spec_->reasoning_labels), map);
+  const std::string text = detail::answer_text(answer, spec_->reasoning_labels);
+  return asks(text, spec_->question_markers) ? std::string() : spaced_ids(text, map);
 }
 
 bool KeywordParser::means_an_action(const std::string& word) const {
