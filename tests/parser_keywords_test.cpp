@@ -25,7 +25,9 @@ const Scene& scene(const std::string& name) {
   static std::map<std::string, Scene> cache;
   auto it = cache.find(name);
   if (it == cache.end()) {
-    map::SemanticMap m = map::read_map_file(data("scenes/" + name + ".xml"));
+    // A shipped scene by name, or another map of data/ by its path ("eval/parser_maps/...").
+    const bool path = name.find('/') != std::string::npos;
+    map::SemanticMap m = map::read_map_file(data(path ? name : "scenes/" + name + ".xml"));
     atl::Library lib = atl::load_library(data("atl/" + map::to_string(m.robot.kind) + ".yaml"));
     it = cache.emplace(name, Scene{std::move(m), std::move(lib)}).first;
   }
@@ -574,6 +576,12 @@ TEST(Keywords, GoingSomewhereIsANoteToARobotThatCannotDrive) {
 TEST(Keywords, PolitenessIsPartOfNoName) {
   expect_goals("household_service", "Pick/A up the potato/T chips/t for/t me/t please/t .",
                {"Holding(potato_chips)"});
+}
+
+TEST(Keywords, AVerbInsideAMapNameIsPartOfTheName) {
+  expect_goals("eval/parser_maps/library_branch.xml",
+               "1 . Go/A to the book/L return/A bin/D . | 2 . Open/A the book/T return/A bin/D .",
+               {"Open(return_bin)"});
 }
 
 TEST(Keywords, AnAnswerThatAsksHasNoSteps) {

@@ -229,6 +229,36 @@ void widen_to_map_names(const LabeledText& text, const map::SemanticMap& map,
   }
 }
 
+// "Go to the book / return / bin" with "return" tagged as the verb it also is: an action word
+// inside words that are, together, exactly a name of the map is part of that name.
+void verbs_inside_names(const LabeledText& text, const map::SemanticMap& map,
+                        const std::set<std::string>& known, std::vector<Label>& labels) {
+  for (std::size_t i = 0; i < labels.size() && i < text.words.size(); ++i) {
+    if (labels[i] != Label::BAction || !known.count(text.lower(i))) continue;
+    auto same = [&](std::size_t j) {
+      return j < text.words.size() && text.sentences[j] == text.sentences[i] &&
+             known.count(text.lower(j));
+    };
+    std::size_t best_from = i, best_to = i;
+    for (std::size_t from = i; from + kLongestName > i && same(from); --from) {
+      for (std::size_t to = i + 1; to - from <= kLongestName && same(to - 1); ++to)
+        if (to - from >= 2 && to - from > best_to - best_from &&
+            is_exact_name(map, words_between(text, from, to))) {
+          best_from = from;
+          best_to = to;
+        }
+      if (from == 0) break;
+    }
+    if (best_to == best_from) continue;
+    const auto ids = map::ground(map, words_between(text, best_from, best_to), {});
+    const Label begin =
+        !ids.empty() && map.find_object(ids.front()) ? Label::BTarget : Label::BDestination;
+    for (std::size_t j = best_from; j < best_to; ++j)
+      labels[j] = j == best_from ? begin : inside(begin);
+    i = best_to - 1;
+  }
+}
+
 // "drop it in the free spot / between / the yellow block / and / the red block on layer 1":
 // a spot word before "between" in a step's sentence, with two things after it, is one
 // destination (the reader finds the spot between them).
@@ -372,6 +402,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   names_before_numbers(text, known, spec, mended, names);
   names_before_of(text, known, mended);
   names_tagged_as_actions(text, known, spec, mended);
+  verbs_inside_names(text, map, known, mended);
   inferred = missed_actions(text, mended, names, spec);
   for (std::size_t i = 0; i < inferred.size() && i < mended.size(); ++i)
     if (inferred[i]) mended[i] = Label::BAction;
