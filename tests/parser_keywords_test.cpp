@@ -578,6 +578,19 @@ TEST(Keywords, PolitenessIsPartOfNoName) {
                {"Holding(potato_chips)"});
 }
 
+TEST(Keywords, APlaceAfterAnArrowIsWhereTheThingBeforeItGoes) {
+  // A target before the arrow, tagged or bare, and no verb.
+  expect_goals("cargo_sorting", "3 . yellow/T cylinder/t - > position/D 2/d of/d layer/d 1/d",
+               {"On(object_8, position_12)"});
+  expect_goals("cargo_sorting", "2 . yellow cylinder - > position 2 of layer 1",
+               {"On(object_8, position_12)"});
+  // After a pick: what it took.
+  expect_goals("household_service", "1 . fetch/A the milk/T → desk top", {"On(milk, desk_top)"});
+  // An arrow between two steps is no place.
+  expect_goals("cargo_sorting", "1 . pick/A up object/T 2/t - > put/A it/T on layer/D 3/d",
+               {"On(object_2, layer_3)"});
+}
+
 TEST(Keywords, AVerbInsideAMapNameIsPartOfTheName) {
   expect_goals("eval/parser_maps/library_branch.xml",
                "1 . Go/A to the book/L return/A bin/D . | 2 . Open/A the book/T return/A bin/D .",
@@ -623,7 +636,7 @@ TEST(Keywords, ABadSpecValueIsAnErrorWithItsLine) {
       "conditions: {pick: 'Holding(target)'}\n";
   for (const std::string bad :
        {"ordinals: {first: [1]}", "in_hand: [Holding]", "extremes: {top: {a: b}}",
-        "elliptic_move: {verb: fly, before: [to]}"}) {
+        "elliptic_move: {verb: fly, before: [to]}", "arrow_place: {verb: fly, arrows: [->]}"}) {
     const std::string path = ::testing::TempDir() + "/bad_keywords.yaml";
     std::ofstream(path) << base << bad << "\n";
     try {

@@ -27,6 +27,9 @@ elliptic_move: {verb: go, before: [to, towards, toward]}
 # "the empty slot between the yellow block and the red block": a word of these (or of a
 # place's name) right before "between" opens a place named by the things around it.
 spot_words: [slot, spot, gap, space, place, position, room, opening]
+# "yellow cylinder -> position 2 of layer 1", "fetch the mug -> front desk top": a place after
+# an arrow, with no verb, is a step of `verb` on the thing before it (or in hand).
+arrow_place: {verb: put, arrows: ["->", "=>", "→"]}
 # A step whose place is one of these ("set it down there") means the last place named.
 place_pronouns: [there]
 # Verbs of state: never an action, and an unknown word after one is a state ("is empty").

@@ -124,6 +124,15 @@ void read_actions(const YAML::Node& root, const std::string& path, KeywordSpec& 
       throw InputError(path, line, "'" + spec.elliptic_verb + "' is no verb under 'actions'");
     for (auto& w : string_list(elliptic, "before", path)) spec.elliptic_before.insert(lower(w));
   }
+  if (const YAML::Node arrow = root["arrow_place"]) {
+    const int line = arrow.Mark().line + 1;
+    if (!arrow.IsMap() || !arrow["verb"] || !arrow["verb"].IsScalar())
+      throw InputError(path, line, "'arrow_place' must be {verb: V, arrows: [marks]}");
+    spec.arrow_verb = lower(arrow["verb"].as<std::string>());
+    if (!is_listed_verb(spec.arrow_verb, spec))
+      throw InputError(path, line, "'" + spec.arrow_verb + "' is no verb under 'actions'");
+    spec.arrows = string_list(arrow, "arrows", path);
+  }
 }
 
 }  // namespace

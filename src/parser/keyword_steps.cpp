@@ -698,6 +698,84 @@ std::vector<Keyword> elliptic_moves(std::vector<Keyword> keywords, const Labeled
   return keywords;
 }
 
+namespace {
+
+// Whether word `g` ends an arrow of the spec ("-" ">" for "->").
+bool arrow_ends_at(const LabeledText& text, std::size_t g, const KeywordSpec& spec) {
+  std::string mark;
+  for (std::size_t n = 0; n < 3 && n <= g && !has_alnum(text.words[g - n]); ++n) {
+    mark = text.words[g - n] + mark;
+    if (std::find(spec.arrows.begin(), spec.arrows.end(), mark) != spec.arrows.end()) return true;
+  }
+  return false;
+}
+
+// The keywords with a step of the arrow verb put in at arrow `g`, to the place after it, or
+// nullopt when no place alone follows the arrow.
+std::optional<std::vector<Keyword>> arrow_step(std::vector<Keyword> keywords, std::size_t g,
+                                               std::size_t stop, std::size_t clause,
+                                               const LabeledText& text, const map::SemanticMap& map,
+                                               const KeywordSpec& spec) {
+  std::string place;
+  for (std::size_t i = g + 1; i < stop; ++i)
+    if (has_alnum(text.words[i])) place += (place.empty() ? "" : " ") + text.words[i];
+  const auto ids = map::ground(map, place, spec.words);
+  auto in = [&](std::size_t from, std::size_t to) {
+    return [=](const Keyword& k) { return k.word >= from && k.word < to; };
+  };
+  auto is_action = [](const Keyword& k) { return k.role == "Action"; };
+  const auto before = std::find_if(keywords.begin(), keywords.end(), in(clause, g));
+  if (ids.size() != 1 || map.find_object(ids.front()) ||
+      std::any_of(keywords.begin(), keywords.end(),
+                  [&](const Keyword& k) { return in(g, stop)(k) && is_action(k); }))
+    return std::nullopt;
+  // The verb opens the clause when no action stands before the arrow: "red notebook -> ...".
+  const bool acted = std::any_of(keywords.begin(), keywords.end(), [&](const Keyword& k) {
+    return in(clause, g)(k) && is_action(k);
+  });
+  std::optional<Keyword> thing;  // the target of a clause without a verb
+  if (!acted && before != keywords.end() && before->role == "Target") thing = *before;
+  if (!acted && before == keywords.end()) {  // the tagger left it bare: "red notebook -> ..."
+    const std::size_t first = after_marker(text, clause, g);
+    std::string name;
+    for (std::size_t i = first; i < g; ++i)
+      if (has_alnum(text.words[i])) name += (name.empty() ? "" : " ") + text.words[i];
+    const auto objects = map::ground(map, name, spec.words);
+    if (objects.size() == 1 && map.find_object(objects.front()))
+      thing = Keyword{name, "Target", text.line_of(first), first, false};
+    if (thing) keywords.push_back(*thing);
+  }
+  if (!acted && !thing) return std::nullopt;
+  const std::size_t verb = acted ? g : thing->word;
+  std::erase_if(keywords, in(g + 1, stop));
+  keywords.push_back({spec.arrow_verb, "Action", text.line_of(g), verb, true});
+  keywords.push_back({place, "Destination", text.line_of(g), g + 1, false});
+  return keywords;
+}
+
+}  // namespace
+
+std::vector<Keyword> arrow_places(std::vector<Keyword> keywords, const LabeledText& text,
+                                  const map::SemanticMap& map, const KeywordSpec& spec) {
+  if (spec.arrow_verb.empty()) return keywords;
+  std::size_t clause = 0;  // where the clause before the arrow begins
+  for (std::size_t g = 0; g < text.words.size(); ++g) {
+    if (g > 0 && text.line_of(g) != text.line_of(g - 1)) clause = g;
+    if (!arrow_ends_at(text, g, spec)) continue;
+    std::size_t stop = g + 1;
+    while (stop < text.words.size() && text.sentences[stop] == text.sentences[g] &&
+           !spec.clause_joiners.count(text.lower(stop)) && !arrow_ends_at(text, stop, spec))
+      ++stop;
+    if (auto with = arrow_step(keywords, g, stop, clause, text, map, spec)) keywords = *with;
+    clause = g + 1;
+  }
+  // An action put in before a target at the same word comes first.
+  std::stable_sort(keywords.begin(), keywords.end(), [](const Keyword& a, const Keyword& b) {
+    return a.word != b.word ? a.word < b.word : a.role == "Action" && b.role != "Action";
+  });
+  return keywords;
+}
+
 std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
                                        const LabeledText& text, const map::SemanticMap& map,
                                        const KeywordSpec& spec) {

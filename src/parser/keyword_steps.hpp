@@ -68,6 +68,12 @@ std::vector<Keyword> elliptic_moves(std::vector<Keyword> keywords, const Labeled
                                     const std::vector<Label>& labels, const map::SemanticMap& map,
                                     const KeywordSpec& spec);
 
+// "yellow cylinder -> position 2 of layer 1", "fetch the mug -> front desk top": a place alone
+// after an arrow of the spec is a step of its `arrow_place` verb, on the target before the
+// arrow when no action stands there (else on what the step before takes).
+std::vector<Keyword> arrow_places(std::vector<Keyword> keywords, const LabeledText& text,
+                                  const map::SemanticMap& map, const KeywordSpec& spec);
+
 // Each action keyword opens a step; the spans after it in its sentence fill it.
 std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
                                        const LabeledText& text, const map::SemanticMap& map,

@@ -38,6 +38,7 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
   result.keywords = split_object_from_place(keywords_of(text, mended, *spec_), map, *spec_);
   for (auto& k : result.keywords) k.inferred = inferred[k.word];
   result.keywords = elliptic_moves(std::move(result.keywords), text, mended, map, *spec_);
+  result.keywords = arrow_places(std::move(result.keywords), text, map, *spec_);
   std::vector<StepKeywords> steps =
       take_back_corrections(gather_steps(result.keywords, text, map, *spec_), text, *spec_);
   StepReader reader(*spec_, text, map, library, result);
