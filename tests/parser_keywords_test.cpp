@@ -361,6 +361,16 @@ TEST(Keywords, ACorrectionTakesBackTheStepBeforeIt) {
                "Pick/A up object/T 1/t . | Place/A it/T on position/D 12/d . Actually , make "
                "that position/D 13/d instead , it is closer .",
                {"On(object_1, position_13)"});
+  // ... after a dash in the step's own sentence too, a place the tagger called a target, and
+  // an ordinal it called a verb.
+  expect_goals("cargo_sorting",
+               "Grab/A the green/T ball/t . | Set/A the ball/T down on position/D 1/d of/d "
+               "layer/d 3/d - no wait , position/T 3/t of/t layer/t 3/t is better .",
+               {"On(object_7, position_33)"});
+  expect_goals("cargo_sorting",
+               "Grab/A object/T 7/t . | Put/A it/T on position/D 1/d of/d layer/d 3/d — wait , "
+               "the second/A position/T of/t layer/t 3/t .",
+               {"On(object_7, position_32)"});
   // ... but one that says something of a place is a reason, and the step after it asks.
   expect_goals("household_service",
                "Pick/A up the coke/T . | Place/A it/T on position/D 2/d of/d the/d table/d . "

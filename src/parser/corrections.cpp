@@ -51,7 +51,10 @@ bool opens_sentence(const LabeledText& text, std::size_t i) {
 }  // namespace
 
 std::size_t correction_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
-  if (!starts_with_letter(text.words[i]) || !opens_sentence(text, i)) return 0;
+  // "... on position 1 — wait, ...": after a dash a correction opens its clause.
+  const bool after_dash =
+      i > 0 && text.line_of(i - 1) == text.line_of(i) && spec.dashes.count(text.words[i - 1]) > 0;
+  if (!starts_with_letter(text.words[i]) || !(opens_sentence(text, i) || after_dash)) return 0;
   for (const std::string& phrase : spec.corrections) {
     std::size_t n = 0, at = 0;
     for (; at <= phrase.size() && i + n < text.words.size(); ++n) {
@@ -63,7 +66,11 @@ std::size_t correction_at(const LabeledText& text, std::size_t i, const KeywordS
     const std::size_t next = i + n;
     if (next >= text.words.size() || text.line_of(next) != text.line_of(i)) return n;
     if (text.lower(next) == "of") return 0;
-    if (!has_alnum(text.words[next]) || is_action_word(text.words[next], spec)) return n;
+    // "no wait, ...": one correction word after another is one correction.
+    const bool another = std::find(spec.corrections.begin(), spec.corrections.end(),
+                                   text.lower(next)) != spec.corrections.end();
+    if (!has_alnum(text.words[next]) || is_action_word(text.words[next], spec) || another)
+      return n + (another ? 1 : 0);
   }
   return 0;
 }

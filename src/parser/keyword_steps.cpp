@@ -124,6 +124,21 @@ Label begin_of(Label l) {
                                     : l;
 }
 
+// "the / second / slot of the middle shelf" with the ordinal tagged as an action: an ordinal
+// right before a name begins it.
+void ordinals_tagged_as_actions(const LabeledText& text, const KeywordSpec& spec,
+                                std::vector<Label>& labels) {
+  for (std::size_t i = 0; i + 1 < text.words.size() && i + 1 < labels.size(); ++i) {
+    const std::string w = text.lower(i);
+    if (labels[i] != Label::BAction || !is_name_label(labels[i + 1]) ||
+        (!spec.ordinals.count(w) && !spec.extremes.count(w)) ||
+        text.sentences[i + 1] != text.sentences[i])
+      continue;
+    labels[i] = begin_of(labels[i + 1]);
+    labels[i + 1] = inside(labels[i]);
+  }
+}
+
 // "position" in "the first position / of the top layer": a map word tagged as an action right
 // before a name span that opens with "of" begins that span (a verb takes no "of" after it).
 void names_before_of(const LabeledText& text, const std::set<std::string>& known,
@@ -410,6 +425,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   widen_to_map_names(text, map, spec, mended);
   label_untagged_names(text, map, spec, mended);
   spots_between(text, map, spec, mended);
+  ordinals_tagged_as_actions(text, spec, mended);  // after the names the tagger missed
   return mended;
 }
 
@@ -559,15 +575,14 @@ bool crossed_roles(const Keyword& k, std::map<std::string, std::vector<StepPhras
 }
 
 // Where the words after a correction begin when the phrase of keyword `k` stands alone in it
-// ("Actually, make that the lower tray instead."), else 0: a correction opens its sentence,
-// and only rewording words, map words and punctuation stand around the phrase up to the
-// sentence's next punctuation.
-std::size_t rewords_last_step(const LabeledText& text, const Keyword& k, const KeywordSpec& spec,
-                              const std::set<std::string>& known) {
-  std::size_t first = k.word;
-  while (first > 0 && text.sentences[first - 1] == text.sentences[k.word]) --first;
-  while (first < k.word && !has_alnum(text.words[first])) ++first;
-  const std::size_t n = correction_at(text, first, spec);
+// ("Actually, make that the lower tray instead.", "... on position 1 - wait, no, position 3
+// is better"), else 0: a correction after the step at word `step` and before the phrase, and
+// only rewording words, map words and punctuation between them; after the phrase, up to the
+// next punctuation, only rewording words and verbs of state.
+std::size_t rewords_last_step(const LabeledText& text, const Keyword& k, std::size_t step,
+                              const KeywordSpec& spec, const std::set<std::string>& known) {
+  std::size_t first = k.word, n = 0;
+  while (first > step + 1 && n == 0) n = correction_at(text, --first, spec);
   if (n == 0) return 0;
   auto filler = [&](std::size_t i) {
     const std::string w = text.lower(i);
@@ -581,8 +596,25 @@ std::size_t rewords_last_step(const LabeledText& text, const Keyword& k, const K
        i < text.words.size() && text.sentences[i] == text.sentences[k.word] &&
        has_alnum(text.words[i]);
        ++i)
-    if (!filler(i)) return 0;
+    if (!filler(i) && !spec.states.count(text.lower(i))) return 0;
   return asks;
+}
+
+// The role a correcting phrase takes in the step it rewords: a place's (the step's own place
+// role) when it names places, the target when it names objects, else the tagger's.
+std::string reworded_role(const Keyword& k, const StepKeywords& step, const map::SemanticMap& map,
+                          const KeywordSpec& spec) {
+  std::string words;  // "the second slot of ...": the ordinal names no entity
+  for (const auto& w : basic_tokenize(k.text))
+    if (!spec.ordinals.count(w) && !spec.extremes.count(w)) words += " " + w;
+  const auto ids = map::ground(map, words, spec.words);
+  const auto objects = std::count_if(
+      ids.begin(), ids.end(), [&](const auto& id) { return map.find_object(id) != nullptr; });
+  if (!ids.empty() && objects == 0)
+    return step.spans.count("location") && !step.spans.count("destination") ? "location"
+                                                                            : "destination";
+  if (!ids.empty() && objects == static_cast<long>(ids.size())) return "target";
+  return detail::lower(k.role);
 }
 
 }  // namespace
@@ -786,6 +818,14 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
   // what the pronoun of that action means.
   std::optional<StepPhrase> topic;
   int topic_line = -1;
+  auto phrase_of = [&](const Keyword& k) {
+    StepPhrase p{k.text, k.word, k.word + word_count(k.text), {}};
+    extend_by_ordinal(text, p, spec);
+    extend_to_bracket(text, p, known);
+    p.apposition = apposition_at(text, p.end);
+    if (!p.apposition.empty()) bracket_end = p.end + word_count(p.apposition) + 2;
+    return p;
+  };
   for (const Keyword& k : keywords) {
     // "(Someone can take it from there.)": what stands in brackets is a note, or says which
     // thing a phrase means (`apposition_at` reads that from the words), never a step.
@@ -797,16 +837,15 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
       continue;
     }
     if (const std::size_t asks =
-            steps.empty() || text.sentences[steps.back().word] == text.sentences[k.word]
-                ? 0
-                : rewords_last_step(text, k, spec, known)) {
-      // A copy of the step with the new phrase, where the correction asks for it; the
-      // correction takes back the old one.
+            steps.empty() ? 0 : rewords_last_step(text, k, steps.back().word, spec, known)) {
+      // A copy of the step with the new phrase in the role of what it names, where the
+      // correction asks for it; the correction takes back the old one.
       StepKeywords again = steps.back();
-      again.spans.erase(detail::lower(k.role));
       again.word = asks;
       again.line = k.line;
+      again.spans[reworded_role(k, again, map, spec)] = {phrase_of(k)};
       steps.push_back(std::move(again));
+      continue;
     }
     const bool before_first_action = steps.empty() || steps.back().line != k.line;
     if (before_first_action && k.role == "Target" && k.word >= bracket_end && !topic) {
@@ -848,12 +887,7 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
       continue;
     }
     topic.reset();
-    StepPhrase p{k.text, k.word, k.word + word_count(k.text), {}};
-    extend_by_ordinal(text, p, spec);
-    extend_to_bracket(text, p, known);
-    p.apposition = apposition_at(text, p.end);
-    if (!p.apposition.empty()) bracket_end = p.end + word_count(p.apposition) + 2;
-    phrases.push_back(std::move(p));
+    phrases.push_back(phrase_of(k));
   }
   return steps;
 }
