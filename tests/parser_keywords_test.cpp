@@ -339,6 +339,11 @@ TEST(Keywords, ACorrectionTakesBackTheStepBeforeIt) {
                "1 . Pick/A up object/T 1/t . | 2 . Place/A it/T on position/D 12/d . | "
                "Correction : step 1 should be Pick/A up object/T 3/t .",
                {"On(object_3, position_12)"});
+  // ... also below the list after a blank line, with its verb left bare by the tagger.
+  expect_goals("cargo_sorting",
+               "1 . Pick/A up object/T 1/t . | 2 . Place/A it/T on position/D 12/d . | | "
+               "Actually , step 2 should be : place it on position/D 13/d .",
+               {"On(object_1, position_13)"});
   // ... and one that names two items replaces each of them.
   expect_goals("cargo_sorting",
                "1 . Pick/A up object/T 1/t . | 2 . Place/A it/T on position/D 12/d . | "

@@ -180,7 +180,10 @@ std::vector<StepKeywords> take_back_corrections(std::vector<StepKeywords> steps,
   for (std::size_t s = 0; s < steps.size(); ++s) {
     for (const auto& [to, from] : moves)
       if (to == s)
-        for (const std::size_t m : from) out.push_back(steps[m]);
+        for (const std::size_t m : from) {
+          out.push_back(steps[m]);
+          out.back().corrects = true;
+        }
     if (kept[s] && !moved[s]) out.push_back(steps[s]);
   }
   return out;

@@ -40,6 +40,7 @@ struct StepKeywords {
   bool inferred = false;  // its action word was found from the spec's verbs
   std::size_t word = 0;   // index of its action word
   std::map<std::string, std::vector<StepPhrase>> spans;  // role (lower case) -> phrases
+  bool corrects = false;  // a correction asks for it: never a remark below the list
 };
 
 // Every word of the map's ids, names, colors, shapes and categories, lower-cased.

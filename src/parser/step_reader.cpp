@@ -56,7 +56,7 @@ StepReader::StepReader(const KeywordSpec& spec, const LabeledText& text,
 void StepReader::read(StepKeywords step, const std::string& where) {
   // "All set, the juice will be waiting at the bar.": below the list, past a blank line, a
   // verb that does not open its line tells what the list did.
-  if (closes_the_list(step) && !opens_line(step.word, true)) return;
+  if (!step.corrects && closes_the_list(step) && !opens_line(step.word, true)) return;
   const std::size_t errors_before = result_.errors.size();
   const StepState before = state_;
   // Any later step ends a transient condition, even one that turns out faulty.
