@@ -389,6 +389,12 @@ TEST(Keywords, WhatStandsInBracketsIsNoStep) {
                "Pick/A up the milk/T . | Place/A it/T on the top/D of/d the/d desk/d . "
                "[ Someone can take/A it/T from there . ]",
                {"On(milk, desk_top)"});
+  // ... but one that opens with a verb is a step: "it" there is the container of the thing
+  // named, and afterwards the thing again.
+  expect_goals("household_service",
+               "3 . get/A the juice/T out of the fridge/T ( open/A it/T first ) and put/A it/T on "
+               "the counter/D",
+               {"Open(fridge)", "On(juice, counter)"});
   // "(a" and "[ b ." open list items, not notes.
   expect_goals("cargo_sorting",
                "( a Pick/A up object/T 1/t . | [ b . Place/A it/T on "

@@ -831,6 +831,18 @@ std::vector<Keyword> arrow_places(std::vector<Keyword> keywords, const LabeledTe
   return keywords;
 }
 
+namespace {
+
+// Whether the bracket word `i` stands in opens with a verb of the spec: "(open it first)".
+bool opens_bracket_with_verb(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
+  std::size_t open = i;
+  while (open > 0 && text.bracketed[open - 1]) --open;
+  while (open < i && !has_alnum(text.words[open])) ++open;
+  return open < text.words.size() && is_listed_verb(text.lower(open), spec);
+}
+
+}  // namespace
+
 std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
                                        const LabeledText& text, const map::SemanticMap& map,
                                        const KeywordSpec& spec) {
@@ -851,8 +863,9 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
   };
   for (const Keyword& k : keywords) {
     // "(Someone can take it from there.)": what stands in brackets is a note, or says which
-    // thing a phrase means (`apposition_at` reads that from the words), never a step.
-    if (text.bracketed[k.word]) continue;
+    // thing a phrase means (`apposition_at` reads that from the words), never a step, unless
+    // it opens with a verb ("(open it first)").
+    if (text.bracketed[k.word] && !opens_bracket_with_verb(text, k.word, spec)) continue;
     if (k.role == "Action") {
       steps.push_back({detail::lower(k.text), k.line, k.inferred, k.word, {}});
       if (topic_line != k.line) topic.reset();

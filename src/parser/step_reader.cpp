@@ -100,6 +100,32 @@ void StepReader::read(StepKeywords step, const std::string& where) {
   }
 }
 
+// "take the juice out of the fridge (open it first)": "it" for an object in a container (or
+// taken out of one), for a condition whose target may be the container (Open), is the
+// container; else `id`.
+std::string StepReader::container_of(const std::string& id, const atl::Atom& condition) const {
+  const atl::Predicate* predicate = library_.find_predicate(condition.name);
+  const auto role = std::find(condition.args.begin(), condition.args.end(), "target");
+  if (!predicate || role == condition.args.end()) return id;
+  const auto at = static_cast<std::size_t>(role - condition.args.begin());
+  const atl::TypeSpec* type =
+      at < predicate->params.size() ? library_.find_type(predicate->params[at].type) : nullptr;
+  const map::Object* object = state_.world.find_object(id);
+  if (!type || !object) return id;
+  // Just taken into the hand: where the map had it.
+  const map::Object* given = map_.find_object(id);
+  std::optional<std::string> place = object->on || !given ? object->on : given->on;
+  // Bounded by the map's depth: parents form no cycle (map::validate).
+  for (std::size_t depth = 0; place && depth <= state_.world.locations.size(); ++depth) {
+    const map::Location* l = state_.world.find_location(*place);
+    if (!l) break;
+    if (l->kind == map::LocationKind::Container)
+      return library_.is_of_type(l->id, *type, state_.world) ? l->id : id;
+    place = l->parent;
+  }
+  return id;
+}
+
 // "bring it to the counter and set it down there": a step that names no place but "there" in
 // its clause puts the thing on the last place named.
 void StepReader::place_pronoun(StepKeywords& step) const {
@@ -690,7 +716,7 @@ std::vector<std::string> StepReader::ground(const StepPhrase& phrase, bool targe
       result_.errors.push_back(where + ": '" + phrase.text + "' refers to nothing yet");
     if (state_.last_targets.empty() || spec_.plural_pronouns.count(word))
       return state_.last_targets;
-    return {state_.last_targets.back()};
+    return {container_of(state_.last_targets.back(), condition)};
   }
   // "Carry the can" while holding the soda can: the one in hand, even over a thing named so.
   if (target && state_.held && condition.name != spec_.in_hand &&
@@ -730,7 +756,12 @@ bool StepReader::ground_targets(const StepKeywords& step, const atl::Atom& condi
     grounded = grounded && !ids.empty();
     targets.insert(targets.end(), ids.begin(), ids.end());
   }
-  if (grounded) state_.last_targets = targets;
+  // "(open it first) and put it on the counter": "it" that meant the container of the thing
+  // named last still means that thing afterwards.
+  const bool container_for_it = is_pronoun(first_word(phrases.front().text), spec_) &&
+                                !state_.last_targets.empty() && targets.size() == 1 &&
+                                targets.front() != state_.last_targets.back();
+  if (grounded && !container_for_it) state_.last_targets = targets;
   state_.last_unknown = !grounded;
   return grounded;
 }
