@@ -379,8 +379,9 @@ void list_item_verbs(const LabeledText& text, std::vector<Label>& labels,
 // "Correction: step 2 should be Place the ...", "Actually, step 4 should be: Place ...": the
 // first spec verb after a list item a correction names is the new item's action, which the
 // tagger, reading prose, often leaves bare.
-void correction_verbs(const LabeledText& text, std::vector<Label>& labels,
-                      std::vector<bool>& inferred, const KeywordSpec& spec) {
+void correction_verbs(const LabeledText& text, const std::set<std::string>& known,
+                      std::vector<Label>& labels, std::vector<bool>& inferred,
+                      const KeywordSpec& spec) {
   for (std::size_t i = 0; i + 2 < text.words.size() && i + 2 < labels.size(); ++i) {
     if (!spec.list_words.count(text.lower(i)) || !is_number(text.words[i + 1])) continue;
     std::size_t start = i;  // the correction opens the sentence of "step N"
@@ -389,7 +390,9 @@ void correction_verbs(const LabeledText& text, std::vector<Label>& labels,
     if (start == i || correction_at(text, start, spec) == 0) continue;
     for (std::size_t j = i + 2; j < labels.size() && text.line_of(j) == text.line_of(i); ++j) {
       if (labels[j] == Label::BAction) break;
-      if (labels[j] == Label::O && is_listed_verb(text.lower(j), spec)) {
+      // "step 5 should be position 16": a map word names, it does not act.
+      if (labels[j] == Label::O && is_listed_verb(text.lower(j), spec) &&
+          !known.count(text.lower(j))) {
         labels[j] = Label::BAction;
         inferred[j] = true;
         break;
@@ -444,7 +447,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   for (std::size_t i = 0; i < inferred.size() && i < mended.size(); ++i)
     if (inferred[i]) mended[i] = Label::BAction;
   list_item_verbs(text, mended, inferred, spec);
-  correction_verbs(text, mended, inferred, spec);
+  correction_verbs(text, known, mended, inferred, spec);
   widen_to_map_names(text, map, spec, mended);
   label_untagged_names(text, map, spec, mended);
   spots_between(text, map, spec, mended);
