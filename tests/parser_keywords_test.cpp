@@ -612,6 +612,12 @@ TEST(Keywords, APlaceAfterAnArrowIsWhereTheThingBeforeItGoes) {
                {"On(object_2, layer_3)"});
 }
 
+TEST(Keywords, AVerbTaggedAsAPlaceBeforeADeterminerIsTheAction) {
+  expect_goals("household_service",
+               "Finally , it should position/D the milk/T on top/D of/d the/d desk/d .",
+               {"On(milk, desk_top)"});
+}
+
 TEST(Keywords, AVerbInsideAMapNameIsPartOfTheName) {
   expect_goals("eval/parser_maps/library_branch.xml",
                "1 . Go/A to the book/L return/A bin/D . | 2 . Open/A the book/T return/A bin/D .",

@@ -124,6 +124,20 @@ Label begin_of(Label l) {
                                     : l;
 }
 
+// "it should position / the milk on top of the desk" with the verb tagged as a place: a spec
+// verb tagged as a name of one word, right before a determiner, is the action.
+void verbs_tagged_as_names(const LabeledText& text, const KeywordSpec& spec,
+                           std::vector<Label>& labels) {
+  for (std::size_t i = 0; i + 1 < text.words.size() && i + 1 < labels.size(); ++i) {
+    const Label l = labels[i];
+    if ((l != Label::BTarget && l != Label::BDestination && l != Label::BLocation) ||
+        labels[i + 1] == inside(l) || !is_listed_verb(text.lower(i), spec) ||
+        !spec.words.ignored.count(text.lower(i + 1)) || text.sentences[i + 1] != text.sentences[i])
+      continue;
+    labels[i] = Label::BAction;
+  }
+}
+
 // "the / second / slot of the middle shelf" with the ordinal tagged as an action: an ordinal
 // right before a name begins it.
 void ordinals_tagged_as_actions(const LabeledText& text, const KeywordSpec& spec,
@@ -452,6 +466,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   label_untagged_names(text, map, spec, mended);
   spots_between(text, map, spec, mended);
   ordinals_tagged_as_actions(text, spec, mended);  // after the names the tagger missed
+  verbs_tagged_as_names(text, spec, mended);
   return mended;
 }
 
