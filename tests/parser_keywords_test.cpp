@@ -618,6 +618,35 @@ TEST(Keywords, AVerbTaggedAsAPlaceBeforeADeterminerIsTheAction) {
                {"On(milk, desk_top)"});
 }
 
+TEST(Keywords, AWordBeforeANameThatNobodyKnowsMakesItANameTheMapLacks) {
+  const ParseResult dining = parse("household_service", "Go/A to the dining room/D .");
+  EXPECT_TRUE(dining.goals.empty());
+  ASSERT_EQ(dining.errors.size(), 1u);
+  EXPECT_NE(dining.errors[0].find("'dining room'"), std::string::npos) << dining.errors[0];
+  // Words the map or the spec knows stay what they are.
+  expect_goals("household_service", "Go/A to the living room/L .", {"Near(living_room)"});
+}
+
+TEST(Keywords, AHeadingWithoutAnActionWordIsNoStep) {
+  expect_goals("household_service",
+               "# # Re-potting prep/A on the desk/D | * * 1 . Milk/T run * * | - Pick/A up the "
+               "milk/T | - Place/A it/T on the desk/D",
+               {"On(milk, desk)"});
+  // "### 1. Go to the bar" is a step, and "# ii:" a marker.
+  expect_goals("household_service", "# # # 1 . Go/A to the bar/L", {"Near(bar)"});
+}
+
+TEST(Keywords, WhatAStepActsOnMayFollowMarkupOrComeFromTheStepBefore) {
+  expect_goals("household_service",
+               "4 . * * Open/A * * the fridge/D . | 5 . Pick/A up the juice/T - > bring/A it/T "
+               "to the desk/D - > put/A on top/D of/d the/d desk/d",
+               {"Open(fridge)", "On(juice, desk_top)"});
+  // "drop it in": the last place named.
+  expect_goals("household_service",
+               "Pick/A up the juice/T , bring/A it/T back to the fridge/D and drop/A it/T in",
+               {"On(juice, fridge)"});
+}
+
 TEST(Keywords, AVerbInsideAMapNameIsPartOfTheName) {
   expect_goals("eval/parser_maps/library_branch.xml",
                "1 . Go/A to the book/L return/A bin/D . | 2 . Open/A the book/T return/A bin/D .",

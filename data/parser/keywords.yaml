@@ -12,7 +12,7 @@ sentence_ends: [".", "!", "?"]
 cell_ends: ["|"]
 # Words that join two steps of a sentence ("go to the table and hand it over"): an action word
 # the tagger missed after one is looked for anew.
-step_joiners: [and, then, ",", ";"]
+step_joiners: [and, then, ",", ";", ">", "&"]
 # After a step in its sentence, a clause opened by one of these ("pick up the cup -> turn it
 # over", "bring it here & wash it") is a step of its own: one whose word no action means is
 # reported as an unknown action, unless that word is one of `never_verbs`: words that open no

@@ -124,6 +124,29 @@ Label begin_of(Label l) {
                                     : l;
 }
 
+// "Pick up the mint / plant", "go to the dining / room": a word right before a name that
+// neither the map nor the spec knows is part of the name, so that the map is seen to lack it
+// ("nothing called 'mint plant'") instead of the name being read as one it has.
+void unknown_modifiers(const LabeledText& text, const std::set<std::string>& known,
+                       const KeywordSpec& spec, std::vector<Label>& labels) {
+  for (std::size_t i = 1; i < text.words.size() && i < labels.size(); ++i) {
+    const Label l = labels[i];
+    if (l != Label::BTarget && l != Label::BDestination && l != Label::BLocation) continue;
+    const std::string w = text.lower(i - 1);
+    const bool modifier =
+        labels[i - 1] == Label::O && starts_with_letter(w) && !known.count(w) &&
+        text.sentences[i - 1] == text.sentences[i] && !text.bracketed[i - 1] &&
+        !spec.words.ignored.count(w) && !spec.words.relations.count(w) &&
+        !spec.particles.count(w) && !is_pronoun(w, spec) && !is_action_word(w, spec) &&
+        !spec.states.count(w) && !spec.subjects.count(w) && !spec.step_joiners.count(w) &&
+        !spec.never_verbs.count(w) && !spec.ordinals.count(w) && !spec.extremes.count(w) &&
+        !spec.list_words.count(w) && !spec.sources.count(w) && w != "to" && w != "of";
+    if (!modifier) continue;
+    labels[i - 1] = l;
+    labels[i] = inside(l);
+  }
+}
+
 // "it should position / the milk on top of the desk" with the verb tagged as a place: a spec
 // verb tagged as a name of one word, right before a determiner, is the action.
 void verbs_tagged_as_names(const LabeledText& text, const KeywordSpec& spec,
@@ -419,10 +442,31 @@ void correction_verbs(const LabeledText& text, const std::set<std::string>& know
 
 LabeledText::LabeledText(const std::vector<std::string>& w, const std::vector<int>& l,
                          const KeywordSpec& spec)
-    : words(w), lines(l), sentences(w.size(), 0), bracketed(w.size(), false) {
+    : words(w),
+      lines(l),
+      sentences(w.size(), 0),
+      bracketed(w.size(), false),
+      heading(w.size(), false) {
   for (std::size_t i = 1; i < words.size(); ++i)
     sentences[i] = sentences[i - 1] +
                    (spec.sentence_ends.count(words[i - 1]) || line_of(i) != line_of(i - 1) ? 1 : 0);
+  // "## Re-potting prep", "**1. Potting soil**": a line that opens with "##" (one "#" may be a
+  // marker: "# ii: Rotate ..."), or is bold from its first word to its last, with no action
+  // word of the spec in it, is a heading ("### 1. Go to the shelf" is a step).
+  for (std::size_t first = 0; first < words.size();) {
+    std::size_t end = first;
+    while (end < words.size() && line_of(end) == line_of(first)) ++end;
+    const bool bold = end - first > 4 && words[first] == "*" && words[first + 1] == "*" &&
+                      words[end - 1] == "*" && words[end - 2] == "*";
+    const bool acts = std::any_of(words.begin() + static_cast<long>(first),
+                                  words.begin() + static_cast<long>(end),
+                                  [&](const auto& x) { return is_action_word(x, spec); });
+    const bool header = end - first > 2 && words[first] == "#" && words[first + 1] == "#";
+    if ((header || bold) && !acts)
+      std::fill(heading.begin() + static_cast<long>(first),
+                heading.begin() + static_cast<long>(end), true);
+    first = end;
+  }
   // Only a bracket closed on its line holds words: "(a" and "[ b ." are list markers.
   std::vector<std::size_t> open;
   for (std::size_t i = 0; i < words.size(); ++i) {
@@ -467,6 +511,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   spots_between(text, map, spec, mended);
   ordinals_tagged_as_actions(text, spec, mended);  // after the names the tagger missed
   verbs_tagged_as_names(text, spec, mended);
+  unknown_modifiers(text, known, spec, mended);
   return mended;
 }
 
@@ -884,6 +929,7 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
     // thing a phrase means (`apposition_at` reads that from the words), never a step, unless
     // it opens with a verb ("(open it first)").
     if (text.bracketed[k.word] && !opens_bracket_with_verb(text, k.word, spec)) continue;
+    if (text.heading[k.word]) continue;  // "## Re-potting prep on the patio"
     if (k.role == "Action") {
       steps.push_back({detail::lower(k.text), k.line, k.inferred, k.word, {}});
       if (topic_line != k.line) topic.reset();
@@ -979,7 +1025,7 @@ std::vector<std::string> unknown_imperatives(const LabeledText& text,
     while (end < text.words.size() && text.line_of(end) == text.line_of(first)) ++end;
     const bool marked = after_marker(text, first, end) > first;  // "4 .", "-", "(b)" before it
     // "### 1. Water for the desk": a header is no list item.
-    if (text.words[first] == "#") {
+    if (text.heading[first]) {
       first = end;
       continue;
     }

@@ -22,6 +22,7 @@ struct LabeledText {
   const std::vector<int>& lines;  // may be empty: one line
   std::vector<int> sentences;     // the sentence of each word (a line ends one too)
   std::vector<bool> bracketed;    // whether each word stands inside ( ) or [ ]
+  std::vector<bool> heading;      // whether each word is on a heading line ("## ...", "**...**")
   int line_of(std::size_t i) const { return i < lines.size() ? lines[i] : 0; }
   std::string lower(std::size_t i) const;
 };

@@ -126,18 +126,25 @@ std::string StepReader::container_of(const std::string& id, const atl::Atom& con
   return id;
 }
 
-// "bring it to the counter and set it down there": a step that names no place but "there" in
-// its clause puts the thing on the last place named.
+// "bring it to the counter and set it down there", "... and drop it in": a step that names no
+// place but "there", or a relation with nothing after it, in its clause puts the thing on the
+// last place named.
 void StepReader::place_pronoun(StepKeywords& step) const {
   if (!state_.last_place || step.spans.count("destination") || step.spans.count("location")) return;
   for (std::size_t i = step.word + 1;
        i < text_.words.size() && text_.sentences[i] == text_.sentences[step.word] &&
        !is_action_word(text_.words[i], spec_) && !spec_.clause_joiners.count(text_.lower(i));
-       ++i)
-    if (spec_.place_pronouns.count(text_.lower(i))) {
+       ++i) {
+    // "drop it in": a relation with nothing after it in its clause means the last place too.
+    const bool bare_relation =
+        spec_.words.relations.count(text_.lower(i)) &&
+        (i + 1 >= text_.words.size() || text_.sentences[i + 1] != text_.sentences[step.word] ||
+         !has_alnum(text_.words[i + 1]) || spec_.clause_joiners.count(text_.lower(i + 1)));
+    if (spec_.place_pronouns.count(text_.lower(i)) || bare_relation) {
       step.spans["destination"] = {{*state_.last_place, i, i + 1, {}}};
       return;
     }
+  }
 }
 
 // A step the tagger found no name in: the words after its verb name its target when the map
@@ -272,8 +279,10 @@ void StepReader::split_target_place(StepKeywords& step, const atl::Atom& conditi
 void StepReader::place_as_target(StepKeywords& step, const atl::Atom& condition) const {
   if (!uses(condition, "target") || step.spans.count("target")) return;
   std::size_t object = step.word + 1;
-  while (object < text_.words.size() && (spec_.particles.count(text_.lower(object)) ||
-                                         spec_.words.ignored.count(text_.lower(object))))
+  // "Open | the fridge", "**Open** the fridge": markup and particles before what it acts on.
+  while (object < text_.words.size() &&
+         (spec_.particles.count(text_.lower(object)) ||
+          spec_.words.ignored.count(text_.lower(object)) || !has_alnum(text_.words[object])))
     ++object;
   for (const char* role : {"destination", "location"}) {
     auto it = step.spans.find(role);
@@ -340,10 +349,11 @@ void StepReader::target_as_place(StepKeywords& step, const atl::Atom& condition)
 }
 
 // "pick up object 5 -> place on position 22": a step that names where but not what, for a
-// condition that acts on a target other than taking it, acts on the object in hand.
+// condition that acts on a target other than taking it, acts on the object in hand, or on
+// the thing last named ("bring it to the desk -> put on top of the desk").
 void StepReader::held_as_target(StepKeywords& step, const atl::Atom& condition) const {
-  if (!state_.held || condition.name == spec_.in_hand || !uses(condition, "target") ||
-      step.spans.count("target") ||
+  if ((!state_.held && state_.last_targets.empty()) || condition.name == spec_.in_hand ||
+      !uses(condition, "target") || step.spans.count("target") ||
       !std::any_of(condition.args.begin(), condition.args.end(),
                    [&](const auto& role) { return role != "target" && step.spans.count(role); }))
     return;
