@@ -189,6 +189,13 @@ TEST(Keywords, WhatTheTaggerMissedAroundAVerb) {
   EXPECT_TRUE(parse("household_service", "Enjoy your milk !").errors.empty());
 }
 
+TEST(Keywords, AListItemVerbTheTaggerMissedStillReportsWhatTheMapLacks) {
+  const ParseResult r =
+      parse("household_service", "1 . Pick/A up the milk/T . | 2 . Go to the sink .");
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_NE(r.errors[0].find("nothing called 'sink'"), std::string::npos) << r.errors[0];
+}
+
 TEST(Keywords, AFaultyStepStillEndsNear) {
   const ParseResult r =
       parse("household_service", "Go/A to the kitchen/L . | Juggle/A the milk/T .");
@@ -376,6 +383,10 @@ TEST(Keywords, ACorrectionTakesBackTheStepBeforeIt) {
                "Grab/A object/T 7/t . | Put/A it/T on position/D 1/d of/d layer/d 3/d — wait , "
                "the second/A position/T of/t layer/t 3/t .",
                {"On(object_7, position_32)"});
+  expect_goals("cargo_sorting",
+               "Pick/A up object/T 1/t . | place/A it/T on position/D 3/d of/d layer/d 2/d , wait "
+               "no - position/D 4/d of/d layer/d 3/d",
+               {"On(object_1, position_34)"});
   // ... but one that says something of a place is a reason, and the step after it asks.
   expect_goals("household_service",
                "Pick/A up the coke/T . | Place/A it/T on position/D 2/d of/d the/d table/d . "

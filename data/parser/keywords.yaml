@@ -55,8 +55,9 @@ extremes: {top: highest, topmost: highest, highest: highest, upper: highest, upp
 # in its own sentence asks for something; the rest of that sentence says why.
 corrections: [wait, actually, correction, corrected, instead, oops, sorry, "scratch that",
               "on second thought", "let me correct", "let me fix", "let me redo", hmm, no]
-# After a dash a correction may open its clause ("on position 1 - wait, position 3").
-dashes: ["-", "—", "–"]
+# After one of these a correction may open its clause ("on position 1 - wait, position 3",
+# "on position 3 of layer 2, wait no - position 4").
+clause_marks: ["-", "—", "–", ","]
 # A correction whose sentence is only a new phrase, with these words around it, repeats the
 # step before with that phrase ("set it on layer 1. Actually, make that layer 2 instead.").
 rewordings: [make, that, it, rather, i, mean, use, instead, better, no, not]

@@ -51,10 +51,10 @@ bool opens_sentence(const LabeledText& text, std::size_t i) {
 }  // namespace
 
 std::size_t correction_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
-  // "... on position 1 — wait, ...": after a dash a correction opens its clause.
-  const bool after_dash =
-      i > 0 && text.line_of(i - 1) == text.line_of(i) && spec.dashes.count(text.words[i - 1]) > 0;
-  if (!starts_with_letter(text.words[i]) || !(opens_sentence(text, i) || after_dash)) return 0;
+  // "... on position 1 — wait, ...": after a dash or a comma a correction opens its clause.
+  const bool after_mark = i > 0 && text.line_of(i - 1) == text.line_of(i) &&
+                          spec.clause_marks.count(text.words[i - 1]) > 0;
+  if (!starts_with_letter(text.words[i]) || !(opens_sentence(text, i) || after_mark)) return 0;
   for (const std::string& phrase : spec.corrections) {
     std::size_t n = 0, at = 0;
     for (; at <= phrase.size() && i + n < text.words.size(); ++n) {

@@ -61,7 +61,7 @@ void read_word_lists(const YAML::Node& root, const std::string& path, KeywordSpe
   spec.politeness = optional_list(root, "politeness", path);
   spec.corrections = optional_list(root, "corrections", path);
   for (auto& w : optional_list(root, "rewordings", path)) spec.rewordings.insert(w);
-  for (auto& w : optional_list(root, "dashes", path)) spec.dashes.insert(w);
+  for (auto& w : optional_list(root, "clause_marks", path)) spec.clause_marks.insert(w);
   spec.reasoning_labels = optional_list(root, "reasoning_labels", path);
   spec.question_markers = optional_list(root, "question_markers", path);
   if (const YAML::Node in_hand = root["in_hand"]) {

@@ -39,7 +39,7 @@ struct KeywordSpec {
   std::set<std::string> subjects;         // "it", "there": a word after one narrates ("it sits")
   std::vector<std::string> politeness;    // "please", "for me": part of no name
   std::vector<std::string> corrections;   // "wait", "actually": takes back a step
-  std::set<std::string> dashes;           // "-", "—": a correction may open the clause after one
+  std::set<std::string> clause_marks;     // "-", ",": a correction may open the clause after one
   std::set<std::string> rewordings;       // "make that": a correction naming only a new phrase
   std::set<std::string> sources;          // "from": "X from Y" says where X is, not where it goes
   std::set<std::string> list_words;       // "step" of "Step 3:", a list item's number

@@ -178,7 +178,9 @@ bool StepReader::read_untagged(StepKeywords& step, const std::string& where) {
     step.spans[places ? "location" : "target"] = {{untagged, first, first, {}}};
     return true;
   }
-  if (!step.inferred && !untagged.empty() && is_action_word(step.verb, spec_))
+  // A verb we supplied is a word of prose unless it opens its line ("5. Go to the sink.").
+  if ((!step.inferred || opens_line(step.word)) && !untagged.empty() &&
+      is_action_word(step.verb, spec_))
     result_.errors.push_back(where + ": the map has nothing called '" + untagged + "'");
   return false;
 }
