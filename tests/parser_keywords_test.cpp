@@ -664,6 +664,18 @@ TEST(Keywords, AVerbInsideAMapNameIsPartOfTheName) {
                {"Open(return_bin)"});
 }
 
+TEST(Keywords, AnIdTheMapLacksIsReadAsWords) {
+  const auto& map = scene("cargo_sorting").map;
+  EXPECT_EQ(parser().steps_text("pick object_11 -> layer_2 (my_note)", map),
+            "pick object 11 -> layer 2 (my_note)");
+}
+
+TEST(Keywords, AnActionBeforeANameFoundInTheMapIsFoundToo) {
+  // Only "pick" tagged: "object 1" and "layer 3" are names the map has, "place" their verb.
+  expect_goals("cargo_sorting", "1 . pick/A object 1 then place on layer 3",
+               {"On(object_1, layer_3)"});
+}
+
 TEST(Keywords, AnAnswerThatAsksHasNoSteps) {
   const auto& map = scene("household_service").map;
   EXPECT_EQ(parser().steps_text("<think>\nTwo cans.\n</think>\n**Question:** Should I go to the "

@@ -508,6 +508,13 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   correction_verbs(text, known, mended, inferred, spec);
   widen_to_map_names(text, map, spec, mended);
   label_untagged_names(text, map, spec, mended);
+  // "pick seed packet then place on rack slot 13": the actions before names found just now.
+  const std::vector<bool> more = missed_actions(text, mended, names, spec);
+  for (std::size_t i = 0; i < more.size() && i < mended.size(); ++i)
+    if (more[i]) {
+      mended[i] = Label::BAction;
+      inferred[i] = true;
+    }
   spots_between(text, map, spec, mended);
   ordinals_tagged_as_actions(text, spec, mended);  // after the names the tagger missed
   verbs_tagged_as_names(text, spec, mended);

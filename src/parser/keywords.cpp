@@ -50,8 +50,17 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
 namespace {
 
 // "(screwdriver_red)" -> "(screwdriver red)": the tagger reads words, and an id read with
-// spaces grounds like a name. Only the map's own ids change; other underscores stay.
+// spaces grounds like a name. An id-like word the map lacks, opening with one of the map's
+// words ("seed_tray_2", "object_11"), is read so too, so that it is reported as what the map
+// lacks ('seed tray 2'); other underscores stay.
 std::string spaced_ids(std::string text, const map::SemanticMap& map) {
+  const std::set<std::string> known = map_words(map);
+  auto id_like = [&](const std::string& word) {
+    const std::size_t first = word.find('_');
+    return first != std::string::npos && first > 0 && word.back() != '_' &&
+           word.find("__") == std::string::npos &&
+           known.count(detail::lower(word.substr(0, first)));
+  };
   auto is_word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
   for (std::size_t i = 0; i < text.size();) {
     std::size_t end = i;
@@ -61,7 +70,8 @@ std::string spaced_ids(std::string text, const map::SemanticMap& map) {
       continue;
     }
     const std::string word = text.substr(i, end - i);
-    if (word.find('_') != std::string::npos && (map.find_object(word) || map.find_location(word)))
+    if (word.find('_') != std::string::npos &&
+        (map.find_object(word) || map.find_location(word) || id_like(word)))
       std::replace(text.begin() + static_cast<long>(i), text.begin() + static_cast<long>(end), '_',
                    ' ');
     i = end;
