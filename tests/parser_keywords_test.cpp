@@ -664,6 +664,26 @@ TEST(Keywords, AVerbInsideAMapNameIsPartOfTheName) {
                {"Open(return_bin)"});
 }
 
+TEST(Keywords, AMisspeltNameIsReadAsTheOneMapNameItIsNearest) {
+  const ParseResult r = parse("cargo_sorting",
+                              "Pick/A up the yelow/T cylinder/t . | Put/A it/T on positon/D 3/d "
+                              "of/d layer/d 3/d .");
+  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+  EXPECT_EQ(goals_of(r), Texts{"On(object_8, position_33)"});
+  ASSERT_EQ(r.notes.size(), 2u);
+  EXPECT_EQ(r.notes[0], "read 'yelow cylinder' as 'yellow cylinder'");
+  // A word as near to two map words, or one that still fits several things, stays a miss.
+  const ParseResult black = parse("cargo_sorting", "Pick/A up the black/T cube/t .");
+  ASSERT_EQ(black.errors.size(), 1u);
+  EXPECT_NE(black.errors[0].find("nothing called 'black cube'"), std::string::npos)
+      << black.errors[0];
+}
+
+TEST(Keywords, APhraseNamesWhatItsLastWordIsTheHeadOf) {
+  // "the case" fits the display case and "position 1 of the display case".
+  expect_goals("eval/parser_maps/bakery.xml", "Open/A the case/T .", {"Open(display_case)"});
+}
+
 TEST(Keywords, AnIdTheMapLacksIsReadAsWords) {
   const auto& map = scene("cargo_sorting").map;
   EXPECT_EQ(parser().steps_text("pick object_11 -> layer_2 (my_note)", map),

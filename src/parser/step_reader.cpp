@@ -38,6 +38,52 @@ int first_number(const std::string& name) {
   return -1;
 }
 
+// The edit distance of two words (insertions, deletions, substitutions and swaps of two
+// neighbours), or `bound` + 1 when it is more than `bound`.
+std::size_t distance(const std::string& a, const std::string& b, std::size_t bound) {
+  if ((a.size() > b.size() ? a.size() - b.size() : b.size() - a.size()) > bound) return bound + 1;
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return std::min(d[a.size()][b.size()], bound + 1);
+}
+
+// The phrase with each word the map lacks replaced by the one map word nearest to it: one
+// edit for words of 4 to 7 letters, two from 8 on; a word with two nearest stays.
+std::string respelt(const std::string& phrase, const std::set<std::string>& known) {
+  constexpr std::size_t kShortest = 4, kLong = 8, kLongestWord = 40;
+  std::string out;
+  for (const std::string& word : basic_tokenize(phrase)) {
+    std::string best = word;
+    if (word.size() >= kShortest && word.size() <= kLongestWord && !known.count(word) &&
+        std::all_of(word.begin(), word.end(), [](unsigned char c) { return std::isalpha(c); })) {
+      const std::size_t bound = word.size() >= kLong ? 2 : 1;
+      std::size_t nearest = bound + 1;
+      int ties = 0;
+      for (const std::string& k : known) {
+        const std::size_t d = distance(word, k, bound);
+        if (d < nearest) {
+          nearest = d;
+          best = k;
+          ties = 1;
+        } else if (d == nearest) {
+          ++ties;
+        }
+      }
+      if (nearest > bound || ties != 1) best = word;
+    }
+    out += (out.empty() ? "" : " ") + best;
+  }
+  return out;
+}
+
 }  // namespace
 
 StepReader::StepReader(const KeywordSpec& spec, const LabeledText& text,
@@ -48,6 +94,7 @@ StepReader::StepReader(const KeywordSpec& spec, const LabeledText& text,
       map_(map),
       library_(library),
       never_(library.unachievable_predicates()),
+      known_(map_words(map)),
       result_(result),
       state_{map, std::nullopt, {}, false, {}, std::nullopt} {
   find_list_lines();
@@ -488,7 +535,7 @@ std::string StepReader::trimmed(std::string phrase) const {
 // several, as the steps have left the world ("the cube on position 14" after placing it
 // there); an ordinal place ("the second slot of shelf 2", "the top layer") when neither fits
 // one.
-std::vector<std::string> StepReader::candidates(const std::string& phrase) const {
+std::vector<std::string> StepReader::candidates(const std::string& phrase, bool respell) const {
   auto ids = map::ground(map_, trimmed(phrase), spec_.words);
   if (ids.size() == 1) return ids;
   if (auto now = map::ground(state_.world, trimmed(phrase), spec_.words);
@@ -498,6 +545,14 @@ std::vector<std::string> StepReader::candidates(const std::string& phrase) const
     if (auto place = ordinal_place(trimmed(phrase)); place.size() == 1) return place;
   if (ids.size() != 1)
     if (auto place = relative_place(trimmed(phrase)); place.size() == 1) return place;
+  // "the yelow cylinder on positon 3": a name that fits nothing is read with its misspelt
+  // words as the map's, once, when that fits something.
+  if (const std::string fixed = respelt(trimmed(phrase), known_);
+      ids.empty() && respell && fixed != trimmed(phrase))
+    if (auto again = candidates(fixed, false); again.size() == 1) {
+      result_.notes.push_back("read '" + trimmed(phrase) + "' as '" + fixed + "'");
+      return again;
+    }
   return ids;
 }
 
@@ -648,6 +703,23 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
   // "Place the blue cube on position 14" after picking one: the one in hand.
   if (state_.held && condition.name != spec_.in_hand && contains(ids, *state_.held))
     return {*state_.held};
+  // "Open the case": the display case, not "position 1 of the display case" — a phrase names
+  // the things whose head word (the last before "of") is its last word.
+  if (const auto words = basic_tokenize(trimmed(phrase.text)); !words.empty()) {
+    auto head = [](std::vector<std::string> name) {
+      name.erase(std::find(name.begin(), name.end(), "of"), name.end());
+      while (!name.empty() && is_number(name.back())) name.pop_back();
+      return name.empty() ? std::string() : name.back();
+    };
+    std::vector<std::string> headed;
+    for (const auto& id : ids) {
+      const map::Location* l = state_.world.find_location(id);
+      const map::Object* o = state_.world.find_object(id);
+      if (head(basic_tokenize(l ? l->name : o ? o->name : id)) == words.back())
+        headed.push_back(id);
+    }
+    if (headed.size() == 1) return headed;
+  }
   // "the blue cube from position 2", "at position 31", "on layer 3": where it stands now,
   // unless those words say where it goes.
   const std::size_t at = phrase.end;

@@ -57,7 +57,7 @@ class StepReader {
   bool read_untagged(StepKeywords& step, const std::string& where);
   void place_pronoun(StepKeywords& step) const;
   std::string container_of(const std::string& id, const atl::Atom& condition) const;
-  std::vector<std::string> candidates(const std::string& phrase) const;
+  std::vector<std::string> candidates(const std::string& phrase, bool respell = true) const;
   std::vector<std::string> ordinal_place(const std::string& phrase) const;
   std::vector<std::string> relative_place(const std::string& phrase) const;
   std::optional<map::Vec3> where_now(const std::string& id) const;
@@ -80,6 +80,7 @@ class StepReader {
   const map::SemanticMap& map_;
   const atl::Library& library_;
   const std::vector<std::string> never_;  // predicates no action achieves
+  const std::set<std::string> known_;     // the map's words, for reading misspelt names
   std::vector<int> item_lines_;           // lines opening with a list number, in order
   std::set<int> blank_lines_;             // lines without a word, before the last worded one
   ParseResult& result_;
