@@ -684,6 +684,15 @@ TEST(Keywords, APhraseNamesWhatItsLastWordIsTheHeadOf) {
   expect_goals("eval/parser_maps/bakery.xml", "Open/A the case/T .", {"Open(display_case)"});
 }
 
+TEST(Keywords, AWordBeforeAColonLabelsWhatFollows) {
+  expect_goals("household_service",
+               "Plan/A : the candy/T is on the table/L . | 1 . Pick/A up the candy/T .",
+               {"Holding(candy)"});
+  // A place tagged as where the thing is still tells where it goes after an arrow.
+  expect_goals("cargo_sorting", "1 . Fetch/A object/T 7/t - > deposit/A on position/L 12/l",
+               {"On(object_7, position_12)"});
+}
+
 TEST(Keywords, AnIdTheMapLacksIsReadAsWords) {
   const auto& map = scene("cargo_sorting").map;
   EXPECT_EQ(parser().steps_text("pick object_11 -> layer_2 (my_note)", map),

@@ -498,6 +498,9 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   std::vector<bool> names(text.words.size(), false);
   const std::set<std::string> known = map_words(map);
   names_before_numbers(text, known, spec, mended, names);
+  // "Plan: the candy is ...", "Note: ...": a word right before a colon labels what follows.
+  for (std::size_t i = 0; i + 1 < text.words.size() && i < mended.size(); ++i)
+    if (mended[i] == Label::BAction && text.words[i + 1] == ":") mended[i] = Label::O;
   names_before_of(text, known, mended);
   names_tagged_as_actions(text, known, spec, mended);
   verbs_inside_names(text, map, known, mended);

@@ -403,8 +403,11 @@ void StepReader::target_as_place(StepKeywords& step, const atl::Atom& condition)
 void StepReader::held_as_target(StepKeywords& step, const atl::Atom& condition) const {
   if ((!state_.held && state_.last_targets.empty()) || condition.name == spec_.in_hand ||
       !uses(condition, "target") || step.spans.count("target") ||
-      !std::any_of(condition.args.begin(), condition.args.end(),
-                   [&](const auto& role) { return role != "target" && step.spans.count(role); }))
+      // A place named as either role counts: condition_for fills one from the other.
+      !std::any_of(condition.args.begin(), condition.args.end(), [&](const auto& role) {
+        return role != "target" &&
+               (step.spans.count("destination") || step.spans.count("location"));
+      }))
     return;
   step.spans["target"] = {StepPhrase{
       spec_.pronouns.empty() ? "it" : *spec_.pronouns.begin(), step.word, step.word, {}}};
