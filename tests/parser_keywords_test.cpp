@@ -387,6 +387,11 @@ TEST(Keywords, ACorrectionTakesBackTheStepBeforeIt) {
                "Pick/A up object/T 1/t . | place/A it/T on position/D 3/d of/d layer/d 2/d , wait "
                "no - position/D 4/d of/d layer/d 3/d",
                {"On(object_1, position_34)"});
+  // A correction in the middle of a line; the step after a joiner still asks.
+  expect_goals("eval/parser_maps/bakery.xml",
+               "pick/A up black/T baking/t tray/t - - sorry , the silver/T baking/t tray/t - - "
+               "and put/A it/T on shelf/D 1/d of/d the/d cooling/d rack/d",
+               {"On(tray_silver, rack_shelf_1)"});
   // ... but one that says something of a place is a reason, and the step after it asks.
   expect_goals("household_service",
                "Pick/A up the coke/T . | Place/A it/T on position/D 2/d of/d the/d table/d . "
@@ -444,6 +449,20 @@ TEST(Keywords, AnUnknownVerbOpeningAListItemInLowerCaseIsAnError) {
   ASSERT_EQ(r.errors.size(), 1u);
   EXPECT_NE(r.errors[0].find("line 2 (push): unknown action 'push'"), std::string::npos)
       << r.errors[0];
+}
+
+TEST(Keywords, AFreeSpotNextToAThingIsTheFreeSlotBesideIt) {
+  // The bakery's top layer: the sourdough on slot 1, the baguette on slot 2, slot 3 free.
+  expect_goals("eval/parser_maps/bakery.xml",
+               "get/A the rye/T loaf/t , place/A it/T in the free spot next to the baguette/T",
+               {"On(rye_loaf, top_slot_3)"});
+}
+
+TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
+  expect_goals("eval/parser_maps/bakery.xml",
+               "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "
+               "cooling/t rack/D",
+               {"On(tray_silver, rack_shelf_1)"});
 }
 
 TEST(Keywords, ThereIsTheLastPlaceNamed) {

@@ -27,6 +27,8 @@ elliptic_move: {verb: go, before: [to, towards, toward]}
 # "the empty slot between the yellow block and the red block": a word of these (or of a
 # place's name) right before "between" opens a place named by the things around it.
 spot_words: [slot, spot, gap, space, place, position, room, opening]
+# "the free spot next to the baguette": the free slot nearest the thing, beside its own.
+beside: ["next to", beside, near, "close to"]
 # "yellow cylinder -> position 2 of layer 1", "fetch the mug -> front desk top": a place after
 # an arrow, with no verb, is a step of `verb` on the thing before it (or in hand).
 arrow_place: {verb: put, arrows: ["->", "=>", "→"]}

@@ -145,11 +145,13 @@ std::vector<StepKeywords> take_back_corrections(std::vector<StepKeywords> steps,
     if (after == steps.end()) break;  // nothing follows: nothing is taken back
     // In the correction's own sentence only the step right after it, or after a clause's
     // punctuation, asks for something: "Wait, position 2 holds the bread." says why, "...
-    // holds the bread - put it on 9 instead" asks. One that names a list item is followed by
-    // that item's new words.
+    // holds the bread - put it on 9 instead" asks, as does one after a step joiner ("-- sorry,
+    // the silver tray -- and put it on ..."). One that names a list item is followed by that
+    // item's new words.
     for (std::size_t s = 0; s < steps.size() && c.names_item == 0; ++s)
       if (steps[s].word > c.word && text.sentences[steps[s].word] == text.sentences[c.word] &&
-          steps[s].word != c.asks && has_alnum(text.words[steps[s].word - 1]))
+          steps[s].word != c.asks && has_alnum(text.words[steps[s].word - 1]) &&
+          !spec.step_joiners.count(text.lower(steps[s].word - 1)))
         kept[s] = false;
     const auto before = static_cast<std::size_t>(after - steps.begin());
     if (c.restarts_list) {

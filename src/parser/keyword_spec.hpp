@@ -31,6 +31,7 @@ struct KeywordSpec {
   std::set<std::string> never_verbs;      // "to", "so": a clause opened by one is no step
   std::set<std::string> place_pronouns;   // "there": the last place named
   std::set<std::string> spot_words;       // "slot" of "the empty slot between A and B"
+  std::vector<std::string> beside;        // "next to": "the free spot next to X"
   std::string arrow_verb;                 // "put": the verb of "the cup -> the desk"
   std::vector<std::string> arrows;        // "->"
   std::string elliptic_verb;              // "go": the verb of "then back to the kitchen"

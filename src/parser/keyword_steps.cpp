@@ -311,9 +311,22 @@ void verbs_inside_names(const LabeledText& text, const map::SemanticMap& map,
   }
 }
 
-// "drop it in the free spot / between / the yellow block / and / the red block on layer 1":
-// a spot word before "between" in a step's sentence, with two things after it, is one
-// destination (the reader finds the spot between them).
+// The number of words of the first of `phrases` ("next to") that stands at word `i`, or 0.
+std::size_t words_of_phrase_at(const LabeledText& text, std::size_t i,
+                               const std::vector<std::string>& phrases) {
+  for (const std::string& phrase : phrases) {
+    const auto words = basic_tokenize(phrase);
+    std::size_t n = 0;
+    while (n < words.size() && i + n < text.words.size() && text.lower(i + n) == words[n]) ++n;
+    if (!words.empty() && n == words.size()) return n;
+  }
+  return 0;
+}
+
+// "drop it in the free spot / between / the yellow block / and / the red block on layer 1",
+// "set it down in the free spot next to / the box of cookies": a spot word before "between"
+// (with two things after it) or a `beside` phrase (with one) in a step's sentence is one
+// destination (the reader finds the spot).
 void spots_between(const LabeledText& text, const map::SemanticMap& map, const KeywordSpec& spec,
                    std::vector<Label>& labels) {
   const std::set<std::string> known = map_words(map);
@@ -324,7 +337,8 @@ void spots_between(const LabeledText& text, const map::SemanticMap& map, const K
   int acting = -1;                        // the sentence of the last action word
   for (std::size_t b = 1; b + 1 < text.words.size() && b < labels.size(); ++b) {
     if (labels[b - 1] == Label::BAction) acting = text.sentences[b - 1];
-    if (text.lower(b) != "between" || acting != text.sentences[b] ||
+    const std::size_t beside = words_of_phrase_at(text, b, spec.beside);
+    if ((text.lower(b) != "between" && beside == 0) || acting != text.sentences[b] ||
         !spots.count(text.lower(b - 1)))
       continue;
     std::size_t start = b - 1;
@@ -336,8 +350,8 @@ void spots_between(const LabeledText& text, const map::SemanticMap& map, const K
       --start;
     // The second thing ends where the words stop naming: a word that is no name or map word,
     // no "of", relation or determiner before one.
-    std::size_t end = b + 1;
-    bool second = false;
+    std::size_t end = b + std::max<std::size_t>(beside, 1);
+    bool second = beside > 0;  // one thing after "next to", two after "between"
     for (; end < text.words.size() && text.sentences[end] == acting; ++end) {
       const std::string w = text.lower(end);
       if (w == "and" && !second) {
@@ -612,6 +626,23 @@ void extend_to_bracket(const LabeledText& text, StepPhrase& p, const std::set<st
 }
 
 }  // namespace
+
+std::vector<Keyword> join_split_names(std::vector<Keyword> keywords, const map::SemanticMap& map) {
+  std::vector<Keyword> out;
+  for (Keyword& k : keywords) {
+    if (!out.empty() && k.role != "Action" && out.back().role != "Action" &&
+        k.line == out.back().line && k.word == out.back().word + word_count(out.back().text) &&
+        is_exact_name(map, out.back().text + " " + k.text)) {
+      Keyword& first = out.back();
+      first.text += " " + k.text;
+      const auto ids = map::ground(map, first.text, {});
+      if (!ids.empty()) first.role = map.find_object(ids.front()) ? "Target" : "Destination";
+      continue;
+    }
+    out.push_back(std::move(k));
+  }
+  return out;
+}
 
 std::vector<Keyword> split_object_from_place(std::vector<Keyword> keywords,
                                              const map::SemanticMap& map, const KeywordSpec& spec) {

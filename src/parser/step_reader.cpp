@@ -38,6 +38,18 @@ int first_number(const std::string& name) {
   return -1;
 }
 
+// The number of words of the first of `phrases` ("next to") at words[i], or 0.
+std::size_t words_at(const std::vector<std::string>& words, std::size_t i,
+                     const std::vector<std::string>& phrases) {
+  for (const std::string& phrase : phrases) {
+    const auto want = basic_tokenize(phrase);
+    if (!want.empty() && i + want.size() <= words.size() &&
+        std::equal(want.begin(), want.end(), words.begin() + static_cast<long>(i)))
+      return want.size();
+  }
+  return 0;
+}
+
 // The edit distance of two words (insertions, deletions, substitutions and swaps of two
 // neighbours), or `bound` + 1 when it is more than `bound`.
 std::size_t distance(const std::string& a, const std::string& b, std::size_t bound) {
@@ -593,6 +605,11 @@ std::vector<std::string> StepReader::relative_place(const std::string& phrase) c
       if (auto ids = map::ground(state_.world, joined(rebuilt), spec_.words); ids.size() == 1)
         return ids;
     }
+    if (const std::size_t n = words_at(words, i, spec_.beside); n > 0) {
+      const auto thing = one(i + n, words.size());
+      if (const map::Object* o = thing ? state_.world.find_object(*thing) : nullptr; o && o->on)
+        return spot_beside(*o->on);
+    }
     if (words[i] != "between") continue;
     const auto split = std::find(words.begin() + static_cast<long>(i), words.end(), "and");
     const auto and_at = static_cast<std::size_t>(split - words.begin());
@@ -602,6 +619,33 @@ std::vector<std::string> StepReader::relative_place(const std::string& phrase) c
     if (pa && pb) return spot_between(*pa, *pb);
   }
   return {};
+}
+
+// The free slots nearest to slot or place `at`, beside it under the same parent (or in it):
+// one, or the ones equally near.
+std::vector<std::string> StepReader::spot_beside(const std::string& at) const {
+  const map::Location* place = state_.world.find_location(at);
+  if (!place) return {};
+  const std::optional<std::string> parent =
+      place->kind == map::LocationKind::Slot ? place->parent : std::optional<std::string>(at);
+  std::set<std::string> taken;
+  for (const auto& o : state_.world.objects)
+    if (o.on) taken.insert(*o.on);
+  std::vector<std::string> best;
+  double best_distance = 0;
+  for (const auto& l : state_.world.locations) {
+    if (l.kind != map::LocationKind::Slot || l.id == at || l.parent != parent || taken.count(l.id))
+      continue;
+    const double d = std::hypot(l.position.x - place->position.x, l.position.y - place->position.y,
+                                l.position.z - place->position.z);
+    if (best.empty() || d < best_distance - 1e-9) {
+      best = {l.id};
+      best_distance = d;
+    } else if (d < best_distance + 1e-9) {
+      best.push_back(l.id);
+    }
+  }
+  return best;
 }
 
 // The slot or surface on the segment from `a` to `b` (not at either end), nearest its middle.

@@ -62,6 +62,7 @@ class StepReader {
   std::vector<std::string> relative_place(const std::string& phrase) const;
   std::optional<map::Vec3> where_now(const std::string& id) const;
   std::vector<std::string> spot_between(const map::Vec3& a, const map::Vec3& b) const;
+  std::vector<std::string> spot_beside(const std::string& at) const;
   std::vector<std::string> narrowed(std::vector<std::string> ids, const StepPhrase& phrase,
                                     const StepKeywords& step, const atl::Atom& condition) const;
   std::vector<std::string> ground(const StepPhrase& phrase, bool target, const StepKeywords& step,
