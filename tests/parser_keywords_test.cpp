@@ -79,6 +79,16 @@ std::vector<std::string> goals_of(const ParseResult& r) {
   return out;
 }
 
+// Parses into exactly one error, which says `what`.
+ParseResult expect_one_error(const std::string& scene_name, const std::string& tagged,
+                             const std::string& what) {
+  ParseResult r = parse(scene_name, tagged);
+  EXPECT_EQ(r.errors.size(), 1u) << tagged;
+  EXPECT_TRUE(!r.errors.empty() && r.errors[0].find(what) != std::string::npos)
+      << (r.errors.empty() ? "no error" : r.errors[0]);
+  return r;
+}
+
 using Texts = std::vector<std::string>;
 
 TEST(Keywords, PickThenPlaceLeavesOnlyThePlacement) {
@@ -190,10 +200,8 @@ TEST(Keywords, WhatTheTaggerMissedAroundAVerb) {
 }
 
 TEST(Keywords, AListItemVerbTheTaggerMissedStillReportsWhatTheMapLacks) {
-  const ParseResult r =
-      parse("household_service", "1 . Pick/A up the milk/T . | 2 . Go to the sink .");
-  ASSERT_EQ(r.errors.size(), 1u);
-  EXPECT_NE(r.errors[0].find("nothing called 'sink'"), std::string::npos) << r.errors[0];
+  expect_one_error("household_service", "1 . Pick/A up the milk/T . | 2 . Go to the sink .",
+                   "nothing called 'sink'");
 }
 
 TEST(Keywords, AFaultyStepStillEndsNear) {
@@ -305,13 +313,10 @@ TEST(Keywords, AnUnknownListVerbIsFoundBeforeWordsThatNameNothing) {
 }
 
 TEST(Keywords, AnUnknownVerbAfterAStepOfItsSentenceIsAnError) {
-  const ParseResult arrow =
-      parse("cargo_sorting",
-            "1 ) pick/A up object/T 2/t - > turn it upside down - > put/A it/T down "
-            "on position/D 23/d");
-  ASSERT_EQ(arrow.errors.size(), 1u);
-  EXPECT_NE(arrow.errors[0].find("line 1 (turn): unknown action 'turn'"), std::string::npos)
-      << arrow.errors[0];
+  expect_one_error("cargo_sorting",
+                   "1 ) pick/A up object/T 2/t - > turn it upside down - > put/A it/T down "
+                   "on position/D 23/d",
+                   "line 1 (turn): unknown action 'turn'");
   // "**Step 3:** Push ...": markup after the marker; what the verb acts on may follow a relation.
   const ParseResult push = parse("household_service",
                                  "- * * Step 3 : * * Push the milk aside . | "
@@ -444,11 +449,8 @@ TEST(Keywords, APlaceWithNothingNamedPutsDownWhatTheHandHolds) {
 }
 
 TEST(Keywords, AnUnknownVerbOpeningAListItemInLowerCaseIsAnError) {
-  const ParseResult r =
-      parse("household_service", "1 . head/A to the bar/L | 2 . push the box to the side");
-  ASSERT_EQ(r.errors.size(), 1u);
-  EXPECT_NE(r.errors[0].find("line 2 (push): unknown action 'push'"), std::string::npos)
-      << r.errors[0];
+  expect_one_error("household_service", "1 . head/A to the bar/L | 2 . push the box to the side",
+                   "line 2 (push): unknown action 'push'");
 }
 
 TEST(Keywords, AFreeSpotNextToAThingIsTheFreeSlotBesideIt) {
@@ -649,10 +651,8 @@ TEST(Keywords, AVerbTaggedAsAPlaceBeforeADeterminerIsTheAction) {
 }
 
 TEST(Keywords, AWordBeforeANameThatNobodyKnowsMakesItANameTheMapLacks) {
-  const ParseResult dining = parse("household_service", "Go/A to the dining room/D .");
-  EXPECT_TRUE(dining.goals.empty());
-  ASSERT_EQ(dining.errors.size(), 1u);
-  EXPECT_NE(dining.errors[0].find("'dining room'"), std::string::npos) << dining.errors[0];
+  EXPECT_TRUE(expect_one_error("household_service", "Go/A to the dining room/D .", "'dining room'")
+                  .goals.empty());
   // Words the map or the spec knows stay what they are.
   expect_goals("household_service", "Go/A to the living room/L .", {"Near(living_room)"});
 }
@@ -692,10 +692,8 @@ TEST(Keywords, AMisspeltNameIsReadAsTheOneMapNameItIsNearest) {
   ASSERT_EQ(r.notes.size(), 2u);
   EXPECT_EQ(r.notes[0], "read 'yelow cylinder' as 'yellow cylinder'");
   // A word as near to two map words, or one that still fits several things, stays a miss.
-  const ParseResult black = parse("cargo_sorting", "Pick/A up the black/T cube/t .");
-  ASSERT_EQ(black.errors.size(), 1u);
-  EXPECT_NE(black.errors[0].find("nothing called 'black cube'"), std::string::npos)
-      << black.errors[0];
+  expect_one_error("cargo_sorting", "Pick/A up the black/T cube/t .",
+                   "nothing called 'black cube'");
 }
 
 TEST(Keywords, APhraseNamesWhatItsLastWordIsTheHeadOf) {

@@ -99,6 +99,22 @@ void read_ordinals(const YAML::Node& root, const std::string& path, KeywordSpec&
     }
 }
 
+// `{verb: V, <list>: [...]}` under `key`: a verb the text implies (a clause without one), which
+// must be a verb under `actions`, and the words that mark such a clause.
+void read_implied_verb(const YAML::Node& root, const std::string& key, const std::string& list,
+                       const std::string& path, const KeywordSpec& spec, std::string& verb,
+                       std::vector<std::string>& marks) {
+  const YAML::Node node = root[key];
+  if (!node) return;
+  const int line = node.Mark().line + 1;
+  if (!node.IsMap() || !node["verb"] || !node["verb"].IsScalar())
+    throw InputError(path, line, "'" + key + "' must be {verb: V, " + list + ": [words]}");
+  verb = lower(node["verb"].as<std::string>());
+  if (!is_listed_verb(verb, spec))
+    throw InputError(path, line, "'" + verb + "' is no verb under 'actions'");
+  marks = string_list(node, list, path);
+}
+
 void read_actions(const YAML::Node& root, const std::string& path, KeywordSpec& spec) {
   const YAML::Node actions = mapping(root, "actions", path, true);
   const YAML::Node conditions = mapping(root, "conditions", path, true);
@@ -117,24 +133,10 @@ void read_actions(const YAML::Node& root, const std::string& path, KeywordSpec& 
     if (!spec.conditions.count(lemma))
       throw InputError(path, actions.Mark().line + 1,
                        "action " + lemma + " has no entry under 'conditions'");
-  if (const YAML::Node elliptic = root["elliptic_move"]) {
-    const int line = elliptic.Mark().line + 1;
-    if (!elliptic.IsMap() || !elliptic["verb"] || !elliptic["verb"].IsScalar())
-      throw InputError(path, line, "'elliptic_move' must be {verb: V, before: [words]}");
-    spec.elliptic_verb = lower(elliptic["verb"].as<std::string>());
-    if (!is_listed_verb(spec.elliptic_verb, spec))
-      throw InputError(path, line, "'" + spec.elliptic_verb + "' is no verb under 'actions'");
-    for (auto& w : string_list(elliptic, "before", path)) spec.elliptic_before.insert(lower(w));
-  }
-  if (const YAML::Node arrow = root["arrow_place"]) {
-    const int line = arrow.Mark().line + 1;
-    if (!arrow.IsMap() || !arrow["verb"] || !arrow["verb"].IsScalar())
-      throw InputError(path, line, "'arrow_place' must be {verb: V, arrows: [marks]}");
-    spec.arrow_verb = lower(arrow["verb"].as<std::string>());
-    if (!is_listed_verb(spec.arrow_verb, spec))
-      throw InputError(path, line, "'" + spec.arrow_verb + "' is no verb under 'actions'");
-    spec.arrows = string_list(arrow, "arrows", path);
-  }
+  std::vector<std::string> before;
+  read_implied_verb(root, "elliptic_move", "before", path, spec, spec.elliptic_verb, before);
+  spec.elliptic_before.insert(before.begin(), before.end());
+  read_implied_verb(root, "arrow_place", "arrows", path, spec, spec.arrow_verb, spec.arrows);
 }
 
 }  // namespace
