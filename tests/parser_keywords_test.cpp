@@ -356,6 +356,12 @@ TEST(Keywords, ACorrectionTakesBackTheStepBeforeIt) {
                "1 . Pick/A up object/T 1/t . | 2 . Place/A it/T on position/D 12/d . | | "
                "Actually , step 2 should be : place it on position/D 13/d .",
                {"On(object_1, position_13)"});
+  // ... and the step after a correction below the list stays a step.
+  expect_goals("cargo_sorting",
+               "1 . Pick/A up object/T 1/t . | 2 . Place/A it/T on position/D 12/d . | | "
+               "Actually , position 12 is in the way . So step 2 becomes : Place/A it/T on "
+               "position/D 13/d .",
+               {"On(object_1, position_13)"});
   // ... and one that names two items replaces each of them.
   expect_goals("cargo_sorting",
                "1 . Pick/A up object/T 1/t . | 2 . Place/A it/T on position/D 12/d . | "
@@ -465,6 +471,26 @@ TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "
                "cooling/t rack/D",
                {"On(tray_silver, rack_shelf_1)"});
+}
+
+TEST(Keywords, WhatBracketsNameIsThePlaceWhenItsWordsFitNothing) {
+  expect_goals("cargo_sorting",
+               "pick/A object/T 9/t - > put/A it/T in the middle/D of/d layer/d 3/d "
+               "( position_33 )",
+               {"On(object_9, position_33)"});
+}
+
+TEST(Keywords, AndAfterWhereAThingComesFromJoinsASecondThing) {
+  expect_goals("cargo_sorting",
+               "1 . Grab/A the green/T ball/t from layer/L 2/l and the blue/T ball/t from the "
+               "table/L | 2 . set/A both down on layer/D 3/d",
+               {"On(object_7, layer_3)", "On(object_3, layer_3)"});
+}
+
+TEST(Keywords, AnUnknownVerbInTheProseBeforeTheListIsNarration) {
+  expect_goals("household_service",
+               "Plan : the robot is to wait/A by the desk/L . | | 1 . Go/A to the desk/L .",
+               {"Near(desk)"});
 }
 
 TEST(Keywords, ThereIsTheLastPlaceNamed) {

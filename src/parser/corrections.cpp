@@ -170,6 +170,7 @@ std::vector<StepKeywords> take_back_corrections(std::vector<StepKeywords> steps,
       for (std::size_t s = before; s-- > 0 && (last_taken_back_by == 0 || step_since);)
         if (kept[s]) {
           kept[s] = false;
+          steps[before].corrects = true;  // below the list, it is still no closing remark
           break;
         }
     }

@@ -947,6 +947,16 @@ bool opens_bracket_with_verb(const LabeledText& text, std::size_t i, const Keywo
 
 }  // namespace
 
+namespace {
+
+// Whether "and" stands right before word `i`, determiners aside.
+bool joined_by_and(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
+  while (i > 0 && spec.words.ignored.count(text.lower(i - 1))) --i;
+  return i > 0 && text.lower(i - 1) == "and";
+}
+
+}  // namespace
+
 std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
                                        const LabeledText& text, const map::SemanticMap& map,
                                        const KeywordSpec& spec) {
@@ -1004,7 +1014,13 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
     // what: the thing a step acts on comes before its place.
     auto& spans = steps.back().spans;
     if (k.role == "Target" && crossed_roles(k, spans, map, spec)) continue;
-    if (k.role == "Target" && (spans.count("destination") || spans.count("location"))) continue;
+    // "Grab the green ball from layer 2 and the blue ball from the table": after where the
+    // first came from, "and" joins a second thing to take.
+    const bool joined_thing = k.role == "Target" && spans.count("location") &&
+                              !spans.count("destination") && joined_by_and(text, k.word, spec);
+    if (k.role == "Target" && (spans.count("destination") || spans.count("location")) &&
+        !joined_thing)
+      continue;
     const auto words = basic_tokenize(k.text);
     // "on", "the": words that name nothing are no phrase at all.
     if (std::all_of(words.begin(), words.end(), [&](const auto& w) {

@@ -150,9 +150,11 @@ void StepReader::read(StepKeywords step, const std::string& where) {
   // juice"), on a line that leads into the list ("so I'd store it in the fridge:") or before
   // the list ("I'll move the two round items ..."), tells instead of asking: when such a step
   // does not work out, it is no step.
-  const bool narrates = is_action_word(step.verb, spec_) &&
-                        (!is_listed_verb(step.verb, spec_) || leads_into_list(step.word) ||
-                         step.line < first_list_line());
+  // So does any verb the spec does not know in the prose before the list ("Plan: ... and the
+  // robot to wait by the desk").
+  const bool narrates = (is_action_word(step.verb, spec_) &&
+                         (!is_listed_verb(step.verb, spec_) || leads_into_list(step.word))) ||
+                        step.line < first_list_line();
   if (narrates && result_.errors.size() > errors_before) {
     result_.errors.resize(errors_before);
     state_ = before;
@@ -854,6 +856,8 @@ std::vector<std::string> StepReader::ground(const StepPhrase& phrase, bool targe
       describes(*state_.held, phrase.text))
     return {*state_.held};
   auto ids = candidates(phrase.text);
+  // "the middle of layer 3 (position_33)": what the brackets name when the words fit nothing.
+  if (ids.empty() && !phrase.apposition.empty()) ids = candidates(phrase.apposition);
   if (ids.size() > 1) ids = narrowed(std::move(ids), phrase, step, condition);
   if (ids.empty()) {
     result_.errors.push_back(where + ": the map has nothing called '" + trimmed(phrase.text) + "'");
