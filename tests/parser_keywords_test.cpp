@@ -720,6 +720,8 @@ TEST(Keywords, AMisspeltNameIsReadAsTheOneMapNameItIsNearest) {
   // A word as near to two map words, or one that still fits several things, stays a miss.
   expect_one_error("cargo_sorting", "Pick/A up the black/T cube/t .",
                    "nothing called 'black cube'");
+  // ... and so does a short word, or one whose first letter differs ("till" is no "sill").
+  expect_one_error("eval/parser_maps/bakery.xml", "Go/A to the till/L .", "nothing called 'till'");
 }
 
 TEST(Keywords, APhraseNamesWhatItsLastWordIsTheHeadOf) {

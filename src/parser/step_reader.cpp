@@ -67,10 +67,11 @@ std::size_t distance(const std::string& a, const std::string& b, std::size_t bou
   return std::min(d[a.size()][b.size()], bound + 1);
 }
 
-// The phrase with each word the map lacks replaced by the one map word nearest to it: one
-// edit for words of 4 to 7 letters, two from 8 on; a word with two nearest stays.
+// The phrase with each word the map lacks replaced by the one map word nearest to it with the
+// same first letter (a slip seldom hits the first: "till" is no "sill"): one edit for words of
+// 5 to 7 letters, two from 8 on; a word with two nearest stays.
 std::string respelt(const std::string& phrase, const std::set<std::string>& known) {
-  constexpr std::size_t kShortest = 4, kLong = 8, kLongestWord = 40;
+  constexpr std::size_t kShortest = 5, kLong = 8, kLongestWord = 40;
   std::string out;
   for (const std::string& word : basic_tokenize(phrase)) {
     std::string best = word;
@@ -80,6 +81,7 @@ std::string respelt(const std::string& phrase, const std::set<std::string>& know
       std::size_t nearest = bound + 1;
       int ties = 0;
       for (const std::string& k : known) {
+        if (k.empty() || k.front() != word.front()) continue;
         const std::size_t d = distance(word, k, bound);
         if (d < nearest) {
           nearest = d;
@@ -567,7 +569,8 @@ std::vector<std::string> StepReader::candidates(const std::string& phrase, bool 
   if (const std::string fixed = respelt(trimmed(phrase), known_);
       ids.empty() && respell && fixed != trimmed(phrase))
     if (auto again = candidates(fixed, false); again.size() == 1) {
-      result_.notes.push_back("read '" + trimmed(phrase) + "' as '" + fixed + "'");
+      const std::string note = "read '" + trimmed(phrase) + "' as '" + fixed + "'";
+      if (!contains(result_.notes, note)) result_.notes.push_back(note);
       return again;
     }
   return ids;
