@@ -422,6 +422,11 @@ TEST(Keywords, WhatStandsInBracketsIsNoStep) {
                "3 . get/A the juice/T out of the fridge/T ( open/A it/T first ) and put/A it/T on "
                "the counter/D",
                {"Open(fridge)", "On(juice, counter)"});
+  // ... not one that opens with a name ("Position 1" names a slot, whatever the tagger says).
+  expect_goals("household_service",
+               "Pick/A up the coke/T . | Place/A it/T on position/D 2/d of/d the/d table/d . "
+               "( Position/A 1/T already holds/A the bread/T . )",
+               {"On(coke, table_position_2)"});
   // "(a" and "[ b ." open list items, not notes.
   expect_goals("cargo_sorting",
                "( a Pick/A up object/T 1/t . | [ b . Place/A it/T on "

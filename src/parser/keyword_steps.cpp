@@ -937,12 +937,14 @@ std::vector<Keyword> arrow_places(std::vector<Keyword> keywords, const LabeledTe
 
 namespace {
 
-// Whether the bracket word `i` stands in opens with a verb of the spec: "(open it first)".
-bool opens_bracket_with_verb(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
+// Whether the bracket word `i` stands in opens with an action word: "(open it first)", not
+// "(Position 1 already holds the juice.)".
+bool opens_bracket_with_verb(const LabeledText& text, std::size_t i,
+                             const std::set<std::size_t>& actions) {
   std::size_t open = i;
   while (open > 0 && text.bracketed[open - 1]) --open;
   while (open < i && !has_alnum(text.words[open])) ++open;
-  return open < text.words.size() && is_listed_verb(text.lower(open), spec);
+  return actions.count(open) > 0;
 }
 
 }  // namespace
@@ -965,6 +967,9 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
   std::size_t bracket_end = 0;  // words before this are the last phrase's apposition
   // "2. Then the glass [glass]: grab it": a thing named before the line's first action is
   // what the pronoun of that action means.
+  std::set<std::size_t> actions;  // the words of the action keywords
+  for (const Keyword& k : keywords)
+    if (k.role == "Action") actions.insert(k.word);
   std::optional<StepPhrase> topic;
   int topic_line = -1;
   auto phrase_of = [&](const Keyword& k) {
@@ -979,7 +984,7 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
     // "(Someone can take it from there.)": what stands in brackets is a note, or says which
     // thing a phrase means (`apposition_at` reads that from the words), never a step, unless
     // it opens with a verb ("(open it first)").
-    if (text.bracketed[k.word] && !opens_bracket_with_verb(text, k.word, spec)) continue;
+    if (text.bracketed[k.word] && !opens_bracket_with_verb(text, k.word, actions)) continue;
     if (text.heading[k.word]) continue;  // "## Re-potting prep on the patio"
     if (k.role == "Action") {
       steps.push_back({detail::lower(k.text), k.line, k.inferred, k.word, {}});
