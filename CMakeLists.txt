@@ -88,6 +88,7 @@ add_library(llmbt SHARED
   src/parser/keyword_spec.cpp
   src/parser/keyword_steps.cpp
   src/parser/corrections.cpp
+  src/parser/clauses.cpp
   src/parser/step_reader.cpp
   src/parser/safetensors.cpp
   src/parser/model.cpp

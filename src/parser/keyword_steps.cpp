@@ -212,7 +212,8 @@ std::string words_between(const LabeledText& text, std::size_t from, std::size_t
   return out;
 }
 
-// Whether a phrase is, word for word, the name or id of something of the map.
+}  // namespace
+
 bool is_exact_name(const map::SemanticMap& map, const std::string& phrase) {
   const auto words = basic_tokenize(phrase);
   auto same = [&](const std::string& name) { return basic_tokenize(name) == words; };
@@ -221,6 +222,8 @@ bool is_exact_name(const map::SemanticMap& map, const std::string& phrase) {
          std::any_of(map.locations.begin(), map.locations.end(),
                      [&](const auto& l) { return same(l.name) || same(l.id); });
 }
+
+namespace {
 
 // The widest phrase around a span [first, end) that names the map more exactly than the span
 // alone: "pantry / shelf" (O B), "white / cup" (B O), "kitchen / counter" (B B), "bread / bin"
@@ -748,195 +751,6 @@ std::string reworded_role(const Keyword& k, const StepKeywords& step, const map:
 
 namespace {
 
-// Where a list item's words begin after its marker ("4.", "-", "(b)", "Step 2 —", "**Step 3:**"),
-// or `first` when the line has no marker.
-std::size_t after_marker(const LabeledText& text, std::size_t first, std::size_t end) {
-  const auto& words = text.words;
-  std::size_t verb = first;
-  while (verb < end && !starts_with_letter(words[verb])) ++verb;
-  // "Step 2 —", "Task 3:": a word, a number and punctuation are a marker too.
-  if (verb + 3 < end && std::isdigit(static_cast<unsigned char>(words[verb + 1][0])) &&
-      !starts_with_letter(words[verb + 2]) &&
-      !std::isdigit(static_cast<unsigned char>(words[verb + 2][0]))) {
-    verb += 3;
-    while (verb < end && !starts_with_letter(words[verb])) ++verb;
-  }
-  return verb;
-}
-
-// Whether the clause's words from `from` (up to a clause's end) name one thing of the map:
-// "it" right after the verb, the words after it up to some point ("Push the brown box aside"),
-// or those after a relation word or "to" in it ("Write the label on the green test tube with
-// it", "Hang the bag next to bed 1").
-bool clause_names_something(const LabeledText& text, std::size_t from, std::size_t end,
-                            const map::SemanticMap& map, const KeywordSpec& spec) {
-  const auto& words = text.words;
-  bool label = false;  // "**Note:** ...": a label, not a verb
-  while (from < end && (!has_alnum(words[from]) || spec.particles.count(text.lower(from)) ||
-                        spec.words.relations.count(text.lower(from))))
-    label = (words[from++] == ":") || label;
-  if (label || from >= end) return false;
-  if (is_pronoun(text.lower(from), spec)) return true;
-  for (std::size_t i = from; i < end; ++i) {
-    if (i > from && !spec.words.relations.count(text.lower(i - 1)) && text.lower(i - 1) != "to")
-      continue;
-    std::string run;
-    for (std::size_t j = i; j < end && starts_with_letter(words[j]); ++j) {
-      run += " " + words[j];
-      if (map::ground(map, run, spec.words).size() == 1) return true;
-    }
-  }
-  return false;
-}
-
-// Where the clauses of a line begin: after its marker, and after each clause joiner (";",
-// "&", "->", "then", "and") that follows an action word of its sentence ("pick up the cup -> turn
-// it upside down", "bring it here & wash it"). The second of each pair tells whether the clause
-// opens the line.
-std::vector<std::pair<std::size_t, bool>> clause_starts(const LabeledText& text,
-                                                        const std::vector<Label>& labels,
-                                                        std::size_t first, std::size_t end,
-                                                        const KeywordSpec& spec) {
-  std::vector<std::pair<std::size_t, bool>> out{{after_marker(text, first, end), true}};
-  int acting = -1;  // the sentence of the last action word
-  for (std::size_t i = out.front().first; i + 1 < end; ++i) {
-    if (labels[i] == Label::BAction) acting = text.sentences[i];
-    const std::string w = text.lower(i);
-    if (acting != text.sentences[i] || !spec.clause_joiners.count(w)) continue;
-    std::size_t next = i + 1;
-    if (spec.step_joiners.count(text.lower(next)) && next + 1 < end) ++next;  // "and then"
-    if (starts_with_letter(text.words[next])) out.emplace_back(next, false);
-  }
-  return out;
-}
-
-// The clause starting at `verb` ends at the next clause joiner, sentence end or line end.
-std::size_t clause_end(const LabeledText& text, std::size_t verb, std::size_t end,
-                       const KeywordSpec& spec) {
-  std::size_t i = verb + 1;
-  while (i < end && text.sentences[i] == text.sentences[verb] &&
-         !spec.clause_joiners.count(text.lower(i)))
-    ++i;
-  return i;
-}
-
-}  // namespace
-
-std::vector<Keyword> elliptic_moves(std::vector<Keyword> keywords, const LabeledText& text,
-                                    const std::vector<Label>& labels, const map::SemanticMap& map,
-                                    const KeywordSpec& spec) {
-  if (spec.elliptic_verb.empty() || text.lines.empty()) return keywords;
-  std::vector<Keyword> added;
-  for (std::size_t first = 0; first < text.words.size();) {
-    std::size_t end = first;
-    while (end < text.words.size() && text.line_of(end) == text.line_of(first)) ++end;
-    for (auto [start, opens_line] : clause_starts(text, labels, first, end, spec)) {
-      std::size_t to = start;
-      while (to < end &&
-             (spec.step_joiners.count(text.lower(to)) || spec.particles.count(text.lower(to))))
-        ++to;
-      if (to >= end || !spec.elliptic_before.count(text.lower(to))) continue;
-      const std::size_t stop = clause_end(text, to, end, spec);
-      std::string place;
-      for (std::size_t i = to + 1; i < stop; ++i)
-        if (has_alnum(text.words[i])) place += (place.empty() ? "" : " ") + text.words[i];
-      const auto ids = map::ground(map, place, spec.words);
-      const bool acts = std::any_of(labels.begin() + static_cast<long>(start),
-                                    labels.begin() + static_cast<long>(stop),
-                                    [](Label l) { return l == Label::BAction; });
-      if (ids.size() != 1 || map.find_object(ids.front()) || acts) continue;
-      std::erase_if(keywords, [&](const Keyword& k) { return k.word > to && k.word < stop; });
-      added.push_back({spec.elliptic_verb, "Action", text.line_of(to), to, true});
-      added.push_back({place, "Location", text.line_of(to), to + 1, false});
-    }
-    first = end;
-  }
-  keywords.insert(keywords.end(), added.begin(), added.end());
-  std::stable_sort(keywords.begin(), keywords.end(),
-                   [](const Keyword& a, const Keyword& b) { return a.word < b.word; });
-  return keywords;
-}
-
-namespace {
-
-// Whether word `g` ends an arrow of the spec ("-" ">" for "->").
-bool arrow_ends_at(const LabeledText& text, std::size_t g, const KeywordSpec& spec) {
-  std::string mark;
-  for (std::size_t n = 0; n < 3 && n <= g && !has_alnum(text.words[g - n]); ++n) {
-    mark = text.words[g - n] + mark;
-    if (std::find(spec.arrows.begin(), spec.arrows.end(), mark) != spec.arrows.end()) return true;
-  }
-  return false;
-}
-
-// The keywords with a step of the arrow verb put in at arrow `g`, to the place after it, or
-// nullopt when no place alone follows the arrow.
-std::optional<std::vector<Keyword>> arrow_step(std::vector<Keyword> keywords, std::size_t g,
-                                               std::size_t stop, std::size_t clause,
-                                               const LabeledText& text, const map::SemanticMap& map,
-                                               const KeywordSpec& spec) {
-  std::string place;
-  for (std::size_t i = g + 1; i < stop; ++i)
-    if (has_alnum(text.words[i])) place += (place.empty() ? "" : " ") + text.words[i];
-  const auto ids = map::ground(map, place, spec.words);
-  auto in = [&](std::size_t from, std::size_t to) {
-    return [=](const Keyword& k) { return k.word >= from && k.word < to; };
-  };
-  auto is_action = [](const Keyword& k) { return k.role == "Action"; };
-  const auto before = std::find_if(keywords.begin(), keywords.end(), in(clause, g));
-  if (ids.size() != 1 || map.find_object(ids.front()) ||
-      std::any_of(keywords.begin(), keywords.end(),
-                  [&](const Keyword& k) { return in(g, stop)(k) && is_action(k); }))
-    return std::nullopt;
-  // The verb opens the clause when no action stands before the arrow: "red notebook -> ...".
-  const bool acted = std::any_of(keywords.begin(), keywords.end(), [&](const Keyword& k) {
-    return in(clause, g)(k) && is_action(k);
-  });
-  std::optional<Keyword> thing;  // the target of a clause without a verb
-  if (!acted && before != keywords.end() && before->role == "Target") thing = *before;
-  if (!acted && before == keywords.end()) {  // the tagger left it bare: "red notebook -> ..."
-    const std::size_t first = after_marker(text, clause, g);
-    std::string name;
-    for (std::size_t i = first; i < g; ++i)
-      if (has_alnum(text.words[i])) name += (name.empty() ? "" : " ") + text.words[i];
-    const auto objects = map::ground(map, name, spec.words);
-    if (objects.size() == 1 && map.find_object(objects.front()))
-      thing = Keyword{name, "Target", text.line_of(first), first, false};
-    if (thing) keywords.push_back(*thing);
-  }
-  if (!acted && !thing) return std::nullopt;
-  const std::size_t verb = acted ? g : thing->word;
-  std::erase_if(keywords, in(g + 1, stop));
-  keywords.push_back({spec.arrow_verb, "Action", text.line_of(g), verb, true});
-  keywords.push_back({place, "Destination", text.line_of(g), g + 1, false});
-  return keywords;
-}
-
-}  // namespace
-
-std::vector<Keyword> arrow_places(std::vector<Keyword> keywords, const LabeledText& text,
-                                  const map::SemanticMap& map, const KeywordSpec& spec) {
-  if (spec.arrow_verb.empty()) return keywords;
-  std::size_t clause = 0;  // where the clause before the arrow begins
-  for (std::size_t g = 0; g < text.words.size(); ++g) {
-    if (g > 0 && text.line_of(g) != text.line_of(g - 1)) clause = g;
-    if (!arrow_ends_at(text, g, spec)) continue;
-    std::size_t stop = g + 1;
-    while (stop < text.words.size() && text.sentences[stop] == text.sentences[g] &&
-           !spec.clause_joiners.count(text.lower(stop)) && !arrow_ends_at(text, stop, spec))
-      ++stop;
-    if (auto with = arrow_step(keywords, g, stop, clause, text, map, spec)) keywords = *with;
-    clause = g + 1;
-  }
-  // An action put in before a target at the same word comes first.
-  std::stable_sort(keywords.begin(), keywords.end(), [](const Keyword& a, const Keyword& b) {
-    return a.word != b.word ? a.word < b.word : a.role == "Action" && b.role != "Action";
-  });
-  return keywords;
-}
-
-namespace {
-
 // Whether the bracket word `i` stands in opens with an action word: "(open it first)", not
 // "(Position 1 already holds the juice.)".
 bool opens_bracket_with_verb(const LabeledText& text, std::size_t i,
@@ -1075,59 +889,6 @@ std::string untagged_object(const LabeledText& text, std::size_t verb, const Key
     out += (out.empty() ? "" : " ") + text.words[i];
   }
   return out;
-}
-
-std::vector<std::string> unknown_imperatives(const LabeledText& text,
-                                             const std::vector<Label>& labels,
-                                             const map::SemanticMap& map, const KeywordSpec& spec) {
-  std::vector<std::string> errors;
-  const std::set<std::string> known = map_words(map);
-  for (std::size_t first = 0; first < text.words.size() && !text.lines.empty();) {
-    std::size_t end = first;
-    while (end < text.words.size() && text.line_of(end) == text.line_of(first)) ++end;
-    const bool marked = after_marker(text, first, end) > first;  // "4 .", "-", "(b)" before it
-    // "### 1. Water for the desk": a header is no list item.
-    if (text.heading[first]) {
-      first = end;
-      continue;
-    }
-    for (auto [verb, opens_line] : clause_starts(text, labels, first, end, spec)) {
-      if (opens_line && !marked) continue;  // a line of prose, not a list item
-      // "3. Then sweep the bench": a joiner opening the item leaves the verb in lower case.
-      const bool joined = verb + 2 < end && spec.step_joiners.count(text.lower(verb));
-      if (joined) ++verb;
-      if (verb + 1 >= end) continue;
-      const std::size_t stop = clause_end(text, verb, end, spec);
-      const bool any_action = std::any_of(labels.begin() + static_cast<long>(verb),
-                                          labels.begin() + static_cast<long>(stop),
-                                          [](Label l) { return l == Label::BAction; });
-      const std::string w = text.lower(verb);
-      // Only a word that is nothing else the spec or the map knows is a verb, or one that
-      // opens a list item in capitals ("4. Close the fridge").
-      const bool bare = !known.count(w) && !spec.words.relations.count(w) && !is_pronoun(w, spec) &&
-                        !spec.subjects.count(w) && !spec.never_verbs.count(w);
-      const bool verb_like =
-          !spec.particles.count(w) &&
-          (bare || (opens_line &&
-                    (joined || std::isupper(static_cast<unsigned char>(text.words[verb][0])))));
-      // "- **Nurse station**": a name of the map, not a verb and what it acts on.
-      std::string words;
-      for (std::size_t i = verb; i < stop; ++i)
-        if (has_alnum(text.words[i])) words += " " + text.words[i];
-      const bool heading = is_exact_name(map, words);
-      const bool told =
-          !heading && std::any_of(text.words.begin() + static_cast<long>(verb),
-                                  text.words.begin() + static_cast<long>(stop),
-                                  [&](const auto& x) { return spec.states.count(x) > 0; });
-      if (!any_action && verb_like && !told && !heading && starts_with_letter(text.words[verb]) &&
-          !spec.words.ignored.count(w) && !is_action_word(text.words[verb], spec) &&
-          clause_names_something(text, verb + 1, stop, map, spec))
-        errors.push_back("line " + std::to_string(text.line_of(first)) + " (" + w +
-                         "): unknown action '" + w + "'");
-    }
-    first = end;
-  }
-  return errors;
 }
 
 }  // namespace llmbt::parser

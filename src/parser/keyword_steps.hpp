@@ -44,6 +44,9 @@ struct StepKeywords {
   bool corrects = false;  // a correction asks for it: never a remark below the list
 };
 
+// Whether a phrase is, word for word, the name or id of something of the map.
+bool is_exact_name(const map::SemanticMap& map, const std::string& phrase);
+
 // Every word of the map's ids, names, colors, shapes and categories, lower-cased.
 std::set<std::string> map_words(const map::SemanticMap& map);
 

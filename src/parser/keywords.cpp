@@ -52,8 +52,8 @@ namespace {
 
 // "(screwdriver_red)" -> "(screwdriver red)": the tagger reads words, and an id read with
 // spaces grounds like a name. An id-like word the map lacks, opening with one of the map's
-// words ("seed_tray_2", "object_11"), is read so too, so that it is reported as what the map
-// lacks ('seed tray 2'); other underscores stay.
+// words (a map with trays: "tray_9"), is read so too, so that it is reported as what the map
+// lacks ('tray 9'); other underscores stay.
 std::string spaced_ids(std::string text, const map::SemanticMap& map) {
   const std::set<std::string> known = map_words(map);
   auto id_like = [&](const std::string& word) {
