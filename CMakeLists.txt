@@ -89,6 +89,7 @@ add_library(llmbt SHARED
   src/parser/keyword_steps.cpp
   src/parser/corrections.cpp
   src/parser/clauses.cpp
+  src/parser/step_places.cpp
   src/parser/step_reader.cpp
   src/parser/safetensors.cpp
   src/parser/model.cpp

@@ -15,6 +15,10 @@
 
 namespace llmbt::parser {
 
+// The words joined by spaces; whether `ids` holds `id`.
+std::string joined(const std::vector<std::string>& words);
+bool contains(const std::vector<std::string>& ids, const std::string& id);
+
 // What the steps so far have done: the parser's symbolic copy of the world.
 struct StepState {
   map::SemanticMap world;                 // each object where the steps so far left it

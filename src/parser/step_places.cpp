@@ -1,0 +1,259 @@
+// Reading which places and things a phrase names: as the map has it, as the steps left the
+// world, by ordinal ("the second slot"), by what is around it ("between", "next to"), and with
+// misspelt words read as the map's. StepReader's members; private to the parser module.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+
+#include "llmbt/map/grounding.hpp"
+#include "llmbt/parser/wordpiece.hpp"
+#include "step_reader.hpp"
+
+namespace llmbt::parser {
+namespace {
+
+// The number in a location's name ("slot 3 of shelf 1": 3), for ordering; -1 for none.
+int first_number(const std::string& name) {
+  for (const auto& w : basic_tokenize(name))
+    if (std::isdigit(static_cast<unsigned char>(w[0]))) return std::atoi(w.c_str());
+  return -1;
+}
+
+// The number of words of the first of `phrases` ("next to") at words[i], or 0.
+std::size_t words_at(const std::vector<std::string>& words, std::size_t i,
+                     const std::vector<std::string>& phrases) {
+  for (const std::string& phrase : phrases) {
+    const auto want = basic_tokenize(phrase);
+    if (!want.empty() && i + want.size() <= words.size() &&
+        std::equal(want.begin(), want.end(), words.begin() + static_cast<long>(i)))
+      return want.size();
+  }
+  return 0;
+}
+
+// The edit distance of two words (insertions, deletions, substitutions and swaps of two
+// neighbours), or `bound` + 1 when it is more than `bound`.
+std::size_t distance(const std::string& a, const std::string& b, std::size_t bound) {
+  if ((a.size() > b.size() ? a.size() - b.size() : b.size() - a.size()) > bound) return bound + 1;
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return std::min(d[a.size()][b.size()], bound + 1);
+}
+
+// The phrase with each word the map lacks replaced by the one map word nearest to it with the
+// same first letter (a slip seldom hits the first: "till" is no "sill"): one edit for words of
+// 5 to 7 letters, two from 8 on; a word with two nearest stays.
+std::string respelt(const std::string& phrase, const std::set<std::string>& known) {
+  constexpr std::size_t kShortest = 5, kLong = 8, kLongestWord = 40;
+  std::string out;
+  for (const std::string& word : basic_tokenize(phrase)) {
+    std::string best = word;
+    if (word.size() >= kShortest && word.size() <= kLongestWord && !known.count(word) &&
+        std::all_of(word.begin(), word.end(), [](unsigned char c) { return std::isalpha(c); })) {
+      const std::size_t bound = word.size() >= kLong ? 2 : 1;
+      std::size_t nearest = bound + 1;
+      int ties = 0;
+      for (const std::string& k : known) {
+        if (k.empty() || k.front() != word.front()) continue;
+        const std::size_t d = distance(word, k, bound);
+        if (d < nearest) {
+          nearest = d;
+          best = k;
+          ties = 1;
+        } else if (d == nearest) {
+          ++ties;
+        }
+      }
+      if (nearest > bound || ties != 1) best = word;
+    }
+    out += (out.empty() ? "" : " ") + best;
+  }
+  return out;
+}
+
+}  // namespace
+
+// The ids a phrase names as the map has it, the way the system prompt asks a model to name
+// things ("the cuboid on position 5" after picking it); when the map's words fit none or
+// several, as the steps have left the world ("the cube on position 14" after placing it
+// there); an ordinal place ("the second slot of shelf 2", "the top layer") when neither fits
+// one.
+std::vector<std::string> StepReader::candidates(const std::string& phrase, bool respell) const {
+  auto ids = map::ground(map_, trimmed(phrase), spec_.words);
+  if (ids.size() == 1) return ids;
+  if (auto now = map::ground(state_.world, trimmed(phrase), spec_.words);
+      now.size() == 1 || ids.empty())
+    ids = std::move(now);
+  if (ids.size() != 1)
+    if (auto place = ordinal_place(trimmed(phrase)); place.size() == 1) return place;
+  if (ids.size() != 1)
+    if (auto place = relative_place(trimmed(phrase)); place.size() == 1) return place;
+  // "the yelow cylinder on positon 3": a name that fits nothing is read with its misspelt
+  // words as the map's, once, when that fits something.
+  if (const std::string fixed = respelt(trimmed(phrase), known_);
+      ids.empty() && respell && fixed != trimmed(phrase))
+    if (auto again = candidates(fixed, false); again.size() == 1) {
+      const std::string note = "read '" + trimmed(phrase) + "' as '" + fixed + "'";
+      if (!contains(result_.notes, note)) result_.notes.push_back(note);
+      return again;
+    }
+  return ids;
+}
+
+// Where a thing stands now: its place's base point, else its own position.
+std::optional<map::Vec3> StepReader::where_now(const std::string& id) const {
+  if (const auto* o = state_.world.find_object(id)) {
+    if (o->on)
+      if (const auto* l = state_.world.find_location(*o->on)) return l->position;
+    return o->position;
+  }
+  if (const auto* l = state_.world.find_location(id)) return l->position;
+  return std::nullopt;
+}
+
+// A place named by the things around it: "the free spot in front of the coke" is the one in
+// front of the coke's place; "the empty slot between the yellow block and the red block" the
+// spot on the line between their places, nearest its middle.
+std::vector<std::string> StepReader::relative_place(const std::string& phrase) const {
+  const auto words = basic_tokenize(phrase);
+  auto one = [&](std::size_t from, std::size_t to) {
+    auto ids = map::ground(
+        state_.world,
+        joined({words.begin() + static_cast<long>(from), words.begin() + static_cast<long>(to)}),
+        spec_.words);
+    return ids.size() == 1 ? std::optional<std::string>(ids.front()) : std::nullopt;
+  };
+  for (std::size_t i = 0; i + 1 < words.size(); ++i) {
+    if (words[i] == "of") {
+      const auto object = one(i + 1, words.size());
+      const auto* o = object ? state_.world.find_object(*object) : nullptr;
+      const auto* at = o && o->on ? state_.world.find_location(*o->on) : nullptr;
+      if (!at) continue;
+      std::vector<std::string> rebuilt(words.begin(), words.begin() + static_cast<long>(i) + 1);
+      rebuilt.push_back(at->name);
+      if (auto ids = map::ground(state_.world, joined(rebuilt), spec_.words); ids.size() == 1)
+        return ids;
+    }
+    if (const std::size_t n = words_at(words, i, spec_.beside); n > 0) {
+      const auto thing = one(i + n, words.size());
+      if (const map::Object* o = thing ? state_.world.find_object(*thing) : nullptr; o && o->on)
+        return spot_beside(*o->on);
+    }
+    if (words[i] != "between") continue;
+    const auto split = std::find(words.begin() + static_cast<long>(i), words.end(), "and");
+    const auto and_at = static_cast<std::size_t>(split - words.begin());
+    const auto a = one(i + 1, and_at),
+               b = and_at < words.size() ? one(and_at + 1, words.size()) : std::nullopt;
+    const auto pa = a ? where_now(*a) : std::nullopt, pb = b ? where_now(*b) : std::nullopt;
+    if (pa && pb) return spot_between(*pa, *pb);
+  }
+  return {};
+}
+
+// The free slots nearest to slot or place `at`, beside it under the same parent (or in it):
+// one, or the ones equally near.
+std::vector<std::string> StepReader::spot_beside(const std::string& at) const {
+  const map::Location* place = state_.world.find_location(at);
+  if (!place) return {};
+  const std::optional<std::string> parent =
+      place->kind == map::LocationKind::Slot ? place->parent : std::optional<std::string>(at);
+  std::set<std::string> taken;
+  for (const auto& o : state_.world.objects)
+    if (o.on) taken.insert(*o.on);
+  std::vector<std::string> best;
+  double best_distance = 0;
+  for (const auto& l : state_.world.locations) {
+    if (l.kind != map::LocationKind::Slot || l.id == at || l.parent != parent || taken.count(l.id))
+      continue;
+    const double d = std::hypot(l.position.x - place->position.x, l.position.y - place->position.y,
+                                l.position.z - place->position.z);
+    if (best.empty() || d < best_distance - 1e-9) {
+      best = {l.id};
+      best_distance = d;
+    } else if (d < best_distance + 1e-9) {
+      best.push_back(l.id);
+    }
+  }
+  return best;
+}
+
+// The slot or surface on the segment from `a` to `b` (not at either end), nearest its middle.
+std::vector<std::string> StepReader::spot_between(const map::Vec3& a, const map::Vec3& b) const {
+  auto distance = [](const map::Vec3& p, const map::Vec3& q) {
+    return std::hypot(p.x - q.x, p.y - q.y, p.z - q.z);
+  };
+  const double span = distance(a, b);
+  const map::Vec3 middle{(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2};
+  std::string best;
+  double best_distance = 0;
+  for (const auto& l : state_.world.locations) {
+    if (l.kind != map::LocationKind::Slot && l.kind != map::LocationKind::Surface) continue;
+    const double to_a = distance(l.position, a), to_b = distance(l.position, b);
+    if (to_a < 1e-6 || to_b < 1e-6 || to_a + to_b > span * 1.05 + 0.01) continue;
+    if (best.empty() || distance(l.position, middle) < best_distance) {
+      best = l.id;
+      best_distance = distance(l.position, middle);
+    }
+  }
+  return best.empty() ? std::vector<std::string>{} : std::vector<std::string>{best};
+}
+
+// "the second position of layer 3": the places whose name opens with the word after the
+// ordinal (or of that kind), within what follows "of", in the order of the number in their
+// names (else of the map); "the top layer": the highest of them; "the top shelf" of a piece of
+// furniture called shelf: the highest of its parts.
+std::vector<std::string> StepReader::ordinal_place(const std::string& phrase) const {
+  std::vector<std::string> words;
+  for (auto& w : basic_tokenize(phrase))
+    if (!spec_.words.ignored.count(w)) words.push_back(std::move(w));
+  if (words.size() < 2) return {};
+  const auto ordinal = spec_.ordinals.find(words[0]);
+  const auto extreme = spec_.extremes.find(words[0]);
+  if (ordinal == spec_.ordinals.end() && extreme == spec_.extremes.end()) return {};
+  const std::string noun = words[1];
+  std::vector<std::string> within;
+  if (words.size() > 3 && words[2] == "of") {
+    within = candidates(joined({words.begin() + 3, words.end()}));  // "of the bottom shelf"
+    if (within.size() != 1) return {};
+  }
+  std::vector<const map::Location*> places;
+  for (const auto& l : map_.locations) {
+    const auto name = basic_tokenize(l.name);
+    const bool named = (!name.empty() && name.front() == noun) || map::to_string(l.kind) == noun;
+    if (named && (within.empty() || (l.id != within[0] && map::within(map_, l.id, within[0]))))
+      places.push_back(&l);
+  }
+  // "the top shelf" where "shelf" is one piece of furniture: its parts.
+  if (const auto whole = map::ground(state_.world, noun, spec_.words);
+      whole.size() == 1 && within.empty() && places.size() <= 1) {
+    places.clear();
+    for (const auto& l : map_.locations)
+      if (l.parent == whole.front()) places.push_back(&l);
+  }
+  if (places.empty()) return {};
+  if (extreme != spec_.extremes.end()) {
+    auto height = [](const map::Location* l) { return map::support_height(*l); };
+    const auto it = extreme->second
+                        ? std::max_element(places.begin(), places.end(),
+                                           [&](auto* a, auto* b) { return height(a) < height(b); })
+                        : std::min_element(places.begin(), places.end(),
+                                           [&](auto* a, auto* b) { return height(a) < height(b); });
+    return {(*it)->id};
+  }
+  std::stable_sort(places.begin(), places.end(),
+                   [](auto* a, auto* b) { return first_number(a->name) < first_number(b->name); });
+  const int n = ordinal->second;
+  if (n > static_cast<int>(places.size())) return {};
+  return {places[n < 0 ? places.size() - 1 : static_cast<std::size_t>(n - 1)]->id};
+}
+
+}  // namespace llmbt::parser
