@@ -471,6 +471,18 @@ TEST(Keywords, AFreeSpotNextToAThingIsTheFreeSlotBesideIt) {
                {"On(rye_loaf, top_slot_3)"});
 }
 
+TEST(Keywords, AThingNamedAfterWhereIsThePlaceItStoodNotASecondThing) {
+  // The red block stands on position 13 when the answer begins.
+  expect_goals("cargo_sorting",
+               "1 . grab/A object/T 5/t | 2 . put/A it/T on position/D 2/d of/d layer/d 2/d | "
+               "3 . grab/A the yellow/T block/t and set/A it/T down where the red/T block/t was",
+               {"On(object_5, position_22)", "On(object_4, position_13)"});
+  expect_goals("cargo_sorting",
+               "grab/A the yellow/T block/t and set/A it/T down where the red/T block/t was , "
+               "position/D 12/d",
+               {"On(object_4, position_12)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

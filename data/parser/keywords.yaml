@@ -29,6 +29,9 @@ elliptic_move: {verb: go, before: [to, towards, toward]}
 spot_words: [slot, spot, gap, space, place, position, room, opening]
 # "the free spot next to the baguette": the free slot nearest the thing, beside its own.
 beside: ["next to", beside, near, "close to"]
+# "set it down where the red block was": a thing named after one of these says where the step
+# goes (the place the thing stood when the answer began), it is not moved itself.
+where_words: [where]
 # "yellow cylinder -> position 2 of layer 1", "fetch the mug -> front desk top": a place after
 # an arrow, with no verb, is a step of `verb` on the thing before it (or in hand).
 arrow_place: {verb: put, arrows: ["->", "=>", "→"]}

@@ -159,6 +159,27 @@ std::vector<std::string> StepReader::relative_place(const std::string& phrase) c
   return {};
 }
 
+// "set it down where the red block was (, position 13)": a thing named after "where" says
+// where the step goes, the place it stood when the answer began, and is not moved itself; a
+// place the step names as well wins.
+void StepReader::where_a_thing_was(StepKeywords& step) const {
+  const auto targets = step.spans.find("target");
+  if (targets == step.spans.end()) return;
+  auto& phrases = targets->second;
+  for (std::size_t i = 1; i < phrases.size(); ++i) {
+    std::size_t before = phrases[i].first;
+    while (before > step.word + 1 && spec_.words.ignored.count(text_.lower(before - 1))) --before;
+    if (before <= step.word + 1 || !spec_.where_words.count(text_.lower(before - 1))) continue;
+    const auto ids = candidates(phrases[i].text);
+    const map::Object* thing = ids.size() == 1 ? map_.find_object(ids.front()) : nullptr;
+    const StepPhrase phrase = phrases[i];
+    phrases.erase(phrases.begin() + static_cast<long>(i));
+    if (thing && thing->on && !step.spans.count("destination") && !step.spans.count("location"))
+      step.spans["destination"] = {StepPhrase{*thing->on, phrase.first, phrase.end, {}}};
+    return;
+  }
+}
+
 // The free slots nearest to slot or place `at`, beside it under the same parent (or in it):
 // one, or the ones equally near.
 std::vector<std::string> StepReader::spot_beside(const std::string& at) const {
