@@ -483,6 +483,17 @@ TEST(Keywords, AThingNamedAfterWhereIsThePlaceItStoodNotASecondThing) {
                {"On(object_4, position_12)"});
 }
 
+TEST(Keywords, ItAfterAnUntaggedNameTheMapLacksMeansThatName) {
+  const ParseResult r = parse("household_service",
+                              "1 . take/A coke/T , put/A it/T on the table/D | "
+                              "2 . fetch/A the sandwich and put/A it/T on the desk/D");
+  EXPECT_EQ(goals_of(r), Texts{"On(coke, table)"});
+  ASSERT_EQ(r.errors.size(), 2u);
+  EXPECT_NE(r.errors[0].find("nothing called 'sandwich'"), std::string::npos) << r.errors[0];
+  EXPECT_NE(r.errors[1].find("'it' refers to what the map lacks"), std::string::npos)
+      << r.errors[1];
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

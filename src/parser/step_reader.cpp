@@ -176,9 +176,12 @@ bool StepReader::read_untagged(StepKeywords& step, const std::string& where) {
     return true;
   }
   // A verb we supplied is a word of prose unless it opens its line ("5. Go to the sink.").
+  // "fetch the sandwich and put it on ...": a later "it" means what the map lacks.
   if ((!step.inferred || opens_line(step.word)) && !untagged.empty() &&
-      is_action_word(step.verb, spec_))
+      is_action_word(step.verb, spec_)) {
     result_.errors.push_back(where + ": the map has nothing called '" + untagged + "'");
+    state_.last_unknown = true;
+  }
   return false;
 }
 
