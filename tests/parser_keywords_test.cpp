@@ -494,6 +494,11 @@ TEST(Keywords, ItAfterAnUntaggedNameTheMapLacksMeansThatName) {
       << r.errors[1];
 }
 
+TEST(Keywords, MapWordsTheTaggerLeftOutBeforeANameNarrowIt) {
+  expect_goals("cargo_sorting", "Move/A the yellow block/T and the red/T block/t to layer/D 3/d",
+               {"On(object_4, layer_3)", "On(object_5, layer_3)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

@@ -628,6 +628,27 @@ void extend_to_bracket(const LabeledText& text, StepPhrase& p, const std::set<st
   }
 }
 
+// "Move the yellow / block and the red block": map words right before a phrase that the
+// tagger left out are part of it when they narrow what it names.
+void extend_by_modifiers(const LabeledText& text, StepPhrase& p,
+                         const std::set<std::size_t>& tagged, const std::set<std::string>& known,
+                         const map::SemanticMap& map, const KeywordSpec& spec) {
+  std::size_t at = p.first;
+  while (at > 0 && !tagged.count(at - 1) && known.count(text.lower(at - 1)) &&
+         !spec.words.ignored.count(text.lower(at - 1)) &&
+         text.sentences[at - 1] == text.sentences[p.first] &&
+         starts_with_letter(text.words[at - 1]))
+    --at;
+  if (at == p.first) return;
+  std::string words;
+  for (std::size_t i = at; i < p.first; ++i) words += text.words[i] + " ";
+  const std::size_t now = map::ground(map, p.text, spec.words).size(),
+                    wider = map::ground(map, words + p.text, spec.words).size();
+  if (wider == 0 || (now > 0 && wider >= now)) return;
+  p.text = words + p.text;
+  p.first = at;
+}
+
 }  // namespace
 
 std::vector<Keyword> join_split_names(std::vector<Keyword> keywords, const map::SemanticMap& map) {
@@ -782,13 +803,17 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
   // "2. Then the glass [glass]: grab it": a thing named before the line's first action is
   // what the pronoun of that action means.
   std::set<std::size_t> actions;  // the words of the action keywords
-  for (const Keyword& k : keywords)
+  std::set<std::size_t> tagged;   // the words of any keyword
+  for (const Keyword& k : keywords) {
     if (k.role == "Action") actions.insert(k.word);
+    for (std::size_t i = k.word; i < k.word + word_count(k.text); ++i) tagged.insert(i);
+  }
   std::optional<StepPhrase> topic;
   int topic_line = -1;
   auto phrase_of = [&](const Keyword& k) {
     StepPhrase p{k.text, k.word, k.word + word_count(k.text), {}};
     extend_by_ordinal(text, p, spec);
+    extend_by_modifiers(text, p, tagged, known, map, spec);
     extend_to_bracket(text, p, known);
     p.apposition = apposition_at(text, p.end);
     if (!p.apposition.empty()) bracket_end = p.end + word_count(p.apposition) + 2;
