@@ -499,6 +499,17 @@ TEST(Keywords, MapWordsTheTaggerLeftOutBeforeANameNarrowIt) {
                {"On(object_4, layer_3)", "On(object_5, layer_3)"});
 }
 
+TEST(Keywords, ACorrectionNamingOneThingOfSeveralTakesBackOnlyItsPart) {
+  expect_goals("household_service",
+               "1 . Grab/A the coke/T and the tea/T and put/A them/T on the table/D | "
+               "2 . Actually , put/A the tea/T on the desk/D instead",
+               {"On(coke, table)", "On(tea, desk)"});
+  expect_goals("household_service",
+               "1 . Grab/A the coke/T and put/A it/T on the table/D | "
+               "2 . Actually , put/A the coke/T on the desk/D instead",
+               {"On(coke, desk)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "../common/text.hpp"
 #include "keyword_steps.hpp"
 
 namespace llmbt::parser {
@@ -131,6 +132,19 @@ std::vector<std::pair<int, std::vector<std::size_t>>> named_items(
   return items;
 }
 
+// "Put them on the mat. Actually, put the red marker on the tray instead": a correction that
+// names one thing of a step acting on several takes back that thing's part alone, which the
+// later step replaces anyway; the others stay where the step put them.
+bool corrects_a_part(const StepKeywords& taken, const StepKeywords& correcting,
+                     const KeywordSpec& spec) {
+  const auto was = taken.spans.find("target"), now = correcting.spans.find("target");
+  if (was == taken.spans.end() || now == correcting.spans.end() || now->second.size() != 1 ||
+      is_pronoun(first_word(now->second.front().text), spec))
+    return false;
+  return was->second.size() > 1 ||
+         spec.plural_pronouns.count(detail::lower(first_word(was->second.front().text)));
+}
+
 }  // namespace
 
 std::vector<StepKeywords> take_back_corrections(std::vector<StepKeywords> steps,
@@ -169,7 +183,7 @@ std::vector<StepKeywords> take_back_corrections(std::vector<StepKeywords> steps,
         step_since = step_since || (kept[s] && steps[s].word > last_taken_back_by);
       for (std::size_t s = before; s-- > 0 && (last_taken_back_by == 0 || step_since);)
         if (kept[s]) {
-          kept[s] = false;
+          kept[s] = corrects_a_part(steps[s], steps[before], spec);
           steps[before].corrects = true;  // below the list, it is still no closing remark
           break;
         }
