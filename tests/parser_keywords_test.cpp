@@ -510,6 +510,13 @@ TEST(Keywords, ACorrectionNamingOneThingOfSeveralTakesBackOnlyItsPart) {
                {"On(coke, desk)"});
 }
 
+TEST(Keywords, AnUntaggedPlaceThatTheMapLacksIsNamedInTheError) {
+  const ParseResult r = expect_one_error(
+      "cargo_sorting", "1 . Pick/A up the yellow/T block/t | 2 . Place/A it/T in the bin",
+      "line 2 (place): the map has nothing called 'bin'");
+  EXPECT_EQ(goals_of(r), Texts{"Holding(object_4)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

@@ -74,7 +74,9 @@ void StepReader::read(StepKeywords step, const std::string& where) {
     } else if (!step.inferred || opens_line(step.word)) {
       // A verb we supplied that fits nothing was a word of prose, unless it opens its line.
       const std::string untagged = untagged_object(text_, step.word, spec_);
-      if (!untagged.empty() && !step.spans.count("target")) {
+      if (const std::string lacking = untagged_place(step, true); !lacking.empty()) {
+        result_.errors.push_back(where + ": the map has nothing called '" + lacking + "'");
+      } else if (!untagged.empty() && !step.spans.count("target")) {
         result_.errors.push_back(where + ": the map has nothing called '" + untagged + "'");
         state_.last_unknown = true;
       } else {
@@ -189,8 +191,23 @@ bool StepReader::read_untagged(StepKeywords& step, const std::string& where) {
 // words after "to" in the step's clause when they name nothing of the map, else "".
 std::string StepReader::untagged_destination(const StepKeywords& step,
                                              const atl::Atom& condition) const {
-  if (!uses(condition, "target") || uses(condition, "destination") ||
-      step.spans.count("destination") || step.spans.count("location"))
+  if (!uses(condition, "target") || uses(condition, "destination")) return "";
+  return untagged_place(step, false);
+}
+
+// Whether a form of `verb` is one of a condition that puts something somewhere.
+bool StepReader::places_things(const std::string& verb) const {
+  const std::vector<std::string> forms = verb_forms(verb, spec_);
+  return std::any_of(spec_.actions.begin(), spec_.actions.end(), [&](const auto& a) {
+    return uses(spec_.conditions.at(a.first), "destination") && any_form_in(forms, a.second);
+  });
+}
+
+// For a step of a verb that places things and names no place: the untagged words after "to"
+// (or after any relation but a source, with `any_relation`) in its clause when they name
+// nothing of the map ("place the yellow block in the bin"), else "".
+std::string StepReader::untagged_place(const StepKeywords& step, bool any_relation) const {
+  if (step.spans.count("destination") || step.spans.count("location") || !places_things(step.verb))
     return "";
   auto tagged = [&](std::size_t i) {
     return std::any_of(step.spans.begin(), step.spans.end(), [&](const auto& role) {
@@ -198,11 +215,6 @@ std::string StepReader::untagged_destination(const StepKeywords& step,
                          [&](const StepPhrase& p) { return p.first <= i && i < p.end; });
     });
   };
-  const std::vector<std::string> forms = verb_forms(step.verb, spec_);
-  const bool places = std::any_of(spec_.actions.begin(), spec_.actions.end(), [&](const auto& a) {
-    return uses(spec_.conditions.at(a.first), "destination") && any_form_in(forms, a.second);
-  });
-  if (!places) return "";
   std::string words;
   bool after_to = false;
   for (std::size_t i = step.word + 1; i < text_.words.size() && text_.line_of(i) == step.line;
@@ -212,7 +224,8 @@ std::string StepReader::untagged_destination(const StepKeywords& step,
         (after_to && (tagged(i) || is_action_word(w, spec_))))
       break;
     if (after_to && !spec_.words.ignored.count(w)) words += (words.empty() ? "" : " ") + w;
-    after_to = after_to || w == "to";
+    after_to = after_to || w == "to" ||
+               (any_relation && spec_.words.relations.count(w) && !spec_.sources.count(w));
   }
   return !words.empty() && candidates(words).empty() ? words : "";
 }
