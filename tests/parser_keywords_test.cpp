@@ -517,6 +517,35 @@ TEST(Keywords, AnUntaggedPlaceThatTheMapLacksIsNamedInTheError) {
   EXPECT_EQ(goals_of(r), Texts{"Holding(object_4)"});
 }
 
+TEST(Keywords, ABracketRightAfterAVerbOrARelationHoldsTheStepsNames) {
+  expect_goals("cargo_sorting",
+               "1 . pick/A _ up ( object/T _ 5/t ) | 2 . place/A ( object/T _ 5/t , position/D "
+               "_ 22/d )",
+               {"On(object_5, position_22)"});
+  expect_goals("cargo_sorting", "take/A [ object/T 2/t ] and put/A it/T on [ position/D 22/d ]",
+               {"On(object_2, position_22)"});
+  // After a name, a bracket still says which thing the name means.
+  expect_goals("cargo_sorting", "pick/A up the ball ( object/T 9/t ) and put/A it/T on layer/D 2/d",
+               {"On(object_9, layer_2)"});
+}
+
+TEST(Keywords, AHeaderLineWithoutANumberIsATitleEvenWithAVerb) {
+  const ParseResult r = parse("cargo_sorting",
+                              "# # # Task : move/A the balls/T to layer/D 1/d | * * 1 . * * "
+                              "Pick/A up the red/T ball/t | * * 2 . * * Place/A it/T on "
+                              "position/D 2/d of/d layer/d 1/d");
+  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+  EXPECT_EQ(goals_of(r), Texts{"On(object_9, position_12)"});
+  expect_goals("cargo_sorting", "# # # 1 . Pick/A up the red/T ball/t", {"Holding(object_9)"});
+}
+
+TEST(Keywords, TheMiddlePlaceIsTheMiddleOneOfAnOddNumber) {
+  expect_goals("cargo_sorting",
+               "pick/A up object/T 5/t and place/A it/T in the middle/D position/d of/d the/d "
+               "table/d",
+               {"On(object_5, position_2)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

@@ -50,8 +50,10 @@ sources: [from, off]
 politeness: ["for me", please, "thank you", thanks, kindly, "if you can", "if possible"]
 # Ordinal places: "the second position of layer 3" is the 2nd of layer 3's places named
 # "position ..." (by the number in their names, else in map order); "the top layer" the highest.
+# -1 is the last, 0 the middle one of an odd number.
 ordinals: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, sixth: 6, seventh: 7,
-           eighth: 8, ninth: 9, tenth: 10, 1st: 1, 2nd: 2, 3rd: 3, 4th: 4, 5th: 5, last: -1}
+           eighth: 8, ninth: 9, tenth: 10, 1st: 1, 2nd: 2, 3rd: 3, 4th: 4, 5th: 5, last: -1,
+           middle: 0, center: 0, centre: 0}
 extremes: {top: highest, topmost: highest, highest: highest, upper: highest, uppermost: highest,
            bottom: lowest, lowest: lowest, lower: lowest, bottommost: lowest}
 # A sentence that opens with one of these takes back the step before it ("Wait - position 21

@@ -85,10 +85,9 @@ void read_ordinals(const YAML::Node& root, const std::string& path, KeywordSpec&
   if (const YAML::Node ordinals = mapping(root, "ordinals", path, false))
     for (const auto& entry : ordinals) {
       int n = 0;
-      if (!entry.second.IsScalar() || !YAML::convert<int>::decode(entry.second, n) || n == 0 ||
-          n < -1)
+      if (!entry.second.IsScalar() || !YAML::convert<int>::decode(entry.second, n) || n < -1)
         throw InputError(path, entry.second.Mark().line + 1,
-                         "an ordinal is a position from 1, or -1 for the last");
+                         "an ordinal is a position from 1, -1 for the last or 0 for the middle");
       spec.ordinals[lower(entry.first.as<std::string>())] = n;
     }
   if (const YAML::Node extremes = mapping(root, "extremes", path, false))

@@ -457,6 +457,8 @@ void correction_verbs(const LabeledText& text, const std::set<std::string>& know
 
 }  // namespace
 
+constexpr std::size_t kHeaderMarkerWords = 6;  // words of "### Step 1:", where a number may be
+
 LabeledText::LabeledText(const std::vector<std::string>& w, const std::vector<int>& l,
                          const KeywordSpec& spec)
     : words(w),
@@ -478,25 +480,41 @@ LabeledText::LabeledText(const std::vector<std::string>& w, const std::vector<in
     const bool acts = std::any_of(words.begin() + static_cast<long>(first),
                                   words.begin() + static_cast<long>(end),
                                   [&](const auto& x) { return is_action_word(x, spec); });
+    // "### Task: move the balls to layer 1" is a title: a "##" line acts only when numbered.
     const bool header = end - first > 2 && words[first] == "#" && words[first + 1] == "#";
-    if ((header || bold) && !acts)
+    const bool numbered =
+        std::any_of(words.begin() + static_cast<long>(first),
+                    words.begin() + static_cast<long>(std::min(end, first + kHeaderMarkerWords)),
+                    [](const auto& x) { return is_number(x); });
+    if ((header && (!acts || !numbered)) || (bold && !acts))
       std::fill(heading.begin() + static_cast<long>(first),
                 heading.begin() + static_cast<long>(end), true);
     first = end;
   }
   // Only a bracket closed on its line holds words: "(a" and "[ b ." are list markers.
-  std::vector<std::size_t> open;
+  std::vector<std::pair<std::size_t, bool>> open;  // where, whether it holds a note
   for (std::size_t i = 0; i < words.size(); ++i) {
     if (i > 0 && line_of(i) != line_of(i - 1)) open.clear();
     // '["Pick up ...", ...]': a JSON array of steps is no note.
     const bool json = words[i] == "[" && i + 1 < words.size() && words[i + 1] == "\"";
-    if (opens_bracket(words[i]) && !json) open.push_back(i);
+    if (opens_bracket(words[i])) open.emplace_back(i, !json && !names_in_bracket(i, spec));
     if (closes_bracket(words[i]) && !open.empty()) {
-      std::fill(bracketed.begin() + static_cast<long>(open.back()) + 1,
-                bracketed.begin() + static_cast<long>(i), true);
+      if (open.back().second)
+        std::fill(bracketed.begin() + static_cast<long>(open.back().first) + 1,
+                  bracketed.begin() + static_cast<long>(i), true);
       open.pop_back();
     }
   }
+}
+
+// "place(object_5, position_22)", "take [object_2] off the table", "put it on [position_22]":
+// a bracket right after a verb, its particle, a relation or an article holds the step's own
+// names, not a note about the phrase before it.
+bool LabeledText::names_in_bracket(std::size_t i, const KeywordSpec& spec) const {
+  if (i == 0 || line_of(i - 1) != line_of(i)) return false;
+  const std::string before = lower(i - 1);
+  return is_action_word(before, spec) || spec.particles.count(before) ||
+         spec.words.relations.count(before) || spec.words.ignored.count(before) || before == "to";
 }
 
 std::string LabeledText::lower(std::size_t i) const { return detail::lower(words[i]); }

@@ -25,6 +25,9 @@ struct LabeledText {
   std::vector<bool> heading;      // whether each word is on a heading line ("## ...", "**...**")
   int line_of(std::size_t i) const { return i < lines.size() ? lines[i] : 0; }
   std::string lower(std::size_t i) const;
+
+ private:
+  bool names_in_bracket(std::size_t i, const KeywordSpec& spec) const;
 };
 
 // One phrase of a step: words [first, end), and what stands in brackets right after it

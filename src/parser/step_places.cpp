@@ -274,6 +274,9 @@ std::vector<std::string> StepReader::ordinal_place(const std::string& phrase) co
                    [](auto* a, auto* b) { return first_number(a->name) < first_number(b->name); });
   const int n = ordinal->second;
   if (n > static_cast<int>(places.size())) return {};
+  if (n == 0)  // the middle one: of an even number there is none
+    return places.size() % 2 == 1 ? std::vector<std::string>{places[places.size() / 2]->id}
+                                  : std::vector<std::string>{};
   return {places[n < 0 ? places.size() - 1 : static_cast<std::size_t>(n - 1)]->id};
 }
 
