@@ -546,6 +546,28 @@ TEST(Keywords, TheMiddlePlaceIsTheMiddleOneOfAnOddNumber) {
                {"On(object_5, position_2)"});
 }
 
+TEST(Keywords, ABracketAfterANameThatOpensWithAVerbIsAStep) {
+  expect_goals("household_service",
+               "take/A the milk/T to the desk/L ( put/A it/T on desk/D top/d )",
+               {"On(milk, desk_top)"});
+}
+
+TEST(Keywords, SorryIMeanCorrectsThePlaceBeforeIt) {
+  expect_goals("household_service",
+               "pick/A up the bread/T and put/A it/T on position/D 17/d of/d the/d table/d , "
+               "sorry i mean/D position/d 18/d of/d the/d table/d",
+               {"On(bread, table_position_18)"});
+}
+
+TEST(Keywords, AShortWordWithALetterLeftOutIsReadAsTheMapsWord) {
+  const ParseResult r =
+      parse("cargo_sorting", "pick/A up the blu/T cylinder/t and place/A it/T on layer/D 3/d");
+  EXPECT_EQ(goals_of(r), Texts{"On(object_6, layer_3)"});
+  EXPECT_EQ(r.notes, Texts{"read 'blu cylinder' as 'blue cylinder'"});
+  // A short word is not read as another of its length: "bax" is no "box".
+  expect_one_error("cargo_sorting", "pick/A up the red/T bax/t", "nothing called 'red bax'");
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

@@ -61,7 +61,8 @@ extremes: {top: highest, topmost: highest, highest: highest, upper: highest, upp
 # item N when it names one ("Correction: step 2 should be ..."). Only the step right after it
 # in its own sentence asks for something; the rest of that sentence says why.
 corrections: [wait, actually, correction, corrected, instead, oops, sorry, "scratch that",
-              "on second thought", "let me correct", "let me fix", "let me redo", hmm, no]
+              "on second thought", "let me correct", "let me fix", "let me redo", hmm, no,
+              "i mean"]
 # After one of these a correction may open its clause ("on position 1 - wait, position 3",
 # "on position 3 of layer 2, wait no - position 4").
 clause_marks: ["-", "—", "–", ","]

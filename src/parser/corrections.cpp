@@ -51,11 +51,10 @@ bool opens_sentence(const LabeledText& text, std::size_t i) {
 
 }  // namespace
 
-std::size_t correction_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
-  // "... on position 1 — wait, ...": after a dash or a comma a correction opens its clause.
-  const bool after_mark = i > 0 && text.line_of(i - 1) == text.line_of(i) &&
-                          spec.clause_marks.count(text.words[i - 1]) > 0;
-  if (!starts_with_letter(text.words[i]) || !(opens_sentence(text, i) || after_mark)) return 0;
+namespace {
+
+// The number of words of the first phrase of `corrections` at word `i` ("no wait": 2), or 0.
+std::size_t correction_words_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
   for (const std::string& phrase : spec.corrections) {
     std::size_t n = 0, at = 0;
     for (; at <= phrase.size() && i + n < text.words.size(); ++n) {
@@ -63,16 +62,27 @@ std::size_t correction_at(const LabeledText& text, std::size_t i, const KeywordS
       if (text.lower(i + n) != phrase.substr(at, space - at)) break;
       at = space + 1;
     }
-    if (at <= phrase.size()) continue;  // not every word matched
-    const std::size_t next = i + n;
-    if (next >= text.words.size() || text.line_of(next) != text.line_of(i)) return n;
-    if (text.lower(next) == "of") return 0;
-    // "no wait, ...": one correction word after another is one correction.
-    const bool another = std::find(spec.corrections.begin(), spec.corrections.end(),
-                                   text.lower(next)) != spec.corrections.end();
-    if (!has_alnum(text.words[next]) || is_action_word(text.words[next], spec) || another)
-      return n + (another ? 1 : 0);
+    if (at > phrase.size()) return n;  // every word matched
   }
+  return 0;
+}
+
+}  // namespace
+
+std::size_t correction_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
+  // "... on position 1 — wait, ...": after a dash or a comma a correction opens its clause.
+  const bool after_mark = i > 0 && text.line_of(i - 1) == text.line_of(i) &&
+                          spec.clause_marks.count(text.words[i - 1]) > 0;
+  if (!starts_with_letter(text.words[i]) || !(opens_sentence(text, i) || after_mark)) return 0;
+  const std::size_t n = correction_words_at(text, i, spec);
+  if (n == 0) return 0;
+  const std::size_t next = i + n;
+  if (next >= text.words.size() || text.line_of(next) != text.line_of(i)) return n;
+  if (text.lower(next) == "of") return 0;
+  // "no wait, ...", "sorry i mean ...": one correction after another is one correction.
+  const std::size_t another = correction_words_at(text, next, spec);
+  if (!has_alnum(text.words[next]) || is_action_word(text.words[next], spec) || another > 0)
+    return n + another;
   return 0;
 }
 

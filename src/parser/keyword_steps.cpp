@@ -140,10 +140,27 @@ void unknown_modifiers(const LabeledText& text, const std::set<std::string>& kno
         !spec.particles.count(w) && !is_pronoun(w, spec) && !is_action_word(w, spec) &&
         !spec.states.count(w) && !spec.subjects.count(w) && !spec.step_joiners.count(w) &&
         !spec.never_verbs.count(w) && !spec.ordinals.count(w) && !spec.extremes.count(w) &&
-        !spec.list_words.count(w) && !spec.sources.count(w) && w != "to" && w != "of";
+        !spec.list_words.count(w) && !spec.sources.count(w) && !spec.rewordings.count(w) &&
+        w != "to" && w != "of";
     if (!modifier) continue;
     labels[i - 1] = l;
     labels[i] = inside(l);
+  }
+}
+
+// "sorry, I mean / position 18 of the table" with "mean" tagged as the name's first word: a
+// word of `rewordings` the map does not know opens no name.
+void rewordings_tagged_as_names(const LabeledText& text, const std::set<std::string>& known,
+                                const KeywordSpec& spec, std::vector<Label>& labels) {
+  for (std::size_t i = 0; i + 1 < text.words.size() && i + 1 < labels.size(); ++i) {
+    const Label l = labels[i];
+    const std::string w = text.lower(i);
+    if ((l != Label::BTarget && l != Label::BDestination && l != Label::BLocation) ||
+        labels[i + 1] != inside(l) || !spec.rewordings.count(w) || known.count(w) ||
+        is_pronoun(w, spec))
+      continue;
+    labels[i] = Label::O;
+    labels[i + 1] = l;
   }
 }
 
@@ -556,6 +573,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   spots_between(text, map, spec, mended);
   ordinals_tagged_as_actions(text, spec, mended);  // after the names the tagger missed
   verbs_tagged_as_names(text, spec, mended);
+  rewordings_tagged_as_names(text, known, spec, mended);
   unknown_modifiers(text, known, spec, mended);
   return mended;
 }
@@ -834,6 +852,9 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
     extend_by_modifiers(text, p, tagged, known, map, spec);
     extend_to_bracket(text, p, known);
     p.apposition = apposition_at(text, p.end);
+    // "take the milk to the desk (put it on desk_top)": a bracket opening with a verb is a step.
+    if (!p.apposition.empty() && opens_bracket_with_verb(text, p.end + 1, actions))
+      p.apposition.clear();
     if (!p.apposition.empty()) bracket_end = p.end + word_count(p.apposition) + 2;
     return p;
   };

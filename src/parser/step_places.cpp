@@ -51,19 +51,22 @@ std::size_t distance(const std::string& a, const std::string& b, std::size_t bou
 
 // The phrase with each word the map lacks replaced by the one map word nearest to it with the
 // same first letter (a slip seldom hits the first: "till" is no "sill"): one edit for words of
-// 5 to 7 letters, two from 8 on; a word with two nearest stays.
+// 5 to 7 letters, two from 8 on, and for a word of 3 or 4 letters only one letter left out
+// ("blu"); a word with two nearest stays.
 std::string respelt(const std::string& phrase, const std::set<std::string>& known) {
-  constexpr std::size_t kShortest = 5, kLong = 8, kLongestWord = 40;
+  constexpr std::size_t kShort = 3, kShortest = 5, kLong = 8, kLongestWord = 40;
   std::string out;
   for (const std::string& word : basic_tokenize(phrase)) {
     std::string best = word;
-    if (word.size() >= kShortest && word.size() <= kLongestWord && !known.count(word) &&
+    if (word.size() >= kShort && word.size() <= kLongestWord && !known.count(word) &&
         std::all_of(word.begin(), word.end(), [](unsigned char c) { return std::isalpha(c); })) {
       const std::size_t bound = word.size() >= kLong ? 2 : 1;
+      const bool short_word = word.size() < kShortest;
       std::size_t nearest = bound + 1;
       int ties = 0;
       for (const std::string& k : known) {
-        if (k.empty() || k.front() != word.front()) continue;
+        if (k.empty() || k.front() != word.front() || (short_word && k.size() != word.size() + 1))
+          continue;
         const std::size_t d = distance(word, k, bound);
         if (d < nearest) {
           nearest = d;
