@@ -876,7 +876,15 @@ TEST(Keywords, StepsTextPassesOverReasoningAndReadsJsonLists) {
   EXPECT_EQ(steps(R"(["Pick up object 1.", "Place it on layer 2."])"),
             "1. Pick up object 1.\n2. Place it on layer 2.\n");
   EXPECT_EQ(steps("```json\n{\"steps\": [\"Open the fridge.\"]}\n```"), "1. Open the fridge.\n");
-  // Not a list of strings: read as it is.
+  // Steps as objects: their strings in order, a relation key before its value, "to" before
+  // a third.
+  EXPECT_EQ(steps(R"([{"step": 1, "action": "pick up", "object": "object 1"},
+                      {"object": "object 1", "action": "move", "from": "position 1",
+                       "to": "layer 2"},
+                      {"action": "place", "object": "object 1", "place": "layer 3"}])"),
+            "1. pick up object 1\n2. object 1 move from position 1 to layer 2\n"
+            "3. place object 1 to layer 3\n");
+  // Not a list of strings or objects: read as it is.
   EXPECT_EQ(steps("[1, 2]"), "[1, 2]");
   // The map's ids written as they are read with spaces; other underscores stay.
   EXPECT_EQ(steps("1. Pick up the ball (object_9) and place it on position_34, not_an_id."),

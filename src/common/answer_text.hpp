@@ -5,13 +5,15 @@
 //
 //   <think> ... </think>        a reasoning model's thoughts: blanked, line breaks kept
 //   Reasoning: ... (to a list)  a paragraph opened by a reasoning label: blanked the same way
-//   ["Pick up ...", ...]         a JSON list of steps, or {"steps": [...]}, alone or fenced:
-//                               one numbered line per step
+//   ["Pick up ...", ...]         a JSON list of steps (strings, or objects of an action and
+//                               its names), or {"steps": [...]}, alone or fenced: one
+//                               numbered line per step
 
 #include <algorithm>
 #include <cctype>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -74,8 +76,28 @@ inline std::string without_reasoning_paragraphs(std::string text,
   return text;
 }
 
+// One step of a JSON list written as an object ({"action": "place", "object": "the cup",
+// "place": "the desk"}): its string values in order, a value under a relation key ("from",
+// "on", "to") after that key, any other third value or later after "to": "place the cup to
+// the desk". Numbers ("step": 1) are no part of it.
+inline std::string json_step_line(const nlohmann::ordered_json& step,
+                                  const std::set<std::string>& relations) {
+  std::string line;
+  int values = 0;
+  for (const auto& [key, value] : step.items()) {
+    if (!value.is_string()) continue;
+    const std::string k = lower(key);
+    const std::string before = k == "to" || relations.count(k) ? k : values >= 2 ? "to" : "";
+    for (const std::string& w : {before, value.get<std::string>()})
+      if (!w.empty()) line += (line.empty() ? "" : " ") + w;
+    ++values;
+  }
+  return line;
+}
+
 // The steps of a JSON answer, one numbered line each; nullopt when it is not one.
-inline std::optional<std::string> json_steps(std::string_view answer) {
+inline std::optional<std::string> json_steps(std::string_view answer,
+                                             const std::set<std::string>& relations) {
   std::string body = trim(answer);
   if (body.starts_with("```")) {  // ```json ... ```
     const std::size_t first = body.find('\n'), last = body.rfind("```");
@@ -83,25 +105,28 @@ inline std::optional<std::string> json_steps(std::string_view answer) {
     body = trim(std::string_view(body).substr(first + 1, last - first - 1));
   }
   if (body.empty() || (body.front() != '[' && body.front() != '{')) return std::nullopt;
-  const nlohmann::json j = nlohmann::json::parse(body, nullptr, false);
-  const nlohmann::json* steps = &j;
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(body, nullptr, false);
+  const nlohmann::ordered_json* steps = &j;
   if (j.is_object() && j.contains("steps")) steps = &j["steps"];
   if (!steps->is_array() || steps->empty() || steps->size() > kMaxJsonSteps) return std::nullopt;
   std::string out;
   int n = 0;
   for (const auto& step : *steps) {
-    if (!step.is_string()) return std::nullopt;
-    std::string line = step.get<std::string>();
+    if (!step.is_string() && !step.is_object()) return std::nullopt;
+    std::string line = step.is_string() ? step.get<std::string>() : json_step_line(step, relations);
+    if (line.empty()) return std::nullopt;
     std::replace(line.begin(), line.end(), '\n', ' ');
     out += std::to_string(++n) + ". " + line + "\n";
   }
   return out;
 }
 
-inline std::string answer_text(std::string_view answer, const std::vector<std::string>& labels) {
+// `relations`: the words a JSON step's key may be to say where its value stands ("from").
+inline std::string answer_text(std::string_view answer, const std::vector<std::string>& labels,
+                               const std::set<std::string>& relations = {}) {
   const std::string text =
       without_reasoning_paragraphs(without_think_blocks(std::string(answer)), labels);
-  if (auto steps = json_steps(text)) return *steps;
+  if (auto steps = json_steps(text, relations)) return *steps;
   return text;
 }
 

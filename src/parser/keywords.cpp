@@ -96,7 +96,8 @@ bool asks(const std::string& text, const std::vector<std::string>& markers) {
 }  // namespace
 
 std::string KeywordParser::steps_text(std::string_view answer, const map::SemanticMap& map) const {
-  const std::string text = detail::answer_text(answer, spec_->reasoning_labels);
+  const std::string text =
+      detail::answer_text(answer, spec_->reasoning_labels, spec_->words.relations);
   return asks(text, spec_->question_markers) ? std::string() : spaced_ids(text, map);
 }
 
