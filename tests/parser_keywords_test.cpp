@@ -568,6 +568,18 @@ TEST(Keywords, AShortWordWithALetterLeftOutIsReadAsTheMapsWord) {
   expect_one_error("cargo_sorting", "pick/A up the red/T bax/t", "nothing called 'red bax'");
 }
 
+TEST(Keywords, APlaceTaggedAsAThingAfterToIsWhereItGoes) {
+  expect_goals("cargo_sorting",
+               "move/A [ object/T 1/t ] from [ position/L 11/l ] to [ position/T 14/t ]",
+               {"On(object_1, position_14)"});
+}
+
+TEST(Keywords, NeighbouringIdsReadWithSpacesAreOneId) {
+  expect_goals("household_service",
+               "grab/A the milk/T and set/A it/T down on table/D position/D 16/d",
+               {"On(milk, table_position_16)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

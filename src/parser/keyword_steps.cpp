@@ -233,7 +233,10 @@ std::string words_between(const LabeledText& text, std::size_t from, std::size_t
 
 bool is_exact_name(const map::SemanticMap& map, const std::string& phrase) {
   const auto words = basic_tokenize(phrase);
-  auto same = [&](const std::string& name) { return basic_tokenize(name) == words; };
+  auto same = [&](std::string name) {
+    std::replace(name.begin(), name.end(), '_', ' ');  // an id read with spaces: "position 14"
+    return basic_tokenize(name) == words;
+  };
   return std::any_of(map.objects.begin(), map.objects.end(),
                      [&](const auto& o) { return same(o.name) || same(o.id); }) ||
          std::any_of(map.locations.begin(), map.locations.end(),
@@ -822,10 +825,19 @@ bool opens_bracket_with_verb(const LabeledText& text, std::size_t i,
 
 namespace {
 
-// Whether "and" stands right before word `i`, determiners aside.
-bool joined_by_and(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
-  while (i > 0 && spec.words.ignored.count(text.lower(i - 1))) --i;
-  return i > 0 && text.lower(i - 1) == "and";
+// Whether `word` stands right before word `i`, determiners and brackets aside.
+bool preceded_by(const LabeledText& text, std::size_t i, const KeywordSpec& spec,
+                 const std::string& word) {
+  while (i > 0 && (spec.words.ignored.count(text.lower(i - 1)) || opens_bracket(text.words[i - 1])))
+    --i;
+  return i > 0 && text.lower(i - 1) == word;
+}
+
+// Whether a phrase names places of the map and no object.
+bool names_places(const map::SemanticMap& map, const std::string& phrase, const KeywordSpec& spec) {
+  const auto ids = map::ground(map, phrase, spec.words);
+  return !ids.empty() &&
+         std::none_of(ids.begin(), ids.end(), [&](const auto& id) { return map.find_object(id); });
 }
 
 }  // namespace
@@ -900,7 +912,13 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
     // "Grab the green ball from layer 2 and the blue ball from the table": after where the
     // first came from, "and" joins a second thing to take.
     const bool joined_thing = k.role == "Target" && spans.count("location") &&
-                              !spans.count("destination") && joined_by_and(text, k.word, spec);
+                              !spans.count("destination") && preceded_by(text, k.word, spec, "and");
+    // "move [x] from [a] to [b]" with b tagged as a thing: after "to", a place is where it goes.
+    if (k.role == "Target" && spans.count("location") && !spans.count("destination") &&
+        preceded_by(text, k.word, spec, "to") && names_places(map, k.text, spec)) {
+      spans["destination"].push_back(phrase_of(k));
+      continue;
+    }
     if (k.role == "Target" && (spans.count("destination") || spans.count("location")) &&
         !joined_thing)
       continue;
