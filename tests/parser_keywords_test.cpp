@@ -580,6 +580,27 @@ TEST(Keywords, NeighbouringIdsReadWithSpacesAreOneId) {
                {"On(milk, table_position_16)"});
 }
 
+TEST(Keywords, AMapNameOpeningAnItemBeforeAnArticleIsAnUnknownAction) {
+  expect_one_error("eval/parser_maps/mailroom.xml",
+                   "1 . take/A the registered/T letter/t | 2 . stamp the registered letter",
+                   "line 2 (stamp): unknown action 'stamp'");
+}
+
+TEST(Keywords, AMisspeltVerbIsReadAsTheSpecsVerbWithANote) {
+  const ParseResult r = parse("household_service",
+                              "1 . pick/A up teh juice/T | 2 . palce/A it/T on top/D of/d the/d "
+                              "desk/d");
+  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+  EXPECT_EQ(goals_of(r), Texts{"On(juice, desk_top)"});
+  EXPECT_EQ(r.notes, Texts{"read 'palce' as 'place'"});
+}
+
+TEST(Keywords, AVerbAfterAnArticleInAnUntaggedNameIsPartOfIt) {
+  expect_goals("eval/parser_maps/mailroom.xml",
+               "pick/A up the roll of labels and put/A it/T in cabinet/D position/d 2/d",
+               {"On(label_roll, cabinet_position_2)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

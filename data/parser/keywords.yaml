@@ -2,7 +2,7 @@
 # steps become goal conditions.
 
 # Words that do not name anything: dropped before grounding a phrase in the map.
-ignored: [the, a, an, my, your, this, that, these, those, some]
+ignored: [the, a, an, my, your, this, that, these, those, some, teh]  # teh: a slip for the
 # Words of a verb phrase after the verb ("pick up"): not part of what it names.
 particles: [up, down, out, off, over, back, away]
 # A step ends at the end of its sentence (and of its line): names after it are no part of it,

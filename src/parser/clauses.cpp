@@ -229,10 +229,13 @@ std::vector<std::string> unknown_imperatives(const LabeledText& text,
       // opens a list item in capitals ("4. Close the fridge").
       const bool bare = !known.count(w) && !spec.words.relations.count(w) && !is_pronoun(w, spec) &&
                         !spec.subjects.count(w) && !spec.never_verbs.count(w);
+      // "3. stamp the registered letter": a word of the map's names opening an item with an
+      // article after it acts, it names nothing.
       const bool verb_like =
           !spec.particles.count(w) &&
           (bare || (opens_line &&
-                    (joined || std::isupper(static_cast<unsigned char>(text.words[verb][0])))));
+                    (joined || std::isupper(static_cast<unsigned char>(text.words[verb][0])) ||
+                     spec.words.ignored.count(text.lower(verb + 1)))));
       // "- **Nurse station**": a name of the map, not a verb and what it acts on.
       std::string words;
       for (std::size_t i = verb; i < stop; ++i)

@@ -964,8 +964,10 @@ std::string untagged_object(const LabeledText& text, std::size_t verb, const Key
     if (!same_line(i)) break;
     const std::string w = text.lower(i);
     if (out.empty() && w == "to") continue;  // "go to the hallway"
+    // "the roll of labels": a verb right after an article is a name's noun.
+    const bool after_article = spec.words.ignored.count(text.lower(i - 1)) > 0;
     if (!has_alnum(w) || w == "to" || spec.words.relations.count(w) || spec.step_joiners.count(w) ||
-        is_action_word(w, spec))
+        (is_action_word(w, spec) && !after_article))
       break;
     if (spec.words.ignored.count(w) || (out.empty() && spec.particles.count(w))) continue;
     out += (out.empty() ? "" : " ") + text.words[i];

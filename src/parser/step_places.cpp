@@ -112,6 +112,17 @@ std::vector<std::string> StepReader::candidates(const std::string& phrase, bool 
   return ids;
 }
 
+// "palce it on top of the desk": an action word the spec lacks read as the one spec verb
+// nearest to it, the way `respelt` reads names; "" when none or several are.
+std::string StepReader::respelt_verb(const std::string& verb) const {
+  std::set<std::string> verbs;
+  for (const auto& [lemma, forms] : spec_.actions)
+    for (const std::string& form : forms)
+      if (form.find(' ') == std::string::npos) verbs.insert(form);
+  const std::string fixed = respelt(verb, verbs);
+  return fixed != verb && verbs.count(fixed) ? fixed : "";
+}
+
 // Where a thing stands now: its place's base point, else its own position.
 std::optional<map::Vec3> StepReader::where_now(const std::string& id) const {
   if (const auto* o = state_.world.find_object(id)) {

@@ -61,6 +61,11 @@ void StepReader::read(StepKeywords step, const std::string& where) {
     place_pronoun(step);
     bool known = false;
     const atl::Atom* condition = condition_for(step, known);
+    if (const std::string fixed = known ? "" : respelt_verb(step.verb); !fixed.empty()) {
+      result_.notes.push_back("read '" + step.verb + "' as '" + fixed + "'");
+      step.verb = fixed;
+      condition = condition_for(step, known);
+    }
     if (!known) {
       if (!tells_a_state(step))
         result_.errors.push_back(where + ": unknown action '" + step.verb + "'");
