@@ -601,6 +601,14 @@ TEST(Keywords, AVerbAfterAnArticleInAnUntaggedNameIsPartOfIt) {
                {"On(label_roll, cabinet_position_2)"});
 }
 
+TEST(Keywords, AnUnknownWordOpeningAnItemInCapitalsIsNoPartOfTheNameAfterIt) {
+  const ParseResult r =
+      expect_one_error("eval/parser_maps/mailroom.xml",
+                       "1 . Open/A parcel/D locker/d 2/d . | 2 . Lock/D parcel/d locker/d 2/d .",
+                       "line 2 (lock): unknown action 'lock'");
+  EXPECT_EQ(goals_of(r), Texts{"Open(parcel_locker_2)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

@@ -46,7 +46,7 @@ bool clause_names_something(const LabeledText& text, std::size_t from, std::size
     if (i > from && !spec.words.relations.count(text.lower(i - 1)) && text.lower(i - 1) != "to")
       continue;
     std::string run;
-    for (std::size_t j = i; j < end && starts_with_letter(words[j]); ++j) {
+    for (std::size_t j = i; j < end && has_alnum(words[j]); ++j) {  // "parcel locker 2"
       run += " " + words[j];
       if (map::ground(map, run, spec.words).size() == 1) return true;
     }

@@ -124,6 +124,17 @@ Label begin_of(Label l) {
                                     : l;
 }
 
+// Whether word `i` opens a list item in capitals: after a marker ("7.", "-") on its line.
+bool opens_item_in_capitals(const LabeledText& text, std::size_t i) {
+  if (i == 0 || text.line_of(i - 1) != text.line_of(i) ||
+      !std::isupper(static_cast<unsigned char>(text.words[i][0])))
+    return false;
+  std::size_t j = i;
+  while (j > 0 && text.line_of(j - 1) == text.line_of(i) && !starts_with_letter(text.words[j - 1]))
+    --j;
+  return j == 0 || text.line_of(j - 1) != text.line_of(i);
+}
+
 // "Pick up the mint / plant", "go to the dining / room": a word right before a name that
 // neither the map nor the spec knows is part of the name, so that the map is seen to lack it
 // ("nothing called 'mint plant'") instead of the name being read as one it has.
@@ -141,7 +152,7 @@ void unknown_modifiers(const LabeledText& text, const std::set<std::string>& kno
         !spec.states.count(w) && !spec.subjects.count(w) && !spec.step_joiners.count(w) &&
         !spec.never_verbs.count(w) && !spec.ordinals.count(w) && !spec.extremes.count(w) &&
         !spec.list_words.count(w) && !spec.sources.count(w) && !spec.rewordings.count(w) &&
-        w != "to" && w != "of";
+        !opens_item_in_capitals(text, i - 1) && w != "to" && w != "of";
     if (!modifier) continue;
     labels[i - 1] = l;
     labels[i] = inside(l);
@@ -149,15 +160,16 @@ void unknown_modifiers(const LabeledText& text, const std::set<std::string>& kno
 }
 
 // "sorry, I mean / position 18 of the table" with "mean" tagged as the name's first word: a
-// word of `rewordings` the map does not know opens no name.
-void rewordings_tagged_as_names(const LabeledText& text, const std::set<std::string>& known,
-                                const KeywordSpec& spec, std::vector<Label>& labels) {
+// word of `rewordings` the map does not know opens no name, nor does a word it does not know
+// opening a list item in capitals ("7. Lock / parcel locker 2": an action, if one at all).
+void words_tagged_as_names(const LabeledText& text, const std::set<std::string>& known,
+                           const KeywordSpec& spec, std::vector<Label>& labels) {
   for (std::size_t i = 0; i + 1 < text.words.size() && i + 1 < labels.size(); ++i) {
     const Label l = labels[i];
     const std::string w = text.lower(i);
     if ((l != Label::BTarget && l != Label::BDestination && l != Label::BLocation) ||
-        labels[i + 1] != inside(l) || !spec.rewordings.count(w) || known.count(w) ||
-        is_pronoun(w, spec))
+        labels[i + 1] != inside(l) || known.count(w) || is_pronoun(w, spec) ||
+        (!spec.rewordings.count(w) && !opens_item_in_capitals(text, i)))
       continue;
     labels[i] = Label::O;
     labels[i + 1] = l;
@@ -576,7 +588,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   spots_between(text, map, spec, mended);
   ordinals_tagged_as_actions(text, spec, mended);  // after the names the tagger missed
   verbs_tagged_as_names(text, spec, mended);
-  rewordings_tagged_as_names(text, known, spec, mended);
+  words_tagged_as_names(text, known, spec, mended);
   unknown_modifiers(text, known, spec, mended);
   return mended;
 }
