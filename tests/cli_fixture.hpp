@@ -3,6 +3,7 @@
 // stdout and stderr, in a fresh folder per test.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -32,8 +33,10 @@ class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("llmbt_" + std::string(info->test_suite_name()) + "_" + info->name());
+    // The process id keeps two runs of the suite at once (a release and a sanitizer build)
+    // out of each other's folders.
+    dir_ = fs::temp_directory_path() / ("llmbt_" + std::string(info->test_suite_name()) + "_" +
+                                        info->name() + "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
