@@ -233,12 +233,17 @@ TEST(Keywords, WhatTheMapLacksIsAnErrorNeverAGoal) {
   EXPECT_NE(vague.errors[0].find("'blue cargo' is ambiguous"), std::string::npos)
       << vague.errors[0];
 
-  // The faulty step gives no goal; the steps before it keep theirs, and the error says why.
+  // The faulty step gives no goal, nor does the pick it was for; the error says why.
   const ParseResult wrong =
       parse("cargo_sorting", "Pick/A object/T 1/t . Place/A it/T on object/D 2/d .");
-  EXPECT_EQ(goals_of(wrong), Texts{"Holding(object_1)"});
+  EXPECT_TRUE(wrong.goals.empty()) << goals_of(wrong).front();
   ASSERT_FALSE(wrong.errors.empty());
   EXPECT_NE(wrong.errors[0].find("is not a place"), std::string::npos) << wrong.errors[0];
+  // Steps before a faulty one that is no place of theirs keep their goals.
+  const ParseResult other = parse(
+      "household_service", "Pick/A up the milk/T . Open/A the freezer/T . Go/A to the bar/L .");
+  EXPECT_EQ(goals_of(other), (Texts{"Holding(milk)", "Near(bar)"}));
+  ASSERT_EQ(other.errors.size(), 1u);
 }
 
 // Parses without errors into exactly `goals`.
@@ -514,7 +519,13 @@ TEST(Keywords, AnUntaggedPlaceThatTheMapLacksIsNamedInTheError) {
   const ParseResult r = expect_one_error(
       "cargo_sorting", "1 . Pick/A up the yellow/T block/t | 2 . Place/A it/T in the bin",
       "line 2 (place): the map has nothing called 'bin'");
-  EXPECT_EQ(goals_of(r), Texts{"Holding(object_4)"});
+  // The pick was for the place that failed: it asks for nothing either.
+  EXPECT_TRUE(r.goals.empty()) << goals_of(r).front();
+  // A place of something else that fails leaves what the hand holds.
+  EXPECT_EQ(goals_of(parse("cargo_sorting",
+                           "1 . Pick/A up the yellow/T block/t | 2 . Place/A the purple/T "
+                           "pyramid/t on layer/D 2/d")),
+            Texts{"Holding(object_4)"});
 }
 
 TEST(Keywords, ABracketRightAfterAVerbOrARelationHoldsTheStepsNames) {

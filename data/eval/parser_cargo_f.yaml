@@ -90,7 +90,7 @@ lists:
       3. Pick up the blue block.
       4. Place it on position 6 of layer 1.
       Hope this helps!
-    goals: ["On(object_7, position_33)", "Holding(object_10)"]
+    goals: ["On(object_7, position_33)"]  # no Holding: a pick whose place fails asks for nothing (data/eval/README.md)
     errors: true
 
   - id: cargo_f_11_markdown

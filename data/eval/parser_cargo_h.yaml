@@ -134,7 +134,7 @@ lists:
         "Place the green ball in the bin"
       ]
       ```
-    goals: ["On(object_8, position_33)", "Holding(object_7)"]
+    goals: ["On(object_8, position_33)"]  # no Holding: a pick whose place fails asks for nothing (data/eval/README.md)
     errors: true
 
   - id: cargo_h_14_drifting
@@ -202,7 +202,7 @@ lists:
     steps: |
       1. Fetch the red ball (object 9) and put it on position 2 of layer 1.
       2. Grab the blue cylinder (object 6), then drop it off at position 6 of layer 1.
-    goals: ["On(object_9, position_12)", "Holding(object_6)"]
+    goals: ["On(object_9, position_12)"]  # no Holding: a pick whose place fails asks for nothing (data/eval/README.md)
     errors: true
 
   - id: cargo_h_20_reasoning_error
@@ -224,7 +224,7 @@ lists:
       2. Place the yellow cylinder on position 2 of layer 2.
       3. Pick up the green ball.
       4. Place the green ball on position 4.
-    goals: ["On(object_8, position_22)", "Holding(object_7)"]
+    goals: ["On(object_8, position_22)"]  # no Holding: a pick whose place fails asks for nothing (data/eval/README.md)
     errors: true
 
   - id: cargo_h_22_chatty_error

@@ -37,7 +37,7 @@ lists:
       2. Place object 6 on position 33.
       3. Pick up object 10.
       4. Place object 10 on position 6 of layer 3.
-    goals: ["On(object_6, position_33)", "Holding(object_10)"]  # see README_set_n.md
+    goals: ["On(object_6, position_33)"]
   - id: cargo_n_06_terse
     steps: |
       1. Pick up the yellow block.
@@ -152,7 +152,7 @@ lists:
       3. Pick up the red cylinder.
       4. Place the red cylinder on the conveyor belt.
       ```
-    goals: ["On(object_7, position_31)", "Holding(object_2)"]  # see README_set_n.md
+    goals: ["On(object_7, position_31)"]
   - id: cargo_n_17_markdown
     steps: |
       ### Task: move the balls to layer 1
@@ -258,7 +258,7 @@ lists:
       2. Place the red ball on position 4 of layer 1.
       3. Pick up the yellow block.
       4. Place the yellow block in the bin.
-    goals: ["On(object_9, position_14)", "Holding(object_4)"]  # see README_set_n.md
+    goals: ["On(object_9, position_14)"]
   - id: cargo_n_27_reasoning_error
     errors: true
     steps: |

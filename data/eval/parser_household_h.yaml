@@ -109,7 +109,7 @@ lists:
     steps: |
       1. Go over to the table and grab the chips (potato chips, position 6 of the table).
       2. Carry the chips to the sofa and hand them to the user.
-    goals: ["Holding(potato_chips)"]
+    goals: []  # no Holding: a pick whose place fails asks for nothing (data/eval/README.md)
     errors: true
 
   - id: household_h_10_reasoning
@@ -193,7 +193,7 @@ lists:
       3. Pick up the coke.
       4. Open the freezer.
       5. Place the coke in the freezer.
-    goals: ["Holding(coke)"]
+    goals: []  # no Holding: a pick whose place fails asks for nothing (data/eval/README.md)
     errors: true
 
   - id: household_h_17_chatty

@@ -57,7 +57,7 @@ lists:
       1. Pick up the orange test tube.
       2. Open the centrifuge.
       3. Place the orange test tube in the centrifuge.
-    goals: ["Holding(tube_orange)"]
+    goals: []  # no Holding: a pick whose place fails asks for nothing (data/eval/README.md)
     errors: true
 
   - id: lab_h_07_chatty_error
@@ -215,7 +215,7 @@ lists:
       2. Place the can on slot 4 of the lower shelf.
       3. Pick up the white reagent bottle.
       4. Place the white reagent bottle on slot 5 of the lower shelf.
-    goals: ["On(can, lower_slot_4)", "Holding(bottle_white)"]
+    goals: ["On(can, lower_slot_4)"]  # no Holding: a pick whose place fails asks for nothing (data/eval/README.md)
     errors: true
 
   - id: lab_h_22_markdown

@@ -101,7 +101,23 @@ void StepReader::read(StepKeywords step, const std::string& where) {
   if (narrates && result_.errors.size() > errors_before) {
     result_.errors.resize(errors_before);
     state_ = before;
+  } else if (result_.errors.size() > errors_before) {
+    drop_pick_of_failed_place(step);
   }
+}
+
+// "3. Pick up the red cylinder. 4. Place it on the conveyor belt." with no conveyor belt:
+// the pick was for a place that failed, so it asks for nothing either; holding the cylinder
+// at the end was never the task.
+void StepReader::drop_pick_of_failed_place(const StepKeywords& step) {
+  if (!state_.held || !places_things(step.verb)) return;
+  if (const auto targets = step.spans.find("target"); targets != step.spans.end()) {
+    const std::string& phrase = targets->second.front().text;
+    if (!is_pronoun(first_word(phrase), spec_) && !describes(*state_.held, phrase)) return;
+  }
+  std::erase_if(result_.goals, [&](const Goal& g) {
+    return g.condition.name == spec_.in_hand && g.target == state_.held;
+  });
 }
 
 // "take the juice out of the fridge (open it first)": "it" for an object in a container (or

@@ -52,6 +52,7 @@ class StepReader {
   std::string untagged_destination(const StepKeywords& step, const atl::Atom& condition) const;
   std::string untagged_place(const StepKeywords& step, bool any_relation) const;
   bool places_things(const std::string& verb) const;
+  void drop_pick_of_failed_place(const StepKeywords& step);
   std::string respelt_verb(const std::string& verb) const;
   bool tells_a_state(const StepKeywords& step) const;
   bool leads_into_list(std::size_t i) const;
