@@ -620,6 +620,20 @@ TEST(Keywords, AnUnknownWordOpeningAnItemInCapitalsIsNoPartOfTheNameAfterIt) {
   EXPECT_EQ(goals_of(r), Texts{"Open(parcel_locker_2)"});
 }
 
+TEST(Keywords, AnInflectedVerbAfterANameTellsWhatTheThingDoes) {
+  expect_goals("household_service",
+               "1 . Pick/A up the milk/T . | 2 . Place/A the milk/T on position/D 2/d of/d the/d "
+               "fridge/d , since position/D 1/d of/d the/d fridge/d already holds/A the juice/T .",
+               {"On(milk, fridge_position_2)"});
+}
+
+TEST(Keywords, ASubjectOpeningABulletIsNoUnknownAction) {
+  expect_goals("household_service",
+               "1 . Pick/A up the water/T . | - It stands on position 2 of the bar . | 2 . "
+               "Place/A it/T on the table/D .",
+               {"On(water, table)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

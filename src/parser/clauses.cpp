@@ -232,7 +232,7 @@ std::vector<std::string> unknown_imperatives(const LabeledText& text,
       // "3. stamp the registered letter": a word of the map's names opening an item with an
       // article after it acts, it names nothing.
       const bool verb_like =
-          !spec.particles.count(w) &&
+          !spec.particles.count(w) && !spec.subjects.count(w) && !is_pronoun(w, spec) &&
           (bare || (opens_line &&
                     (joined || std::isupper(static_cast<unsigned char>(text.words[verb][0])) ||
                      spec.words.ignored.count(text.lower(verb + 1)))));

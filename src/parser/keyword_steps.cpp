@@ -135,6 +135,31 @@ bool opens_item_in_capitals(const LabeledText& text, std::size_t i) {
   return j == 0 || text.line_of(j - 1) != text.line_of(i);
 }
 
+// "... since position 1 of the fridge already holds the juice": a verb in another form than
+// the spec's right after a name (an adverb or two between) tells what that thing does; it
+// asks for nothing.
+void states_of_named_things(const LabeledText& text, const std::set<std::string>& known,
+                            const KeywordSpec& spec, std::vector<Label>& labels) {
+  constexpr std::size_t kAdverbs = 2;  // "already", "still"
+  for (std::size_t i = 1; i < labels.size() && i < text.words.size(); ++i) {
+    if (labels[i] != Label::BAction || is_listed_verb(text.lower(i), spec)) continue;
+    std::size_t j = i, skipped = 0;
+    auto adverb = [&](std::size_t k) {
+      const std::string w = text.lower(k);
+      return labels[k] == Label::O && starts_with_letter(w) && !known.count(w) &&
+             !spec.words.ignored.count(w) && !spec.step_joiners.count(w) &&
+             !spec.subjects.count(w) && text.sentences[k] == text.sentences[i];
+    };
+    while (j > 0 && skipped < kAdverbs && adverb(j - 1)) {
+      --j;
+      ++skipped;
+    }
+    if (j > 0 && text.sentences[j - 1] == text.sentences[i] && labels[j - 1] != Label::O &&
+        labels[j - 1] != Label::BAction)
+      labels[i] = Label::O;
+  }
+}
+
 // "Pick up the mint / plant", "go to the dining / room": a word right before a name that
 // neither the map nor the spec knows is part of the name, so that the map is seen to lack it
 // ("nothing called 'mint plant'") instead of the name being read as one it has.
@@ -589,6 +614,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   ordinals_tagged_as_actions(text, spec, mended);  // after the names the tagger missed
   verbs_tagged_as_names(text, spec, mended);
   words_tagged_as_names(text, known, spec, mended);
+  states_of_named_things(text, known, spec, mended);
   unknown_modifiers(text, known, spec, mended);
   return mended;
 }
@@ -837,6 +863,13 @@ bool opens_bracket_with_verb(const LabeledText& text, std::size_t i,
 
 namespace {
 
+// Whether words [from, to) are only punctuation and what stands in brackets.
+bool only_marks_between(const LabeledText& text, std::size_t from, std::size_t to) {
+  for (std::size_t i = from; i < to && i < text.words.size(); ++i)
+    if (starts_with_letter(text.words[i]) && !text.bracketed[i]) return false;
+  return true;
+}
+
 // Whether `word` stands right before word `i`, determiners and brackets aside.
 bool preceded_by(const LabeledText& text, std::size_t i, const KeywordSpec& spec,
                  const std::string& word) {
@@ -890,7 +923,10 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
     if (text.heading[k.word]) continue;  // "## Re-potting prep on the patio"
     if (k.role == "Action") {
       steps.push_back({detail::lower(k.text), k.line, k.inferred, k.word, {}});
-      if (topic_line != k.line) topic.reset();
+      // "2. Then the glass [glass]: grab it", not "position 2 has the bread on it - put it":
+      // only marks and brackets stand between a topic and its action.
+      if (topic_line != k.line || (topic && !only_marks_between(text, topic->end, k.word)))
+        topic.reset();
       topic_line = -1;
       continue;
     }
