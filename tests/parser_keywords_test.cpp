@@ -634,6 +634,19 @@ TEST(Keywords, ASubjectOpeningABulletIsNoUnknownAction) {
                {"On(water, table)"});
 }
 
+TEST(Keywords, AThingNamedAfterNextToSaysWhereAndIsNotMoved) {
+  // Layer 1: the yellow block on position 11, the red block on 13, 12 and 14 free.
+  expect_goals("cargo_sorting",
+               "pick/A up the green/T block/t and put/A it/T on the spot right next to the "
+               "yellow/T block/t on layer/D 1/d",
+               {"On(object_1, position_12)"});
+  expect_one_error("cargo_sorting",
+                   "pick/A up the green/T block/t and put/A it/T on the empty spot next to the "
+                   "red/T block/t",
+                   "is ambiguous: position 2 of layer 1 (position_12), position 4 of layer 1 "
+                   "(position_14)");
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

@@ -98,8 +98,11 @@ std::vector<std::string> StepReader::candidates(const std::string& phrase, bool 
     ids = std::move(now);
   if (ids.size() != 1)
     if (auto place = ordinal_place(trimmed(phrase)); place.size() == 1) return place;
+  // Several free spots next to a thing are reported as such.
   if (ids.size() != 1)
-    if (auto place = relative_place(trimmed(phrase)); place.size() == 1) return place;
+    if (auto place = relative_place(trimmed(phrase));
+        place.size() == 1 || (ids.empty() && !place.empty()))
+      return place;
   // "the yelow cylinder on positon 3": a name that fits nothing is read with its misspelt
   // words as the map's, once, when that fits something.
   if (const std::string fixed = respelt(trimmed(phrase), known_);
@@ -173,21 +176,36 @@ std::vector<std::string> StepReader::relative_place(const std::string& phrase) c
   return {};
 }
 
-// "set it down where the red block was (, position 13)": a thing named after "where" says
-// where the step goes, the place it stood when the answer began, and is not moved itself; a
-// place the step names as well wins.
-void StepReader::where_a_thing_was(StepKeywords& step) const {
+// A thing named to say where the step goes is not moved itself. "set it down where the red
+// block was (, position 13)": the place the block stood when the answer began, unless the
+// step names a place too; "put it on the empty spot right next to the red block (on layer
+// 1)": the free spot beside the block's place, over the place named with it.
+void StepReader::things_that_say_where(StepKeywords& step) const {
   const auto targets = step.spans.find("target");
   if (targets == step.spans.end()) return;
   auto& phrases = targets->second;
   for (std::size_t i = 1; i < phrases.size(); ++i) {
     std::size_t before = phrases[i].first;
     while (before > step.word + 1 && spec_.words.ignored.count(text_.lower(before - 1))) --before;
-    if (before <= step.word + 1 || !spec_.where_words.count(text_.lower(before - 1))) continue;
-    const auto ids = candidates(phrases[i].text);
-    const map::Object* thing = ids.size() == 1 ? map_.find_object(ids.front()) : nullptr;
+    if (before <= step.word + 1) continue;
+    const bool where = spec_.where_words.count(text_.lower(before - 1)) > 0;
+    const bool beside = std::any_of(spec_.beside.begin(), spec_.beside.end(), [&](const auto& b) {
+      const auto words = basic_tokenize(b);
+      if (words.size() >= before - step.word) return false;
+      for (std::size_t k = 0; k < words.size(); ++k)
+        if (text_.lower(before - words.size() + k) != words[k]) return false;
+      return true;
+    });
+    if (!where && !beside) continue;
     const StepPhrase phrase = phrases[i];
     phrases.erase(phrases.begin() + static_cast<long>(i));
+    if (beside) {
+      step.spans["destination"] = {
+          StepPhrase{spec_.beside.front() + " " + phrase.text, phrase.first, phrase.end, {}}};
+      return;
+    }
+    const auto ids = candidates(phrase.text);
+    const map::Object* thing = ids.size() == 1 ? map_.find_object(ids.front()) : nullptr;
     if (thing && thing->on && !step.spans.count("destination") && !step.spans.count("location"))
       step.spans["destination"] = {StepPhrase{*thing->on, phrase.first, phrase.end, {}}};
     return;

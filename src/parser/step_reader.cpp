@@ -57,7 +57,7 @@ void StepReader::read(StepKeywords step, const std::string& where) {
   std::erase_if(result_.goals,
                 [&](const Goal& g) { return spec_.transient.count(g.condition.name); });
   if (read_untagged(step, where)) {
-    where_a_thing_was(step);
+    things_that_say_where(step);
     place_pronoun(step);
     bool known = false;
     const atl::Atom* condition = condition_for(step, known);

@@ -64,7 +64,7 @@ class StepReader {
   bool describes(const std::string& id, const std::string& phrase) const;
   bool read_untagged(StepKeywords& step, const std::string& where);
   void place_pronoun(StepKeywords& step) const;
-  void where_a_thing_was(StepKeywords& step) const;
+  void things_that_say_where(StepKeywords& step) const;
   std::string container_of(const std::string& id, const atl::Atom& condition) const;
   std::vector<std::string> candidates(const std::string& phrase, bool respell = true) const;
   std::vector<std::string> ordinal_place(const std::string& phrase) const;
