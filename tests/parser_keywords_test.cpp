@@ -647,6 +647,19 @@ TEST(Keywords, AThingNamedAfterNextToSaysWhereAndIsNotMoved) {
                    "(position_14)");
 }
 
+TEST(Keywords, AThingOnAPlaceTaggedApartIsTheThingThere) {
+  // The blue ball is the one ball on the table.
+  expect_goals("cargo_sorting",
+               "grab/A the ball/T on/t the table/T and set/A it/T down on layer/D 3/d",
+               {"On(object_3, layer_3)"});
+}
+
+TEST(Keywords, ASecondPlaceThatIsAPartOfTheFirstIsThatPart) {
+  expect_goals("cargo_sorting",
+               "grab/A object/T 3/t and set/A it/T down on the top/D layer/d , position/D 1/d",
+               {"On(object_3, position_31)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

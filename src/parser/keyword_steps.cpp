@@ -982,8 +982,17 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
     // "the chips (potato_chips) / on position 6": a further target opening with a relation
     // says where the first one stands.
     std::string role = detail::lower(k.role);
+    // ... or follows one that ends in a relation ("the ball on / the table").
+    const bool after_relation = spans.count("target") && [&] {
+      const auto last = basic_tokenize(spans.at("target").back().text);
+      return !last.empty() && spec.words.relations.count(last.back()) &&
+             std::all_of(text.words.begin() + static_cast<long>(spans.at("target").back().end),
+                         text.words.begin() + static_cast<long>(k.word), [&](const auto& w) {
+                           return spec.words.ignored.count(detail::lower(w)) > 0;
+                         });
+    }();
     if (role == "target" && spans.count("target") && !spans.count("location") &&
-        spec.words.relations.count(words.front()))
+        (spec.words.relations.count(words.front()) || after_relation))
       role = "location";
     auto& phrases = spans[role];
     if (!phrases.empty() &&

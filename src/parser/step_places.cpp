@@ -212,6 +212,22 @@ void StepReader::things_that_say_where(StepKeywords& step) const {
   }
 }
 
+// "set it down on the top layer, position 1": a second place of the same role that names a
+// part of the first is that part ("position 1 of layer 3").
+void StepReader::part_of_place(StepKeywords& step) const {
+  for (const char* role : {"destination", "location"}) {
+    const auto it = step.spans.find(role);
+    if (it == step.spans.end() || it->second.size() < 2) continue;
+    const auto whole = candidates(it->second[0].text);
+    const map::Location* place = whole.size() == 1 ? map_.find_location(whole[0]) : nullptr;
+    if (!place) continue;
+    const auto part =
+        map::ground(map_, trimmed(it->second[1].text) + " of " + place->name, spec_.words);
+    if (part.size() == 1 && part[0] != place->id && map::within(map_, part[0], place->id))
+      it->second = {StepPhrase{part[0], it->second[0].first, it->second[1].end, {}}};
+  }
+}
+
 // The free slots nearest to slot or place `at`, beside it under the same parent (or in it):
 // one, or the ones equally near.
 std::vector<std::string> StepReader::spot_beside(const std::string& at) const {

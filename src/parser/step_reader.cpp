@@ -58,6 +58,7 @@ void StepReader::read(StepKeywords step, const std::string& where) {
                 [&](const Goal& g) { return spec_.transient.count(g.condition.name); });
   if (read_untagged(step, where)) {
     things_that_say_where(step);
+    part_of_place(step);
     place_pronoun(step);
     bool known = false;
     const atl::Atom* condition = condition_for(step, known);
