@@ -660,6 +660,14 @@ TEST(Keywords, ASecondPlaceThatIsAPartOfTheFirstIsThatPart) {
                {"On(object_3, position_31)"});
 }
 
+TEST(Keywords, AMisspeltWordTheTaggerLeftOutAfterANameIsPartOfIt) {
+  const ParseResult r =
+      parse("cargo_sorting", "move/A the blue/T cylindr from layer/L 2/l to position/D 12/d");
+  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+  EXPECT_EQ(goals_of(r), Texts{"On(object_6, position_12)"});
+  EXPECT_EQ(r.notes, Texts{"read 'blue cylindr' as 'blue cylinder'"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

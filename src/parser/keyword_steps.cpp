@@ -726,6 +726,29 @@ void extend_by_modifiers(const LabeledText& text, StepPhrase& p,
   p.first = at;
 }
 
+// "move the blue / cylindr": misspelt words right after a phrase that the tagger left out are
+// part of it when, read as the map's words, they narrow what it names.
+void extend_by_misspelt_words(const LabeledText& text, StepPhrase& p,
+                              const std::set<std::size_t>& tagged,
+                              const std::set<std::string>& known, const map::SemanticMap& map,
+                              const KeywordSpec& spec) {
+  std::size_t end = p.end;
+  while (end < text.words.size() && !tagged.count(end) &&
+         text.sentences[end] == text.sentences[p.first] && starts_with_letter(text.words[end]) &&
+         !known.count(text.lower(end)) && respelt(text.lower(end), known) != text.lower(end))
+    ++end;
+  if (end == p.end) return;
+  std::string words;
+  for (std::size_t i = p.end; i < end; ++i) words += " " + text.words[i];
+  const std::size_t now = map::ground(map, p.text, spec.words).size(),
+                    wider =
+                        map::ground(map, respelt(detail::lower(p.text + words), known), spec.words)
+                            .size();
+  if (wider == 0 || (now > 0 && wider >= now)) return;
+  p.text += words;
+  p.end = end;
+}
+
 }  // namespace
 
 std::vector<Keyword> join_split_names(std::vector<Keyword> keywords, const map::SemanticMap& map) {
@@ -907,6 +930,7 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
     StepPhrase p{k.text, k.word, k.word + word_count(k.text), {}};
     extend_by_ordinal(text, p, spec);
     extend_by_modifiers(text, p, tagged, known, map, spec);
+    extend_by_misspelt_words(text, p, tagged, known, map, spec);
     extend_to_bracket(text, p, known);
     p.apposition = apposition_at(text, p.end);
     // "take the milk to the desk (put it on desk_top)": a bracket opening with a verb is a step.

@@ -49,6 +49,9 @@ struct StepKeywords {
 
 // Whether a phrase is, word for word, the name or id of something of the map.
 bool is_exact_name(const map::SemanticMap& map, const std::string& phrase);
+// The phrase with each word of it that `known` lacks read as the one known word nearest to it
+// ("yelow cylinder": "yellow cylinder"), where there is exactly one; step_places.cpp.
+std::string respelt(const std::string& phrase, const std::set<std::string>& known);
 
 // Every word of the map's ids, names, colors, shapes and categories, lower-cased.
 std::set<std::string> map_words(const map::SemanticMap& map);

@@ -49,6 +49,8 @@ std::size_t distance(const std::string& a, const std::string& b, std::size_t bou
   return std::min(d[a.size()][b.size()], bound + 1);
 }
 
+}  // namespace
+
 // The phrase with each word the map lacks replaced by the one map word nearest to it with the
 // same first letter (a slip seldom hits the first: "till" is no "sill"): one edit for words of
 // 5 to 7 letters, two from 8 on, and for a word of 3 or 4 letters only one letter left out
@@ -82,8 +84,6 @@ std::string respelt(const std::string& phrase, const std::set<std::string>& know
   }
   return out;
 }
-
-}  // namespace
 
 // The ids a phrase names as the map has it, the way the system prompt asks a model to name
 // things ("the cuboid on position 5" after picking it); when the map's words fit none or
