@@ -668,6 +668,19 @@ TEST(Keywords, AMisspeltWordTheTaggerLeftOutAfterANameIsPartOfIt) {
   EXPECT_EQ(r.notes, Texts{"read 'blue cylindr' as 'blue cylinder'"});
 }
 
+TEST(Keywords, AnUnknownVerbOnATaggedNameInAnyFormIsAnError) {
+  expect_one_error("household_service",
+                   "1 . Pick/A up the coke/T . | 2 . Sort the blocks/T by color .",
+                   "line 2 (sort): unknown action 'sort'");
+}
+
+TEST(Keywords, UntaggedWordsBeforeATaggedPlaceNameTheThing) {
+  const ParseResult r =
+      parse("household_service", "1 . bring/A the chocolat to the top/D of/d the/d counter/d");
+  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+  EXPECT_EQ(goals_of(r), Texts{"On(chocolate, counter_top)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

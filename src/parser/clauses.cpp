@@ -245,9 +245,20 @@ std::vector<std::string> unknown_imperatives(const LabeledText& text,
           !heading && std::any_of(text.words.begin() + static_cast<long>(verb),
                                   text.words.begin() + static_cast<long>(stop),
                                   [&](const auto& x) { return spec.states.count(x) > 0; });
+      // "4. Sort the blocks by color": after a word nothing knows opening an item, a name the
+      // tagger found counts, in any form (not in a table's header row, "| Step | Object |").
+      const bool tagged_name =
+          bare && opens_line && verb + 1 < stop && text.words[verb + 1] != ":" &&
+          !spec.list_words.count(w) &&
+          std::none_of(text.words.begin() + static_cast<long>(verb),
+                       text.words.begin() + static_cast<long>(stop),
+                       [&](const auto& x) { return spec.cell_ends.count(x) > 0; }) &&
+          std::any_of(labels.begin() + static_cast<long>(verb) + 1,
+                      labels.begin() + static_cast<long>(std::min(stop, labels.size())),
+                      [](Label l) { return l != Label::O && l != Label::BAction; });
       if (!any_action && verb_like && !told && !heading && starts_with_letter(text.words[verb]) &&
           !spec.words.ignored.count(w) && !is_action_word(text.words[verb], spec) &&
-          clause_names_something(text, verb + 1, stop, map, spec))
+          (tagged_name || clause_names_something(text, verb + 1, stop, map, spec)))
         errors.push_back("line " + std::to_string(text.line_of(first)) + " (" + w +
                          "): unknown action '" + w + "'");
     }

@@ -182,20 +182,27 @@ bool StepReader::read_untagged(StepKeywords& step, const std::string& where) {
     return true;
   }
   const std::string untagged = untagged_object(text_, step.word, spec_);
-  // "Move the beer from the bar to ...": with the places tagged, words before where the thing
-  // comes from still name the thing.
-  if (!step.spans.empty() && (untagged.empty() || !names_a_source(step))) return true;
+  // "Move the beer from the bar to ...", "bring the chocolat to the top of the counter": with
+  // the places tagged, words before them still name the thing, when they name one.
+  std::size_t first = step.word + 1;
+  while (first < text_.words.size() &&
+         (spec_.particles.count(text_.lower(first)) ||
+          spec_.words.ignored.count(text_.lower(first)) || text_.lower(first) == "to"))
+    ++first;
   const auto ids = untagged.empty() ? std::vector<std::string>{} : candidates(untagged);
+  const bool one_thing =
+      ids.size() == 1 && map_.find_object(ids.front()) &&
+      std::none_of(step.spans.begin(), step.spans.end(), [&](const auto& role) {
+        return std::any_of(role.second.begin(), role.second.end(),
+                           [&](const StepPhrase& p) { return p.first == first; });
+      });
+  if (!step.spans.empty() && (untagged.empty() || (!names_a_source(step) && !one_thing)))
+    return true;
   if (!ids.empty()) {
     // A place is the step's location ("go to the trolley"); condition_for moves it where the
     // condition wants it ("open the cupboard").
     const bool places =
         std::none_of(ids.begin(), ids.end(), [&](const auto& id) { return map_.find_object(id); });
-    std::size_t first = step.word + 1;
-    while (first < text_.words.size() &&
-           (spec_.particles.count(text_.lower(first)) ||
-            spec_.words.ignored.count(text_.lower(first)) || text_.lower(first) == "to"))
-      ++first;
     step.spans[places ? "location" : "target"] = {{untagged, first, first, {}}};
     return true;
   }
