@@ -681,6 +681,13 @@ TEST(Keywords, UntaggedWordsBeforeATaggedPlaceNameTheThing) {
   EXPECT_EQ(goals_of(r), Texts{"On(chocolate, counter_top)"});
 }
 
+TEST(Keywords, ATargetWithAPlaceInItIsSplitWhenTheStepNamesAnother) {
+  expect_goals("household_service",
+               "pick/A up the tea/T . | place/A the tea/T on/t position/t 15/t of/t the/t table/t "
+               ", i mean position/D 16/d",
+               {"On(tea, table_position_16)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

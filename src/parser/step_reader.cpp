@@ -300,8 +300,12 @@ void StepReader::split_target_place(StepKeywords& step, const atl::Atom& conditi
                      : uses(condition, "location")  ? "location"
                                                     : nullptr;
   auto targets = step.spans.find("target");
-  if (!role || step.spans.count(role) || targets == step.spans.end()) return;
+  if (!role || targets == step.spans.end()) return;
   StepPhrase& phrase = targets->second.back();
+  // "place the tea on position 15 of the table, i mean position 16": with a place of its own,
+  // the step's target is split only when it names nothing as a whole; the place goes.
+  const bool placed = step.spans.count(role) > 0;
+  if (placed && !candidates(phrase.text, false).empty()) return;
   const auto words = basic_tokenize(phrase.text);
   for (std::size_t i = 1; i + 1 < words.size(); ++i) {
     if (!spec_.words.relations.count(words[i])) continue;
@@ -309,7 +313,7 @@ void StepReader::split_target_place(StepKeywords& step, const atl::Atom& conditi
     const auto place = map::ground(map_, joined(after), spec_.words);
     if (place.size() != 1 || map_.find_object(place.front())) continue;
     const std::size_t at = phrase.first + i;
-    step.spans[role] = {{joined(after), at + 1, phrase.end, {}}};
+    if (!placed) step.spans[role] = {{joined(after), at + 1, phrase.end, {}}};
     phrase.text = joined({words.begin(), words.begin() + static_cast<long>(i)});
     phrase.end = at;
     return;
@@ -420,6 +424,8 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
       known = true;
       const atl::Atom& c = spec_.conditions.at(lemma);
       places_as_further_targets(step, c);
+      if (pass == 0 && (step.spans.count("destination") || step.spans.count("location")))
+        split_target_place(step, c);
       // "move the block to position 5": of a verb's lemmas, one that acts on the target the
       // step names comes before one that ignores it (driving).
       if (pass == 0 && step.spans.count("target") && !uses(c, "target")) continue;
