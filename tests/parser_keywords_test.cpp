@@ -688,6 +688,12 @@ TEST(Keywords, ATargetWithAPlaceInItIsSplitWhenTheStepNamesAnother) {
                {"On(tea, table_position_16)"});
 }
 
+TEST(Keywords, ANameWithANumberTwiceIsTheOneWithItTwice) {
+  expect_goals("cargo_sorting",
+               "pick/A up object/T 3/t and put/A it/T down on layer/D 2/d position/d 2/d",
+               {"On(object_3, position_22)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

@@ -536,6 +536,27 @@ std::string StepReader::trimmed(std::string phrase) const {
 
 // Which of several things a phrase means, by what the answer and the steps so far say; the ids
 // unchanged when nothing does.
+// Of `ids`, those whose name holds every word of `phrase` (ignored words aside) at least as
+// often as the phrase does.
+std::vector<std::string> StepReader::named_as_often(const std::vector<std::string>& ids,
+                                                    const std::string& phrase) const {
+  std::vector<std::string> words;
+  for (auto& w : basic_tokenize(phrase))
+    if (!spec_.words.ignored.count(w)) words.push_back(std::move(w));
+  std::vector<std::string> out;
+  for (const auto& id : ids) {
+    const map::Location* l = state_.world.find_location(id);
+    const map::Object* o = state_.world.find_object(id);
+    const auto name = basic_tokenize(l ? l->name : o ? o->name : id);
+    if (std::all_of(words.begin(), words.end(), [&](const auto& w) {
+          return std::count(words.begin(), words.end(), w) <=
+                 std::count(name.begin(), name.end(), w);
+        }))
+      out.push_back(id);
+  }
+  return out;
+}
+
 std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
                                               const StepPhrase& phrase, const StepKeywords& step,
                                               const atl::Atom& condition) const {
@@ -566,6 +587,9 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
   // "Place the blue cube on position 14" after picking one: the one in hand.
   if (state_.held && condition.name != spec_.in_hand && contains(ids, *state_.held))
     return {*state_.held};
+  // "layer 2 position 2": the one whose name holds each word as often as the phrase does
+  // (position 2 of layer 2, not position 1 of layer 2).
+  if (auto counted = named_as_often(ids, trimmed(phrase.text)); counted.size() == 1) return counted;
   // "Open the case": the display case, not "position 1 of the display case" — a phrase names
   // the things whose head word (the last before "of") is its last word.
   if (const auto words = basic_tokenize(trimmed(phrase.text)); !words.empty()) {

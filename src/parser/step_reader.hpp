@@ -73,6 +73,8 @@ class StepReader {
   std::optional<map::Vec3> where_now(const std::string& id) const;
   std::vector<std::string> spot_between(const map::Vec3& a, const map::Vec3& b) const;
   std::vector<std::string> spot_beside(const std::string& at) const;
+  std::vector<std::string> named_as_often(const std::vector<std::string>& ids,
+                                          const std::string& phrase) const;
   std::vector<std::string> narrowed(std::vector<std::string> ids, const StepPhrase& phrase,
                                     const StepKeywords& step, const atl::Atom& condition) const;
   std::vector<std::string> ground(const StepPhrase& phrase, bool target, const StepKeywords& step,
