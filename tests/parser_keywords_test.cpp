@@ -694,6 +694,19 @@ TEST(Keywords, ANameWithANumberTwiceIsTheOneWithItTwice) {
                {"On(object_3, position_22)"});
 }
 
+TEST(Keywords, AVerbOfTheSpecAfterAnArticleIsAName) {
+  expect_goals("eval/parser_maps/repair_bench.xml",
+               "1 . Pick/A up the pick/A . | 2 . Place/A the pick/A on slot/T 4/t of/t the/t "
+               "parts/t tray/t .",
+               {"On(pick, tray_slot_4)"});
+}
+
+TEST(Keywords, AnUnknownVerbOnANameAfterOfIsAnError) {
+  expect_one_error("eval/parser_maps/repair_bench.xml",
+                   "1 . Pick/A up the file/T . | 2 . File the edges of the circuit board .",
+                   "line 2 (file): unknown action 'file'");
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

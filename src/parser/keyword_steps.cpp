@@ -249,8 +249,10 @@ void names_before_of(const LabeledText& text, const std::set<std::string>& known
 void names_tagged_as_actions(const LabeledText& text, const std::set<std::string>& known,
                              const KeywordSpec& spec, std::vector<Label>& labels) {
   for (std::size_t i = 1; i < text.words.size() && i < labels.size(); ++i) {
+    // "Pick up the pick": a verb of the spec right after an article is a name too.
     if (labels[i] != Label::BAction || !known.count(text.lower(i)) ||
-        is_action_word(text.words[i], spec) || text.line_of(i - 1) != text.line_of(i))
+        (is_action_word(text.words[i], spec) && !spec.words.ignored.count(text.lower(i - 1))) ||
+        text.line_of(i - 1) != text.line_of(i))
       continue;
     const std::string before =
         text.lower(i - 1) == "the" && i > 1 ? text.lower(i - 2) : text.lower(i - 1);
