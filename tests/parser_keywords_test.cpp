@@ -707,6 +707,12 @@ TEST(Keywords, AnUnknownVerbOnANameAfterOfIsAnError) {
                    "line 2 (file): unknown action 'file'");
 }
 
+TEST(Keywords, AListWordAndItsNumberOpeningALineAreNoName) {
+  expect_goals("cargo_sorting",
+               "step 1 - pick/A up object/T 3/t | step/T 2/t - put/A it/T on layer/D 2/d",
+               {"On(object_3, layer_2)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

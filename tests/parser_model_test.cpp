@@ -336,6 +336,8 @@ TEST(Tagger, AParagraphWrappedMidSentenceIsOneLine) {
   // A full stop, or a next line in upper case (a list item), ends the line as written.
   EXPECT_EQ(tagger.tag("Grab the red ball.\nthen put it down.").lines.back(), 2);
   EXPECT_EQ(tagger.tag("1. Grab the red ball\n2. Put it on layer 2").lines.back(), 2);
+  // So does a next line that opens a list item in lower case.
+  EXPECT_EQ(tagger.tag("step 1 - grab the red ball\nstep 2 - put it on layer 2").lines.back(), 2);
 }
 
 TEST(Tagger, ClassesThatAreNotParserLabelsAreRefusedAtLoad) {

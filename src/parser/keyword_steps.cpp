@@ -135,6 +135,20 @@ bool opens_item_in_capitals(const LabeledText& text, std::size_t i) {
   return j == 0 || text.line_of(j - 1) != text.line_of(i);
 }
 
+// "step 3 - take the tape ...": a list word and its number opening a line are the item's
+// marker, never a name (the tagger sometimes takes the number for one).
+void markers_tagged_as_names(const LabeledText& text, const KeywordSpec& spec,
+                             std::vector<Label>& labels) {
+  for (std::size_t i = 0; i + 1 < text.words.size() && i + 1 < labels.size(); ++i) {
+    const bool opens_line = i == 0 || text.line_of(i - 1) != text.line_of(i);
+    if (!opens_line || !spec.list_words.count(text.lower(i)) || !is_number(text.words[i + 1]) ||
+        text.line_of(i + 1) != text.line_of(i))
+      continue;
+    labels[i] = Label::O;
+    labels[i + 1] = Label::O;
+  }
+}
+
 // "... since position 1 of the fridge already holds the juice": a verb in another form than
 // the spec's right after a name (an adverb or two between) tells what that thing does; it
 // asks for nothing.
@@ -615,6 +629,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   spots_between(text, map, spec, mended);
   ordinals_tagged_as_actions(text, spec, mended);  // after the names the tagger missed
   verbs_tagged_as_names(text, spec, mended);
+  markers_tagged_as_names(text, spec, mended);
   words_tagged_as_names(text, known, spec, mended);
   states_of_named_things(text, known, spec, mended);
   unknown_modifiers(text, known, spec, mended);

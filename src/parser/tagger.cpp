@@ -4,6 +4,7 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "../common/answer_text.hpp"
 #include "llmbt/error.hpp"
 
 namespace llmbt::parser {
@@ -54,11 +55,13 @@ TaggedText Tagger::tag(std::string_view text) const {
     pos = end + 1;
   }
   // A paragraph wrapped in the middle of a sentence ("then put it\ndown on layer 3") is one
-  // line: a line that does not end a sentence continues on a next line that opens in lower case.
+  // line: a line that does not end a sentence continues on a next line that opens in lower case,
+  // unless that one opens a list item ("step 2 - ...").
   auto continues = [&](std::size_t i) {
     const auto first = lines[i].find_first_not_of(" \t");
     return first != std::string_view::npos &&
-           std::islower(static_cast<unsigned char>(lines[i][first])) != 0;
+           std::islower(static_cast<unsigned char>(lines[i][first])) != 0 &&
+           !detail::opens_list_item(lines[i]);
   };
   TaggedText out;
   for (std::size_t i = 0; i < lines.size(); ++i) {
