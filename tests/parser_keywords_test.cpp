@@ -713,6 +713,13 @@ TEST(Keywords, AListWordAndItsNumberOpeningALineAreNoName) {
                {"On(object_3, layer_2)"});
 }
 
+TEST(Keywords, WhatBracketsSayAfterAPlaceMayBeAPartOfIt) {
+  expect_goals("eval/parser_maps/repair_bench.xml",
+               "1 . then the capacitor : move/A it/T to the empty/D slot/d right after it in the "
+               "parts/D tray/d ( slot 4 )",
+               {"On(capacitor, tray_slot_4)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

@@ -85,17 +85,22 @@ std::size_t untagged_name_at(const LabeledText& text, const std::vector<Label>& 
   return best;
 }
 
-// Only in a sentence with an action word before the name: elsewhere a name is part of an
-// explanation ("a good place for the sphere").
+// Only in a sentence with an action word before the name, or right before "<name>: <action>"
+// ("2. then the capacitor: move it ..."): elsewhere a name is part of an explanation ("a good
+// place for the sphere").
 void label_untagged_names(const LabeledText& text, const map::SemanticMap& map,
                           const KeywordSpec& spec, std::vector<Label>& labels) {
   const std::set<std::string> naming = naming_words(map);
   int acting = -1;  // the sentence of the last action word
   for (std::size_t i = 0; i < labels.size() && i < text.words.size(); ++i) {
     if (labels[i] == Label::BAction) acting = text.sentences[i];
-    if (acting != text.sentences[i]) continue;
     const std::size_t n = untagged_name_at(text, labels, i, map, naming, spec);
     if (n == 0) continue;
+    const std::size_t after = i + n;
+    const bool topic = after + 1 < labels.size() && after + 1 < text.words.size() &&
+                       text.words[after] == ":" && labels[after + 1] == Label::BAction &&
+                       text.line_of(after + 1) == text.line_of(i);
+    if (acting != text.sentences[i] && !topic) continue;
     std::string phrase;
     for (std::size_t j = i; j < i + n; ++j) phrase += " " + text.words[j];
     const auto ids = map::ground(map, phrase, spec.words);

@@ -212,19 +212,30 @@ void StepReader::things_that_say_where(StepKeywords& step) const {
   }
 }
 
-// "set it down on the top layer, position 1": a second place of the same role that names a
-// part of the first is that part ("position 1 of layer 3").
+// "set it down on the top layer, position 1", "the empty slot in the parts tray (slot 4)": a
+// place of the step, or what stands in brackets after it, that names a part of another place
+// of the same role is that part ("position 1 of layer 3").
 void StepReader::part_of_place(StepKeywords& step) const {
   for (const char* role : {"destination", "location"}) {
     const auto it = step.spans.find(role);
-    if (it == step.spans.end() || it->second.size() < 2) continue;
-    const auto whole = candidates(it->second[0].text);
-    const map::Location* place = whole.size() == 1 ? map_.find_location(whole[0]) : nullptr;
-    if (!place) continue;
-    const auto part =
-        map::ground(map_, trimmed(it->second[1].text) + " of " + place->name, spec_.words);
-    if (part.size() == 1 && part[0] != place->id && map::within(map_, part[0], place->id))
-      it->second = {StepPhrase{part[0], it->second[0].first, it->second[1].end, {}}};
+    if (it == step.spans.end()) continue;
+    auto& phrases = it->second;
+    for (const StepPhrase& whole : phrases) {
+      const auto ids = candidates(whole.text);
+      const map::Location* place = ids.size() == 1 ? map_.find_location(ids[0]) : nullptr;
+      if (!place) continue;
+      std::vector<std::string> parts{whole.apposition};
+      for (const StepPhrase& p : phrases)
+        if (&p != &whole) parts.push_back(p.text);
+      for (const std::string& part : parts) {
+        if (part.empty()) continue;
+        const auto named = map::ground(map_, trimmed(part) + " of " + place->name, spec_.words);
+        if (named.size() == 1 && named[0] != place->id && map::within(map_, named[0], place->id)) {
+          phrases = {StepPhrase{named[0], phrases.front().first, phrases.back().end, {}}};
+          return;
+        }
+      }
+    }
   }
 }
 
