@@ -720,6 +720,24 @@ TEST(Keywords, WhatBracketsSayAfterAPlaceMayBeAPartOfIt) {
                {"On(capacitor, tray_slot_4)"});
 }
 
+TEST(Keywords, AnApostropheBetweenTwoPartsOfANameBelongsToIt) {
+  expect_goals("eval/parser_maps/art_classroom.xml", "Go/A to the teacher/D ' s/D desk/d",
+               {"Near(teacher_desk)"});
+}
+
+TEST(Keywords, APlaceTaggedAsASecondThingOfAVerbThatAlsoTakesIsWhereItGoes) {
+  expect_goals("eval/parser_maps/art_classroom.xml",
+               "take/A the paper/T towels/t and bring/A it/T to the drying/T rack/t",
+               {"On(paper_towels, drying_rack)"});
+}
+
+TEST(Keywords, NoWaitToAPlaceRewordsThePlace) {
+  expect_goals("cargo_sorting",
+               "move/A object/T 3/t to position/D 4/d of/d layer/d 1/d , no wait/D , to layer/D "
+               "2/d",
+               {"On(object_3, layer_2)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

@@ -204,19 +204,23 @@ void unknown_modifiers(const LabeledText& text, const std::set<std::string>& kno
 }
 
 // "sorry, I mean / position 18 of the table" with "mean" tagged as the name's first word: a
-// word of `rewordings` the map does not know opens no name, nor does a word it does not know
-// opening a list item in capitals ("7. Lock / parcel locker 2": an action, if one at all).
+// word of `rewordings` or of `corrections` ("no wait/B-Destination, to the ledge") the map does
+// not know opens no name, nor does a word it does not know opening a list item in capitals
+// ("7. Lock / parcel locker 2": an action, if one at all).
 void words_tagged_as_names(const LabeledText& text, const std::set<std::string>& known,
                            const KeywordSpec& spec, std::vector<Label>& labels) {
-  for (std::size_t i = 0; i + 1 < text.words.size() && i + 1 < labels.size(); ++i) {
+  for (std::size_t i = 0; i < text.words.size() && i < labels.size(); ++i) {
     const Label l = labels[i];
     const std::string w = text.lower(i);
+    const bool more = i + 1 < labels.size() && labels[i + 1] == inside(l);
+    const bool correction =
+        std::find(spec.corrections.begin(), spec.corrections.end(), w) != spec.corrections.end();
     if ((l != Label::BTarget && l != Label::BDestination && l != Label::BLocation) ||
-        labels[i + 1] != inside(l) || known.count(w) || is_pronoun(w, spec) ||
-        (!spec.rewordings.count(w) && !opens_item_in_capitals(text, i)))
+        known.count(w) || is_pronoun(w, spec) ||
+        !(correction || (more && (spec.rewordings.count(w) || opens_item_in_capitals(text, i)))))
       continue;
     labels[i] = Label::O;
-    labels[i + 1] = l;
+    if (more) labels[i + 1] = l;
   }
 }
 
@@ -773,14 +777,18 @@ void extend_by_misspelt_words(const LabeledText& text, StepPhrase& p,
 
 }  // namespace
 
-std::vector<Keyword> join_split_names(std::vector<Keyword> keywords, const map::SemanticMap& map) {
+std::vector<Keyword> join_split_names(std::vector<Keyword> keywords, const LabeledText& text,
+                                      const map::SemanticMap& map) {
   std::vector<Keyword> out;
   for (Keyword& k : keywords) {
+    // "the teacher / ' / s desk": an apostrophe between the two belongs to the name.
+    const std::size_t end = out.empty() ? 0 : out.back().word + word_count(out.back().text);
+    const std::string gap = !out.empty() && k.word == end + 1 && text.words[end] == "'" ? " '" : "";
     if (!out.empty() && k.role != "Action" && out.back().role != "Action" &&
-        k.line == out.back().line && k.word == out.back().word + word_count(out.back().text) &&
-        is_exact_name(map, out.back().text + " " + k.text)) {
+        k.line == out.back().line && (k.word == end || !gap.empty()) &&
+        is_exact_name(map, out.back().text + gap + " " + k.text)) {
       Keyword& first = out.back();
-      first.text += " " + k.text;
+      first.text += gap + " " + k.text;
       const auto ids = map::ground(map, first.text, {});
       if (!ids.empty()) first.role = map.find_object(ids.front()) ? "Target" : "Destination";
       continue;
@@ -857,9 +865,10 @@ std::size_t rewords_last_step(const LabeledText& text, const Keyword& k, std::si
   std::size_t first = k.word, n = 0;
   while (first > step + 1 && n == 0) n = correction_at(text, --first, spec);
   if (n == 0) return 0;
-  auto filler = [&](std::size_t i) {
+  auto filler = [&](std::size_t i) {  // "no wait, to the ledge of easel 2"
     const std::string w = text.lower(i);
-    return spec.rewordings.count(w) || spec.words.ignored.count(w) || spec.words.relations.count(w);
+    return spec.rewordings.count(w) || spec.words.ignored.count(w) ||
+           spec.words.relations.count(w) || w == "to";
   };
   std::size_t asks = first + n;
   while (asks < k.word && !has_alnum(text.words[asks])) ++asks;

@@ -69,7 +69,8 @@ std::vector<Keyword> keywords_of(const LabeledText& text, const std::vector<Labe
 
 // "shelf 1 of the cooling / rack" tagged as two names of different roles: neighbouring names
 // that are together exactly a name of the map are one, in the role of what it names.
-std::vector<Keyword> join_split_names(std::vector<Keyword> keywords, const map::SemanticMap& map);
+std::vector<Keyword> join_split_names(std::vector<Keyword> keywords, const LabeledText& text,
+                                      const map::SemanticMap& map);
 
 // "Place the purple box of gloves on the top of the cart" tagged as one destination: a
 // destination that names nothing as a whole but an object before a relation word and a place

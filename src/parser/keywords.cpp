@@ -36,7 +36,7 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
   std::vector<bool> inferred;
   const std::vector<Label> mended = mend_labels(text, given, map, *spec_, inferred);
   result.keywords = split_object_from_place(
-      join_split_names(keywords_of(text, mended, *spec_), map), map, *spec_);
+      join_split_names(keywords_of(text, mended, *spec_), text, map), map, *spec_);
   for (auto& k : result.keywords) k.inferred = inferred[k.word];
   result.keywords = elliptic_moves(std::move(result.keywords), text, mended, map, *spec_);
   result.keywords = arrow_places(std::move(result.keywords), text, map, *spec_);

@@ -429,6 +429,9 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
       // "move the block to position 5": of a verb's lemmas, one that acts on the target the
       // step names comes before one that ignores it (driving).
       if (pass == 0 && step.spans.count("target") && !uses(c, "target")) continue;
+      // "bring it to the drying rack" with the rack tagged as a second thing: where it goes,
+      // before a lemma that only takes things ("bring" is one too) is settled for.
+      if (pass == 0) further_targets_as_places(step, c);
       if (pass == 1) {
         split_target_place(step, c);
         place_as_target(step, c);
@@ -438,16 +441,7 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
              {std::pair{"destination", "location"}, {"location", "destination"}})
           if (uses(c, want) && !step.spans.count(want) && step.spans.count(have))
             step.spans[want] = step.spans.at(have);
-        auto& targets = step.spans["target"];
-        for (const char* want : {"destination", "location"})
-          for (std::size_t i = 1; i < targets.size() && !step.spans.count(want); ++i) {
-            const auto ids = candidates(targets[i].text);
-            if (uses(c, want) && ids.size() == 1 && !map_.find_object(ids.front())) {
-              step.spans[want] = {targets[i]};
-              targets.erase(targets.begin() + static_cast<long>(i));
-            }
-          }
-        if (targets.empty()) step.spans.erase("target");
+        further_targets_as_places(step, c);
       }
       // "move the tea from the bar to the counter"
       for (const char* role : {"destination", "location"})
@@ -458,6 +452,23 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
         return &c;
     }
   return nullptr;
+}
+
+// A place tagged as a further target ("drop it onto position 5") fills the place role the
+// condition lacks.
+void StepReader::further_targets_as_places(StepKeywords& step, const atl::Atom& condition) const {
+  const auto it = step.spans.find("target");
+  if (it == step.spans.end()) return;
+  auto& targets = it->second;
+  for (const char* want : {"destination", "location"})
+    for (std::size_t i = 1; i < targets.size() && !step.spans.count(want); ++i) {
+      const auto ids = candidates(targets[i].text);
+      if (uses(condition, want) && ids.size() == 1 && !map_.find_object(ids.front())) {
+        step.spans[want] = {targets[i]};
+        targets.erase(targets.begin() + static_cast<long>(i));
+      }
+    }
+  if (targets.empty()) step.spans.erase(it);
 }
 
 // Whether the step stands below the answer's numbered list with a blank line between.

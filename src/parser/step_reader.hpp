@@ -47,6 +47,7 @@ class StepReader {
   void place_as_target(StepKeywords& step, const atl::Atom& condition) const;
   void target_as_place(StepKeywords& step, const atl::Atom& condition) const;
   void held_as_target(StepKeywords& step, const atl::Atom& condition) const;
+  void further_targets_as_places(StepKeywords& step, const atl::Atom& condition) const;
   void places_as_further_targets(StepKeywords& step, const atl::Atom& condition) const;
   bool names_a_source(const StepKeywords& step) const;
   std::string untagged_destination(const StepKeywords& step, const atl::Atom& condition) const;
