@@ -738,6 +738,14 @@ TEST(Keywords, NoWaitToAPlaceRewordsThePlace) {
                {"On(object_3, layer_2)"});
 }
 
+TEST(Keywords, ALabelLineAboveABulletListNarrates) {
+  expect_goals("cargo_sorting",
+               "* * Goal : * * put/A the red/T and blue/T cylinders/t on layer/D 3/d . | "
+               "- * * Step 1 : * * Pick/A up the red/T cylinder/t . | - * * Step 2 : * * "
+               "Place/A it/T on position/D 1/d of/d layer/d 3/d .",
+               {"On(object_2, position_31)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

@@ -471,24 +471,37 @@ void StepReader::further_targets_as_places(StepKeywords& step, const atl::Atom& 
   if (targets.empty()) step.spans.erase(it);
 }
 
-// Whether the step stands below the answer's numbered list with a blank line between.
+// Whether the step stands below the answer's list with a blank line between.
 bool StepReader::closes_the_list(const StepKeywords& step) const {
   const auto after_item = std::lower_bound(item_lines_.begin(), item_lines_.end(), step.line);
-  if (after_item == item_lines_.begin()) return false;
+  if (after_item == item_lines_.begin() ||
+      (after_item != item_lines_.end() && *after_item == step.line))  // a list item itself
+    return false;
   const int last_item = *std::prev(after_item);
   const auto blank = blank_lines_.upper_bound(last_item);
   return blank != blank_lines_.end() && *blank < step.line;
 }
 
-// The lines that open with a list number, in order, and the lines without a word between.
+// The lines that open a list item, in order, and the lines without a word between.
+// A list item's line opens with a number and a mark ("2."), or, after markup, with a list
+// word and a number ("- **Step 1:**"), or with a bullet ("-", "•", one "*" but not bold "**").
 void StepReader::find_list_lines() {
   std::set<int> worded;
+  auto same_line = [&](std::size_t a, std::size_t b) {
+    return b < text_.words.size() && text_.line_of(a) == text_.line_of(b);
+  };
   for (std::size_t i = 0; i < text_.words.size(); ++i) {
     worded.insert(text_.line_of(i));
-    const bool opens = i == 0 || text_.line_of(i) != text_.line_of(i - 1);
-    if (opens && is_number(text_.words[i]) && i + 1 < text_.words.size() &&
-        text_.line_of(i + 1) == text_.line_of(i) && !has_alnum(text_.words[i + 1]))
-      item_lines_.push_back(text_.line_of(i));
+    if (i > 0 && text_.line_of(i) == text_.line_of(i - 1)) continue;
+    const std::string& w = text_.words[i];
+    const bool numbered = is_number(w) && same_line(i, i + 1) && !has_alnum(text_.words[i + 1]);
+    const bool bullet = (w == "-" || w == "•" || w == "*") &&
+                        !(w == "*" && same_line(i, i + 1) && text_.words[i + 1] == "*");
+    std::size_t first = i;
+    while (same_line(i, first) && !has_alnum(text_.words[first])) ++first;
+    const bool named = same_line(i, first + 1) && spec_.list_words.count(text_.lower(first)) &&
+                       is_number(text_.words[first + 1]);
+    if (numbered || bullet || named) item_lines_.push_back(text_.line_of(i));
   }
   for (int line = 1; !worded.empty() && line < *worded.rbegin(); ++line)
     if (!worded.count(line)) blank_lines_.insert(line);

@@ -95,7 +95,7 @@ class StepReader {
   const atl::Library& library_;
   const std::vector<std::string> never_;  // predicates no action achieves
   const std::set<std::string> known_;     // the map's words, for reading misspelt names
-  std::vector<int> item_lines_;           // lines opening with a list number, in order
+  std::vector<int> item_lines_;           // lines opening a list item, in order
   std::set<int> blank_lines_;             // lines without a word, before the last worded one
   ParseResult& result_;
   StepState state_;
