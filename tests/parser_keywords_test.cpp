@@ -746,6 +746,18 @@ TEST(Keywords, ALabelLineAboveABulletListNarrates) {
                {"On(object_2, position_31)"});
 }
 
+TEST(Keywords, AnArrowAfterAPlacingVerbGivesItsPlace) {
+  expect_goals("cargo_sorting", "1 ) move/A object/T 5/t - > position 23",
+               {"On(object_5, position_23)"});
+}
+
+TEST(Keywords, NextToAThingOnASurfaceIsTheSurface) {
+  expect_goals("household_service",
+               "1 . fetch/A the coke/T , set/A it/T down on the counter/D top/d | 2 . grab/A the "
+               "tea/T and put/A it/T next to the coke/T on the counter/D top/d",
+               {"On(coke, counter_top)", "On(tea, counter_top)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

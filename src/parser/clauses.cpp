@@ -5,6 +5,7 @@
 #include <cctype>
 #include <optional>
 
+#include "../common/text.hpp"
 #include "keyword_steps.hpp"
 #include "llmbt/map/grounding.hpp"
 #include "llmbt/parser/wordpiece.hpp"
@@ -138,6 +139,16 @@ bool arrow_ends_at(const LabeledText& text, std::size_t g, const KeywordSpec& sp
 
 // The keywords with a step of the arrow verb put in at arrow `g`, to the place after it, or
 // nullopt when no place alone follows the arrow.
+// Whether a form of `verb` is one of a lemma whose condition puts something somewhere.
+bool places_things(const std::string& verb, const KeywordSpec& spec) {
+  const auto forms = verb_forms(detail::lower(verb), spec);
+  return std::any_of(spec.actions.begin(), spec.actions.end(), [&](const auto& entry) {
+    const auto& args = spec.conditions.at(entry.first).args;
+    return any_form_in(forms, entry.second) &&
+           std::find(args.begin(), args.end(), "destination") != args.end();
+  });
+}
+
 std::optional<std::vector<Keyword>> arrow_step(std::vector<Keyword> keywords, std::size_t g,
                                                std::size_t stop, std::size_t clause,
                                                const LabeledText& text, const map::SemanticMap& map,
@@ -172,9 +183,19 @@ std::optional<std::vector<Keyword>> arrow_step(std::vector<Keyword> keywords, st
     if (thing) keywords.push_back(*thing);
   }
   if (!acted && !thing) return std::nullopt;
+  // "move object_5 -> position_23": a verb before the arrow that places things and names no
+  // place yet takes the place itself.
+  const auto last_action = std::find_if(keywords.rbegin(), keywords.rend(), [&](const Keyword& k) {
+    return in(clause, g)(k) && is_action(k);
+  });
+  const bool placing =
+      last_action != keywords.rend() && places_things(last_action->text, spec) &&
+      std::none_of(keywords.begin(), keywords.end(), [&](const Keyword& k) {
+        return in(last_action->word, g)(k) && (k.role == "Destination" || k.role == "Location");
+      });
   const std::size_t verb = acted ? g : thing->word;
   std::erase_if(keywords, in(g + 1, stop));
-  keywords.push_back({spec.arrow_verb, "Action", text.line_of(g), verb, true});
+  if (!placing) keywords.push_back({spec.arrow_verb, "Action", text.line_of(g), verb, true});
   keywords.push_back({place, "Destination", text.line_of(g), g + 1, false});
   return keywords;
 }

@@ -240,10 +240,12 @@ void StepReader::part_of_place(StepKeywords& step) const {
 }
 
 // The free slots nearest to slot or place `at`, beside it under the same parent (or in it):
-// one, or the ones equally near.
+// one, or the ones equally near; a surface itself, which has room beside what stands on it.
 std::vector<std::string> StepReader::spot_beside(const std::string& at) const {
   const map::Location* place = state_.world.find_location(at);
   if (!place) return {};
+  // "next to the coke on the counter top": on a surface, beside a thing is the surface.
+  if (place->kind == map::LocationKind::Surface) return {at};
   const std::optional<std::string> parent =
       place->kind == map::LocationKind::Slot ? place->parent : std::optional<std::string>(at);
   std::set<std::string> taken;
