@@ -758,6 +758,41 @@ TEST(Keywords, NextToAThingOnASurfaceIsTheSurface) {
                {"On(coke, counter_top)", "On(tea, counter_top)"});
 }
 
+TEST(Keywords, WhereAThingWasTaggedApartIsStillWhereItStood) {
+  // The red block stands on position 13 when the answer begins; "was" tagged as a place.
+  expect_goals("cargo_sorting",
+               "1 . grab/A the red/T block/t and drop/A it/T on position/D 15/d | 2 . fetch/A "
+               "object/T 8/t | 3 . set/A it/T down where the red/T block/t was/D",
+               {"On(object_5, position_15)", "On(object_8, position_13)"});
+}
+
+TEST(Keywords, AnOrdinalPartAfterAPlaceIsThatPartOfIt) {
+  expect_goals("cargo_sorting",
+               "take/A object/T 5/t and carry/A it/T up to the top/D layer/d , 4th/D position/d",
+               {"On(object_5, position_34)"});
+}
+
+TEST(Keywords, TheBracketsBeforeAnActionSayWhichThingTheTopicIs) {
+  expect_goals("household_service",
+               "1 . then the red/T one on layer/D 1/d [ object/T 1/t ] , put/A it/T on the "
+               "table/D",
+               {"On(object_1, table)"});
+}
+
+TEST(Keywords, ARewordedPlaceIsReadWithinWhatTheOldOneWasPartOf) {
+  expect_goals("eval/parser_maps/pharmacy.xml",
+               "take/A the white/T pill/t bottle/t and put/A it/T on slot/D 1/d of/d the/d "
+               "pickup/d tray/d - no wait , slot 1 has the bag , use slot/D 2/d",
+               {"On(pill_bottle_white, tray_slot_2)"});
+}
+
+TEST(Keywords, TheEmptySpotOnAPlaceIsItsOneFreeSlot) {
+  expect_goals("eval/parser_maps/pharmacy.xml",
+               "move/A the tin/T of/t lozenges/t from the side/D table/d to the empty spot on "
+               "the top/D shelf/d",
+               {"On(lozenges, top_shelf_3)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

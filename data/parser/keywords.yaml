@@ -38,7 +38,7 @@ arrow_place: {verb: put, arrows: ["->", "=>", "→"]}
 # A step whose place is one of these ("set it down there") means the last place named.
 place_pronouns: [there]
 # Verbs of state: never an action, and an unknown word after one is a state ("is empty").
-states: [is, are, was, were, be, been, being, am, stays, remains]
+states: [is, are, was, were, be, been, being, am, stays, remains, has, have, had]
 # An unknown verb after one of these tells what is, it asks for nothing ("it sits at the end").
 subjects: [it, they, there, which, that, who, you, we, i]
 # "X on Y" narrows X to what rests on or in Y ("the ball at position 3" too).
@@ -46,8 +46,10 @@ relations: [on, in, from, inside, onto, into, at]
 # "X from Y" says where X stands, never where it goes ("move the tea from the bar to the
 # counter").
 sources: [from, off]
-# Said to be polite: part of no name ("the chips for me", "the milk please").
-politeness: ["for me", please, "thank you", thanks, kindly, "if you can", "if possible"]
+# Said to be polite, or in passing: part of no name ("the chips for me", "the milk please",
+# "grab the patch too").
+politeness: ["for me", please, "thank you", thanks, kindly, "if you can", "if possible", too,
+             "as well"]
 # Ordinal places: "the second position of layer 3" is the 2nd of layer 3's places named
 # "position ..." (by the number in their names, else in map order); "the top layer" the highest.
 # -1 is the last, 0 the middle one of an odd number.

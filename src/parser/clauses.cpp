@@ -44,9 +44,11 @@ bool clause_names_something(const LabeledText& text, std::size_t from, std::size
   if (label || from >= end) return false;
   if (is_pronoun(text.lower(from), spec)) return true;
   for (std::size_t i = from; i < end; ++i) {
-    // "File the edges of the circuit board": a name may also follow "of".
-    if (i > from && !spec.words.relations.count(text.lower(i - 1)) && text.lower(i - 1) != "to" &&
-        text.lower(i - 1) != "of")
+    // "File the edges of the circuit board", "Print a label for the bag": a name may also
+    // follow "of" or "for".
+    const std::string before = i > from ? text.lower(i - 1) : "";
+    if (i > from && !spec.words.relations.count(before) && before != "to" && before != "of" &&
+        before != "for")
       continue;
     std::string run;
     for (std::size_t j = i; j < end && has_alnum(words[j]); ++j) {  // "parcel locker 2"

@@ -215,9 +215,12 @@ void words_tagged_as_names(const LabeledText& text, const std::set<std::string>&
     const bool more = i + 1 < labels.size() && labels[i + 1] == inside(l);
     const bool correction =
         std::find(spec.corrections.begin(), spec.corrections.end(), w) != spec.corrections.end();
+    // "set it down where the red block was/B-Destination": a verb of state names nothing.
+    const bool state = spec.states.count(w) > 0;
     if ((l != Label::BTarget && l != Label::BDestination && l != Label::BLocation) ||
         known.count(w) || is_pronoun(w, spec) ||
-        !(correction || (more && (spec.rewordings.count(w) || opens_item_in_capitals(text, i)))))
+        !(correction || state ||
+          (more && (spec.rewordings.count(w) || opens_item_in_capitals(text, i)))))
       continue;
     labels[i] = Label::O;
     if (more) labels[i + 1] = l;
@@ -872,7 +875,12 @@ std::size_t rewords_last_step(const LabeledText& text, const Keyword& k, std::si
   };
   std::size_t asks = first + n;
   while (asks < k.word && !has_alnum(text.words[asks])) ++asks;
+  // "no wait, slot 1 has the bag, use slot 2": the reason before the last clause mark asks
+  // nothing; the clause of the phrase holds only fillers.
+  std::size_t clause = asks;
   for (std::size_t i = asks; i < k.word; ++i)
+    if (spec.clause_marks.count(text.words[i])) clause = i + 1;
+  for (std::size_t i = clause; i < k.word; ++i)
     if (has_alnum(text.words[i]) && !filler(i) && !known.count(text.lower(i))) return 0;
   for (std::size_t i = k.word + word_count(k.text);
        i < text.words.size() && text.sentences[i] == text.sentences[k.word] &&
@@ -880,6 +888,20 @@ std::size_t rewords_last_step(const LabeledText& text, const Keyword& k, std::si
        ++i)
     if (!filler(i) && !spec.states.count(text.lower(i))) return 0;
   return asks;
+}
+
+// "put it on slot 1 of the pickup tray - no wait, use slot 2": a correcting phrase that names
+// several things is read within what the phrase it replaces is part of.
+std::string in_place_of(const std::string& phrase, const std::string& old,
+                        const map::SemanticMap& map, const KeywordSpec& spec) {
+  if (map::ground(map, phrase, spec.words).size() == 1) return phrase;
+  const auto was = map::ground(map, old, spec.words);
+  const map::Location* place = was.size() == 1 ? map.find_location(was.front()) : nullptr;
+  const map::Location* parent =
+      place && place->parent ? map.find_location(*place->parent) : nullptr;
+  if (!parent) return phrase;
+  const std::string within = phrase + " of " + parent->name;
+  return map::ground(map, within, spec.words).size() == 1 ? within : phrase;
 }
 
 // The role a correcting phrase takes in the step it rewords: a place's (the step's own place
@@ -917,10 +939,15 @@ bool opens_bracket_with_verb(const LabeledText& text, std::size_t i,
 
 namespace {
 
-// Whether words [from, to) are only punctuation and what stands in brackets.
-bool only_marks_between(const LabeledText& text, std::size_t from, std::size_t to) {
+// Whether words [from, to) say nothing of what a thing does: no verb of state or action
+// outside brackets ("the red one on layer 1 [object_1], put it", not "position 2 has the
+// bread on it - put it").
+bool no_verb_between(const LabeledText& text, std::size_t from, std::size_t to,
+                     const KeywordSpec& spec) {
   for (std::size_t i = from; i < to && i < text.words.size(); ++i)
-    if (starts_with_letter(text.words[i]) && !text.bracketed[i]) return false;
+    if (!text.bracketed[i] &&
+        (spec.states.count(text.lower(i)) || is_action_word(text.words[i], spec)))
+      return false;
   return true;
 }
 
@@ -978,10 +1005,14 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
     if (text.heading[k.word]) continue;  // "## Re-potting prep on the patio"
     if (k.role == "Action") {
       steps.push_back({detail::lower(k.text), k.line, k.inferred, k.word, {}});
-      // "2. Then the glass [glass]: grab it", not "position 2 has the bread on it - put it":
-      // only marks and brackets stand between a topic and its action.
-      if (topic_line != k.line || (topic && !only_marks_between(text, topic->end, k.word)))
+      // "2. Then the glass [glass]: grab it", not "position 2 has the bread on it - put it".
+      if (topic_line != k.line || (topic && !no_verb_between(text, topic->end, k.word, spec)))
         topic.reset();
+      // "then the red one on layer 1 [object_1], put it ...": brackets before the action say
+      // which thing the topic is.
+      for (std::size_t i = topic ? topic->end : k.word; i < k.word && topic->apposition.empty();
+           ++i)
+        topic->apposition = apposition_at(text, i);
       topic_line = -1;
       continue;
     }
@@ -993,7 +1024,11 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
       again.word = asks;
       again.line = k.line;
       again.corrects = true;
-      again.spans[reworded_role(k, again, map, spec)] = {phrase_of(k)};
+      const std::string role = reworded_role(k, again, map, spec);
+      StepPhrase phrase = phrase_of(k);
+      if (const auto old = again.spans.find(role); old != again.spans.end())
+        phrase.text = in_place_of(phrase.text, old->second.front().text, map, spec);
+      again.spans[role] = {phrase};
       steps.push_back(std::move(again));
       continue;
     }

@@ -185,6 +185,12 @@ void StepReader::things_that_say_where(StepKeywords& step) const {
   if (targets == step.spans.end()) return;
   auto& phrases = targets->second;
   for (std::size_t i = 1; i < phrases.size(); ++i) {
+    // "where object 3" tagged as one phrase: the word is no part of the name.
+    if (const auto words = basic_tokenize(phrases[i].text);
+        words.size() > 1 && spec_.where_words.count(words.front())) {
+      phrases[i].text = joined({words.begin() + 1, words.end()});
+      phrases[i].first += 1;
+    }
     std::size_t before = phrases[i].first;
     while (before > step.word + 1 && spec_.words.ignored.count(text_.lower(before - 1))) --before;
     if (before <= step.word + 1) continue;
@@ -229,13 +235,38 @@ void StepReader::part_of_place(StepKeywords& step) const {
         if (&p != &whole) parts.push_back(p.text);
       for (const std::string& part : parts) {
         if (part.empty()) continue;
-        const auto named = map::ground(map_, trimmed(part) + " of " + place->name, spec_.words);
+        const auto named = candidates(trimmed(part) + " of " + place->name, false);
         if (named.size() == 1 && named[0] != place->id && map::within(map_, named[0], place->id)) {
           phrases = {StepPhrase{named[0], phrases.front().first, phrases.back().end, {}}};
           return;
         }
       }
     }
+  }
+}
+
+// "to the empty spot on the top shelf": a place after a spot word and a relation is its one
+// free slot, when it has exactly one (with several, the place itself will do).
+void StepReader::free_spot_in_place(StepKeywords& step) const {
+  const auto it = step.spans.find("destination");
+  if (it == step.spans.end()) return;
+  for (StepPhrase& p : it->second) {
+    std::size_t before = p.first;
+    while (before > 0 && spec_.words.ignored.count(text_.lower(before - 1))) --before;
+    if (before < 2 || !spec_.words.relations.count(text_.lower(before - 1)) ||
+        !spec_.spot_words.count(text_.lower(before - 2)))
+      continue;
+    const auto ids = candidates(p.text);
+    if (ids.size() != 1 || !map_.find_location(ids.front())) continue;
+    std::set<std::string> taken;
+    for (const auto& o : state_.world.objects)
+      if (o.on) taken.insert(*o.on);
+    std::vector<std::string> free;
+    for (const auto& l : state_.world.locations)
+      if (l.kind == map::LocationKind::Slot && l.id != ids.front() && !taken.count(l.id) &&
+          map::within(state_.world, l.id, ids.front()))
+        free.push_back(l.id);
+    if (free.size() == 1) p.text = free.front();
   }
 }
 

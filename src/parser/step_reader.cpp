@@ -59,6 +59,7 @@ void StepReader::read(StepKeywords step, const std::string& where) {
   if (read_untagged(step, where)) {
     things_that_say_where(step);
     part_of_place(step);
+    free_spot_in_place(step);
     place_pronoun(step);
     bool known = false;
     const atl::Atom* condition = condition_for(step, known);
@@ -273,8 +274,10 @@ bool StepReader::names_a_source(const StepKeywords& step) const {
 // Of several places, those said to be where the target comes from ("from the bar") are not
 // where it goes, when another place is.
 void StepReader::drop_sources(std::vector<StepPhrase>& places) const {
-  auto source = [&](const StepPhrase& p) {
-    return p.first > 0 && spec_.sources.count(text_.lower(p.first - 1)) > 0;
+  auto source = [&](const StepPhrase& p) {  // "from (the) side table"
+    std::size_t before = p.first;
+    while (before > 0 && spec_.words.ignored.count(text_.lower(before - 1))) --before;
+    return before > 0 && spec_.sources.count(text_.lower(before - 1)) > 0;
   };
   if (places.size() > 1 && !std::all_of(places.begin(), places.end(), source))
     std::erase_if(places, source);

@@ -67,6 +67,7 @@ class StepReader {
   void place_pronoun(StepKeywords& step) const;
   void things_that_say_where(StepKeywords& step) const;
   void part_of_place(StepKeywords& step) const;
+  void free_spot_in_place(StepKeywords& step) const;
   std::string container_of(const std::string& id, const atl::Atom& condition) const;
   std::vector<std::string> candidates(const std::string& phrase, bool respell = true) const;
   std::vector<std::string> ordinal_place(const std::string& phrase) const;
