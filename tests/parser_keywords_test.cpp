@@ -793,6 +793,21 @@ TEST(Keywords, TheEmptySpotOnAPlaceIsItsOneFreeSlot) {
                {"On(lozenges, top_shelf_3)"});
 }
 
+TEST(Keywords, AsManyPlacesAsThingsArePairedInOrder) {
+  expect_goals("cargo_sorting",
+               "pick/A up the green/T block/t and the yellow/T block/t and put/A them/T on "
+               "position/D 1/d of/d layer/d 3/d and position/D 2/d of/d layer/d 3/d respectively",
+               {"On(object_1, position_31)", "On(object_4, position_32)"});
+}
+
+TEST(Keywords, AMisspeltVerbOpeningAnItemIsItsAction) {
+  const ParseResult r =
+      parse("cargo_sorting", "1 . pik up the yellow/T block/t | 2 . put/A it/T on layer/D 2/d");
+  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+  EXPECT_EQ(goals_of(r), Texts{"On(object_4, layer_2)"});
+  EXPECT_EQ(r.notes, Texts{"read 'pik' as 'pick'"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "
@@ -1109,6 +1124,9 @@ TEST(Keywords, StepsTextPassesOverReasoningAndReadsJsonLists) {
                       {"action": "place", "object": "object 1", "place": "layer 3"}])"),
             "1. pick up object 1\n2. object 1 move from position 1 to layer 2\n"
             "3. place object 1 to layer 3\n");
+  // A fenced block with words around it.
+  EXPECT_EQ(steps("Here is the plan as JSON:\n\n```json\n[\"Pick up object 1.\"]\n```\nDone."),
+            "1. Pick up object 1.\n");
   // Not a list of strings or objects: read as it is.
   EXPECT_EQ(steps("[1, 2]"), "[1, 2]");
   // The map's ids written as they are read with spaces; other underscores stay.

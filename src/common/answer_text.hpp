@@ -95,13 +95,16 @@ inline std::string json_step_line(const nlohmann::ordered_json& step,
   return line;
 }
 
-// The steps of a JSON answer, one numbered line each; nullopt when it is not one.
+// The steps of a JSON answer, one numbered line each; nullopt when it is not one. The JSON
+// may stand alone or in a fenced block, with words around the block ("Here is the plan as
+// JSON:").
 inline std::optional<std::string> json_steps(std::string_view answer,
                                              const std::set<std::string>& relations) {
   std::string body = trim(answer);
-  if (body.starts_with("```")) {  // ```json ... ```
-    const std::size_t first = body.find('\n'), last = body.rfind("```");
-    if (first == std::string::npos || last <= first) return std::nullopt;
+  if (const std::size_t fence = body.find("```"); fence != std::string::npos) {  // ```json
+    const std::size_t first = body.find('\n', fence), last = body.find("```", fence + 3);
+    if (first == std::string::npos || last == std::string::npos || last <= first)
+      return std::nullopt;
     body = trim(std::string_view(body).substr(first + 1, last - first - 1));
   }
   if (body.empty() || (body.front() != '[' && body.front() != '{')) return std::nullopt;

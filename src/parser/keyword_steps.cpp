@@ -515,6 +515,29 @@ void list_item_verbs(const LabeledText& text, std::vector<Label>& labels,
   }
 }
 
+// "1. pik up the yelow block": an untagged word opening a list item that the map does not
+// know and that is a misspelt spec verb is the item's action (read as the verb later).
+void misspelt_item_verbs(const LabeledText& text, const std::set<std::string>& known,
+                         std::vector<Label>& labels, std::vector<bool>& inferred,
+                         const KeywordSpec& spec) {
+  std::set<std::string> verbs;
+  for (const auto& [lemma, forms] : spec.actions)
+    for (const std::string& form : forms) verbs.insert(form);
+  for (std::size_t first = 0; first < text.words.size() && first < labels.size();) {
+    std::size_t end = first;
+    while (end < text.words.size() && text.line_of(end) == text.line_of(first)) ++end;
+    std::size_t verb = first;
+    while (verb < end && !starts_with_letter(text.words[verb])) ++verb;
+    const std::string w = verb < end ? text.lower(verb) : "";
+    if (verb > first && verb < end && labels[verb] == Label::O && !known.count(w) &&
+        !is_action_word(w, spec) && verbs.count(respelt(w, verbs))) {
+      labels[verb] = Label::BAction;
+      inferred[verb] = true;
+    }
+    first = end;
+  }
+}
+
 // "Correction: step 2 should be Place the ...", "Actually, step 4 should be: Place ...": the
 // first spec verb after a list item a correction names is the new item's action, which the
 // tagger, reading prose, often leaves bare.
@@ -628,6 +651,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   for (std::size_t i = 0; i < inferred.size() && i < mended.size(); ++i)
     if (inferred[i]) mended[i] = Label::BAction;
   list_item_verbs(text, mended, inferred, spec);
+  misspelt_item_verbs(text, known, mended, inferred, spec);
   correction_verbs(text, known, mended, inferred, spec);
   widen_to_map_names(text, map, spec, mended);
   label_untagged_names(text, map, spec, mended);

@@ -781,23 +781,32 @@ void StepReader::read_condition(const StepKeywords& step, const atl::Atom& condi
   if (uses(condition, "target"))
     grounded = ground_targets(step, condition, where, targets);
   else
-    targets.emplace_back();                   // one condition, without a target
-  std::map<std::string, std::string> others;  // destination, location -> id
+    targets.emplace_back();  // one condition, without a target
+  // destination, location -> one id, or one per target: "put them on position 1 of layer 3
+  // and position 2 of layer 3 (respectively)" pairs as many places with as many things.
+  std::map<std::string, std::vector<std::string>> others;
   for (const std::string& role : condition.args) {
     if (role == "target") continue;
-    const auto ids = ground(step.spans.at(role).front(), false, step, condition, where);
-    if (ids.empty()) {
-      grounded = false;
-    } else {
-      others[role] = ids.front();
-      state_.last_place = ids.front();
+    const auto& phrases = step.spans.at(role);
+    const std::size_t n =
+        targets.size() > 1 && phrases.size() == targets.size() ? phrases.size() : 1;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto ids = ground(phrases[i], false, step, condition, where);
+      if (ids.empty()) {
+        grounded = false;
+      } else {
+        others[role].push_back(ids.front());
+        state_.last_place = ids.front();
+      }
     }
   }
   if (!grounded) return;
-  for (const std::string& target : targets) {
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const std::string& target = targets[t];
     Goal goal{{condition.name, {}}, {}, {}, {}};
     for (const std::string& role : condition.args) {
-      const std::string& id = role == "target" ? target : others.at(role);
+      const std::string& id =
+          role == "target" ? target : others.at(role)[std::min(t, others.at(role).size() - 1)];
       goal.condition.args.push_back(id);
       (role == "target"        ? goal.target
        : role == "destination" ? goal.destination
