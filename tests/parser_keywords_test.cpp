@@ -808,6 +808,34 @@ TEST(Keywords, AMisspeltVerbOpeningAnItemIsItsAction) {
   EXPECT_EQ(r.notes, Texts{"read 'pik' as 'pick'"});
 }
 
+TEST(Keywords, ABracketOfNamesIsThePlaceOfAStepThatNamesNone) {
+  expect_goals("cargo_sorting",
+               "pick/A up object/T 3/t and put/A it/T on the spot right above that one ( layer/D "
+               "2/d , position/D 3/d )",
+               {"On(object_3, position_23)"});
+}
+
+TEST(Keywords, AVerbAfterAClauseMarkInAnUntaggedItemIsItsAction) {
+  expect_goals("household_service",
+               "1 . Pick/A up the tea/T and put/A it/T on the table/D | 2 . all done , go back to "
+               "the kitchen",
+               {"On(tea, table)", "Near(kitchen)"});
+}
+
+TEST(Keywords, AVerbAfterAVerbOfStateTellsWhatWasDone) {
+  expect_goals("household_service",
+               "Place/A the milk/T on position/D 2/d of/d the/d fridge/d , since position 1 of the "
+               "fridge is taken/A by the juice/T .",
+               {"On(milk, fridge_position_2)"});
+}
+
+TEST(Keywords, ItInAPlaceIsWhatTheHandHolds) {
+  expect_goals("household_service",
+               "1 . Pick/A up the milk/T . | 2 . Open/A the fridge/T . | - in the kitchen | 3 . "
+               "Place/A it/T on position/D 2/d of/d the/d fridge/d .",
+               {"Open(fridge)", "On(milk, fridge_position_2)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

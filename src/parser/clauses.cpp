@@ -258,7 +258,7 @@ std::vector<std::string> unknown_imperatives(const LabeledText& text,
       // article after it acts, it names nothing.
       const bool verb_like =
           !spec.particles.count(w) && !spec.subjects.count(w) && !is_pronoun(w, spec) &&
-          !spec.ordinals.count(w) &&
+          !spec.ordinals.count(w) && !spec.words.relations.count(w) &&
           (bare || (opens_line &&
                     (joined || std::isupper(static_cast<unsigned char>(text.words[verb][0])) ||
                      spec.words.ignored.count(text.lower(verb + 1)))));

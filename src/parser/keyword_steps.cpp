@@ -155,8 +155,8 @@ void markers_tagged_as_names(const LabeledText& text, const KeywordSpec& spec,
 }
 
 // "... since position 1 of the fridge already holds the juice": a verb in another form than
-// the spec's right after a name (an adverb or two between) tells what that thing does; it
-// asks for nothing.
+// the spec's right after a name or a verb of state (an adverb or two between) tells what that
+// thing does or what was done; it asks for nothing.
 void states_of_named_things(const LabeledText& text, const std::set<std::string>& known,
                             const KeywordSpec& spec, std::vector<Label>& labels) {
   constexpr std::size_t kAdverbs = 2;  // "already", "still"
@@ -167,14 +167,17 @@ void states_of_named_things(const LabeledText& text, const std::set<std::string>
       const std::string w = text.lower(k);
       return labels[k] == Label::O && starts_with_letter(w) && !known.count(w) &&
              !spec.words.ignored.count(w) && !spec.step_joiners.count(w) &&
-             !spec.subjects.count(w) && text.sentences[k] == text.sentences[i];
+             !spec.subjects.count(w) && !spec.states.count(w) &&
+             text.sentences[k] == text.sentences[i];
     };
     while (j > 0 && skipped < kAdverbs && adverb(j - 1)) {
       --j;
       ++skipped;
     }
-    if (j > 0 && text.sentences[j - 1] == text.sentences[i] && labels[j - 1] != Label::O &&
-        labels[j - 1] != Label::BAction)
+    // ... and so does one after a verb of state ("position 2 is taken by the yogurt").
+    const bool after_state = j > 0 && spec.states.count(text.lower(j - 1)) > 0;
+    if (j > 0 && text.sentences[j - 1] == text.sentences[i] &&
+        ((labels[j - 1] != Label::O && labels[j - 1] != Label::BAction) || after_state))
       labels[i] = Label::O;
   }
 }
@@ -507,6 +510,13 @@ void list_item_verbs(const LabeledText& text, std::vector<Label>& labels,
         std::any_of(labels.begin() + static_cast<long>(first),
                     labels.begin() + static_cast<long>(std::min(end, labels.size())),
                     [](Label l) { return l != Label::O; });
+    // "4. both apples on display, go back to the stockroom": or right after a clause mark.
+    if (marked && !tagged && verb < end && !is_listed_verb(text.lower(verb), spec))
+      for (std::size_t i = verb + 1; i + 1 < end; ++i)
+        if (spec.clause_marks.count(text.words[i]) && is_listed_verb(text.lower(i + 1), spec)) {
+          verb = i + 1;
+          break;
+        }
     if (marked && !tagged && verb < end && is_listed_verb(text.lower(verb), spec)) {
       labels[verb] = Label::BAction;
       inferred[verb] = true;
@@ -667,8 +677,8 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   verbs_tagged_as_names(text, spec, mended);
   markers_tagged_as_names(text, spec, mended);
   words_tagged_as_names(text, known, spec, mended);
-  states_of_named_things(text, known, spec, mended);
   unknown_modifiers(text, known, spec, mended);
+  states_of_named_things(text, known, spec, mended);  // after every pass that finds verbs
   return mended;
 }
 
@@ -949,6 +959,16 @@ std::string reworded_role(const Keyword& k, const StepKeywords& step, const map:
 
 namespace {
 
+// Whether the bracket word `i` stands in holds only map words, numbers and punctuation.
+bool names_only_in_bracket(const LabeledText& text, std::size_t i,
+                           const std::set<std::string>& known) {
+  std::size_t open = i;
+  while (open > 0 && text.bracketed[open - 1]) --open;
+  for (std::size_t j = open; j < text.words.size() && text.bracketed[j]; ++j)
+    if (starts_with_letter(text.words[j]) && !known.count(text.lower(j))) return false;
+  return true;
+}
+
 // Whether the bracket word `i` stands in opens with an action word: "(open it first)", not
 // "(Position 1 already holds the juice.)".
 bool opens_bracket_with_verb(const LabeledText& text, std::size_t i,
@@ -1025,7 +1045,22 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
     // "(Someone can take it from there.)": what stands in brackets is a note, or says which
     // thing a phrase means (`apposition_at` reads that from the words), never a step, unless
     // it opens with a verb ("(open it first)").
-    if (text.bracketed[k.word] && !opens_bracket_with_verb(text, k.word, actions)) continue;
+    // "put it on the spot right above that one (layer 2, position 3)": a bracket of names
+    // only is the place of a step that names none.
+    auto places_outside = [&](const StepKeywords& step) {
+      for (const char* role : {"destination", "location"})
+        if (const auto it = step.spans.find(role); it != step.spans.end())
+          for (const StepPhrase& p : it->second)
+            if (!text.bracketed[p.first]) return true;
+      return false;
+    };
+    const bool place_in_bracket = (k.role == "Destination" || k.role == "Location") &&
+                                  !steps.empty() && !places_outside(steps.back()) &&
+                                  steps.back().line == k.line && k.word >= bracket_end &&
+                                  names_only_in_bracket(text, k.word, known);
+    if (text.bracketed[k.word] && !opens_bracket_with_verb(text, k.word, actions) &&
+        !place_in_bracket)
+      continue;
     if (text.heading[k.word]) continue;  // "## Re-potting prep on the patio"
     if (k.role == "Action") {
       steps.push_back({detail::lower(k.text), k.line, k.inferred, k.word, {}});

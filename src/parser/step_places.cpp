@@ -227,16 +227,20 @@ void StepReader::part_of_place(StepKeywords& step) const {
     if (it == step.spans.end()) continue;
     auto& phrases = it->second;
     for (const StepPhrase& whole : phrases) {
+      // The whole by its one id, else as the words say it ("layer 2, position 3": "position 3
+      // of layer 2" may fit one where "layer 2" fits two).
       const auto ids = candidates(whole.text);
       const map::Location* place = ids.size() == 1 ? map_.find_location(ids[0]) : nullptr;
-      if (!place) continue;
+      const std::string whole_name = place ? place->name : trimmed(whole.text);
       std::vector<std::string> parts{whole.apposition};
       for (const StepPhrase& p : phrases)
         if (&p != &whole) parts.push_back(p.text);
       for (const std::string& part : parts) {
         if (part.empty()) continue;
-        const auto named = candidates(trimmed(part) + " of " + place->name, false);
-        if (named.size() == 1 && named[0] != place->id && map::within(map_, named[0], place->id)) {
+        const auto named = candidates(trimmed(part) + " of " + whole_name, false);
+        if (named.size() == 1 && map_.find_location(named[0]) &&
+            (place ? named[0] != place->id && map::within(map_, named[0], place->id)
+                   : candidates(part, false).size() != 1)) {
           phrases = {StepPhrase{named[0], phrases.front().first, phrases.back().end, {}}};
           return;
         }

@@ -708,6 +708,9 @@ std::vector<std::string> StepReader::ground(const StepPhrase& phrase, bool targe
       result_.errors.push_back(where + ": '" + phrase.text + "' refers to what the map lacks");
       return {};
     }
+    // "Pick up the ice cream. Open the chiller. Place it on position 3": what the hand holds.
+    if (state_.held && uses(condition, "destination") && !spec_.plural_pronouns.count(word))
+      return {*state_.held};
     // "Go to the cupboard and open it": with no thing named yet, the place.
     if (state_.last_targets.empty() && state_.last_place) return {*state_.last_place};
     if (state_.last_targets.empty())
