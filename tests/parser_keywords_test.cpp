@@ -836,6 +836,18 @@ TEST(Keywords, ItInAPlaceIsWhatTheHandHolds) {
                {"Open(fridge)", "On(milk, fridge_position_2)"});
 }
 
+TEST(Keywords, AnUnknownVerbInCapitalsBeforeAThingTheMapLacksIsAnError) {
+  expect_one_error("household_service",
+                   "1 . Pick/A up the bread/T . | 2 . Place/A it/T on the table/D . | 3 . Turn on "
+                   "the toaster .",
+                   "line 3 (turn): unknown action 'turn'");
+}
+
+TEST(Keywords, ADrivingVerbOnAThingIsAnError) {
+  expect_one_error("household_service", "1 . roll/A the bread/T over to the table/D",
+                   "line 1 (roll): 'roll' does not act on 'bread'");
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

@@ -141,16 +141,6 @@ bool arrow_ends_at(const LabeledText& text, std::size_t g, const KeywordSpec& sp
 
 // The keywords with a step of the arrow verb put in at arrow `g`, to the place after it, or
 // nullopt when no place alone follows the arrow.
-// Whether a form of `verb` is one of a lemma whose condition puts something somewhere.
-bool places_things(const std::string& verb, const KeywordSpec& spec) {
-  const auto forms = verb_forms(detail::lower(verb), spec);
-  return std::any_of(spec.actions.begin(), spec.actions.end(), [&](const auto& entry) {
-    const auto& args = spec.conditions.at(entry.first).args;
-    return any_form_in(forms, entry.second) &&
-           std::find(args.begin(), args.end(), "destination") != args.end();
-  });
-}
-
 std::optional<std::vector<Keyword>> arrow_step(std::vector<Keyword> keywords, std::size_t g,
                                                std::size_t stop, std::size_t clause,
                                                const LabeledText& text, const map::SemanticMap& map,
@@ -191,7 +181,7 @@ std::optional<std::vector<Keyword>> arrow_step(std::vector<Keyword> keywords, st
     return in(clause, g)(k) && is_action(k);
   });
   const bool placing =
-      last_action != keywords.rend() && places_things(last_action->text, spec) &&
+      last_action != keywords.rend() && verb_uses(last_action->text, "destination", spec) &&
       std::none_of(keywords.begin(), keywords.end(), [&](const Keyword& k) {
         return in(last_action->word, g)(k) && (k.role == "Destination" || k.role == "Location");
       });
@@ -225,6 +215,78 @@ std::vector<Keyword> arrow_places(std::vector<Keyword> keywords, const LabeledTe
   return keywords;
 }
 
+namespace {
+
+// A clause that may open with an unknown verb: its first word, where it stops, whether it
+// opens its line and whether a step joiner stood before the word ("3. Then sweep ...").
+struct Clause {
+  std::size_t verb = 0, stop = 0;
+  bool opens_line = false, joined = false;
+};
+
+// "4. Sort the blocks by color": after a word nothing knows opening an item, a name the
+// tagger found counts, in any form (not in a table's header row, "| Step | Object |").
+bool tagged_name_in(const LabeledText& text, const std::vector<Label>& labels, const Clause& c,
+                    const KeywordSpec& spec) {
+  auto words = [&](std::size_t from) { return text.words.begin() + static_cast<long>(from); };
+  return c.verb + 1 < c.stop && text.words[c.verb + 1] != ":" &&
+         !spec.list_words.count(text.lower(c.verb)) &&
+         std::none_of(words(c.verb), words(c.stop),
+                      [&](const auto& x) { return spec.cell_ends.count(x) > 0; }) &&
+         std::any_of(labels.begin() + static_cast<long>(c.verb) + 1,
+                     labels.begin() + static_cast<long>(std::min(c.stop, labels.size())),
+                     [](Label l) { return l != Label::O && l != Label::BAction; });
+}
+
+// "5. Turn on the toaster.": a thing named with an article after the verb (and its particle).
+bool article_after(const LabeledText& text, const Clause& c, const KeywordSpec& spec) {
+  std::size_t object = c.verb + 1;
+  while (object < c.stop && (spec.particles.count(text.lower(object)) ||
+                             spec.words.relations.count(text.lower(object))))
+    ++object;
+  return object + 1 < c.stop && spec.words.ignored.count(text.lower(object)) &&
+         starts_with_letter(text.words[object + 1]);
+}
+
+// Whether the clause opens with a verb the spec does not know, acting on something.
+bool opens_with_unknown_verb(const LabeledText& text, const std::vector<Label>& labels,
+                             const Clause& c, const std::set<std::string>& known,
+                             const map::SemanticMap& map, const KeywordSpec& spec) {
+  const std::string w = text.lower(c.verb);
+  const bool capital = std::isupper(static_cast<unsigned char>(text.words[c.verb][0])) != 0;
+  if (std::any_of(labels.begin() + static_cast<long>(c.verb),
+                  labels.begin() + static_cast<long>(c.stop),
+                  [](Label l) { return l == Label::BAction; }) ||
+      !starts_with_letter(text.words[c.verb]) || spec.words.ignored.count(w) ||
+      is_action_word(text.words[c.verb], spec) || spec.particles.count(w) ||
+      spec.subjects.count(w) || is_pronoun(w, spec) || spec.ordinals.count(w) ||
+      spec.words.relations.count(w))
+    return false;
+  // Only a word that is nothing else the spec or the map knows is a verb, or one that opens
+  // a list item in capitals ("4. Close the fridge"), or a name of the map opening an item
+  // with an article after it ("3. stamp the registered letter").
+  const bool bare = !known.count(w) && !spec.never_verbs.count(w);
+  if (!bare &&
+      !(c.opens_line && (c.joined || capital || spec.words.ignored.count(text.lower(c.verb + 1)))))
+    return false;
+  // "- **Nurse station**": a name of the map, not a verb and what it acts on.
+  std::string words;
+  for (std::size_t i = c.verb; i < c.stop; ++i)
+    if (has_alnum(text.words[i])) words += " " + text.words[i];
+  if (is_exact_name(map, words)) return false;
+  // "- Everything is in place": a state told.
+  if (std::any_of(text.words.begin() + static_cast<long>(c.verb),
+                  text.words.begin() + static_cast<long>(c.stop),
+                  [&](const auto& x) { return spec.states.count(x) > 0; }))
+    return false;
+  const bool item = bare && c.opens_line;
+  return (item && tagged_name_in(text, labels, c, spec)) ||
+         (item && capital && article_after(text, c, spec)) ||
+         clause_names_something(text, c.verb + 1, c.stop, map, spec);
+}
+
+}  // namespace
+
 std::vector<std::string> unknown_imperatives(const LabeledText& text,
                                              const std::vector<Label>& labels,
                                              const map::SemanticMap& map, const KeywordSpec& spec) {
@@ -245,48 +307,10 @@ std::vector<std::string> unknown_imperatives(const LabeledText& text,
       const bool joined = verb + 2 < end && spec.step_joiners.count(text.lower(verb));
       if (joined) ++verb;
       if (verb + 1 >= end) continue;
-      const std::size_t stop = clause_end(text, verb, end, spec);
-      const bool any_action = std::any_of(labels.begin() + static_cast<long>(verb),
-                                          labels.begin() + static_cast<long>(stop),
-                                          [](Label l) { return l == Label::BAction; });
-      const std::string w = text.lower(verb);
-      // Only a word that is nothing else the spec or the map knows is a verb, or one that
-      // opens a list item in capitals ("4. Close the fridge").
-      const bool bare = !known.count(w) && !spec.words.relations.count(w) && !is_pronoun(w, spec) &&
-                        !spec.subjects.count(w) && !spec.never_verbs.count(w);
-      // "3. stamp the registered letter": a word of the map's names opening an item with an
-      // article after it acts, it names nothing.
-      const bool verb_like =
-          !spec.particles.count(w) && !spec.subjects.count(w) && !is_pronoun(w, spec) &&
-          !spec.ordinals.count(w) && !spec.words.relations.count(w) &&
-          (bare || (opens_line &&
-                    (joined || std::isupper(static_cast<unsigned char>(text.words[verb][0])) ||
-                     spec.words.ignored.count(text.lower(verb + 1)))));
-      // "- **Nurse station**": a name of the map, not a verb and what it acts on.
-      std::string words;
-      for (std::size_t i = verb; i < stop; ++i)
-        if (has_alnum(text.words[i])) words += " " + text.words[i];
-      const bool heading = is_exact_name(map, words);
-      const bool told =
-          !heading && std::any_of(text.words.begin() + static_cast<long>(verb),
-                                  text.words.begin() + static_cast<long>(stop),
-                                  [&](const auto& x) { return spec.states.count(x) > 0; });
-      // "4. Sort the blocks by color": after a word nothing knows opening an item, a name the
-      // tagger found counts, in any form (not in a table's header row, "| Step | Object |").
-      const bool tagged_name =
-          bare && opens_line && verb + 1 < stop && text.words[verb + 1] != ":" &&
-          !spec.list_words.count(w) &&
-          std::none_of(text.words.begin() + static_cast<long>(verb),
-                       text.words.begin() + static_cast<long>(stop),
-                       [&](const auto& x) { return spec.cell_ends.count(x) > 0; }) &&
-          std::any_of(labels.begin() + static_cast<long>(verb) + 1,
-                      labels.begin() + static_cast<long>(std::min(stop, labels.size())),
-                      [](Label l) { return l != Label::O && l != Label::BAction; });
-      if (!any_action && verb_like && !told && !heading && starts_with_letter(text.words[verb]) &&
-          !spec.words.ignored.count(w) && !is_action_word(text.words[verb], spec) &&
-          (tagged_name || clause_names_something(text, verb + 1, stop, map, spec)))
-        errors.push_back("line " + std::to_string(text.line_of(first)) + " (" + w +
-                         "): unknown action '" + w + "'");
+      const Clause c{verb, clause_end(text, verb, end, spec), opens_line, joined};
+      if (opens_with_unknown_verb(text, labels, c, known, map, spec))
+        errors.push_back("line " + std::to_string(text.line_of(first)) + " (" + text.lower(verb) +
+                         "): unknown action '" + text.lower(verb) + "'");
     }
     first = end;
   }

@@ -180,6 +180,15 @@ bool is_action_word(const std::string& word, const KeywordSpec& spec) {
                      [&](const auto& entry) { return any_form_in(forms, entry.second); });
 }
 
+bool verb_uses(const std::string& verb, const std::string& role, const KeywordSpec& spec) {
+  const auto forms = verb_forms(lower(verb), spec);
+  return std::any_of(spec.actions.begin(), spec.actions.end(), [&](const auto& entry) {
+    const auto& args = spec.conditions.at(entry.first).args;
+    return any_form_in(forms, entry.second) &&
+           std::find(args.begin(), args.end(), role) != args.end();
+  });
+}
+
 bool is_listed_verb(const std::string& word, const KeywordSpec& spec) {
   return std::any_of(spec.actions.begin(), spec.actions.end(),
                      [&](const auto& entry) { return any_form_in({word}, entry.second); });

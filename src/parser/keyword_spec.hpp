@@ -62,6 +62,9 @@ bool any_form_in(const std::vector<std::string>& forms, const std::vector<std::s
 bool is_action_word(const std::string& word, const KeywordSpec& spec);
 // Whether the word is a verb of the spec as written, not only an inflection of one.
 bool is_listed_verb(const std::string& word, const KeywordSpec& spec);
+// Whether a form of `verb` is one of a lemma whose condition has `role` ("destination": it
+// puts things somewhere; "target": it acts on a thing).
+bool verb_uses(const std::string& verb, const std::string& role, const KeywordSpec& spec);
 // "it" or "them" (lower case).
 bool is_pronoun(const std::string& word, const KeywordSpec& spec);
 

@@ -86,6 +86,9 @@ void StepReader::read(StepKeywords step, const std::string& where) {
       } else if (!untagged.empty() && !step.spans.count("target")) {
         result_.errors.push_back(where + ": the map has nothing called '" + untagged + "'");
         state_.last_unknown = true;
+      } else if (acts_on_a_thing(step) && !verb_uses(step.verb, "target", spec_)) {
+        result_.errors.push_back(where + ": '" + step.verb + "' does not act on '" +
+                                 trimmed(step.spans.at("target").front().text) + "'");
       } else {
         result_.errors.push_back(where + ": its keywords do not fill any of its conditions");
       }
@@ -112,7 +115,7 @@ void StepReader::read(StepKeywords step, const std::string& where) {
 // the pick was for a place that failed, so it asks for nothing either; holding the cylinder
 // at the end was never the task.
 void StepReader::drop_pick_of_failed_place(const StepKeywords& step) {
-  if (!state_.held || !places_things(step.verb)) return;
+  if (!state_.held || !verb_uses(step.verb, "destination", spec_)) return;
   if (const auto targets = step.spans.find("target"); targets != step.spans.end()) {
     const std::string& phrase = targets->second.front().text;
     if (!is_pronoun(first_word(phrase), spec_) && !describes(*state_.held, phrase)) return;
@@ -225,19 +228,12 @@ std::string StepReader::untagged_destination(const StepKeywords& step,
   return untagged_place(step, false);
 }
 
-// Whether a form of `verb` is one of a condition that puts something somewhere.
-bool StepReader::places_things(const std::string& verb) const {
-  const std::vector<std::string> forms = verb_forms(verb, spec_);
-  return std::any_of(spec_.actions.begin(), spec_.actions.end(), [&](const auto& a) {
-    return uses(spec_.conditions.at(a.first), "destination") && any_form_in(forms, a.second);
-  });
-}
-
 // For a step of a verb that places things and names no place: the untagged words after "to"
 // (or after any relation but a source, with `any_relation`) in its clause when they name
 // nothing of the map ("place the yellow block in the bin"), else "".
 std::string StepReader::untagged_place(const StepKeywords& step, bool any_relation) const {
-  if (step.spans.count("destination") || step.spans.count("location") || !places_things(step.verb))
+  if (step.spans.count("destination") || step.spans.count("location") ||
+      !verb_uses(step.verb, "destination", spec_))
     return "";
   auto tagged = [&](std::size_t i) {
     return std::any_of(step.spans.begin(), step.spans.end(), [&](const auto& role) {
@@ -432,6 +428,7 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
       // "move the block to position 5": of a verb's lemmas, one that acts on the target the
       // step names comes before one that ignores it (driving).
       if (pass == 0 && step.spans.count("target") && !uses(c, "target")) continue;
+      if (pass == 1 && !uses(c, "target") && acts_on_a_thing(step)) continue;
       // "bring it to the drying rack" with the rack tagged as a second thing: where it goes,
       // before a lemma that only takes things ("bring" is one too) is settled for.
       if (pass == 0) further_targets_as_places(step, c);
@@ -455,6 +452,21 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
         return &c;
     }
   return nullptr;
+}
+
+// "roll the bread over to the fruit stand": the verb acts on a thing right after it, so a
+// condition without a target (driving) cannot be what it asks for.
+bool StepReader::acts_on_a_thing(const StepKeywords& step) const {
+  const auto it = step.spans.find("target");
+  if (it == step.spans.end()) return false;
+  std::size_t next = step.word + 1;
+  while (next < text_.words.size() &&
+         (spec_.particles.count(text_.lower(next)) || spec_.words.ignored.count(text_.lower(next))))
+    ++next;
+  const StepPhrase& first = it->second.front();
+  if (first.first != next || is_pronoun(first_word(first.text), spec_)) return false;
+  const auto ids = candidates(first.text);
+  return ids.size() == 1 && map_.find_object(ids.front());
 }
 
 // A place tagged as a further target ("drop it onto position 5") fills the place role the

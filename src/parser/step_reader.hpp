@@ -48,11 +48,11 @@ class StepReader {
   void target_as_place(StepKeywords& step, const atl::Atom& condition) const;
   void held_as_target(StepKeywords& step, const atl::Atom& condition) const;
   void further_targets_as_places(StepKeywords& step, const atl::Atom& condition) const;
+  bool acts_on_a_thing(const StepKeywords& step) const;
   void places_as_further_targets(StepKeywords& step, const atl::Atom& condition) const;
   bool names_a_source(const StepKeywords& step) const;
   std::string untagged_destination(const StepKeywords& step, const atl::Atom& condition) const;
   std::string untagged_place(const StepKeywords& step, bool any_relation) const;
-  bool places_things(const std::string& verb) const;
   void drop_pick_of_failed_place(const StepKeywords& step);
   std::string respelt_verb(const std::string& verb) const;
   bool tells_a_state(const StepKeywords& step) const;
