@@ -848,6 +848,20 @@ TEST(Keywords, ADrivingVerbOnAThingIsAnError) {
                    "line 1 (roll): 'roll' does not act on 'bread'");
 }
 
+TEST(Keywords, ABoldLabelLineUnderABulletIsAHeading) {
+  expect_goals("cargo_sorting",
+               "- * * Phase 1 : clear the table/D * * | - 1 . Pick/A up the blue/T ball/t . | - "
+               "2 . Place/A it/T on position/D 2/d of/d layer/d 1/d .",
+               {"On(object_3, position_12)"});
+}
+
+TEST(Keywords, AMisspeltVerbAfterAJoinerIsAnAction) {
+  const ParseResult r = parse("household_service", "1 . go/A to the fridge/L and opne it/T");
+  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+  EXPECT_EQ(goals_of(r), Texts{"Open(fridge)"});
+  EXPECT_EQ(r.notes, Texts{"read 'opne' as 'open'"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

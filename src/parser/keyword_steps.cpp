@@ -525,8 +525,9 @@ void list_item_verbs(const LabeledText& text, std::vector<Label>& labels,
   }
 }
 
-// "1. pik up the yelow block": an untagged word opening a list item that the map does not
-// know and that is a misspelt spec verb is the item's action (read as the verb later).
+// "1. pik up the yelow block", "... and opne it": an untagged word opening a list item or
+// following a step joiner that the map does not know and that is a misspelt spec verb is an
+// action (read as the verb later).
 void misspelt_item_verbs(const LabeledText& text, const std::set<std::string>& known,
                          std::vector<Label>& labels, std::vector<bool>& inferred,
                          const KeywordSpec& spec) {
@@ -538,12 +539,22 @@ void misspelt_item_verbs(const LabeledText& text, const std::set<std::string>& k
     while (end < text.words.size() && text.line_of(end) == text.line_of(first)) ++end;
     std::size_t verb = first;
     while (verb < end && !starts_with_letter(text.words[verb])) ++verb;
-    const std::string w = verb < end ? text.lower(verb) : "";
-    if (verb > first && verb < end && labels[verb] == Label::O && !known.count(w) &&
-        !is_action_word(w, spec) && verbs.count(respelt(w, verbs))) {
+    auto misspelt = [&](std::size_t i) {
+      const std::string w = text.lower(i);
+      return labels[i] == Label::O && !known.count(w) && !is_action_word(w, spec) &&
+             verbs.count(respelt(w, verbs)) > 0;
+    };
+    if (verb > first && verb < end && misspelt(verb)) {
       labels[verb] = Label::BAction;
       inferred[verb] = true;
     }
+    // "go to the cooler and opne it": after a step joiner, before what it acts on.
+    for (std::size_t i = verb + 1; i + 1 < end; ++i)
+      if (spec.step_joiners.count(text.lower(i - 1)) && misspelt(i) &&
+          (is_pronoun(text.lower(i + 1), spec) || spec.words.ignored.count(text.lower(i + 1)))) {
+        labels[i] = Label::BAction;
+        inferred[i] = true;
+      }
     first = end;
   }
 }
@@ -593,8 +604,15 @@ LabeledText::LabeledText(const std::vector<std::string>& w, const std::vector<in
   for (std::size_t first = 0; first < words.size();) {
     std::size_t end = first;
     while (end < words.size() && line_of(end) == line_of(first)) ++end;
-    const bool bold = end - first > 4 && words[first] == "*" && words[first + 1] == "*" &&
+    // "- **Phase 1: clear the table**": a bullet before the bold, and a label with a colon in
+    // it, make a heading whatever verb it has.
+    std::size_t open = first;
+    if (open < end && (words[open] == "-" || words[open] == "•")) ++open;
+    const bool bold = end - open > 4 && words[open] == "*" && words[open + 1] == "*" &&
                       words[end - 1] == "*" && words[end - 2] == "*";
+    const bool labeled = bold && std::find(words.begin() + static_cast<long>(open) + 2,
+                                           words.begin() + static_cast<long>(end) - 3,
+                                           ":") != words.begin() + static_cast<long>(end) - 3;
     const bool acts = std::any_of(words.begin() + static_cast<long>(first),
                                   words.begin() + static_cast<long>(end),
                                   [&](const auto& x) { return is_action_word(x, spec); });
@@ -604,7 +622,7 @@ LabeledText::LabeledText(const std::vector<std::string>& w, const std::vector<in
         std::any_of(words.begin() + static_cast<long>(first),
                     words.begin() + static_cast<long>(std::min(end, first + kHeaderMarkerWords)),
                     [](const auto& x) { return is_number(x); });
-    if ((header && (!acts || !numbered)) || (bold && !acts))
+    if ((header && (!acts || !numbered)) || (bold && (!acts || labeled)))
       std::fill(heading.begin() + static_cast<long>(first),
                 heading.begin() + static_cast<long>(end), true);
     first = end;

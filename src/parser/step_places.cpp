@@ -53,8 +53,8 @@ std::size_t distance(const std::string& a, const std::string& b, std::size_t bou
 
 // The phrase with each word the map lacks replaced by the one map word nearest to it with the
 // same first letter (a slip seldom hits the first: "till" is no "sill"): one edit for words of
-// 5 to 7 letters, two from 8 on, and for a word of 3 or 4 letters only one letter left out
-// ("blu"); a word with two nearest stays.
+// 5 to 7 letters, two from 8 on, and for a word of 3 or 4 letters only one letter left out or
+// two swapped ("blu", "opne"); a word with two nearest stays.
 std::string respelt(const std::string& phrase, const std::set<std::string>& known) {
   constexpr std::size_t kShort = 3, kShortest = 5, kLong = 8, kLongestWord = 40;
   std::string out;
@@ -67,8 +67,11 @@ std::string respelt(const std::string& phrase, const std::set<std::string>& know
       std::size_t nearest = bound + 1;
       int ties = 0;
       for (const std::string& k : known) {
-        if (k.empty() || k.front() != word.front() || (short_word && k.size() != word.size() + 1))
-          continue;
+        // A short word only with a letter left out or two swapped ("blu", "opne").
+        const bool slip =
+            k.size() == word.size() + 1 ||
+            (k.size() == word.size() && std::is_permutation(k.begin(), k.end(), word.begin()));
+        if (k.empty() || k.front() != word.front() || (short_word && !slip)) continue;
         const std::size_t d = distance(word, k, bound);
         if (d < nearest) {
           nearest = d;
