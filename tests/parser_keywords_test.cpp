@@ -862,6 +862,19 @@ TEST(Keywords, AMisspeltVerbAfterAJoinerIsAnAction) {
   EXPECT_EQ(r.notes, Texts{"read 'opne' as 'open'"});
 }
 
+TEST(Keywords, AVerbOfTakingToAPlaceCarriesTheThingThere) {
+  expect_goals("household_service", "take/A the milk/T to the table/L", {"On(milk, table)"});
+  expect_one_error("household_service", "take/A the milk/T to the pantry/L shelf/l",
+                   "nothing called 'pantry shelf'");
+  // Taking from a place is still taking.
+  expect_goals("household_service", "take/A the milk/T from the bar/L", {"Holding(milk)"});
+}
+
+TEST(Keywords, AnUntaggedNameBeforeACommaAndAnActionIsItsTopic) {
+  expect_goals("household_service", "1 . then the chocolate too , take/A it/T to the desk/L",
+               {"On(chocolate, desk)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

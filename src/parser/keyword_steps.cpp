@@ -86,8 +86,8 @@ std::size_t untagged_name_at(const LabeledText& text, const std::vector<Label>& 
 }
 
 // Only in a sentence with an action word before the name, or right before "<name>: <action>"
-// ("2. then the capacitor: move it ..."): elsewhere a name is part of an explanation ("a good
-// place for the sphere").
+// or "<name>, <action>" ("2. then the capacitor: move it ..."): elsewhere a name is part of an
+// explanation ("a good place for the sphere").
 void label_untagged_names(const LabeledText& text, const map::SemanticMap& map,
                           const KeywordSpec& spec, std::vector<Label>& labels) {
   const std::set<std::string> naming = naming_words(map);
@@ -96,9 +96,13 @@ void label_untagged_names(const LabeledText& text, const map::SemanticMap& map,
     if (labels[i] == Label::BAction) acting = text.sentences[i];
     const std::size_t n = untagged_name_at(text, labels, i, map, naming, spec);
     if (n == 0) continue;
-    const std::size_t after = i + n;
+    std::size_t after = i + n;  // "the bunch of tulips too, take them": words in passing aside
+    while (after < text.words.size() && std::find(spec.politeness.begin(), spec.politeness.end(),
+                                                  text.lower(after)) != spec.politeness.end())
+      ++after;
     const bool topic = after + 1 < labels.size() && after + 1 < text.words.size() &&
-                       text.words[after] == ":" && labels[after + 1] == Label::BAction &&
+                       (text.words[after] == ":" || text.words[after] == ",") &&
+                       labels[after + 1] == Label::BAction &&
                        text.line_of(after + 1) == text.line_of(i);
     if (acting != text.sentences[i] && !topic) continue;
     std::string phrase;
@@ -1165,7 +1169,7 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
     if (!phrases.empty() &&
         std::none_of(words.begin(), words.end(), [&](const auto& w) { return known.count(w); }))
       continue;
-    if (topic && role == "target" && phrases.empty() && spec.pronouns.count(words.front())) {
+    if (topic && role == "target" && phrases.empty() && is_pronoun(words.front(), spec)) {
       phrases.push_back(*std::exchange(topic, std::nullopt));
       continue;
     }

@@ -416,6 +416,10 @@ void StepReader::held_as_target(StepKeywords& step, const atl::Atom& condition) 
 // ("head to the kitchen" tagged as a destination) fills it with it; a place tagged as a second
 // target ("drop it onto position 5") is where it goes.
 const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) const {
+  if (const atl::Atom* carried = carried_to_a_place(step)) {
+    known = true;
+    return carried;
+  }
   const std::vector<std::string> forms = verb_forms(step.verb, spec_);
   for (int pass = 0; pass < 2; ++pass)
     for (const auto& [lemma, verbs] : spec_.actions) {
@@ -451,6 +455,31 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
                       [&](const auto& r) { return step.spans.count(r); }))
         return &c;
     }
+  return nullptr;
+}
+
+// "take the milk to the pantry shelf": a verb that only takes things, with a thing and "to
+// <place>", carries the thing there: the condition of placing, with that place.
+const atl::Atom* StepReader::carried_to_a_place(StepKeywords& step) const {
+  if (!step.spans.count("target") || !verb_uses(step.verb, "target", spec_) ||
+      verb_uses(step.verb, "destination", spec_) ||
+      step.spans.count("destination") + step.spans.count("location") != 1)
+    return nullptr;
+  auto places = step.spans.find("location");
+  if (places == step.spans.end()) places = step.spans.find("destination");
+  if (places->second.size() != 1) return nullptr;
+  std::size_t before = places->second.front().first;
+  while (before > 0 && spec_.words.ignored.count(text_.lower(before - 1))) --before;
+  if (before == 0 || text_.lower(before - 1) != "to") return nullptr;
+  for (const auto& [lemma, verbs] : spec_.actions) {
+    const atl::Atom& c = spec_.conditions.at(lemma);
+    if (c.args.size() == 2 && uses(c, "target") && uses(c, "destination")) {
+      const std::vector<StepPhrase> place = places->second;
+      step.spans.erase(places);
+      step.spans["destination"] = place;
+      return &c;
+    }
+  }
   return nullptr;
 }
 

@@ -49,6 +49,7 @@ class StepReader {
   void held_as_target(StepKeywords& step, const atl::Atom& condition) const;
   void further_targets_as_places(StepKeywords& step, const atl::Atom& condition) const;
   bool acts_on_a_thing(const StepKeywords& step) const;
+  const atl::Atom* carried_to_a_place(StepKeywords& step) const;
   void places_as_further_targets(StepKeywords& step, const atl::Atom& condition) const;
   bool names_a_source(const StepKeywords& step) const;
   std::string untagged_destination(const StepKeywords& step, const atl::Atom& condition) const;
