@@ -875,6 +875,16 @@ TEST(Keywords, AnUntaggedNameBeforeACommaAndAnActionIsItsTopic) {
                {"On(chocolate, desk)"});
 }
 
+TEST(Keywords, TheBlueOneShortensNoNameOfAThingNamedBefore) {
+  const ParseResult r = parse("household_service",
+                              "1 . Pick/A up the water/T . | 2 . Place/A it/T on the top/D of/d "
+                              "the/d counter/d . | 3 . Move/A the blue/T one/t to position/D 3/d "
+                              "of/d layer/d 1/d .");
+  EXPECT_EQ(goals_of(r), Texts{"On(water, counter_top)"});
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_NE(r.errors[0].find("is ambiguous"), std::string::npos) << r.errors[0];
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

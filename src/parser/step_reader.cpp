@@ -706,8 +706,14 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
                             spec_.words);
       if (on.size() == 1) return on;
     }
-  // "the cube" after a step named "the blue cube": the one the steps named.
-  if (auto named = one_of(state_.mentioned); named.size() == 1) return named;
+  // "the cube" after a step named "the blue cube": the one the steps named, when the phrase
+  // ends in a word of its name or shape ("the blue one" shortens no name).
+  if (auto named = one_of(state_.mentioned); named.size() == 1) {
+    const auto words = basic_tokenize(trimmed(phrase.text));
+    const map::Object* o = state_.world.find_object(named.front());
+    const auto name = basic_tokenize(o ? o->name + " " + o->shape : named.front());
+    if (!words.empty() && contains(name, words.back())) return named;
+  }
   return ids;
 }
 
