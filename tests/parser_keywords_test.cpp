@@ -884,6 +884,11 @@ TEST(Keywords, TheBlueOneShortensNoNameOfAThingNamedBefore) {
   EXPECT_EQ(r.errors.size(), 1u);  // not the water
 }
 
+TEST(Keywords, AHyphenatedModifierTheTaggerLeftOutIsPartOfTheName) {
+  expect_goals("eval/parser_maps/tool_crib.xml", "Open/A the hand - over/D hatch/d .",
+               {"Open(hatch)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

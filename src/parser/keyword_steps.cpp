@@ -796,17 +796,27 @@ void extend_by_modifiers(const LabeledText& text, StepPhrase& p,
                          const std::set<std::size_t>& tagged, const std::set<std::string>& known,
                          const map::SemanticMap& map, const KeywordSpec& spec) {
   std::size_t at = p.first;
-  while (at > 0 && !tagged.count(at - 1) && known.count(text.lower(at - 1)) &&
-         !spec.words.ignored.count(text.lower(at - 1)) &&
-         text.sentences[at - 1] == text.sentences[p.first] &&
-         starts_with_letter(text.words[at - 1]))
-    --at;
+  auto modifier = [&](std::size_t i) {
+    return !tagged.count(i) && known.count(text.lower(i)) &&
+           !spec.words.ignored.count(text.lower(i)) &&
+           text.sentences[i] == text.sentences[p.first] && starts_with_letter(text.words[i]);
+  };
+  for (;;) {
+    if (at > 0 && modifier(at - 1)) {
+      --at;
+    } else if (at > 1 && text.words[at - 1] == "-" && modifier(at - 2)) {  // "hand-over hatch"
+      at -= 2;
+    } else {
+      break;
+    }
+  }
   if (at == p.first) return;
   std::string words;
   for (std::size_t i = at; i < p.first; ++i) words += text.words[i] + " ";
   const std::size_t now = map::ground(map, p.text, spec.words).size(),
                     wider = map::ground(map, words + p.text, spec.words).size();
-  if (wider == 0 || (now > 0 && wider >= now)) return;
+  // ... or when they make it a name of the map word for word ("hand-over / hatch").
+  if (wider == 0 || (now > 0 && wider >= now && !is_exact_name(map, words + p.text))) return;
   p.text = words + p.text;
   p.first = at;
 }
