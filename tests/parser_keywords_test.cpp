@@ -889,6 +889,27 @@ TEST(Keywords, AHyphenatedModifierTheTaggerLeftOutIsPartOfTheName) {
                {"Open(hatch)"});
 }
 
+TEST(Keywords, APlaceTaggedAsAThingAfterToIsWhereTakenThingsGo) {
+  expect_goals("household_service",
+               "take/A the milk/T and the tea/T to the table/T , one at a time",
+               {"On(milk, table)", "On(tea, table)"});
+}
+
+TEST(Keywords, TheEmptyHookIsTheOneFreeHook) {
+  // Hooks 1-3 hold the saw, the cabinet key and the ear defenders; hook 4 is free.
+  expect_goals("eval/parser_maps/tool_crib.xml",
+               "Pick/A up the caliper/T . Put/A it/T on the "
+               "empty/D hook/d .",
+               {"On(caliper, hook_4)"});
+}
+
+TEST(Keywords, AnAdverbBeforeARelationOpeningABulletIsNoVerb) {
+  expect_goals("cargo_sorting",
+               "1 . Pick/A up the yellow/T block/t . | - currently on position 1 of layer 1 | 2 . "
+               "Place/A it/T on layer/D 2/d .",
+               {"On(object_4, layer_2)"});
+}
+
 TEST(Keywords, NeighbouringNamesThatAreOneNameOfTheMapAreOne) {
   expect_goals("eval/parser_maps/bakery.xml",
                "pick/A up the silver/T baking/t tray/t and put/A it/T on shelf/T 1/t of/t the/t "

@@ -27,6 +27,9 @@ elliptic_move: {verb: go, before: [to, towards, toward]}
 # "the empty slot between the yellow block and the red block": a word of these (or of a
 # place's name) right before "between" opens a place named by the things around it.
 spot_words: [slot, spot, gap, space, place, position, room, opening]
+# "put it on the empty hook": one of these before the first word of slots' names is the one
+# of them that is free.
+free_words: [empty, free, vacant, unused, spare]
 # "the free spot next to the baguette": the free slot nearest the thing, beside its own.
 beside: ["next to", beside, near, "close to"]
 # "set it down where the red block was": a thing named after one of these says where the step

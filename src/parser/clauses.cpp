@@ -262,6 +262,11 @@ bool opens_with_unknown_verb(const LabeledText& text, const std::vector<Label>& 
       spec.subjects.count(w) || is_pronoun(w, spec) || spec.ordinals.count(w) ||
       spec.words.relations.count(w))
     return false;
+  // "- currently on position 1 of layer 1": an adverb and where the thing is, no verb.
+  constexpr std::size_t kShortestAdverb = 5;
+  if (w.size() >= kShortestAdverb && w.ends_with("ly") && c.verb + 1 < c.stop &&
+      spec.words.relations.count(text.lower(c.verb + 1)))
+    return false;
   // Only a word that is nothing else the spec or the map knows is a verb, or one that opens
   // a list item in capitals ("4. Close the fridge"), or a name of the map opening an item
   // with an article after it ("3. stamp the registered letter").

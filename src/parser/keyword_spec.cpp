@@ -58,6 +58,7 @@ void read_word_lists(const YAML::Node& root, const std::string& path, KeywordSpe
   for (auto& w : optional_list(root, "place_pronouns", path)) spec.place_pronouns.insert(w);
   for (auto& w : optional_list(root, "spot_words", path)) spec.spot_words.insert(w);
   for (auto& w : optional_list(root, "where_words", path)) spec.where_words.insert(w);
+  for (auto& w : optional_list(root, "free_words", path)) spec.free_words.insert(w);
   spec.beside = optional_list(root, "beside", path);
   for (auto& w : optional_list(root, "list_words", path)) spec.list_words.insert(w);
   spec.politeness = optional_list(root, "politeness", path);

@@ -33,6 +33,7 @@ struct KeywordSpec {
   std::set<std::string> spot_words;       // "slot" of "the empty slot between A and B"
   std::vector<std::string> beside;        // "next to": "the free spot next to X"
   std::set<std::string> where_words;      // "where" of "set it down where the red block was"
+  std::set<std::string> free_words;       // "empty" of "put it on the empty hook"
   std::string arrow_verb;                 // "put": the verb of "the cup -> the desk"
   std::vector<std::string> arrows;        // "->"
   std::string elliptic_verb;              // "go": the verb of "then back to the kitchen"

@@ -101,6 +101,8 @@ std::vector<std::string> StepReader::candidates(const std::string& phrase, bool 
     ids = std::move(now);
   if (ids.size() != 1)
     if (auto place = ordinal_place(trimmed(phrase)); place.size() == 1) return place;
+  if (ids.size() != 1)
+    if (auto place = free_slot_named(trimmed(phrase)); place.size() == 1) return place;
   // Several free spots next to a thing are reported as such.
   if (ids.size() != 1)
     if (auto place = relative_place(trimmed(phrase));
@@ -127,6 +129,26 @@ std::string StepReader::respelt_verb(const std::string& verb) const {
       if (form.find(' ') == std::string::npos) verbs.insert(form);
   const std::string fixed = respelt(verb, verbs);
   return fixed != verb && verbs.count(fixed) ? fixed : "";
+}
+
+// "the empty hook": of the slots whose names open with the word after a word of
+// `free_words`, the ones nothing stands on.
+std::vector<std::string> StepReader::free_slot_named(const std::string& phrase) const {
+  std::vector<std::string> words;
+  for (auto& w : basic_tokenize(phrase))
+    if (!spec_.words.ignored.count(w)) words.push_back(std::move(w));
+  if (words.size() != 2 || !spec_.free_words.count(words[0])) return {};
+  std::set<std::string> taken;
+  for (const auto& o : state_.world.objects)
+    if (o.on) taken.insert(*o.on);
+  std::vector<std::string> free;
+  for (const auto& l : state_.world.locations) {
+    const auto name = basic_tokenize(l.name);
+    if (l.kind == map::LocationKind::Slot && !name.empty() && name.front() == words[1] &&
+        !taken.count(l.id))
+      free.push_back(l.id);
+  }
+  return free;
 }
 
 // Where a thing stands now: its place's base point, else its own position.

@@ -463,14 +463,26 @@ const atl::Atom* StepReader::condition_for(StepKeywords& step, bool& known) cons
 const atl::Atom* StepReader::carried_to_a_place(StepKeywords& step) const {
   if (!step.spans.count("target") || !verb_uses(step.verb, "target", spec_) ||
       verb_uses(step.verb, "destination", spec_) ||
-      step.spans.count("destination") + step.spans.count("location") != 1)
+      step.spans.count("destination") + step.spans.count("location") > 1)
     return nullptr;
+  auto after_to = [&](const StepPhrase& p) {
+    std::size_t before = p.first;
+    while (before > 0 && spec_.words.ignored.count(text_.lower(before - 1))) --before;
+    return before > 0 && text_.lower(before - 1) == "to";
+  };
+  // "take the ear defenders and the safety glasses to bin 2" with the bin tagged as a thing.
+  auto& targets = step.spans.at("target");
+  for (std::size_t i = 1;
+       i < targets.size() && !step.spans.count("destination") && !step.spans.count("location"); ++i)
+    if (const auto ids = candidates(targets[i].text);
+        after_to(targets[i]) && ids.size() == 1 && map_.find_location(ids.front())) {
+      step.spans["location"] = {targets[i]};
+      targets.erase(targets.begin() + static_cast<long>(i));
+    }
   auto places = step.spans.find("location");
   if (places == step.spans.end()) places = step.spans.find("destination");
-  if (places->second.size() != 1) return nullptr;
-  std::size_t before = places->second.front().first;
-  while (before > 0 && spec_.words.ignored.count(text_.lower(before - 1))) --before;
-  if (before == 0 || text_.lower(before - 1) != "to") return nullptr;
+  if (places == step.spans.end()) return nullptr;
+  if (places->second.size() != 1 || !after_to(places->second.front())) return nullptr;
   for (const auto& [lemma, verbs] : spec_.actions) {
     const atl::Atom& c = spec_.conditions.at(lemma);
     if (c.args.size() == 2 && uses(c, "target") && uses(c, "destination")) {

@@ -73,6 +73,7 @@ class StepReader {
   std::vector<std::string> candidates(const std::string& phrase, bool respell = true) const;
   std::vector<std::string> ordinal_place(const std::string& phrase) const;
   std::vector<std::string> relative_place(const std::string& phrase) const;
+  std::vector<std::string> free_slot_named(const std::string& phrase) const;
   std::optional<map::Vec3> where_now(const std::string& id) const;
   std::vector<std::string> spot_between(const map::Vec3& a, const map::Vec3& b) const;
   std::vector<std::string> spot_beside(const std::string& at) const;
