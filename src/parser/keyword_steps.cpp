@@ -1044,149 +1044,198 @@ bool names_places(const map::SemanticMap& map, const std::string& phrase, const 
 
 }  // namespace
 
-std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
-                                       const LabeledText& text, const map::SemanticMap& map,
-                                       const KeywordSpec& spec) {
-  const std::set<std::string> known = map_words(map);
-  std::vector<StepKeywords> steps;
-  std::size_t bracket_end = 0;  // words before this are the last phrase's apposition
-  // "2. Then the glass [glass]: grab it": a thing named before the line's first action is
-  // what the pronoun of that action means.
-  std::set<std::size_t> actions;  // the words of the action keywords
-  std::set<std::size_t> tagged;   // the words of any keyword
-  for (const Keyword& k : keywords) {
-    if (k.role == "Action") actions.insert(k.word);
-    for (std::size_t i = k.word; i < k.word + word_count(k.text); ++i) tagged.insert(i);
+namespace {
+
+// Gathers the keywords into steps, one keyword at a time: an action opens a step, a
+// correcting phrase repeats the step before, a name fills a role of the current step.
+class StepGatherer {
+ public:
+  StepGatherer(const std::vector<Keyword>& keywords, const LabeledText& text,
+               const map::SemanticMap& map, const KeywordSpec& spec)
+      : text_(text), map_(map), spec_(spec), known_(map_words(map)) {
+    for (const Keyword& k : keywords) {
+      if (k.role == "Action") actions_.insert(k.word);
+      for (std::size_t i = k.word; i < k.word + word_count(k.text); ++i) tagged_.insert(i);
+    }
   }
-  std::optional<StepPhrase> topic;
-  int topic_line = -1;
-  auto phrase_of = [&](const Keyword& k) {
+
+  std::vector<StepKeywords> gather(const std::vector<Keyword>& keywords) {
+    for (const Keyword& k : keywords) {
+      if (passed_over(k)) continue;
+      if (k.role == "Action") {
+        open_step(k);
+      } else if (!reword(k)) {
+        note_topic(k);
+        add_phrase(k);
+      }
+    }
+    return std::move(steps_);
+  }
+
+ private:
+  StepPhrase phrase_of(const Keyword& k) {
     StepPhrase p{k.text, k.word, k.word + word_count(k.text), {}};
-    extend_by_ordinal(text, p, spec);
-    extend_by_modifiers(text, p, tagged, known, map, spec);
-    extend_by_misspelt_words(text, p, tagged, known, map, spec);
-    extend_to_bracket(text, p, known);
-    p.apposition = apposition_at(text, p.end);
+    extend_by_ordinal(text_, p, spec_);
+    extend_by_modifiers(text_, p, tagged_, known_, map_, spec_);
+    extend_by_misspelt_words(text_, p, tagged_, known_, map_, spec_);
+    extend_to_bracket(text_, p, known_);
+    p.apposition = apposition_at(text_, p.end);
     // "take the milk to the desk (put it on desk_top)": a bracket opening with a verb is a step.
-    if (!p.apposition.empty() && opens_bracket_with_verb(text, p.end + 1, actions))
+    if (!p.apposition.empty() && opens_bracket_with_verb(text_, p.end + 1, actions_))
       p.apposition.clear();
-    if (!p.apposition.empty()) bracket_end = p.end + word_count(p.apposition) + 2;
+    if (!p.apposition.empty()) bracket_end_ = p.end + word_count(p.apposition) + 2;
     return p;
-  };
-  for (const Keyword& k : keywords) {
-    // "(Someone can take it from there.)": what stands in brackets is a note, or says which
-    // thing a phrase means (`apposition_at` reads that from the words), never a step, unless
-    // it opens with a verb ("(open it first)").
-    // "put it on the spot right above that one (layer 2, position 3)": a bracket of names
-    // only is the place of a step that names none.
+  }
+
+  // "(Someone can take it from there.)": what stands in brackets is a note, or says which
+  // thing a phrase means (`apposition_at` reads that from the words), never a step, unless it
+  // opens with a verb ("(open it first)"); "put it on the spot right above that one (layer 2,
+  // position 3)": a bracket of names only is the place of a step that names none. Nor is a
+  // heading ("## Re-potting prep on the patio").
+  bool passed_over(const Keyword& k) const {
+    if (text_.heading[k.word]) return true;
+    if (!text_.bracketed[k.word] || opens_bracket_with_verb(text_, k.word, actions_)) return false;
     auto places_outside = [&](const StepKeywords& step) {
       for (const char* role : {"destination", "location"})
         if (const auto it = step.spans.find(role); it != step.spans.end())
           for (const StepPhrase& p : it->second)
-            if (!text.bracketed[p.first]) return true;
+            if (!text_.bracketed[p.first]) return true;
       return false;
     };
     const bool place_in_bracket = (k.role == "Destination" || k.role == "Location") &&
-                                  !steps.empty() && !places_outside(steps.back()) &&
-                                  steps.back().line == k.line && k.word >= bracket_end &&
-                                  names_only_in_bracket(text, k.word, known);
-    if (text.bracketed[k.word] && !opens_bracket_with_verb(text, k.word, actions) &&
-        !place_in_bracket)
-      continue;
-    if (text.heading[k.word]) continue;  // "## Re-potting prep on the patio"
-    if (k.role == "Action") {
-      steps.push_back({detail::lower(k.text), k.line, k.inferred, k.word, {}});
-      // "2. Then the glass [glass]: grab it", not "position 2 has the bread on it - put it".
-      if (topic_line != k.line || (topic && !no_verb_between(text, topic->end, k.word, spec)))
-        topic.reset();
-      // "then the red one on layer 1 [object_1], put it ...": brackets before the action say
-      // which thing the topic is.
-      for (std::size_t i = topic ? topic->end : k.word; i < k.word && topic->apposition.empty();
-           ++i)
-        topic->apposition = apposition_at(text, i);
-      topic_line = -1;
-      continue;
+                                  !steps_.empty() && !places_outside(steps_.back()) &&
+                                  steps_.back().line == k.line && k.word >= bracket_end_ &&
+                                  names_only_in_bracket(text_, k.word, known_);
+    return !place_in_bracket;
+  }
+
+  void open_step(const Keyword& k) {
+    steps_.push_back({detail::lower(k.text), k.line, k.inferred, k.word, {}});
+    // "2. Then the glass [glass]: grab it", not "position 2 has the bread on it - put it".
+    if (topic_line_ != k.line || (topic_ && !no_verb_between(text_, topic_->end, k.word, spec_)))
+      topic_.reset();
+    // "then the red one on layer 1 [object_1], put it ...": brackets before the action say
+    // which thing the topic is.
+    for (std::size_t i = topic_ ? topic_->end : k.word; i < k.word && topic_->apposition.empty();
+         ++i)
+      topic_->apposition = apposition_at(text_, i);
+    topic_line_ = -1;
+  }
+
+  // A copy of the step before with the new phrase in the role of what it names, where a
+  // correction asks for it ("Actually, make that the lower tray"); the correction takes back
+  // the old one. False when `k` is no such phrase.
+  bool reword(const Keyword& k) {
+    const std::size_t asks =
+        steps_.empty() ? 0 : rewords_last_step(text_, k, steps_.back().word, spec_, known_);
+    if (asks == 0) return false;
+    StepKeywords again = steps_.back();
+    again.word = asks;
+    again.line = k.line;
+    again.corrects = true;
+    const std::string role = reworded_role(k, again, map_, spec_);
+    StepPhrase phrase = phrase_of(k);
+    if (const auto old = again.spans.find(role); old != again.spans.end())
+      phrase.text = in_place_of(phrase.text, old->second.front().text, map_, spec_);
+    again.spans[role] = {phrase};
+    steps_.push_back(std::move(again));
+    return true;
+  }
+
+  // "2. Then the glass [glass]: grab it": a thing named before the line's first action is
+  // what the pronoun of that action means.
+  void note_topic(const Keyword& k) {
+    const bool before_first_action = steps_.empty() || steps_.back().line != k.line;
+    if (before_first_action && k.role == "Target" && k.word >= bracket_end_ && !topic_) {
+      topic_ = StepPhrase{k.text, k.word, k.word + word_count(k.text), {}};
+      topic_->apposition = apposition_at(text_, topic_->end);
+      topic_line_ = k.line;
     }
-    if (const std::size_t asks =
-            steps.empty() ? 0 : rewords_last_step(text, k, steps.back().word, spec, known)) {
-      // A copy of the step with the new phrase in the role of what it names, where the
-      // correction asks for it; the correction takes back the old one.
-      StepKeywords again = steps.back();
-      again.word = asks;
-      again.line = k.line;
-      again.corrects = true;
-      const std::string role = reworded_role(k, again, map, spec);
-      StepPhrase phrase = phrase_of(k);
-      if (const auto old = again.spans.find(role); old != again.spans.end())
-        phrase.text = in_place_of(phrase.text, old->second.front().text, map, spec);
-      again.spans[role] = {phrase};
-      steps.push_back(std::move(again));
-      continue;
-    }
-    const bool before_first_action = steps.empty() || steps.back().line != k.line;
-    if (before_first_action && k.role == "Target" && k.word >= bracket_end && !topic) {
-      topic = StepPhrase{k.text, k.word, k.word + word_count(k.text), {}};
-      topic->apposition = apposition_at(text, topic->end);
-      topic_line = k.line;
-    }
-    // A name in an explanation ("the cup is on the table") is no part of a step, nor is what
-    // stands in brackets after a phrase: that says which thing the phrase means.
-    if (steps.empty() || text.sentences[steps.back().word] != text.sentences[k.word] ||
-        k.word < bracket_end)
-      continue;
+  }
+
+  // The role a name takes in the current step, or "" when it takes none.
+  std::string role_in_step(const Keyword& k) {
+    auto& spans = steps_.back().spans;
     // A name after the step's place ("put it on layer 2, next to the nut") says where, not
     // what: the thing a step acts on comes before its place.
-    auto& spans = steps.back().spans;
-    if (k.role == "Target" && crossed_roles(k, spans, map, spec)) continue;
+    if (k.role == "Target" && crossed_roles(k, spans, map_, spec_)) return "";
     // "Grab the green ball from layer 2 and the blue ball from the table": after where the
     // first came from, "and" joins a second thing to take.
     const bool joined_thing = k.role == "Target" && spans.count("location") &&
-                              !spans.count("destination") && preceded_by(text, k.word, spec, "and");
+                              !spans.count("destination") &&
+                              preceded_by(text_, k.word, spec_, "and");
     // "move [x] from [a] to [b]" with b tagged as a thing: after "to", a place is where it goes.
     if (k.role == "Target" && spans.count("location") && !spans.count("destination") &&
-        preceded_by(text, k.word, spec, "to") && names_places(map, k.text, spec)) {
-      spans["destination"].push_back(phrase_of(k));
-      continue;
-    }
+        preceded_by(text_, k.word, spec_, "to") && names_places(map_, k.text, spec_))
+      return "destination";
     if (k.role == "Target" && (spans.count("destination") || spans.count("location")) &&
         !joined_thing)
-      continue;
+      return "";
     const auto words = basic_tokenize(k.text);
     // "on", "the": words that name nothing are no phrase at all.
     if (std::all_of(words.begin(), words.end(), [&](const auto& w) {
-          return spec.words.relations.count(w) || spec.words.ignored.count(w);
+          return spec_.words.relations.count(w) || spec_.words.ignored.count(w);
         }))
-      continue;
+      return "";
+    // "the chips (potato_chips) / on position 6": a further target opening with a relation,
+    // or following one that ends in a relation ("the ball on / the table"), says where the
+    // first one stands.
+    const bool after_relation = spans.count("target") && [&] {
+      const auto last = basic_tokenize(spans.at("target").back().text);
+      return !last.empty() && spec_.words.relations.count(last.back()) &&
+             std::all_of(text_.words.begin() + static_cast<long>(spans.at("target").back().end),
+                         text_.words.begin() + static_cast<long>(k.word), [&](const auto& w) {
+                           return spec_.words.ignored.count(detail::lower(w)) > 0;
+                         });
+    }();
+    if (k.role == "Target" && spans.count("target") && !spans.count("location") &&
+        (spec_.words.relations.count(words.front()) || after_relation))
+      return "location";
+    return detail::lower(k.role);
+  }
+
+  void add_phrase(const Keyword& k) {
+    // A name in an explanation ("the cup is on the table") is no part of a step, nor is what
+    // stands in brackets after a phrase: that says which thing the phrase means.
+    if (steps_.empty() || text_.sentences[steps_.back().word] != text_.sentences[k.word] ||
+        k.word < bracket_end_)
+      return;
+    const std::string role = role_in_step(k);
+    if (role.empty()) return;
+    auto& phrases = steps_.back().spans[role];
     // A further phrase of a role without one word of the map's names is a word the tagger
     // took for a name ("put it on layer 2 until it is steady"); the first phrase of a role
     // always counts, so "grab the banana" is reported.
-    // "the chips (potato_chips) / on position 6": a further target opening with a relation
-    // says where the first one stands.
-    std::string role = detail::lower(k.role);
-    // ... or follows one that ends in a relation ("the ball on / the table").
-    const bool after_relation = spans.count("target") && [&] {
-      const auto last = basic_tokenize(spans.at("target").back().text);
-      return !last.empty() && spec.words.relations.count(last.back()) &&
-             std::all_of(text.words.begin() + static_cast<long>(spans.at("target").back().end),
-                         text.words.begin() + static_cast<long>(k.word), [&](const auto& w) {
-                           return spec.words.ignored.count(detail::lower(w)) > 0;
-                         });
-    }();
-    if (role == "target" && spans.count("target") && !spans.count("location") &&
-        (spec.words.relations.count(words.front()) || after_relation))
-      role = "location";
-    auto& phrases = spans[role];
+    const auto words = basic_tokenize(k.text);
     if (!phrases.empty() &&
-        std::none_of(words.begin(), words.end(), [&](const auto& w) { return known.count(w); }))
-      continue;
-    if (topic && role == "target" && phrases.empty() && is_pronoun(words.front(), spec)) {
-      phrases.push_back(*std::exchange(topic, std::nullopt));
-      continue;
+        std::none_of(words.begin(), words.end(), [&](const auto& w) { return known_.count(w); }))
+      return;
+    if (topic_ && role == "target" && phrases.empty() && is_pronoun(words.front(), spec_)) {
+      phrases.push_back(*std::exchange(topic_, std::nullopt));
+      return;
     }
-    topic.reset();
+    topic_.reset();
     phrases.push_back(phrase_of(k));
   }
-  return steps;
+
+  const LabeledText& text_;
+  const map::SemanticMap& map_;
+  const KeywordSpec& spec_;
+  const std::set<std::string> known_;
+  std::set<std::size_t> actions_;  // the words of the action keywords
+  std::set<std::size_t> tagged_;   // the words of any keyword
+  std::vector<StepKeywords> steps_;
+  std::size_t bracket_end_ = 0;  // words before this are the last phrase's apposition
+  std::optional<StepPhrase> topic_;
+  int topic_line_ = -1;
+};
+
+}  // namespace
+
+std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
+                                       const LabeledText& text, const map::SemanticMap& map,
+                                       const KeywordSpec& spec) {
+  return StepGatherer(keywords, text, map, spec).gather(keywords);
 }
 
 std::string untagged_object(const LabeledText& text, std::size_t verb, const KeywordSpec& spec) {
