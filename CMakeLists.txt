@@ -87,10 +87,12 @@ add_library(llmbt SHARED
   src/parser/limits.cpp
   src/parser/keyword_spec.cpp
   src/parser/keyword_steps.cpp
+  src/parser/label_mends.cpp
   src/parser/corrections.cpp
   src/parser/clauses.cpp
   src/parser/step_places.cpp
   src/parser/step_reader.cpp
+  src/parser/step_grounding.cpp
   src/parser/safetensors.cpp
   src/parser/model.cpp
   src/parser/tagger.cpp

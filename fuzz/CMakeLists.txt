@@ -27,8 +27,9 @@ add_library(llmbt_readers STATIC
   ${root}/src/parser/corpus.cpp ${root}/src/parser/spec.cpp ${root}/src/parser/wordpiece.cpp
   ${root}/src/parser/keywords.cpp
   ${root}/src/parser/limits.cpp ${root}/src/parser/keyword_spec.cpp
-  ${root}/src/parser/keyword_steps.cpp ${root}/src/parser/corrections.cpp ${root}/src/parser/clauses.cpp ${root}/src/parser/step_places.cpp
-  ${root}/src/parser/step_reader.cpp ${root}/src/parser/safetensors.cpp
+  ${root}/src/parser/keyword_steps.cpp
+  ${root}/src/parser/label_mends.cpp ${root}/src/parser/corrections.cpp ${root}/src/parser/clauses.cpp ${root}/src/parser/step_places.cpp
+  ${root}/src/parser/step_reader.cpp ${root}/src/parser/step_grounding.cpp ${root}/src/parser/safetensors.cpp
   ${root}/src/parser/model.cpp ${root}/src/parser/tagger.cpp
   ${root}/src/perception/point_cloud.cpp
   ${root}/src/reasoning/text_filter.cpp ${root}/src/reasoning/json_answer.cpp

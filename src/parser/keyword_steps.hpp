@@ -49,6 +49,9 @@ struct StepKeywords {
 
 // Whether a phrase is, word for word, the name or id of something of the map.
 bool is_exact_name(const map::SemanticMap& map, const std::string& phrase);
+// Whether `word` stands right before word `i`, determiners and brackets aside ("to the desk").
+bool preceded_by(const LabeledText& text, std::size_t i, const KeywordSpec& spec,
+                 const std::string& word);
 // The phrase with each word of it that `known` lacks read as the one known word nearest to it
 // ("yelow cylinder": "yellow cylinder"), where there is exactly one; step_places.cpp.
 std::string respelt(const std::string& phrase, const std::set<std::string>& known);

@@ -138,9 +138,7 @@ std::vector<std::string> StepReader::free_slot_named(const std::string& phrase) 
   for (auto& w : basic_tokenize(phrase))
     if (!spec_.words.ignored.count(w)) words.push_back(std::move(w));
   if (words.size() != 2 || !spec_.free_words.count(words[0])) return {};
-  std::set<std::string> taken;
-  for (const auto& o : state_.world.objects)
-    if (o.on) taken.insert(*o.on);
+  const std::set<std::string> taken = taken_places();
   std::vector<std::string> free;
   for (const auto& l : state_.world.locations) {
     const auto name = basic_tokenize(l.name);
@@ -149,6 +147,14 @@ std::vector<std::string> StepReader::free_slot_named(const std::string& phrase) 
       free.push_back(l.id);
   }
   return free;
+}
+
+// The places something stands on in the world as the steps left it.
+std::set<std::string> StepReader::taken_places() const {
+  std::set<std::string> taken;
+  for (const auto& o : state_.world.objects)
+    if (o.on) taken.insert(*o.on);
+  return taken;
 }
 
 // Where a thing stands now: its place's base point, else its own position.
@@ -287,9 +293,7 @@ void StepReader::free_spot_in_place(StepKeywords& step) const {
       continue;
     const auto ids = candidates(p.text);
     if (ids.size() != 1 || !map_.find_location(ids.front())) continue;
-    std::set<std::string> taken;
-    for (const auto& o : state_.world.objects)
-      if (o.on) taken.insert(*o.on);
+    const std::set<std::string> taken = taken_places();
     std::vector<std::string> free;
     for (const auto& l : state_.world.locations)
       if (l.kind == map::LocationKind::Slot && l.id != ids.front() && !taken.count(l.id) &&
@@ -308,9 +312,7 @@ std::vector<std::string> StepReader::spot_beside(const std::string& at) const {
   if (place->kind == map::LocationKind::Surface) return {at};
   const std::optional<std::string> parent =
       place->kind == map::LocationKind::Slot ? place->parent : std::optional<std::string>(at);
-  std::set<std::string> taken;
-  for (const auto& o : state_.world.objects)
-    if (o.on) taken.insert(*o.on);
+  const std::set<std::string> taken = taken_places();
   std::vector<std::string> best;
   double best_distance = 0;
   for (const auto& l : state_.world.locations) {

@@ -15,9 +15,10 @@
 
 namespace llmbt::parser {
 
-// The words joined by spaces; whether `ids` holds `id`.
+// The words joined by spaces; whether `ids` holds `id`; whether a condition has `role`.
 std::string joined(const std::vector<std::string>& words);
 bool contains(const std::vector<std::string>& ids, const std::string& id);
+bool uses(const atl::Atom& condition, const std::string& role);
 
 // What the steps so far have done: the parser's symbolic copy of the world.
 struct StepState {
@@ -74,6 +75,7 @@ class StepReader {
   std::vector<std::string> ordinal_place(const std::string& phrase) const;
   std::vector<std::string> relative_place(const std::string& phrase) const;
   std::vector<std::string> free_slot_named(const std::string& phrase) const;
+  std::set<std::string> taken_places() const;
   std::optional<map::Vec3> where_now(const std::string& id) const;
   std::vector<std::string> spot_between(const map::Vec3& a, const map::Vec3& b) const;
   std::vector<std::string> spot_beside(const std::string& at) const;

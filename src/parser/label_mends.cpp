@@ -1,0 +1,617 @@
+// Label mends: what keyword parsing repairs in the tagger's labels before it reads spans
+// ("Pick up the pick/B-Action", "the yellow / block", a name the tagger left untagged). Private to
+// the parser module; `mend_labels` runs the passes in order.
+#include <algorithm>
+#include <cctype>
+
+#include "../common/text.hpp"
+#include "keyword_steps.hpp"
+#include "llmbt/map/grounding.hpp"
+#include "llmbt/parser/wordpiece.hpp"
+
+namespace llmbt::parser {
+namespace {
+
+constexpr std::size_t kLongestName = 8;  // words a name the tagger missed may take
+
+bool is_name_label(Label l) { return l != Label::O && l != Label::BAction; }
+
+// Words of the map that name a thing by what it is (names, ids, shapes, categories), not only
+// by its color.
+std::set<std::string> naming_words(const map::SemanticMap& map) {
+  std::set<std::string> words;
+  auto add = [&](const std::string& text) {
+    for (auto& w : basic_tokenize(text)) words.insert(std::move(w));
+  };
+  for (const auto& o : map.objects) {
+    for (const std::string* t : {&o.id, &o.name, &o.shape}) add(*t);
+    if (o.category) add(*o.category);
+  }
+  for (const auto& l : map.locations)
+    for (const std::string* t : {&l.id, &l.name}) add(*t);
+  return words;
+}
+
+// "position" in "position 2 is free": a map word before a number is a name, not a verb.
+void names_before_numbers(const LabeledText& text, const std::set<std::string>& known,
+                          const KeywordSpec& spec, std::vector<Label>& labels,
+                          std::vector<bool>& names) {
+  for (std::size_t i = 0; i + 1 < text.words.size() && i < labels.size(); ++i) {
+    const auto forms = verb_forms(text.lower(i), spec);
+    names[i] =
+        std::isdigit(static_cast<unsigned char>(text.words[i + 1].front())) &&
+        std::any_of(forms.begin(), forms.end(), [&](const auto& f) { return known.count(f) > 0; });
+    if (names[i] && labels[i] == Label::BAction) labels[i] = Label::O;
+  }
+}
+
+// The number of words from `i` that name something of the map the tagger left untagged
+// ("the can", "the hot sauce": names it has never seen), 0 when none do. The longest run of
+// untagged words that grounds wins; a run before an action word is a modal ("can place").
+std::size_t untagged_name_at(const LabeledText& text, const std::vector<Label>& labels,
+                             std::size_t i, const map::SemanticMap& map,
+                             const std::set<std::string>& naming, const KeywordSpec& spec) {
+  const std::string first = text.lower(i);
+  // "position 7": a verb of the spec before a number is a name (names_before_numbers).
+  const bool numbered = i + 1 < text.words.size() && is_number(text.words[i + 1]);
+  // After a span or its "of", the words belong to that span (keywords_of joins them).
+  std::size_t before = i;
+  while (before > 0 && spec.words.ignored.count(text.lower(before - 1))) --before;
+  const bool continues_span = before > 0 && text.sentences[before - 1] == text.sentences[i] &&
+                              (is_name_label(labels[before - 1]) || text.lower(before - 1) == "of");
+  if (labels[i] != Label::O || !starts_with_letter(first) || first == "of" || continues_span ||
+      spec.words.ignored.count(first) || spec.words.relations.count(first) ||
+      is_pronoun(first, spec) || (is_action_word(first, spec) && !numbered) || !naming.count(first))
+    return 0;
+  std::size_t best = 0;
+  std::string phrase;
+  for (std::size_t j = i; j < text.words.size() && j < labels.size() && j - i < kLongestName; ++j) {
+    if (labels[j] != Label::O || text.sentences[j] != text.sentences[i] ||
+        !has_alnum(text.words[j]) || (j > i && spec.words.relations.count(text.lower(j))))
+      break;
+    phrase += " " + text.words[j];
+    const bool before_verb = j + 1 < text.words.size() && is_action_word(text.words[j + 1], spec);
+    if (!before_verb && !map::ground(map, phrase, spec.words).empty()) best = j + 1 - i;
+  }
+  return best;
+}
+
+// Only in a sentence with an action word before the name, or right before "<name>: <action>"
+// or "<name>, <action>" ("2. then the capacitor: move it ..."): elsewhere a name is part of an
+// explanation ("a good place for the sphere").
+void label_untagged_names(const LabeledText& text, const map::SemanticMap& map,
+                          const KeywordSpec& spec, std::vector<Label>& labels) {
+  const std::set<std::string> naming = naming_words(map);
+  int acting = -1;  // the sentence of the last action word
+  for (std::size_t i = 0; i < labels.size() && i < text.words.size(); ++i) {
+    if (labels[i] == Label::BAction) acting = text.sentences[i];
+    const std::size_t n = untagged_name_at(text, labels, i, map, naming, spec);
+    if (n == 0) continue;
+    std::size_t after = i + n;  // "the bunch of tulips too, take them": words in passing aside
+    while (after < text.words.size() && std::find(spec.politeness.begin(), spec.politeness.end(),
+                                                  text.lower(after)) != spec.politeness.end())
+      ++after;
+    const bool topic = after + 1 < labels.size() && after + 1 < text.words.size() &&
+                       (text.words[after] == ":" || text.words[after] == ",") &&
+                       labels[after + 1] == Label::BAction &&
+                       text.line_of(after + 1) == text.line_of(i);
+    if (acting != text.sentences[i] && !topic) continue;
+    std::string phrase;
+    for (std::size_t j = i; j < i + n; ++j) phrase += " " + text.words[j];
+    const auto ids = map::ground(map, phrase, spec.words);
+    const bool objects =
+        std::all_of(ids.begin(), ids.end(), [&](const auto& id) { return map.find_object(id); });
+    const bool places =
+        std::none_of(ids.begin(), ids.end(), [&](const auto& id) { return map.find_object(id); });
+    if (!objects && !places) continue;
+    for (std::size_t j = i; j < i + n; ++j)
+      labels[j] = objects ? (j == i ? Label::BTarget : Label::ITarget)
+                          : (j == i ? Label::BDestination : Label::IDestination);
+    i += n - 1;
+  }
+}
+
+Label inside(Label begin) {
+  return begin == Label::BTarget        ? Label::ITarget
+         : begin == Label::BDestination ? Label::IDestination
+                                        : Label::ILocation;
+}
+
+Label begin_of(Label l) {
+  return l == Label::ITarget        ? Label::BTarget
+         : l == Label::IDestination ? Label::BDestination
+         : l == Label::ILocation    ? Label::BLocation
+                                    : l;
+}
+
+// Whether word `i` opens a list item in capitals: after a marker ("7.", "-") on its line.
+bool opens_item_in_capitals(const LabeledText& text, std::size_t i) {
+  if (i == 0 || text.line_of(i - 1) != text.line_of(i) ||
+      !std::isupper(static_cast<unsigned char>(text.words[i][0])))
+    return false;
+  std::size_t j = i;
+  while (j > 0 && text.line_of(j - 1) == text.line_of(i) && !starts_with_letter(text.words[j - 1]))
+    --j;
+  return j == 0 || text.line_of(j - 1) != text.line_of(i);
+}
+
+// "step 3 - take the tape ...": a list word and its number opening a line are the item's
+// marker, never a name (the tagger sometimes takes the number for one).
+void markers_tagged_as_names(const LabeledText& text, const KeywordSpec& spec,
+                             std::vector<Label>& labels) {
+  for (std::size_t i = 0; i + 1 < text.words.size() && i + 1 < labels.size(); ++i) {
+    const bool opens_line = i == 0 || text.line_of(i - 1) != text.line_of(i);
+    if (!opens_line || !spec.list_words.count(text.lower(i)) || !is_number(text.words[i + 1]) ||
+        text.line_of(i + 1) != text.line_of(i))
+      continue;
+    labels[i] = Label::O;
+    labels[i + 1] = Label::O;
+  }
+}
+
+// "... since position 1 of the fridge already holds the juice": a verb in another form than
+// the spec's right after a name or a verb of state (an adverb or two between) tells what that
+// thing does or what was done; it asks for nothing.
+void states_of_named_things(const LabeledText& text, const std::set<std::string>& known,
+                            const KeywordSpec& spec, std::vector<Label>& labels) {
+  constexpr std::size_t kAdverbs = 2;  // "already", "still"
+  for (std::size_t i = 1; i < labels.size() && i < text.words.size(); ++i) {
+    if (labels[i] != Label::BAction || is_listed_verb(text.lower(i), spec)) continue;
+    std::size_t j = i, skipped = 0;
+    auto adverb = [&](std::size_t k) {
+      const std::string w = text.lower(k);
+      return labels[k] == Label::O && starts_with_letter(w) && !known.count(w) &&
+             !spec.words.ignored.count(w) && !spec.step_joiners.count(w) &&
+             !spec.subjects.count(w) && !spec.states.count(w) &&
+             text.sentences[k] == text.sentences[i];
+    };
+    while (j > 0 && skipped < kAdverbs && adverb(j - 1)) {
+      --j;
+      ++skipped;
+    }
+    // ... and so does one after a verb of state ("position 2 is taken by the yogurt").
+    const bool after_state = j > 0 && spec.states.count(text.lower(j - 1)) > 0;
+    if (j > 0 && text.sentences[j - 1] == text.sentences[i] &&
+        ((labels[j - 1] != Label::O && labels[j - 1] != Label::BAction) || after_state))
+      labels[i] = Label::O;
+  }
+}
+
+// "Pick up the mint / plant", "go to the dining / room": a word right before a name that
+// neither the map nor the spec knows is part of the name, so that the map is seen to lack it
+// ("nothing called 'mint plant'") instead of the name being read as one it has.
+void unknown_modifiers(const LabeledText& text, const std::set<std::string>& known,
+                       const KeywordSpec& spec, std::vector<Label>& labels) {
+  for (std::size_t i = 1; i < text.words.size() && i < labels.size(); ++i) {
+    const Label l = labels[i];
+    if (l != Label::BTarget && l != Label::BDestination && l != Label::BLocation) continue;
+    const std::string w = text.lower(i - 1);
+    const bool modifier =
+        labels[i - 1] == Label::O && starts_with_letter(w) && !known.count(w) &&
+        text.sentences[i - 1] == text.sentences[i] && !text.bracketed[i - 1] &&
+        !spec.words.ignored.count(w) && !spec.words.relations.count(w) &&
+        !spec.particles.count(w) && !is_pronoun(w, spec) && !is_action_word(w, spec) &&
+        !spec.states.count(w) && !spec.subjects.count(w) && !spec.step_joiners.count(w) &&
+        !spec.never_verbs.count(w) && !spec.ordinals.count(w) && !spec.extremes.count(w) &&
+        !spec.list_words.count(w) && !spec.sources.count(w) && !spec.rewordings.count(w) &&
+        !opens_item_in_capitals(text, i - 1) && w != "to" && w != "of";
+    if (!modifier) continue;
+    labels[i - 1] = l;
+    labels[i] = inside(l);
+  }
+}
+
+// "sorry, I mean / position 18 of the table" with "mean" tagged as the name's first word: a
+// word of `rewordings` or of `corrections` ("no wait/B-Destination, to the ledge") the map does
+// not know opens no name, nor does a word it does not know opening a list item in capitals
+// ("7. Lock / parcel locker 2": an action, if one at all).
+void words_tagged_as_names(const LabeledText& text, const std::set<std::string>& known,
+                           const KeywordSpec& spec, std::vector<Label>& labels) {
+  for (std::size_t i = 0; i < text.words.size() && i < labels.size(); ++i) {
+    const Label l = labels[i];
+    const std::string w = text.lower(i);
+    const bool more = i + 1 < labels.size() && labels[i + 1] == inside(l);
+    const bool correction =
+        std::find(spec.corrections.begin(), spec.corrections.end(), w) != spec.corrections.end();
+    // "set it down where the red block was/B-Destination": a verb of state names nothing.
+    const bool state = spec.states.count(w) > 0;
+    if ((l != Label::BTarget && l != Label::BDestination && l != Label::BLocation) ||
+        known.count(w) || is_pronoun(w, spec) ||
+        !(correction || state ||
+          (more && (spec.rewordings.count(w) || opens_item_in_capitals(text, i)))))
+      continue;
+    labels[i] = Label::O;
+    if (more) labels[i + 1] = l;
+  }
+}
+
+// "it should position / the milk on top of the desk" with the verb tagged as a place: a spec
+// verb tagged as a name of one word, right before a determiner, is the action.
+void verbs_tagged_as_names(const LabeledText& text, const KeywordSpec& spec,
+                           std::vector<Label>& labels) {
+  for (std::size_t i = 0; i + 1 < text.words.size() && i + 1 < labels.size(); ++i) {
+    const Label l = labels[i];
+    if ((l != Label::BTarget && l != Label::BDestination && l != Label::BLocation) ||
+        labels[i + 1] == inside(l) || !is_listed_verb(text.lower(i), spec) ||
+        !spec.words.ignored.count(text.lower(i + 1)) || text.sentences[i + 1] != text.sentences[i])
+      continue;
+    labels[i] = Label::BAction;
+  }
+}
+
+// "the / second / slot of the middle shelf" with the ordinal tagged as an action: an ordinal
+// right before a name begins it.
+void ordinals_tagged_as_actions(const LabeledText& text, const KeywordSpec& spec,
+                                std::vector<Label>& labels) {
+  for (std::size_t i = 0; i + 1 < text.words.size() && i + 1 < labels.size(); ++i) {
+    const std::string w = text.lower(i);
+    if (labels[i] != Label::BAction || !is_name_label(labels[i + 1]) ||
+        (!spec.ordinals.count(w) && !spec.extremes.count(w)) ||
+        text.sentences[i + 1] != text.sentences[i])
+      continue;
+    labels[i] = begin_of(labels[i + 1]);
+    labels[i + 1] = inside(labels[i]);
+  }
+}
+
+// "position" in "the first position / of the top layer": a map word tagged as an action right
+// before a name span that opens with "of" begins that span (a verb takes no "of" after it).
+void names_before_of(const LabeledText& text, const std::set<std::string>& known,
+                     std::vector<Label>& labels) {
+  for (std::size_t i = 0; i + 1 < text.words.size() && i + 1 < labels.size(); ++i) {
+    if (labels[i] != Label::BAction || !is_name_label(labels[i + 1]) ||
+        !known.count(text.lower(i)) || text.lower(i + 1) != "of" ||
+        text.line_of(i + 1) != text.line_of(i))
+      continue;
+    labels[i] = begin_of(labels[i + 1]);
+    labels[i + 1] = inside(labels[i]);
+  }
+}
+
+// "carry it to the workbench" with "workbench" tagged as an action: a map word that is no verb
+// of the spec names something; after "to" it is where a thing goes, after "from" where it is.
+void names_tagged_as_actions(const LabeledText& text, const std::set<std::string>& known,
+                             const KeywordSpec& spec, std::vector<Label>& labels) {
+  for (std::size_t i = 1; i < text.words.size() && i < labels.size(); ++i) {
+    // "Pick up the pick": a verb of the spec right after an article is a name too.
+    if (labels[i] != Label::BAction || !known.count(text.lower(i)) ||
+        (is_action_word(text.words[i], spec) && !spec.words.ignored.count(text.lower(i - 1))) ||
+        text.line_of(i - 1) != text.line_of(i))
+      continue;
+    const std::string before =
+        text.lower(i - 1) == "the" && i > 1 ? text.lower(i - 2) : text.lower(i - 1);
+    labels[i] = before == "from" || before == "at"                     ? Label::BLocation
+                : spec.words.relations.count(before) || before == "to" ? Label::BDestination
+                                                                       : Label::BTarget;
+  }
+}
+
+std::string words_between(const LabeledText& text, std::size_t from, std::size_t to) {
+  std::string out;
+  for (std::size_t i = from; i < to; ++i) out += (out.empty() ? "" : " ") + text.lower(i);
+  return out;
+}
+
+}  // namespace
+
+bool is_exact_name(const map::SemanticMap& map, const std::string& phrase) {
+  const auto words = basic_tokenize(phrase);
+  auto same = [&](std::string name) {
+    std::replace(name.begin(), name.end(), '_', ' ');  // an id read with spaces: "position 14"
+    return basic_tokenize(name) == words;
+  };
+  return std::any_of(map.objects.begin(), map.objects.end(),
+                     [&](const auto& o) { return same(o.name) || same(o.id); }) ||
+         std::any_of(map.locations.begin(), map.locations.end(),
+                     [&](const auto& l) { return same(l.name) || same(l.id); });
+}
+
+namespace {
+
+// The widest phrase around a span [first, end) that names the map more exactly than the span
+// alone: "pantry / shelf" (O B), "white / cup" (B O), "kitchen / counter" (B B), "bread / bin"
+// (B O). Words taken in are the map's words, untagged or of another name span, in the span's
+// sentence. {first, end} when none does.
+std::pair<std::size_t, std::size_t> widened(const LabeledText& text,
+                                            const std::vector<Label>& labels, std::size_t first,
+                                            std::size_t end, const map::SemanticMap& map,
+                                            const std::set<std::string>& known,
+                                            const KeywordSpec& spec) {
+  constexpr std::size_t kWiden = 3;  // words taken in on either side
+  auto can_take = [&](std::size_t i) {
+    const std::string w = text.lower(i);
+    return i < labels.size() && labels[i] != Label::BAction &&
+           text.sentences[i] == text.sentences[first] && known.count(w) &&
+           !spec.words.ignored.count(w) && !spec.words.relations.count(w) && w != "of" &&
+           !is_pronoun(w, spec);
+  };
+  std::size_t before = 0, after = 0;
+  while (before < kWiden && first > before && can_take(first - before - 1)) ++before;
+  while (after < kWiden && end + after < text.words.size() && can_take(end + after)) ++after;
+  const std::size_t alone = map::ground(map, words_between(text, first, end), spec.words).size();
+  std::pair<std::size_t, std::size_t> best{first, end};
+  std::size_t fewest = alone == 0 ? SIZE_MAX : alone;
+  for (std::size_t b = 0; b <= before; ++b)
+    for (std::size_t a = 0; a <= after; ++a) {
+      if (a == 0 && b == 0) continue;
+      const std::string phrase = words_between(text, first - b, end + a);
+      const std::size_t fits = map::ground(map, phrase, spec.words).size();
+      if (fits == 0) continue;
+      if (fits < fewest || (fits == fewest && is_exact_name(map, phrase))) {
+        best = {first - b, end + a};
+        fewest = fits;
+      }
+    }
+  return best;
+}
+
+void widen_to_map_names(const LabeledText& text, const map::SemanticMap& map,
+                        const KeywordSpec& spec, std::vector<Label>& labels) {
+  const std::set<std::string> known = map_words(map);
+  for (std::size_t i = 0; i < labels.size() && i < text.words.size();) {
+    if (!is_name_label(labels[i])) {
+      ++i;
+      continue;
+    }
+    const Label begin = labels[i] == Label::ITarget        ? Label::BTarget
+                        : labels[i] == Label::IDestination ? Label::BDestination
+                        : labels[i] == Label::ILocation    ? Label::BLocation
+                                                           : labels[i];
+    std::size_t end = i + 1;
+    while (end < labels.size() && labels[end] == inside(begin) &&
+           text.sentences[end] == text.sentences[i])
+      ++end;
+    const auto [from, to] = widened(text, labels, i, end, map, known, spec);
+    for (std::size_t j = from; j < to; ++j) labels[j] = j == from ? begin : inside(begin);
+    i = std::max(to, end);
+  }
+}
+
+// "Go to the book / return / bin" with "return" tagged as the verb it also is: an action word
+// inside words that are, together, exactly a name of the map is part of that name.
+void verbs_inside_names(const LabeledText& text, const map::SemanticMap& map,
+                        const std::set<std::string>& known, std::vector<Label>& labels) {
+  for (std::size_t i = 0; i < labels.size() && i < text.words.size(); ++i) {
+    if (labels[i] != Label::BAction || !known.count(text.lower(i))) continue;
+    auto same = [&](std::size_t j) {
+      return j < text.words.size() && text.sentences[j] == text.sentences[i] &&
+             known.count(text.lower(j));
+    };
+    std::size_t best_from = i, best_to = i;
+    for (std::size_t from = i; from + kLongestName > i && same(from); --from) {
+      for (std::size_t to = i + 1; to - from <= kLongestName && same(to - 1); ++to)
+        if (to - from >= 2 && to - from > best_to - best_from &&
+            is_exact_name(map, words_between(text, from, to))) {
+          best_from = from;
+          best_to = to;
+        }
+      if (from == 0) break;
+    }
+    if (best_to == best_from) continue;
+    const auto ids = map::ground(map, words_between(text, best_from, best_to), {});
+    const Label begin =
+        !ids.empty() && map.find_object(ids.front()) ? Label::BTarget : Label::BDestination;
+    for (std::size_t j = best_from; j < best_to; ++j)
+      labels[j] = j == best_from ? begin : inside(begin);
+    i = best_to - 1;
+  }
+}
+
+// The number of words of the first of `phrases` ("next to") that stands at word `i`, or 0.
+std::size_t words_of_phrase_at(const LabeledText& text, std::size_t i,
+                               const std::vector<std::string>& phrases) {
+  for (const std::string& phrase : phrases) {
+    const auto words = basic_tokenize(phrase);
+    std::size_t n = 0;
+    while (n < words.size() && i + n < text.words.size() && text.lower(i + n) == words[n]) ++n;
+    if (!words.empty() && n == words.size()) return n;
+  }
+  return 0;
+}
+
+// "drop it in the free spot / between / the yellow block / and / the red block on layer 1",
+// "set it down in the free spot next to / the box of cookies": a spot word before "between"
+// (with two things after it) or a `beside` phrase (with one) in a step's sentence is one
+// destination (the reader finds the spot).
+void spots_between(const LabeledText& text, const map::SemanticMap& map, const KeywordSpec& spec,
+                   std::vector<Label>& labels) {
+  const std::set<std::string> known = map_words(map);
+  std::set<std::string> spots = spec.spot_words;
+  for (const auto& l : map.locations)
+    for (auto& w : basic_tokenize(l.name)) spots.insert(std::move(w));
+  constexpr std::size_t kAdjectives = 2;  // "the empty / free slot"
+  int acting = -1;                        // the sentence of the last action word
+  for (std::size_t b = 1; b + 1 < text.words.size() && b < labels.size(); ++b) {
+    if (labels[b - 1] == Label::BAction) acting = text.sentences[b - 1];
+    const std::size_t beside = words_of_phrase_at(text, b, spec.beside);
+    if ((text.lower(b) != "between" && beside == 0) || acting != text.sentences[b] ||
+        !spots.count(text.lower(b - 1)))
+      continue;
+    std::size_t start = b - 1;
+    while (start > 0 && b - start <= kAdjectives && text.sentences[start - 1] == acting &&
+           starts_with_letter(text.words[start - 1]) && labels[start - 1] != Label::BAction &&
+           !spec.words.relations.count(text.lower(start - 1)) &&
+           !spec.words.ignored.count(text.lower(start - 1)) &&
+           !is_pronoun(text.lower(start - 1), spec))
+      --start;
+    // The second thing ends where the words stop naming: a word that is no name or map word,
+    // no "of", relation or determiner before one.
+    std::size_t end = b + std::max<std::size_t>(beside, 1);
+    bool second = beside > 0;  // one thing after "next to", two after "between"
+    for (; end < text.words.size() && text.sentences[end] == acting; ++end) {
+      const std::string w = text.lower(end);
+      if (w == "and" && !second) {
+        second = true;
+        continue;
+      }
+      if (!is_name_label(labels[end]) && !known.count(w) && !spec.words.ignored.count(w) &&
+          !spec.words.relations.count(w) && w != "of" && !is_number(w))
+        break;
+    }
+    if (!second) continue;
+    for (std::size_t i = start; i < end; ++i)
+      labels[i] = i == start ? Label::BDestination : Label::IDestination;
+    b = end;
+  }
+}
+
+// The action words the tagger missed: where a name on a line has no action before it (since
+// the line's start or a step joiner), the nearest action word of the spec before it on that
+// line is one ("Step two: fetch the candy" with only "candy" tagged, "go to the table and hand
+// it over"). Names with no action word before them stay what they
+// were: part of an explanation.
+std::vector<bool> missed_actions(const LabeledText& text, const std::vector<Label>& labels,
+                                 const std::vector<bool>& names, const KeywordSpec& spec) {
+  std::vector<bool> missed(text.words.size(), false);
+  bool action_on_line = false;  // since the line's start or a step joiner ("and", ",")
+  for (std::size_t i = 0; i < text.words.size() && i < labels.size(); ++i) {
+    if (i > 0 && (text.line_of(i) != text.line_of(i - 1) || spec.step_joiners.count(text.lower(i))))
+      action_on_line = false;
+    if (labels[i] == Label::BAction) action_on_line = true;
+    if (labels[i] == Label::O || labels[i] == Label::BAction || action_on_line) continue;
+    for (std::size_t j = i; j-- > 0 && text.line_of(j) == text.line_of(i);)
+      if (labels[j] == Label::O && !names[j] && is_action_word(text.words[j], spec)) {
+        missed[j] = true;
+        action_on_line = true;
+        break;
+      }
+  }
+  return missed;
+}
+
+// A list item whose words the tagger left all untagged ("5. Place the sponge on the kitchen
+// counter. (That's where ...)"): a verb of the spec opening it is its action.
+void list_item_verbs(const LabeledText& text, std::vector<Label>& labels,
+                     std::vector<bool>& inferred, const KeywordSpec& spec) {
+  for (std::size_t first = 0; first < text.words.size() && first < labels.size();) {
+    std::size_t end = first;
+    while (end < text.words.size() && text.line_of(end) == text.line_of(first)) ++end;
+    std::size_t verb = first;
+    while (verb < end && !starts_with_letter(text.words[verb])) ++verb;
+    const bool marked = verb > first;
+    const bool tagged =
+        std::any_of(labels.begin() + static_cast<long>(first),
+                    labels.begin() + static_cast<long>(std::min(end, labels.size())),
+                    [](Label l) { return l != Label::O; });
+    // "4. both apples on display, go back to the stockroom": or right after a clause mark.
+    if (marked && !tagged && verb < end && !is_listed_verb(text.lower(verb), spec))
+      for (std::size_t i = verb + 1; i + 1 < end; ++i)
+        if (spec.clause_marks.count(text.words[i]) && is_listed_verb(text.lower(i + 1), spec)) {
+          verb = i + 1;
+          break;
+        }
+    if (marked && !tagged && verb < end && is_listed_verb(text.lower(verb), spec)) {
+      labels[verb] = Label::BAction;
+      inferred[verb] = true;
+    }
+    first = end;
+  }
+}
+
+// "1. pik up the yelow block", "... and opne it": an untagged word opening a list item or
+// following a step joiner that the map does not know and that is a misspelt spec verb is an
+// action (read as the verb later).
+void misspelt_item_verbs(const LabeledText& text, const std::set<std::string>& known,
+                         std::vector<Label>& labels, std::vector<bool>& inferred,
+                         const KeywordSpec& spec) {
+  std::set<std::string> verbs;
+  for (const auto& [lemma, forms] : spec.actions)
+    for (const std::string& form : forms) verbs.insert(form);
+  for (std::size_t first = 0; first < text.words.size() && first < labels.size();) {
+    std::size_t end = first;
+    while (end < text.words.size() && text.line_of(end) == text.line_of(first)) ++end;
+    std::size_t verb = first;
+    while (verb < end && !starts_with_letter(text.words[verb])) ++verb;
+    auto misspelt = [&](std::size_t i) {
+      const std::string w = text.lower(i);
+      return labels[i] == Label::O && !known.count(w) && !is_action_word(w, spec) &&
+             verbs.count(respelt(w, verbs)) > 0;
+    };
+    if (verb > first && verb < end && misspelt(verb)) {
+      labels[verb] = Label::BAction;
+      inferred[verb] = true;
+    }
+    // "go to the cooler and opne it": after a step joiner, before what it acts on.
+    for (std::size_t i = verb + 1; i + 1 < end; ++i)
+      if (spec.step_joiners.count(text.lower(i - 1)) && misspelt(i) &&
+          (is_pronoun(text.lower(i + 1), spec) || spec.words.ignored.count(text.lower(i + 1)))) {
+        labels[i] = Label::BAction;
+        inferred[i] = true;
+      }
+    first = end;
+  }
+}
+
+// "Correction: step 2 should be Place the ...", "Actually, step 4 should be: Place ...": the
+// first spec verb after a list item a correction names is the new item's action, which the
+// tagger, reading prose, often leaves bare.
+void correction_verbs(const LabeledText& text, const std::set<std::string>& known,
+                      std::vector<Label>& labels, std::vector<bool>& inferred,
+                      const KeywordSpec& spec) {
+  for (std::size_t i = 0; i + 2 < text.words.size() && i + 2 < labels.size(); ++i) {
+    if (!spec.list_words.count(text.lower(i)) || !is_number(text.words[i + 1])) continue;
+    std::size_t start = i;  // the correction opens the sentence of "step N"
+    while (start > 0 && text.sentences[start - 1] == text.sentences[i]) --start;
+    while (start < i && !has_alnum(text.words[start])) ++start;
+    if (start == i || correction_at(text, start, spec) == 0) continue;
+    for (std::size_t j = i + 2; j < labels.size() && text.line_of(j) == text.line_of(i); ++j) {
+      if (labels[j] == Label::BAction) break;
+      // "step 5 should be position 16": a map word names, it does not act.
+      if (labels[j] == Label::O && is_listed_verb(text.lower(j), spec) &&
+          !known.count(text.lower(j))) {
+        labels[j] = Label::BAction;
+        inferred[j] = true;
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::set<std::string> map_words(const map::SemanticMap& map) {
+  std::set<std::string> words = naming_words(map);
+  for (const auto& o : map.objects)
+    for (auto& w : basic_tokenize(o.color)) words.insert(std::move(w));
+  return words;
+}
+
+std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>& labels,
+                               const map::SemanticMap& map, const KeywordSpec& spec,
+                               std::vector<bool>& inferred) {
+  std::vector<Label> mended = labels;
+  std::vector<bool> names(text.words.size(), false);
+  const std::set<std::string> known = map_words(map);
+  names_before_numbers(text, known, spec, mended, names);
+  // "Plan: the candy is ...", "Note: ...": a word right before a colon labels what follows.
+  for (std::size_t i = 0; i + 1 < text.words.size() && i < mended.size(); ++i)
+    if (mended[i] == Label::BAction && text.words[i + 1] == ":") mended[i] = Label::O;
+  names_before_of(text, known, mended);
+  names_tagged_as_actions(text, known, spec, mended);
+  verbs_inside_names(text, map, known, mended);
+  inferred = missed_actions(text, mended, names, spec);
+  for (std::size_t i = 0; i < inferred.size() && i < mended.size(); ++i)
+    if (inferred[i]) mended[i] = Label::BAction;
+  list_item_verbs(text, mended, inferred, spec);
+  misspelt_item_verbs(text, known, mended, inferred, spec);
+  correction_verbs(text, known, mended, inferred, spec);
+  widen_to_map_names(text, map, spec, mended);
+  label_untagged_names(text, map, spec, mended);
+  // "pick seed packet then place on rack slot 13": the actions before names found just now.
+  const std::vector<bool> more = missed_actions(text, mended, names, spec);
+  for (std::size_t i = 0; i < more.size() && i < mended.size(); ++i)
+    if (more[i]) {
+      mended[i] = Label::BAction;
+      inferred[i] = true;
+    }
+  spots_between(text, map, spec, mended);
+  ordinals_tagged_as_actions(text, spec, mended);  // after the names the tagger missed
+  verbs_tagged_as_names(text, spec, mended);
+  markers_tagged_as_names(text, spec, mended);
+  words_tagged_as_names(text, known, spec, mended);
+  unknown_modifiers(text, known, spec, mended);
+  states_of_named_things(text, known, spec, mended);  // after every pass that finds verbs
+  return mended;
+}
+
+}  // namespace llmbt::parser

@@ -1,0 +1,260 @@
+// Grounding a step's phrases: which ids a phrase names in the steps' world, narrowed by all
+// the answer says about them ("the cube" after "the blue cube", "the ball on the table"),
+// and the errors when none or several fit. StepReader's members; private to the parser module.
+#include <algorithm>
+
+#include "../common/text.hpp"
+#include "llmbt/error.hpp"
+#include "llmbt/map/grounding.hpp"
+#include "llmbt/parser/wordpiece.hpp"
+#include "step_reader.hpp"
+
+namespace llmbt::parser {
+namespace {
+
+using detail::lower;
+
+constexpr std::size_t kLongestPlace = 8;  // words of a place named after a target
+
+}  // namespace
+
+// "the milk on" -> "the milk", "on position 1" -> "position 1", "the chips for me" -> "the
+// chips": relations at a phrase's edge, ignored words at its end and politeness belong to no
+// name.
+std::string StepReader::trimmed(std::string phrase) const {
+  for (bool more = true; more;) {
+    more = false;
+    for (const std::string& polite : spec_.politeness)
+      if (phrase.size() > polite.size() && lower(phrase).ends_with(" " + polite)) {
+        phrase.erase(phrase.size() - polite.size() - 1);
+        more = true;
+      }
+    if (const std::size_t space = phrase.rfind(' '); space != std::string::npos) {
+      const std::string last = lower(phrase.substr(space + 1));
+      if (spec_.words.relations.count(last) || spec_.words.ignored.count(last)) {
+        phrase.erase(space);
+        more = true;
+      }
+    }
+  }
+  for (std::size_t space; (space = phrase.find(' ')) != std::string::npos &&
+                          spec_.words.relations.count(lower(phrase.substr(0, space)));)
+    phrase.erase(0, space + 1);
+  return phrase;
+}
+
+// Which of several things a phrase means, by what the answer and the steps so far say; the ids
+// unchanged when nothing does.
+// Of `ids`, those whose name holds every word of `phrase` (ignored words aside) at least as
+// often as the phrase does.
+std::vector<std::string> StepReader::named_as_often(const std::vector<std::string>& ids,
+                                                    const std::string& phrase) const {
+  std::vector<std::string> words;
+  for (auto& w : basic_tokenize(phrase))
+    if (!spec_.words.ignored.count(w)) words.push_back(std::move(w));
+  std::vector<std::string> out;
+  for (const auto& id : ids) {
+    const map::Location* l = state_.world.find_location(id);
+    const map::Object* o = state_.world.find_object(id);
+    const auto name = basic_tokenize(l ? l->name : o ? o->name : id);
+    if (std::all_of(words.begin(), words.end(), [&](const auto& w) {
+          return std::count(words.begin(), words.end(), w) <=
+                 std::count(name.begin(), name.end(), w);
+        }))
+      out.push_back(id);
+  }
+  return out;
+}
+
+std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
+                                              const StepPhrase& phrase, const StepKeywords& step,
+                                              const atl::Atom& condition) const {
+  auto one_of = [&](const std::vector<std::string>& fits) {
+    std::vector<std::string> out;
+    for (const auto& id : ids)
+      if (contains(fits, id)) out.push_back(id);
+    return out;
+  };
+  // "the block (object 4)": the id or name in brackets.
+  if (!phrase.apposition.empty()) {
+    if (auto said = one_of(map::ground(state_.world, phrase.apposition, spec_.words));
+        said.size() == 1)
+      return said;
+    // "the vial (the blue one)": the words in brackets that tell the candidates apart, up to
+    // a relation ("the one on layer 1" says where, not which by name; a number is no color).
+    std::vector<std::string> fit = ids;
+    for (const auto& w : basic_tokenize(phrase.apposition)) {
+      if (spec_.words.relations.count(w) || spec_.sources.count(w)) break;
+      if (is_number(w)) continue;
+      std::vector<std::string> with;
+      for (const auto& id : fit)
+        if (describes(id, w)) with.push_back(id);
+      if (!with.empty()) fit = std::move(with);
+    }
+    if (fit.size() == 1) return fit;
+  }
+  // "Place the blue cube on position 14" after picking one: the one in hand.
+  if (state_.held && condition.name != spec_.in_hand && contains(ids, *state_.held))
+    return {*state_.held};
+  // "layer 2 position 2": the one whose name holds each word as often as the phrase does
+  // (position 2 of layer 2, not position 1 of layer 2).
+  if (auto counted = named_as_often(ids, trimmed(phrase.text)); counted.size() == 1) return counted;
+  // "Open the case": the display case, not "position 1 of the display case" — a phrase names
+  // the things whose head word (the last before "of") is its last word.
+  if (const auto words = basic_tokenize(trimmed(phrase.text)); !words.empty()) {
+    auto head = [](std::vector<std::string> name) {
+      name.erase(std::find(name.begin(), name.end(), "of"), name.end());
+      while (!name.empty() && is_number(name.back())) name.pop_back();
+      return name.empty() ? std::string() : name.back();
+    };
+    std::vector<std::string> headed;
+    for (const auto& id : ids) {
+      const map::Location* l = state_.world.find_location(id);
+      const map::Object* o = state_.world.find_object(id);
+      if (head(basic_tokenize(l ? l->name : o ? o->name : id)) == words.back())
+        headed.push_back(id);
+    }
+    if (headed.size() == 1) return headed;
+  }
+  // "the blue cube from position 2", "at position 31", "on layer 3": where it stands now,
+  // unless those words say where it goes.
+  const std::size_t at = phrase.end;
+  if (at + 1 < text_.words.size() && text_.sentences[at] == text_.sentences[phrase.first]) {
+    const std::string relation = text_.lower(at);
+    const bool source = spec_.sources.count(relation) > 0;
+    if (source || (spec_.words.relations.count(relation) && !uses(condition, "destination"))) {
+      std::string place;
+      for (std::size_t i = at + 1;
+           i < text_.words.size() && i - at <= kLongestPlace &&
+           text_.sentences[i] == text_.sentences[at] && has_alnum(text_.words[i]);
+           ++i) {
+        place += " " + text_.words[i];
+        const auto where = map::ground(state_.world, place, spec_.words);
+        if (where.size() != 1 || map_.find_object(where.front())) continue;
+        std::vector<std::string> inside;
+        for (const auto& id : ids)
+          if (map::within(state_.world, id, where.front())) inside.push_back(id);
+        if (inside.size() == 1) return inside;
+      }
+    }
+  }
+  // A place the condition does not use: "grasp the blue block on layer 3" tagged as target
+  // "blue block" and location (or destination) "layer 3".
+  for (const char* role : {"location", "destination"})
+    if (!uses(condition, role) && step.spans.count(role)) {
+      auto on = map::ground(state_.world,
+                            trimmed(phrase.text) + " on " + step.spans.at(role).front().text,
+                            spec_.words);
+      if (on.size() == 1) return on;
+    }
+  // "the cube" after a step named "the blue cube": the one the steps named, when the phrase
+  // ends in a word of its name or shape ("the blue one" shortens no name).
+  if (auto named = one_of(state_.mentioned); named.size() == 1) {
+    const auto words = basic_tokenize(trimmed(phrase.text));
+    const map::Object* o = state_.world.find_object(named.front());
+    const auto name = basic_tokenize(o ? o->name + " " + o->shape : named.front());
+    if (!words.empty() && contains(name, words.back())) return named;
+  }
+  return ids;
+}
+
+// Whether every word of a phrase is a word of an object's id, name, color, shape or category.
+bool StepReader::describes(const std::string& id, const std::string& phrase) const {
+  const map::Object* o = map_.find_object(id);
+  if (!o) return false;
+  std::set<std::string> words;
+  for (const std::string* t : {&o->id, &o->name, &o->color, &o->shape})
+    for (auto& w : basic_tokenize(*t)) words.insert(std::move(w));
+  if (o->category)
+    for (auto& w : basic_tokenize(*o->category)) words.insert(std::move(w));
+  bool any = false;
+  for (const auto& w : basic_tokenize(trimmed(phrase))) {
+    if (spec_.words.ignored.count(w)) continue;
+    if (!words.count(w)) return false;
+    any = true;
+  }
+  return any;
+}
+
+std::string StepReader::describe(const std::string& id) const {
+  if (const auto* o = map_.find_object(id)) return o->color + " " + o->name + " (" + id + ")";
+  const auto* l = map_.find_location(id);
+  return (l ? l->name : id) + " (" + id + ")";
+}
+
+// One id per phrase (several for "them"), or none with an error saying why.
+std::vector<std::string> StepReader::ground(const StepPhrase& phrase, bool target,
+                                            const StepKeywords& step, const atl::Atom& condition,
+                                            const std::string& where) {
+  // "it flat", "them down": a pronoun and words that name nothing is the pronoun.
+  const std::string word = is_pronoun(first_word(phrase.text), spec_) &&
+                                   map::ground(state_.world, phrase.text, spec_.words).empty()
+                               ? first_word(phrase.text)
+                               : lower(phrase.text);
+  if (target && is_pronoun(word, spec_)) {
+    if (state_.last_unknown) {
+      result_.errors.push_back(where + ": '" + phrase.text + "' refers to what the map lacks");
+      return {};
+    }
+    // "Pick up the ice cream. Open the chiller. Place it on position 3": what the hand holds.
+    if (state_.held && uses(condition, "destination") && !spec_.plural_pronouns.count(word))
+      return {*state_.held};
+    // "Go to the cupboard and open it": with no thing named yet, the place.
+    if (state_.last_targets.empty() && state_.last_place) return {*state_.last_place};
+    if (state_.last_targets.empty())
+      result_.errors.push_back(where + ": '" + phrase.text + "' refers to nothing yet");
+    if (state_.last_targets.empty() || spec_.plural_pronouns.count(word))
+      return state_.last_targets;
+    return {container_of(state_.last_targets.back(), condition)};
+  }
+  // "Carry the can" while holding the soda can: the one in hand, even over a thing named so.
+  if (target && state_.held && condition.name != spec_.in_hand &&
+      describes(*state_.held, phrase.text))
+    return {*state_.held};
+  auto ids = candidates(phrase.text);
+  // "the middle of layer 3 (position_33)": what the brackets name when the words fit nothing.
+  if (ids.empty() && !phrase.apposition.empty()) ids = candidates(phrase.apposition);
+  if (ids.size() > 1) ids = narrowed(std::move(ids), phrase, step, condition);
+  if (ids.empty()) {
+    result_.errors.push_back(where + ": the map has nothing called '" + trimmed(phrase.text) + "'");
+  } else if (ids.size() > 1) {
+    std::string which;
+    for (std::size_t i = 0; i < ids.size() && i < 4; ++i)
+      which += (i ? ", " : "") + describe(ids[i]);
+    if (ids.size() > 4) which += " and " + std::to_string(ids.size() - 4) + " more";
+    result_.errors.push_back(where + ": '" + trimmed(phrase.text) + "' is ambiguous: " + which);
+  }
+  return ids.size() == 1 ? ids : std::vector<std::string>{};
+}
+
+// The step's targets; several ("the ball and the block") give one condition each.
+bool StepReader::ground_targets(const StepKeywords& step, const atl::Atom& condition,
+                                const std::string& where, std::vector<std::string>& targets) {
+  bool grounded = true;
+  const auto& phrases = step.spans.at("target");
+  for (std::size_t i = 0; i < phrases.size(); ++i) {
+    // "grab the cup and hold it": a pronoun after a name of the same step is that name.
+    if (i > 0 && is_pronoun(first_word(phrases[i].text), spec_)) continue;
+    // "take the juice out of the fridge": a further target of another kind (a place after an
+    // object) is a place the tagger took for a target, not a second thing to act on.
+    if (i > 0 && !targets.empty()) {
+      const auto ids = map::ground(state_.world, phrases[i].text, spec_.words);
+      if (ids.size() == 1 && (map_.find_object(ids.front()) == nullptr) !=
+                                 (map_.find_object(targets.front()) == nullptr))
+        continue;
+    }
+    const auto ids = ground(phrases[i], true, step, condition, where);
+    grounded = grounded && !ids.empty();
+    targets.insert(targets.end(), ids.begin(), ids.end());
+  }
+  // "(open it first) and put it on the counter": "it" that meant the container of the thing
+  // named last still means that thing afterwards.
+  const bool container_for_it = is_pronoun(first_word(phrases.front().text), spec_) &&
+                                !state_.last_targets.empty() && targets.size() == 1 &&
+                                targets.front() != state_.last_targets.back();
+  if (grounded && !container_for_it) state_.last_targets = targets;
+  state_.last_unknown = !grounded;
+  return grounded;
+}
+
+}  // namespace llmbt::parser
