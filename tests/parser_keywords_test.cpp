@@ -373,6 +373,19 @@ TEST(Keywords, ACorrectionTakesBackTheStepBeforeIt) {
                "Correction : step 1 should be Pick/A up object/T 3/t , and step 2 should be "
                "Place/A it/T on position/D 13/d .",
                {"On(object_3, position_13)"});
+  // ... and one that gives only a new phrase, left untagged, rewords the step of that item
+  // which the phrase fits, keeping the item's other steps; the reason after it asks nothing.
+  expect_goals("household_service",
+               "1 . Grab/A the box/T of/t cookies/t and set/A it/T down on position/D 1/d of/d "
+               "layer/d 2/d . | 2 . Get/A the nut/T ; drop/A it/T on position/D 9/d of/d the/d "
+               "table/d . | Correction : step 1 should be position 2 of layer 2 , since "
+               "position 1 of layer 2 holds/A the blue block/T .",
+               {"On(cookie_box, position_22)", "On(nut, table_position_9)"});
+  // "step 2" is the item it names, never the new phrase.
+  expect_goals("cargo_sorting",
+               "1 . Pick/A up object/T 3/t . | 2 . Place/A it/T on position/D 12/d . | "
+               "Correction : step 2/D should be : place/A it/T on position/D 22/d .",
+               {"On(object_3, position_22)"});
   // After the reason, a clause's punctuation opens the corrected step.
   expect_goals("household_service",
                "Pick/A up the coke/T . | Place/A it/T on position/D 2/d of/d the/d table/d . | "

@@ -72,8 +72,9 @@ corrections: [wait, actually, correction, corrected, instead, oops, sorry, "scra
 # "on position 3 of layer 2, wait no - position 4").
 clause_marks: ["-", "—", "–", ","]
 # A correction whose sentence is only a new phrase, with these words around it, repeats the
-# step before with that phrase ("set it on layer 1. Actually, make that layer 2 instead.").
-rewordings: [make, that, it, rather, i, mean, use, instead, better, no, not]
+# step before with that phrase ("set it on layer 1. Actually, make that layer 2 instead."), or
+# the list item it names ("Correction: step 5 should be position 16").
+rewordings: [make, that, it, rather, i, mean, use, instead, better, no, not, should, be, read]
 # A paragraph opened by one of these and ":" is the model thinking aloud before its list, not
 # steps ("Reasoning: the milk is on the bar, so ..."); <think> blocks are passed over too.
 reasoning_labels: [reasoning, thinking, thoughts, "thought process", analysis, rationale]

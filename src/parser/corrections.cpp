@@ -1,6 +1,7 @@
 // take_back_corrections: which steps an answer takes back when it corrects itself.
 #include <algorithm>
 #include <cstdlib>
+#include <set>
 
 #include "../common/text.hpp"
 #include "keyword_steps.hpp"
@@ -17,8 +18,9 @@ std::size_t first_word_from(const LabeledText& text, std::size_t i) {
   return i;
 }
 
-// The number of a list item named at word `i` ("3." "3)", "Step 3:"), or 0.
-int number_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
+}  // namespace
+
+int item_number_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
   const std::size_t n = text.words.size();
   const bool named = i < n && spec.list_words.count(text.lower(i)) > 0;  // "step 2 should be"
   if (named) i = first_word_from(text, i + 1);
@@ -28,17 +30,18 @@ int number_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
   return marker_ends ? std::atoi(text.words[i].c_str()) : 0;
 }
 
-// The list number that opens each line (0 for none), by line.
 std::map<int, int> item_numbers(const LabeledText& text, const KeywordSpec& spec) {
   std::map<int, int> numbers;
   for (std::size_t i = 0; i < text.words.size(); ++i)
     if (i == 0 || text.line_of(i) != text.line_of(i - 1)) {
       const std::size_t first = first_word_from(text, i);
       if (first < text.words.size() && first - i < kMarkerWords)
-        numbers[text.line_of(i)] = number_at(text, first, spec);
+        numbers[text.line_of(i)] = item_number_at(text, first, spec);
     }
   return numbers;
 }
+
+namespace {
 
 // Whether the words from `i` open their sentence: only markers and punctuation before them.
 bool opens_sentence(const LabeledText& text, std::size_t i) {
@@ -48,10 +51,6 @@ bool opens_sentence(const LabeledText& text, std::size_t i) {
       return false;
   return true;
 }
-
-}  // namespace
-
-namespace {
 
 // The number of words of the first phrase of `corrections` at word `i` ("no wait": 2), or 0.
 std::size_t correction_words_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
@@ -102,7 +101,7 @@ std::vector<Correction> corrections_of(const LabeledText& text, const KeywordSpe
     const std::size_t n = correction_at(text, i, spec);
     if (n == 0) continue;
     Correction c{i, first_word_from(text, i + n), 0, false};
-    c.names_item = c.asks < text.words.size() ? number_at(text, c.asks, spec) : 0;
+    c.names_item = c.asks < text.words.size() ? item_number_at(text, c.asks, spec) : 0;
     const auto next_item = std::find_if(numbers.upper_bound(text.line_of(i)), numbers.end(),
                                         [](const auto& entry) { return entry.second > 0; });
     c.restarts_list = next_item != numbers.end() && next_item->second == 1;
@@ -134,7 +133,7 @@ std::vector<std::pair<int, std::vector<std::size_t>>> named_items(
   for (std::size_t s = first; s < steps.size() && steps[s].line == text.line_of(c.word); ++s) {
     for (; word < steps[s].word; ++word)
       if (const int item =
-              spec.list_words.count(text.lower(word)) ? number_at(text, word, spec) : 0;
+              spec.list_words.count(text.lower(word)) ? item_number_at(text, word, spec) : 0;
           item > 0 && word > c.asks)
         items.push_back({item, {}});
     if (kept[s]) items.back().second.push_back(s);
@@ -182,7 +181,14 @@ std::vector<StepKeywords> take_back_corrections(std::vector<StepKeywords> steps,
       std::fill(kept.begin(), kept.begin() + static_cast<long>(before), false);
     } else if (c.names_item > 0) {
       for (const auto& [item, replacement] : named_items(steps, before, c, text, spec, kept)) {
-        const auto replaced = steps_of_item(steps, item, c.word, numbers);
+        auto replaced = steps_of_item(steps, item, c.word, numbers);
+        // "step 2 should be position 2 of layer 2": a new phrase replaces the one step of the
+        // item it rewords.
+        std::set<std::size_t> reworded;
+        for (const std::size_t s : replacement)
+          if (steps[s].rewords) reworded.insert(*steps[s].rewords);
+        if (!reworded.empty())
+          std::erase_if(replaced, [&](std::size_t s) { return !reworded.count(steps[s].word); });
         for (const std::size_t s : replaced) kept[s] = false;
         if (!replaced.empty()) moves.emplace_back(replaced.front(), replacement);
       }

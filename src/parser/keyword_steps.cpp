@@ -333,36 +333,50 @@ bool crossed_roles(const Keyword& k, std::map<std::string, std::vector<StepPhras
   return true;
 }
 
-// Where the words after a correction begin when the phrase of keyword `k` stands alone in it
+// A correction that stands for one step with a new phrase in it: where the words after the
+// correction begin, and the list item it names ("Correction: step 5 should be position 16"),
+// 0 for the step before it.
+struct Rewording {
+  std::size_t asks = 0;
+  int item = 0;
+};
+
+// The rewording the phrase of keyword `k` makes when it stands alone in a correction
 // ("Actually, make that the lower tray instead.", "... on position 1 - wait, no, position 3
-// is better"), else 0: a correction after the step at word `step` and before the phrase, and
-// only rewording words, map words and punctuation between them; after the phrase, up to the
-// next punctuation, only rewording words and verbs of state.
-std::size_t rewords_last_step(const LabeledText& text, const Keyword& k, std::size_t step,
-                              const KeywordSpec& spec, const std::set<std::string>& known) {
+// is better"), else {0, 0}: a correction after the step at word `step` and before the phrase,
+// and only rewording words, map words and punctuation between them (after the list item it
+// may name); after the phrase, up to the next punctuation, only rewording words and verbs of
+// state.
+Rewording rewording_at(const LabeledText& text, const Keyword& k, std::size_t step,
+                       const KeywordSpec& spec, const std::set<std::string>& known) {
   std::size_t first = k.word, n = 0;
   while (first > step + 1 && n == 0) n = correction_at(text, --first, spec);
-  if (n == 0) return 0;
+  if (n == 0) return {};
   auto filler = [&](std::size_t i) {  // "no wait, to the ledge of easel 2"
     const std::string w = text.lower(i);
     return spec.rewordings.count(w) || spec.words.ignored.count(w) ||
            spec.words.relations.count(w) || w == "to";
   };
-  std::size_t asks = first + n;
-  while (asks < k.word && !has_alnum(text.words[asks])) ++asks;
+  Rewording r{first + n, 0};
+  while (r.asks < k.word && !has_alnum(text.words[r.asks])) ++r.asks;
+  std::size_t clause = r.asks;
+  if (spec.list_words.count(text.lower(r.asks)) && (r.item = item_number_at(text, r.asks, spec))) {
+    while (clause < k.word && !is_number(text.words[clause])) ++clause;
+    if (clause >= k.word) return {};  // the phrase is the item's number
+    ++clause;                         // past "step 5"
+  }
   // "no wait, slot 1 has the bag, use slot 2": the reason before the last clause mark asks
   // nothing; the clause of the phrase holds only fillers.
-  std::size_t clause = asks;
-  for (std::size_t i = asks; i < k.word; ++i)
+  for (std::size_t i = clause; i < k.word; ++i)
     if (spec.clause_marks.count(text.words[i])) clause = i + 1;
   for (std::size_t i = clause; i < k.word; ++i)
-    if (has_alnum(text.words[i]) && !filler(i) && !known.count(text.lower(i))) return 0;
+    if (has_alnum(text.words[i]) && !filler(i) && !known.count(text.lower(i))) return {};
   for (std::size_t i = k.word + word_count(k.text);
        i < text.words.size() && text.sentences[i] == text.sentences[k.word] &&
        has_alnum(text.words[i]);
        ++i)
-    if (!filler(i) && !spec.states.count(text.lower(i))) return 0;
-  return asks;
+    if (!filler(i) && !spec.states.count(text.lower(i))) return {};
+  return r;
 }
 
 // "put it on slot 1 of the pickup tray - no wait, use slot 2": a correcting phrase that names
@@ -511,7 +525,7 @@ class StepGatherer {
   }
 
   void open_step(const Keyword& k) {
-    steps_.push_back({detail::lower(k.text), k.line, k.inferred, k.word, {}});
+    steps_.push_back({detail::lower(k.text), k.line, k.inferred, k.word, {}, false, {}});
     // "2. Then the glass [glass]: grab it", not "position 2 has the bread on it - put it".
     if (topic_line_ != k.line || (topic_ && !no_verb_between(text_, topic_->end, k.word, spec_)))
       topic_.reset();
@@ -527,11 +541,13 @@ class StepGatherer {
   // correction asks for it ("Actually, make that the lower tray"); the correction takes back
   // the old one. False when `k` is no such phrase.
   bool reword(const Keyword& k) {
-    const std::size_t asks =
-        steps_.empty() ? 0 : rewords_last_step(text_, k, steps_.back().word, spec_, known_);
-    if (asks == 0) return false;
-    StepKeywords again = steps_.back();
-    again.word = asks;
+    const Rewording r =
+        steps_.empty() ? Rewording{} : rewording_at(text_, k, steps_.back().word, spec_, known_);
+    const StepKeywords* reworded = r.item > 0 ? last_step_of_item(r.item) : &steps_.back();
+    if (r.asks == 0 || !reworded) return false;
+    StepKeywords again = *reworded;
+    again.rewords = reworded->word;
+    again.word = r.asks;
     again.line = k.line;
     again.corrects = true;
     const std::string role = reworded_role(k, again, map_, spec_);
@@ -541,6 +557,15 @@ class StepGatherer {
     again.spans[role] = {phrase};
     steps_.push_back(std::move(again));
     return true;
+  }
+
+  const StepKeywords* last_step_of_item(int item) {
+    if (item_numbers_.empty()) item_numbers_ = item_numbers(text_, spec_);
+    for (auto s = steps_.rbegin(); s != steps_.rend(); ++s)
+      if (const auto number = item_numbers_.find(s->line);
+          number != item_numbers_.end() && number->second == item)
+        return &*s;
+    return nullptr;
   }
 
   // "2. Then the glass [glass]: grab it": a thing named before the line's first action is
@@ -629,6 +654,7 @@ class StepGatherer {
   std::size_t bracket_end_ = 0;  // words before this are the last phrase's apposition
   std::optional<StepPhrase> topic_;
   int topic_line_ = -1;
+  std::map<int, int> item_numbers_;  // the list number opening each line, read when needed
 };
 
 }  // namespace

@@ -4,6 +4,7 @@
 // back the steps an answer corrects. Private to the parser module.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,8 @@ struct StepKeywords {
   bool inferred = false;  // its action word was found from the spec's verbs
   std::size_t word = 0;   // index of its action word
   std::map<std::string, std::vector<StepPhrase>> spans;  // role (lower case) -> phrases
-  bool corrects = false;  // a correction asks for it: never a remark below the list
+  bool corrects = false;               // a correction asks for it: never a remark below the list
+  std::optional<std::size_t> rewords;  // the action word of the step it is a new copy of
 };
 
 // Whether a phrase is, word for word, the name or id of something of the map.
@@ -97,6 +99,12 @@ std::vector<Keyword> arrow_places(std::vector<Keyword> keywords, const LabeledTe
 std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
                                        const LabeledText& text, const map::SemanticMap& map,
                                        const KeywordSpec& spec);
+
+// The number of a list item named at word `i` ("3." "3)", "Step 3:"), or 0.
+int item_number_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec);
+
+// The list number that opens each line (0 for none), by line.
+std::map<int, int> item_numbers(const LabeledText& text, const KeywordSpec& spec);
 
 // The number of words of a correction ("Wait -", "Actually,", "Correction:", "scratch that")
 // at word `i`, or 0. It opens its sentence and is followed by punctuation or an action word;

@@ -76,6 +76,24 @@ std::size_t untagged_name_at(const LabeledText& text, const std::vector<Label>& 
   return best;
 }
 
+// Labels the n words from `i` as the name they are: a target when they name objects, a
+// destination when they name places. False (nothing labeled) when they name both.
+bool label_as_named(const LabeledText& text, const map::SemanticMap& map, const KeywordSpec& spec,
+                    std::size_t i, std::size_t n, std::vector<Label>& labels) {
+  std::string phrase;
+  for (std::size_t j = i; j < i + n; ++j) phrase += " " + text.words[j];
+  const auto ids = map::ground(map, phrase, spec.words);
+  const bool objects =
+      std::all_of(ids.begin(), ids.end(), [&](const auto& id) { return map.find_object(id); });
+  const bool places =
+      std::none_of(ids.begin(), ids.end(), [&](const auto& id) { return map.find_object(id); });
+  if (!objects && !places) return false;
+  for (std::size_t j = i; j < i + n; ++j)
+    labels[j] = objects ? (j == i ? Label::BTarget : Label::ITarget)
+                        : (j == i ? Label::BDestination : Label::IDestination);
+  return true;
+}
+
 // Only in a sentence with an action word before the name, or right before "<name>: <action>"
 // or "<name>, <action>" ("2. then the capacitor: move it ..."): elsewhere a name is part of an
 // explanation ("a good place for the sphere").
@@ -96,17 +114,7 @@ void label_untagged_names(const LabeledText& text, const map::SemanticMap& map,
                        labels[after + 1] == Label::BAction &&
                        text.line_of(after + 1) == text.line_of(i);
     if (acting != text.sentences[i] && !topic) continue;
-    std::string phrase;
-    for (std::size_t j = i; j < i + n; ++j) phrase += " " + text.words[j];
-    const auto ids = map::ground(map, phrase, spec.words);
-    const bool objects =
-        std::all_of(ids.begin(), ids.end(), [&](const auto& id) { return map.find_object(id); });
-    const bool places =
-        std::none_of(ids.begin(), ids.end(), [&](const auto& id) { return map.find_object(id); });
-    if (!objects && !places) continue;
-    for (std::size_t j = i; j < i + n; ++j)
-      labels[j] = objects ? (j == i ? Label::BTarget : Label::ITarget)
-                          : (j == i ? Label::BDestination : Label::IDestination);
+    if (!label_as_named(text, map, spec, i, n, labels)) continue;
     i += n - 1;
   }
 }
@@ -542,19 +550,35 @@ void misspelt_item_verbs(const LabeledText& text, const std::set<std::string>& k
   }
 }
 
+// Whether word `i` is the list word of "step N" that a correction opening its sentence names
+// ("Correction: step 2 should be ...").
+bool corrected_item_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
+  if (i + 2 >= text.words.size() || !spec.list_words.count(text.lower(i)) ||
+      !is_number(text.words[i + 1]))
+    return false;
+  std::size_t start = i;
+  while (start > 0 && text.sentences[start - 1] == text.sentences[i]) --start;
+  while (start < i && !has_alnum(text.words[start])) ++start;
+  return start != i && correction_at(text, start, spec) > 0;
+}
+
 // "Correction: step 2 should be Place the ...", "Actually, step 4 should be: Place ...": the
 // first spec verb after a list item a correction names is the new item's action, which the
-// tagger, reading prose, often leaves bare.
-void correction_verbs(const LabeledText& text, const std::set<std::string>& known,
-                      std::vector<Label>& labels, std::vector<bool>& inferred,
-                      const KeywordSpec& spec) {
-  for (std::size_t i = 0; i + 2 < text.words.size() && i + 2 < labels.size(); ++i) {
-    if (!spec.list_words.count(text.lower(i)) || !is_number(text.words[i + 1])) continue;
-    std::size_t start = i;  // the correction opens the sentence of "step N"
-    while (start > 0 && text.sentences[start - 1] == text.sentences[i]) --start;
-    while (start < i && !has_alnum(text.words[start])) ++start;
-    if (start == i || correction_at(text, start, spec) == 0) continue;
-    for (std::size_t j = i + 2; j < labels.size() && text.line_of(j) == text.line_of(i); ++j) {
+// tagger, reading prose, often leaves bare. With no verb in its clause, the first name there
+// is the item's new phrase ("step 5 should be position 16 of the table - position 2 is
+// taken"), which the tagger often leaves untagged too.
+void corrected_items(const LabeledText& text, const map::SemanticMap& map,
+                     const std::set<std::string>& known, std::vector<Label>& labels,
+                     std::vector<bool>& inferred, const KeywordSpec& spec) {
+  const std::set<std::string> naming = naming_words(map);
+  for (std::size_t i = 0; i + 2 < labels.size(); ++i) {
+    if (!corrected_item_at(text, i, spec)) continue;
+    auto in_clause = [&](std::size_t j) {
+      return j < labels.size() && text.line_of(j) == text.line_of(i) &&
+             !spec.clause_marks.count(text.words[j]);
+    };
+    std::size_t j = i + 2;
+    for (; in_clause(j); ++j) {
       if (labels[j] == Label::BAction) break;
       // "step 5 should be position 16": a map word names, it does not act.
       if (labels[j] == Label::O && is_listed_verb(text.lower(j), spec) &&
@@ -564,6 +588,13 @@ void correction_verbs(const LabeledText& text, const std::set<std::string>& know
         break;
       }
     }
+    if (in_clause(j)) continue;  // it has a verb
+    for (j = i + 2;
+         in_clause(j) && text.sentences[j] == text.sentences[i] && !is_name_label(labels[j]); ++j)
+      if (const std::size_t n = untagged_name_at(text, labels, j, map, naming, spec); n > 0) {
+        label_as_named(text, map, spec, j, n, labels);
+        break;
+      }
   }
 }
 
@@ -594,7 +625,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
     if (inferred[i]) mended[i] = Label::BAction;
   list_item_verbs(text, mended, inferred, spec);
   misspelt_item_verbs(text, known, mended, inferred, spec);
-  correction_verbs(text, known, mended, inferred, spec);
+  corrected_items(text, map, known, mended, inferred, spec);
   widen_to_map_names(text, map, spec, mended);
   label_untagged_names(text, map, spec, mended);
   // "pick seed packet then place on rack slot 13": the actions before names found just now.
