@@ -1052,6 +1052,47 @@ TEST(Keywords, APlaceNamedByTheThingsAroundIt) {
                "Pick/A up object/T 7/t . Place/A it/T in the empty slot/D between/d the/d "
                "green/d block/d and/d the/d blue/d ball/d .",
                {"On(object_7, position_2)"});
+  // Straight above an object, the tagger's split mended: the nearest slot over its place.
+  expect_goals("household_service",
+               "Open/A the fridge/T and put/A the milk/T on the spot/D right/d above/d the "
+               "juice/T .",
+               {"Open(fridge)", "On(milk, fridge_position_2)"});
+  // A thing between two others: the one on the spot between them.
+  expect_goals("household_service", "Pick/A up the drink/T between/T the water/T and the milk/T .",
+               {"Holding(tea)"});
+  // "hold the ball above the table" says where it is held, not which ball.
+  expect_goals("cargo_sorting", "Hold/A the green/T ball/t above the table .",
+               {"Holding(object_7)"});
+}
+
+TEST(Keywords, AColorBeforeAThingsNameTheMapLacksIsPartOfTheName) {
+  // Not the blue cylinder: no cylinder is green.
+  expect_one_error("cargo_sorting", "1 . Pick/A up the green/T cylinder .",
+                   "nothing called 'green cylinder'");
+}
+
+TEST(Keywords, DoTheSameRepeatsTheStepBeforeOnANewThing) {
+  const std::string move =
+      "1 . Move/A the nut/T from the table/L to the top/D of/d the/d counter/d . | 2 . ";
+  for (const std::string repeat :
+       {"Do the same with the candy .", "Same for the candy/T .", "Then repeat for the candy ."})
+    expect_goals("household_service", move + repeat,
+                 {"On(nut, counter_top)", "On(candy, counter_top)"});
+  // A place named with it is the new step's place.
+  expect_goals("household_service",
+               move + "Do the same for the candy , on position/D 2/d of/d the/d table/d .",
+               {"On(nut, counter_top)", "On(candy, table_position_2)"});
+}
+
+TEST(Keywords, ItAfterGoingSomewhereIsThatPlaceWhenTheStepActsOnPlaces) {
+  expect_goals("household_service",
+               "1 . Pick/A up the tea/T . | 2 . Put/A it/T on position/D 1/d of/d layer/d 3/d . | "
+               "3 . Go/A to the fridge/L and open/A it/T .",
+               {"On(tea, position_31)", "Open(fridge)"});
+  // With a thing named since, it is that thing.
+  expect_goals("household_service",
+               "1 . Go/A to the fridge/L . | 2 . Pick/A up the juice/T . | 3 . Open/A it/T .",
+               {"Holding(juice)", "Open(fridge)"});
 }
 
 TEST(Keywords, BelowTheListAVerbInsideALineTellsWhatTheListDid) {
@@ -1144,6 +1185,11 @@ TEST(Keywords, AHeadingWithoutAnActionWordIsNoStep) {
   expect_goals("household_service",
                "# # Re-potting prep/A on the desk/D | * * 1 . Milk/T run * * | - Pick/A up the "
                "milk/T | - Place/A it/T on the desk/D",
+               {"On(milk, desk)"});
+  // Bold twice on a line is no heading.
+  expect_goals("household_service",
+               "* * Step 1 : * * Pick/A up the * * milk/T * * | * * Step 2 : * * Place/A it/T on "
+               "the * * desk/D * *",
                {"On(milk, desk)"});
   // "### 1. Go to the bar" is a step, and "# ii:" a marker.
   expect_goals("household_service", "# # # 1 . Go/A to the bar/L", {"Near(bar)"});

@@ -32,6 +32,11 @@ spot_words: [slot, spot, gap, space, place, position, room, opening]
 free_words: [empty, free, vacant, unused, spare]
 # "the free spot next to the baguette": the free slot nearest the thing, beside its own.
 beside: ["next to", beside, near, "close to"]
+# "the spot right above the juice": the nearest slot straight over (under) the thing's place.
+above: [above]
+below: [below, under, beneath, underneath]
+# Words that may stand between a spot word and the relation after it ("right above").
+spot_adverbs: [right, just, directly, immediately]
 # "set it down where the red block was": a thing named after one of these says where the step
 # goes (the place the thing stood when the answer began), it is not moved itself.
 where_words: [where]
@@ -75,6 +80,10 @@ clause_marks: ["-", "—", "–", ","]
 # step before with that phrase ("set it on layer 1. Actually, make that layer 2 instead."), or
 # the list item it names ("Correction: step 5 should be position 16").
 rewordings: [make, that, it, rather, i, mean, use, instead, better, no, not, should, be, read]
+# A clause opening with one of these repeats the step before it on the thing named after it
+# ("Do the same with the candy.", "Same for the yellow cylinder.", "Repeat for object 4."); a
+# place named there replaces the step's place. Its last word stands for the step's verb.
+repeats: ["do the same", "the same", "same", "repeat", "do likewise", "likewise"]
 # A paragraph opened by one of these and ":" is the model thinking aloud before its list, not
 # steps ("Reasoning: the milk is on the bar, so ..."); <think> blocks are passed over too.
 reasoning_labels: [reasoning, thinking, thoughts, "thought process", analysis, rationale]

@@ -60,10 +60,14 @@ void read_word_lists(const YAML::Node& root, const std::string& path, KeywordSpe
   for (auto& w : optional_list(root, "where_words", path)) spec.where_words.insert(w);
   for (auto& w : optional_list(root, "free_words", path)) spec.free_words.insert(w);
   spec.beside = optional_list(root, "beside", path);
+  spec.above = optional_list(root, "above", path);
+  spec.below = optional_list(root, "below", path);
+  for (auto& w : optional_list(root, "spot_adverbs", path)) spec.spot_adverbs.insert(w);
   for (auto& w : optional_list(root, "list_words", path)) spec.list_words.insert(w);
   spec.politeness = optional_list(root, "politeness", path);
   spec.corrections = optional_list(root, "corrections", path);
   for (auto& w : optional_list(root, "rewordings", path)) spec.rewordings.insert(w);
+  spec.repeats = optional_list(root, "repeats", path);
   for (auto& w : optional_list(root, "clause_marks", path)) spec.clause_marks.insert(w);
   spec.reasoning_labels = optional_list(root, "reasoning_labels", path);
   spec.question_markers = optional_list(root, "question_markers", path);

@@ -32,6 +32,8 @@ struct KeywordSpec {
   std::set<std::string> place_pronouns;   // "there": the last place named
   std::set<std::string> spot_words;       // "slot" of "the empty slot between A and B"
   std::vector<std::string> beside;        // "next to": "the free spot next to X"
+  std::vector<std::string> above, below;  // "above", "under": the spot over / under X's
+  std::set<std::string> spot_adverbs;     // "right" of "the spot right above X"
   std::set<std::string> where_words;      // "where" of "set it down where the red block was"
   std::set<std::string> free_words;       // "empty" of "put it on the empty hook"
   std::string arrow_verb;                 // "put": the verb of "the cup -> the desk"
@@ -44,6 +46,7 @@ struct KeywordSpec {
   std::vector<std::string> corrections;   // "wait", "actually": takes back a step
   std::set<std::string> clause_marks;     // "-", ",": a correction may open the clause after one
   std::set<std::string> rewordings;       // "make that": a correction naming only a new phrase
+  std::vector<std::string> repeats;       // "do the same": the step before, on a new thing
   std::set<std::string> sources;          // "from": "X from Y" says where X is, not where it goes
   std::set<std::string> list_words;       // "step" of "Step 3:", a list item's number
   std::vector<std::string> question_markers;  // "QUESTION:": the answer asks, it gives no steps

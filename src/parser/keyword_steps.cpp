@@ -58,8 +58,12 @@ LabeledText::LabeledText(const std::vector<std::string>& w, const std::vector<in
     // it, make a heading whatever verb it has.
     std::size_t open = first;
     if (open < end && (words[open] == "-" || words[open] == "•")) ++open;
-    const bool bold = end - open > 4 && words[open] == "*" && words[open + 1] == "*" &&
-                      words[end - 1] == "*" && words[end - 2] == "*";
+    // "**Step 1:** Pick up the **clear bottle**" is bold twice, not from first to last.
+    std::size_t stars = 0;
+    for (std::size_t i = open; i + 1 < end; ++i)
+      if (words[i] == "*" && words[i + 1] == "*") ++stars, ++i;
+    const bool bold = end - open > 4 && stars == 2 && words[open] == "*" &&
+                      words[open + 1] == "*" && words[end - 1] == "*" && words[end - 2] == "*";
     const bool labeled = bold && std::find(words.begin() + static_cast<long>(open) + 2,
                                            words.begin() + static_cast<long>(end) - 3,
                                            ":") != words.begin() + static_cast<long>(end) - 3;
@@ -687,6 +691,26 @@ std::string untagged_object(const LabeledText& text, std::size_t verb, const Key
     out += (out.empty() ? "" : " ") + text.words[i];
   }
   return out;
+}
+
+std::vector<StepKeywords> repeat_steps(std::vector<StepKeywords> steps, const KeywordSpec& spec) {
+  std::set<std::string> verbs;  // the last word of each phrase
+  for (const std::string& phrase : spec.repeats)
+    if (const auto words = basic_tokenize(phrase); !words.empty()) verbs.insert(words.back());
+  for (std::size_t s = 1; s < steps.size(); ++s) {
+    if (!verbs.count(steps[s].verb) || !steps[s].spans.count("target")) continue;
+    StepKeywords again = steps[s - 1];
+    // Where the earlier thing came from says nothing of where the new one is.
+    if (again.spans.count("target")) again.spans.erase("location");
+    for (const auto& [role, phrases] : steps[s].spans) again.spans[role] = phrases;
+    again.line = steps[s].line;
+    again.word = steps[s].word;
+    again.inferred = false;
+    again.corrects = steps[s].corrects;
+    again.rewords.reset();
+    steps[s] = std::move(again);
+  }
+  return steps;
 }
 
 }  // namespace llmbt::parser

@@ -116,6 +116,10 @@ std::size_t correction_at(const LabeledText& text, std::size_t i, const KeywordS
 std::vector<StepKeywords> take_back_corrections(std::vector<StepKeywords> steps,
                                                 const LabeledText& text, const KeywordSpec& spec);
 
+// "Do the same with the candy": each step whose verb is the last word of a `repeats` phrase
+// becomes the step before it on its own target (and at its own place, when it names one).
+std::vector<StepKeywords> repeat_steps(std::vector<StepKeywords> steps, const KeywordSpec& spec);
+
 // The words after an action word up to the end of its clause, without particles and ignored
 // words: what a step names when the tagger found no name in it.
 std::string untagged_object(const LabeledText& text, std::size_t verb, const KeywordSpec& spec);

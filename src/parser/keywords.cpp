@@ -40,8 +40,9 @@ ParseResult KeywordParser::parse(const std::vector<std::string>& words,
   for (auto& k : result.keywords) k.inferred = inferred[k.word];
   result.keywords = elliptic_moves(std::move(result.keywords), text, mended, map, *spec_);
   result.keywords = arrow_places(std::move(result.keywords), text, map, *spec_);
-  std::vector<StepKeywords> steps =
-      take_back_corrections(gather_steps(result.keywords, text, map, *spec_), text, *spec_);
+  std::vector<StepKeywords> steps = repeat_steps(
+      take_back_corrections(gather_steps(result.keywords, text, map, *spec_), text, *spec_),
+      *spec_);
   StepReader reader(*spec_, text, map, library, result);
   for (std::size_t n = 0; n < steps.size(); ++n) reader.read(steps[n], describe(steps[n], n));
   for (auto& e : unknown_imperatives(text, mended, map, *spec_)) result.errors.push_back(e);

@@ -353,6 +353,27 @@ std::pair<std::size_t, std::size_t> widened(const LabeledText& text,
   return best;
 }
 
+// "the blue / bottle" where no bottle is blue: the thing's words right after a span of colors
+// say what the color is of, so the map is seen to lack it ("nothing called 'blue bottle'")
+// instead of the color alone finding the blue cup. The end of the span so taken in.
+std::size_t thing_after_colors(const LabeledText& text, const std::vector<Label>& labels,
+                               std::size_t first, std::size_t end, const map::SemanticMap& map,
+                               const KeywordSpec& spec) {
+  std::set<std::string> colors;
+  for (const auto& o : map.objects)
+    for (auto& w : basic_tokenize(o.color)) colors.insert(std::move(w));
+  for (std::size_t i = first; i < end; ++i)
+    if (!colors.count(text.lower(i))) return end;
+  const std::set<std::string> naming = naming_words(map);
+  std::size_t to = end;
+  while (to < labels.size() && to < text.words.size() && to - end < 3 && labels[to] == Label::O &&
+         text.sentences[to] == text.sentences[first] && naming.count(text.lower(to)) &&
+         !spec.words.relations.count(text.lower(to)) && !spec.words.ignored.count(text.lower(to)) &&
+         !is_action_word(text.words[to], spec))
+    ++to;
+  return to;
+}
+
 void widen_to_map_names(const LabeledText& text, const map::SemanticMap& map,
                         const KeywordSpec& spec, std::vector<Label>& labels) {
   const std::set<std::string> known = map_words(map);
@@ -369,7 +390,8 @@ void widen_to_map_names(const LabeledText& text, const map::SemanticMap& map,
     while (end < labels.size() && labels[end] == inside(begin) &&
            text.sentences[end] == text.sentences[i])
       ++end;
-    const auto [from, to] = widened(text, labels, i, end, map, known, spec);
+    auto [from, to] = widened(text, labels, i, end, map, known, spec);
+    if (from == i && to == end) to = thing_after_colors(text, labels, i, end, map, spec);
     for (std::size_t j = from; j < to; ++j) labels[j] = j == from ? begin : inside(begin);
     i = std::max(to, end);
   }
@@ -431,12 +453,21 @@ void spots_between(const LabeledText& text, const map::SemanticMap& map, const K
   int acting = -1;                        // the sentence of the last action word
   for (std::size_t b = 1; b + 1 < text.words.size() && b < labels.size(); ++b) {
     if (labels[b - 1] == Label::BAction) acting = text.sentences[b - 1];
-    const std::size_t beside = words_of_phrase_at(text, b, spec.beside);
+    const std::size_t next_to = words_of_phrase_at(text, b, spec.beside);
+    const std::size_t beside = std::max({next_to, words_of_phrase_at(text, b, spec.above),
+                                         words_of_phrase_at(text, b, spec.below)});
+    std::size_t spot = b - 1;  // "the spot right above": the spot word before its adverbs
+    while (spot > 0 && spec.spot_adverbs.count(text.lower(spot))) --spot;
+    // "pick up the drink between the water and the milk": a thing named by the things beside
+    // it is one target ("hold the ball above the table" says where to hold it).
+    const bool thing = (labels[spot] == Label::BTarget || labels[spot] == Label::ITarget) &&
+                       !spots.count(text.lower(spot)) &&
+                       (next_to > 0 || text.lower(b) == "between");
     if ((text.lower(b) != "between" && beside == 0) || acting != text.sentences[b] ||
-        !spots.count(text.lower(b - 1)))
+        (!spots.count(text.lower(spot)) && !thing))
       continue;
-    std::size_t start = b - 1;
-    while (start > 0 && b - start <= kAdjectives && text.sentences[start - 1] == acting &&
+    std::size_t start = spot;
+    while (start > 0 && spot - start < kAdjectives && text.sentences[start - 1] == acting &&
            starts_with_letter(text.words[start - 1]) && labels[start - 1] != Label::BAction &&
            !spec.words.relations.count(text.lower(start - 1)) &&
            !spec.words.ignored.count(text.lower(start - 1)) &&
@@ -446,6 +477,7 @@ void spots_between(const LabeledText& text, const map::SemanticMap& map, const K
     // no "of", relation or determiner before one.
     std::size_t end = b + std::max<std::size_t>(beside, 1);
     bool second = beside > 0;  // one thing after "next to", two after "between"
+    bool named = false;        // "the spot right above that one" names nothing after it
     for (; end < text.words.size() && text.sentences[end] == acting; ++end) {
       const std::string w = text.lower(end);
       if (w == "and" && !second) {
@@ -455,11 +487,37 @@ void spots_between(const LabeledText& text, const map::SemanticMap& map, const K
       if (!is_name_label(labels[end]) && !known.count(w) && !spec.words.ignored.count(w) &&
           !spec.words.relations.count(w) && w != "of" && !is_number(w))
         break;
+      named = named || is_name_label(labels[end]) || known.count(w);
     }
-    if (!second) continue;
-    for (std::size_t i = start; i < end; ++i)
-      labels[i] = i == start ? Label::BDestination : Label::IDestination;
+    if (!second || !named) continue;
+    const Label begin = thing ? Label::BTarget : Label::BDestination;
+    for (std::size_t i = start; i < end; ++i) labels[i] = i == start ? begin : inside(begin);
     b = end;
+  }
+}
+
+// "2. Do the same with the candy.", "... then same for object 4": a `repeats` phrase opening a
+// clause stands for the step before it; its last word is labeled the action (repeat_steps
+// reads it), so that the names after it are read too.
+void repeat_openings(const LabeledText& text, std::vector<Label>& labels,
+                     std::vector<bool>& inferred, const KeywordSpec& spec) {
+  for (std::size_t i = 0; i < text.words.size() && i < labels.size(); ++i) {
+    std::size_t before = i;
+    while (before > 0 && text.line_of(before - 1) == text.line_of(i) &&
+           !starts_with_letter(text.words[before - 1]) &&
+           !spec.sentence_ends.count(text.words[before - 1]) &&
+           !spec.clause_joiners.count(text.words[before - 1]))
+      --before;
+    const bool opens = before == 0 || text.line_of(before - 1) != text.line_of(i) ||
+                       spec.sentence_ends.count(text.words[before - 1]) ||
+                       spec.clause_joiners.count(text.lower(before - 1)) ||
+                       spec.step_joiners.count(text.lower(before - 1));
+    const std::size_t n = opens ? words_of_phrase_at(text, i, spec.repeats) : 0;
+    if (n == 0 || i + n > labels.size()) continue;
+    for (std::size_t j = i; j < i + n; ++j) labels[j] = Label::O;
+    labels[i + n - 1] = Label::BAction;
+    inferred[i + n - 1] = true;
+    i += n - 1;
   }
 }
 
@@ -626,6 +684,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   list_item_verbs(text, mended, inferred, spec);
   misspelt_item_verbs(text, known, mended, inferred, spec);
   corrected_items(text, map, known, mended, inferred, spec);
+  repeat_openings(text, mended, inferred, spec);
   widen_to_map_names(text, map, spec, mended);
   label_untagged_names(text, map, spec, mended);
   // "pick seed packet then place on rack slot 13": the actions before names found just now.

@@ -205,7 +205,13 @@ std::vector<std::string> StepReader::ground(const StepPhrase& phrase, bool targe
       result_.errors.push_back(where + ": '" + phrase.text + "' refers to nothing yet");
     if (state_.last_targets.empty() || spec_.plural_pronouns.count(word))
       return state_.last_targets;
-    return {container_of(state_.last_targets.back(), condition)};
+    // "Put the tea on the shelf. Go to the fridge and open it": the place gone to since, when
+    // the step can act on a place and the thing is in none it could mean.
+    const std::string id = container_of(state_.last_targets.back(), condition);
+    if (state_.went_since_target && state_.last_place && map_.find_object(id) &&
+        fits_target(*state_.last_place, condition))
+      return {*state_.last_place};
+    return {id};
   }
   // "Carry the can" while holding the soda can: the one in hand, even over a thing named so.
   if (target && state_.held && condition.name != spec_.in_hand &&
@@ -252,7 +258,10 @@ bool StepReader::ground_targets(const StepKeywords& step, const atl::Atom& condi
   const bool container_for_it = is_pronoun(first_word(phrases.front().text), spec_) &&
                                 !state_.last_targets.empty() && targets.size() == 1 &&
                                 targets.front() != state_.last_targets.back();
-  if (grounded && !container_for_it) state_.last_targets = targets;
+  if (grounded && !container_for_it) {
+    state_.last_targets = targets;
+    state_.went_since_target = false;
+  }
   state_.last_unknown = !grounded;
   return grounded;
 }

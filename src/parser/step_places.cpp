@@ -191,10 +191,13 @@ std::vector<std::string> StepReader::relative_place(const std::string& phrase) c
       if (auto ids = map::ground(state_.world, joined(rebuilt), spec_.words); ids.size() == 1)
         return ids;
     }
-    if (const std::size_t n = words_at(words, i, spec_.beside); n > 0) {
+    const std::size_t beside = words_at(words, i, spec_.beside),
+                      above = words_at(words, i, spec_.above),
+                      below = words_at(words, i, spec_.below);
+    if (const std::size_t n = std::max({beside, above, below}); n > 0) {
       const auto thing = one(i + n, words.size());
       if (const map::Object* o = thing ? state_.world.find_object(*thing) : nullptr; o && o->on)
-        return spot_beside(*o->on);
+        return things_at(words, i, beside > 0 ? spot_beside(*o->on) : spot_over(*o->on, above > 0));
     }
     if (words[i] != "between") continue;
     const auto split = std::find(words.begin() + static_cast<long>(i), words.end(), "and");
@@ -202,9 +205,48 @@ std::vector<std::string> StepReader::relative_place(const std::string& phrase) c
     const auto a = one(i + 1, and_at),
                b = and_at < words.size() ? one(and_at + 1, words.size()) : std::nullopt;
     const auto pa = a ? where_now(*a) : std::nullopt, pb = b ? where_now(*b) : std::nullopt;
-    if (pa && pb) return spot_between(*pa, *pb);
+    if (pa && pb) return things_at(words, i, spot_between(*pa, *pb));
   }
   return {};
+}
+
+// "the drink between the water and the milk": when the words before the relation name things
+// (not a spot), the things of that name standing on the spots found; else the spots.
+std::vector<std::string> StepReader::things_at(const std::vector<std::string>& words,
+                                               std::size_t relation,
+                                               std::vector<std::string> spots) const {
+  const auto head = map::ground(
+      state_.world, joined({words.begin(), words.begin() + static_cast<long>(relation)}),
+      spec_.words);
+  if (head.empty() ||
+      !std::all_of(head.begin(), head.end(), [&](const auto& id) { return map_.find_object(id); }))
+    return spots;
+  std::vector<std::string> things;
+  for (const std::string& id : head)
+    if (const auto* o = state_.world.find_object(id);
+        o && o->on && std::find(spots.begin(), spots.end(), *o->on) != spots.end())
+      things.push_back(id);
+  return things;
+}
+
+// The slot nearest straight over (`up`) or under slot or place `at`: within its footprint,
+// the next one up or down.
+std::vector<std::string> StepReader::spot_over(const std::string& at, bool up) const {
+  const map::Location* place = state_.world.find_location(at);
+  if (!place) return {};
+  constexpr double kNoSize = 0.1;  // the footprint of a place the map gives no size
+  const map::Vec3 size = place->size.value_or(map::Vec3{kNoSize, kNoSize, kNoSize});
+  const double half_x = std::max(size.x, 0.02) / 2, half_y = std::max(size.y, 0.02) / 2;
+  const map::Location* best = nullptr;
+  for (const auto& l : state_.world.locations) {
+    const double rise = (l.position.z - place->position.z) * (up ? 1 : -1);
+    if (l.kind != map::LocationKind::Slot || l.id == at || rise <= 1e-6 ||
+        std::abs(l.position.x - place->position.x) > half_x ||
+        std::abs(l.position.y - place->position.y) > half_y)
+      continue;
+    if (!best || rise < (best->position.z - place->position.z) * (up ? 1 : -1)) best = &l;
+  }
+  return best ? std::vector<std::string>{best->id} : std::vector<std::string>{};
 }
 
 // A thing named to say where the step goes is not moved itself. "set it down where the red

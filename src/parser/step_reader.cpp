@@ -35,7 +35,7 @@ StepReader::StepReader(const KeywordSpec& spec, const LabeledText& text,
       never_(library.unachievable_predicates()),
       known_(map_words(map)),
       result_(result),
-      state_{map, std::nullopt, {}, false, {}, std::nullopt} {
+      state_{map, std::nullopt, {}, false, {}, std::nullopt, false} {
   find_list_lines();
 }
 
@@ -120,13 +120,22 @@ void StepReader::drop_pick_of_failed_place(const StepKeywords& step) {
 // "take the juice out of the fridge (open it first)": "it" for an object in a container (or
 // taken out of one), for a condition whose target may be the container (Open), is the
 // container; else `id`.
-std::string StepReader::container_of(const std::string& id, const atl::Atom& condition) const {
+// The type the condition's target takes in the ATL, or null when it names none.
+const atl::TypeSpec* StepReader::target_type(const atl::Atom& condition) const {
   const atl::Predicate* predicate = library_.find_predicate(condition.name);
   const auto role = std::find(condition.args.begin(), condition.args.end(), "target");
-  if (!predicate || role == condition.args.end()) return id;
+  if (!predicate || role == condition.args.end()) return nullptr;
   const auto at = static_cast<std::size_t>(role - condition.args.begin());
-  const atl::TypeSpec* type =
-      at < predicate->params.size() ? library_.find_type(predicate->params[at].type) : nullptr;
+  return at < predicate->params.size() ? library_.find_type(predicate->params[at].type) : nullptr;
+}
+
+bool StepReader::fits_target(const std::string& id, const atl::Atom& condition) const {
+  const atl::TypeSpec* type = target_type(condition);
+  return !type || library_.is_of_type(id, *type, state_.world);
+}
+
+std::string StepReader::container_of(const std::string& id, const atl::Atom& condition) const {
+  const atl::TypeSpec* type = target_type(condition);
   const map::Object* object = state_.world.find_object(id);
   if (!type || !object) return id;
   // Just taken into the hand: where the map had it.
@@ -608,6 +617,7 @@ void StepReader::read_condition(const StepKeywords& step, const atl::Atom& condi
       } else {
         others[role].push_back(ids.front());
         state_.last_place = ids.front();
+        state_.went_since_target = !uses(condition, "target");
       }
     }
   }

@@ -28,6 +28,7 @@ struct StepState {
   bool last_unknown = false;              // ... and it named something the map lacks
   std::vector<std::string> mentioned;     // every id the steps named, in order
   std::optional<std::string> last_place;  // the last place a step named
+  bool went_since_target = false;         // a step with no target named it, after the last one
 };
 
 class StepReader {
@@ -71,6 +72,8 @@ class StepReader {
   void part_of_place(StepKeywords& step) const;
   void free_spot_in_place(StepKeywords& step) const;
   std::string container_of(const std::string& id, const atl::Atom& condition) const;
+  const atl::TypeSpec* target_type(const atl::Atom& condition) const;
+  bool fits_target(const std::string& id, const atl::Atom& condition) const;
   std::vector<std::string> candidates(const std::string& phrase, bool respell = true) const;
   std::vector<std::string> ordinal_place(const std::string& phrase) const;
   std::vector<std::string> relative_place(const std::string& phrase) const;
@@ -79,6 +82,9 @@ class StepReader {
   std::optional<map::Vec3> where_now(const std::string& id) const;
   std::vector<std::string> spot_between(const map::Vec3& a, const map::Vec3& b) const;
   std::vector<std::string> spot_beside(const std::string& at) const;
+  std::vector<std::string> spot_over(const std::string& at, bool up) const;
+  std::vector<std::string> things_at(const std::vector<std::string>& words, std::size_t relation,
+                                     std::vector<std::string> spots) const;
   std::vector<std::string> named_as_often(const std::vector<std::string>& ids,
                                           const std::string& phrase) const;
   std::vector<std::string> narrowed(std::vector<std::string> ids, const StepPhrase& phrase,
