@@ -47,6 +47,15 @@ arrow_place: {verb: put, arrows: ["->", "=>", "→"]}
 place_pronouns: [there]
 # Verbs of state: never an action, and an unknown word after one is a state ("is empty").
 states: [is, are, was, were, be, been, being, am, stays, remains, has, have, had]
+# A step whose sentence has one of these acts on another thing than the ones named before it
+# ("then grab the block from layer 2 as well" is not the block just put there).
+others: [too, also, "as well", another, other]
+# After one of these, up to the end of its sentence, a clause says when or why, never what to
+# do ("Wait until the user takes the milk").
+subordinators: [until, till, because]
+# ... and after one of these, what is said ("Tell the user that the juice is ready"): its
+# verb of state does not make the clause a state told.
+complements: [that]
 # An unknown verb after one of these tells what is, it asks for nothing ("it sits at the end").
 subjects: [it, they, there, which, that, who, you, we, i]
 # "X on Y" narrows X to what rests on or in Y ("the ball at position 3" too).
@@ -76,6 +85,8 @@ corrections: [wait, actually, correction, corrected, instead, oops, sorry, "scra
 # After one of these a correction may open its clause ("on position 1 - wait, position 3",
 # "on position 3 of layer 2, wait no - position 4").
 clause_marks: ["-", "—", "–", ","]
+# A correction word followed by one of these is no correction ("instead of", "wait until").
+not_corrections_before: [of, until, till, for]
 # A correction whose sentence is only a new phrase, with these words around it, repeats the
 # step before with that phrase ("set it on layer 1. Actually, make that layer 2 instead."), or
 # the list item it names ("Correction: step 5 should be position 16").
@@ -113,6 +124,8 @@ actions:
 # `actions` is tried without each suffix (with the replacement), then with an `e`, then with a
 # doubled last letter undone; irregular forms are looked up.
 suffixes: {ies: y, ied: y, ing: "", es: "", ed: "", s: ""}
+# Short forms before a number, read in full before tagging ("pos 34", "obj_5").
+abbreviations: {pos: position, posn: position, obj: object, loc: location}
 irregular: {took: take, taken: take, got: get, brought: bring, held: hold, went: go, drove: drive, came: come, laid: lay, left: leave, put: put, set: set}
 
 # The condition that holds after a step of each lemma; arguments are the roles target,

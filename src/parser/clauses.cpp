@@ -279,11 +279,12 @@ bool opens_with_unknown_verb(const LabeledText& text, const std::vector<Label>& 
   for (std::size_t i = c.verb; i < c.stop; ++i)
     if (has_alnum(text.words[i])) words += " " + text.words[i];
   if (is_exact_name(map, words)) return false;
-  // "- Everything is in place": a state told.
-  if (std::any_of(text.words.begin() + static_cast<long>(c.verb),
-                  text.words.begin() + static_cast<long>(c.stop),
-                  [&](const auto& x) { return spec.states.count(x) > 0; }))
-    return false;
+  // "- Everything is in place": a state told ("Tell the user that the juice is ready" tells
+  // none: the state is the subordinate clause's).
+  for (std::size_t i = c.verb; i < c.stop && !spec.subordinators.count(text.lower(i)) &&
+                              !spec.complements.count(text.lower(i));
+       ++i)
+    if (spec.states.count(text.words[i])) return false;
   const bool item = bare && c.opens_line;
   return (item && tagged_name_in(text, labels, c, spec)) ||
          (item && capital && article_after(text, c, spec)) ||

@@ -77,7 +77,7 @@ std::size_t correction_at(const LabeledText& text, std::size_t i, const KeywordS
   if (n == 0) return 0;
   const std::size_t next = i + n;
   if (next >= text.words.size() || text.line_of(next) != text.line_of(i)) return n;
-  if (text.lower(next) == "of") return 0;
+  if (spec.not_corrections_before.count(text.lower(next))) return 0;
   // "no wait, ...", "sorry i mean ...": one correction after another is one correction.
   const std::size_t another = correction_words_at(text, next, spec);
   if (!has_alnum(text.words[next]) || is_action_word(text.words[next], spec) || another > 0)

@@ -48,6 +48,11 @@ void read_word_lists(const YAML::Node& root, const std::string& path, KeywordSpe
   for (auto& p : optional_list(root, "optional", path, false)) spec.optional.insert(p);
   for (auto& p : string_list(root, "particles", path)) spec.particles.insert(p);
   for (auto& w : string_list(root, "states", path)) spec.states.insert(w);
+  for (auto& w : optional_list(root, "subordinators", path)) spec.subordinators.insert(w);
+  for (auto& w : optional_list(root, "complements", path)) spec.complements.insert(w);
+  spec.others = optional_list(root, "others", path);
+  for (auto& w : optional_list(root, "not_corrections_before", path))
+    spec.not_corrections_before.insert(w);
   for (auto& w : string_list(root, "sentence_ends", path)) spec.sentence_ends.insert(w);
   for (auto& w : string_list(root, "subjects", path)) spec.subjects.insert(w);
   for (auto& w : optional_list(root, "sources", path)) spec.sources.insert(w);
@@ -84,6 +89,10 @@ void read_inflections(const YAML::Node& root, const std::string& path, KeywordSp
                                lower(entry.second.IsNull() ? "" : entry.second.as<std::string>()));
   for (const auto& entry : mapping(root, "irregular", path, true))
     spec.irregular[lower(entry.first.as<std::string>())] = lower(entry.second.as<std::string>());
+  if (const YAML::Node abbreviations = mapping(root, "abbreviations", path, false))
+    for (const auto& entry : abbreviations)
+      spec.abbreviations[lower(entry.first.as<std::string>())] =
+          lower(entry.second.as<std::string>());
 }
 
 void read_ordinals(const YAML::Node& root, const std::string& path, KeywordSpec& spec) {

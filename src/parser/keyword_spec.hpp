@@ -23,6 +23,7 @@ struct KeywordSpec {
   std::string in_hand;             // the predicate that says the target is in the hand
   std::vector<std::pair<std::string, std::string>> suffixes;  // "ing" -> "": placing -> place
   std::map<std::string, std::string> irregular;               // "took" -> "take"
+  std::map<std::string, std::string> abbreviations;           // "pos" -> "position"
   std::set<std::string> particles;                            // "up" of "pick up"
   std::set<std::string> sentence_ends;                        // ".", "!", "?"
   std::set<std::string> cell_ends;                            // "|": ends a name, not a step
@@ -41,6 +42,10 @@ struct KeywordSpec {
   std::string elliptic_verb;              // "go": the verb of "then back to the kitchen"
   std::set<std::string> elliptic_before;  // "to": what opens such a clause
   std::set<std::string> states;           // "is", "are": a verb of state, never an action
+  std::set<std::string> subordinators;    // "until": what follows in its sentence asks nothing
+  std::vector<std::string> others;        // "as well": a step on another thing than before
+  std::set<std::string> complements;      // "that" of "tell the user that ...": what is said
+  std::set<std::string> not_corrections_before;  // "of" of "instead of": no correction
   std::set<std::string> subjects;         // "it", "there": a word after one narrates ("it sits")
   std::vector<std::string> politeness;    // "please", "for me": part of no name
   std::vector<std::string> corrections;   // "wait", "actually": takes back a step

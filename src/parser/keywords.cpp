@@ -81,6 +81,33 @@ std::string spaced_ids(std::string text, const map::SemanticMap& map) {
   return text;
 }
 
+// "pos 34", "obj_5", "pos. 3" -> "position 34", "object 5", "position 3": a short form of
+// `abbreviations` before a number is read in full.
+std::string expanded(std::string text, const std::map<std::string, std::string>& abbreviations) {
+  auto letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; };
+  for (std::size_t i = 0; i < text.size();) {
+    std::size_t end = i;
+    while (end < text.size() && letter(text[end])) ++end;
+    if (end == i) {
+      ++i;
+      continue;
+    }
+    const auto full = abbreviations.find(detail::lower(text.substr(i, end - i)));
+    std::size_t number = end;
+    while (number < text.size() && number - end < 2 && (text[number] == '.' || text[number] == '_' ||
+                                                        text[number] == ' '))
+      ++number;
+    const bool starts_word = i == 0 || !std::isalnum(static_cast<unsigned char>(text[i - 1]));
+    if (full != abbreviations.end() && starts_word && number > end && number < text.size() &&
+        std::isdigit(static_cast<unsigned char>(text[number]))) {
+      text.replace(i, number - i, full->second + " ");
+      end = i + full->second.size() + 1;
+    }
+    i = end;
+  }
+  return text;
+}
+
 // Whether a line of the text opens with a question marker ("**QUESTION:** Which ..."), in
 // any case.
 bool asks(const std::string& text, const std::vector<std::string>& markers) {
@@ -99,7 +126,9 @@ bool asks(const std::string& text, const std::vector<std::string>& markers) {
 std::string KeywordParser::steps_text(std::string_view answer, const map::SemanticMap& map) const {
   const std::string text =
       detail::answer_text(answer, spec_->reasoning_labels, spec_->words.relations);
-  return asks(text, spec_->question_markers) ? std::string() : spaced_ids(text, map);
+  return asks(text, spec_->question_markers)
+             ? std::string()
+             : expanded(spaced_ids(text, map), spec_->abbreviations);
 }
 
 bool KeywordParser::means_an_action(const std::string& word) const {

@@ -496,6 +496,19 @@ void spots_between(const LabeledText& text, const map::SemanticMap& map, const K
   }
 }
 
+// "Wait until the user takes the milk", "hold it until told otherwise": after a subordinator,
+// to the end of its sentence, no word acts.
+void subordinate_clauses(const LabeledText& text, const KeywordSpec& spec,
+                         std::vector<Label>& labels) {
+  for (std::size_t i = 0; i < text.words.size() && i < labels.size(); ++i) {
+    if (!spec.subordinators.count(text.lower(i))) continue;
+    std::size_t j = i + 1;
+    for (; j < labels.size() && text.sentences[j] == text.sentences[i]; ++j)
+      if (labels[j] == Label::BAction) labels[j] = Label::O;
+    i = j - 1;
+  }
+}
+
 // "2. Do the same with the candy.", "... then same for object 4": a `repeats` phrase opening a
 // clause stands for the step before it; its last word is labeled the action (repeat_steps
 // reads it), so that the names after it are read too.
@@ -701,6 +714,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   words_tagged_as_names(text, known, spec, mended);
   unknown_modifiers(text, known, spec, mended);
   states_of_named_things(text, known, spec, mended);  // after every pass that finds verbs
+  subordinate_clauses(text, spec, mended);
   return mended;
 }
 

@@ -148,8 +148,22 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
       if (on.size() == 1) return on;
     }
   // "the cube" after a step named "the blue cube": the one the steps named, when the phrase
-  // ends in a word of its name or shape ("the blue one" shortens no name).
-  if (auto named = one_of(state_.mentioned); named.size() == 1) {
+  // ends in a word of its name or shape ("the blue one" shortens no name) and the step does
+  // not say it means another ("grab the block as well").
+  auto says_another = [&] {
+    for (std::size_t i = step.word; i < text_.words.size() &&
+                                    text_.sentences[i] == text_.sentences[step.word];
+         ++i)
+      for (const std::string& other : spec_.others) {
+        const auto words = basic_tokenize(other);
+        std::size_t n = 0;
+        while (n < words.size() && i + n < text_.words.size() && text_.lower(i + n) == words[n])
+          ++n;
+        if (!words.empty() && n == words.size()) return true;
+      }
+    return false;
+  };
+  if (auto named = one_of(state_.mentioned); named.size() == 1 && !says_another()) {
     const auto words = basic_tokenize(trimmed(phrase.text));
     const map::Object* o = state_.world.find_object(named.front());
     const auto name = basic_tokenize(o ? o->name + " " + o->shape : named.front());
