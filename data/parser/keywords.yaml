@@ -51,8 +51,9 @@ states: [is, are, was, were, be, been, being, am, stays, remains, has, have, had
 # ("then grab the block from layer 2 as well" is not the block just put there).
 others: [too, also, "as well", another, other]
 # After one of these, up to the end of its sentence, a clause says when or why, never what to
-# do ("Wait until the user takes the milk").
-subordinators: [until, till, because]
+# do ("Wait until the user takes the milk", "... so the robot is ready to fetch more"); not
+# when it opens the sentence ("So, pick up the cup first.").
+subordinators: [until, till, because, so]
 # ... and after one of these, what is said ("Tell the user that the juice is ready"): its
 # verb of state does not make the clause a state told.
 complements: [that]

@@ -20,6 +20,16 @@ std::size_t first_word_from(const LabeledText& text, std::size_t i) {
 
 }  // namespace
 
+std::size_t item_named_after(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
+  constexpr std::size_t kWordsBefore = 4;  // "one fix: in step 4"
+  for (std::size_t j = i; j < text.words.size() && j < i + kWordsBefore &&
+                          text.sentences[j] == text.sentences[i] &&
+                          !is_action_word(text.words[j], spec);
+       ++j)
+    if (spec.list_words.count(text.lower(j)) && item_number_at(text, j, spec) > 0) return j;
+  return text.words.size();
+}
+
 int item_number_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
   const std::size_t n = text.words.size();
   const bool named = i < n && spec.list_words.count(text.lower(i)) > 0;  // "step 2 should be"
@@ -101,7 +111,11 @@ std::vector<Correction> corrections_of(const LabeledText& text, const KeywordSpe
     const std::size_t n = correction_at(text, i, spec);
     if (n == 0) continue;
     Correction c{i, first_word_from(text, i + n), 0, false};
-    c.names_item = c.asks < text.words.size() ? item_number_at(text, c.asks, spec) : 0;
+    if (c.asks < text.words.size()) {
+      const std::size_t item = item_named_after(text, c.asks, spec);
+      if (item < text.words.size()) c.asks = item;
+      c.names_item = item_number_at(text, c.asks, spec);
+    }
     const auto next_item = std::find_if(numbers.upper_bound(text.line_of(i)), numbers.end(),
                                         [](const auto& entry) { return entry.second > 0; });
     c.restarts_list = next_item != numbers.end() && next_item->second == 1;

@@ -363,6 +363,8 @@ Rewording rewording_at(const LabeledText& text, const Keyword& k, std::size_t st
   };
   Rewording r{first + n, 0};
   while (r.asks < k.word && !has_alnum(text.words[r.asks])) ++r.asks;
+  if (const std::size_t item = item_named_after(text, r.asks, spec); item < k.word)
+    r.asks = item;
   std::size_t clause = r.asks;
   if (spec.list_words.count(text.lower(r.asks)) && (r.item = item_number_at(text, r.asks, spec))) {
     while (clause < k.word && !is_number(text.words[clause])) ++clause;

@@ -100,6 +100,10 @@ std::vector<StepKeywords> gather_steps(const std::vector<Keyword>& keywords,
                                        const LabeledText& text, const map::SemanticMap& map,
                                        const KeywordSpec& spec);
 
+// Where the list word of an item named within a few words from `i` stands ("Oops, one fix:
+// in step 4, ..."), before any action word; the text's end when none is.
+std::size_t item_named_after(const LabeledText& text, std::size_t i, const KeywordSpec& spec);
+
 // The number of a list item named at word `i` ("3." "3)", "Step 3:"), or 0.
 int item_number_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec);
 

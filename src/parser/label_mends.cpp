@@ -501,9 +501,19 @@ void spots_between(const LabeledText& text, const map::SemanticMap& map, const K
 void subordinate_clauses(const LabeledText& text, const KeywordSpec& spec,
                          std::vector<Label>& labels) {
   for (std::size_t i = 0; i < text.words.size() && i < labels.size(); ++i) {
-    if (!spec.subordinators.count(text.lower(i))) continue;
+    // Not "So, pick up the cup" (opening the sentence) nor "ok so first pick ...": inside the
+    // sentence, before the subject of its own clause ("so it faces", "until the user").
+    std::size_t opening = i;
+    while (opening > 0 && text.sentences[opening - 1] == text.sentences[i]) --opening;
+    while (opening < i && !starts_with_letter(text.words[opening])) ++opening;
+    const std::string next = i + 1 < text.words.size() ? text.lower(i + 1) : "";
+    if (!spec.subordinators.count(text.lower(i)) || opening == i ||
+        !(spec.subjects.count(next) || spec.words.ignored.count(next)))
+      continue;
     std::size_t j = i + 1;
-    for (; j < labels.size() && text.sentences[j] == text.sentences[i]; ++j)
+    for (; j < labels.size() && text.sentences[j] == text.sentences[i] &&
+           !spec.clause_joiners.count(text.lower(j));
+         ++j)
       if (labels[j] == Label::BAction) labels[j] = Label::O;
     i = j - 1;
   }
@@ -621,6 +631,23 @@ void misspelt_item_verbs(const LabeledText& text, const std::set<std::string>& k
   }
 }
 
+// 'Correction: step 8 should be "Go to the storage room." so the robot is ready to fetch more':
+// after the quote that closes the new step, the words on its line say why.
+void reason_after_quote(const LabeledText& text, std::size_t item, std::vector<Label>& labels) {
+  std::size_t open = item;
+  while (open < labels.size() && text.line_of(open) == text.line_of(item) && text.words[open] != "\"")
+    ++open;
+  std::size_t close = open + 1;
+  while (close < labels.size() && text.line_of(close) == text.line_of(item) &&
+         text.words[close] != "\"")
+    ++close;
+  for (std::size_t j = close + 1; j < labels.size() && text.line_of(j) == text.line_of(item) &&
+                                  !(j + 1 < text.words.size() && is_number(text.words[j + 1]) &&
+                                    text.lower(j) == text.lower(item));  // "and step 4 ..."
+       ++j)
+    labels[j] = Label::O;
+}
+
 // Whether word `i` is the list word of "step N" that a correction opening its sentence names
 // ("Correction: step 2 should be ...").
 bool corrected_item_at(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
@@ -659,7 +686,10 @@ void corrected_items(const LabeledText& text, const map::SemanticMap& map,
         break;
       }
     }
-    if (in_clause(j)) continue;  // it has a verb
+    if (in_clause(j)) {  // it has a verb: after a quoted new step, the reason for it
+      reason_after_quote(text, i, labels);
+      continue;
+    }
     for (j = i + 2;
          in_clause(j) && text.sentences[j] == text.sentences[i] && !is_name_label(labels[j]); ++j)
       if (const std::size_t n = untagged_name_at(text, labels, j, map, naming, spec); n > 0) {

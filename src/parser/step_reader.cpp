@@ -43,6 +43,9 @@ void StepReader::read(StepKeywords step, const std::string& where) {
   // "All set, the juice will be waiting at the bar.": below the list, past a blank line, a
   // verb that does not open its line tells what the list did.
   if (!step.corrects && closes_the_list(step) && !opens_line(step.word, true)) return;
+  // "Got it, you want the red objects on layer 3. Here are the steps:": before the list, a
+  // verb in another form than the spec's tells; it never asks.
+  if (step.line < first_list_line() && !is_listed_verb(step.verb, spec_)) return;
   const std::size_t errors_before = result_.errors.size();
   const StepState before = state_;
   // Any later step ends a transient condition, even one that turns out faulty.
