@@ -41,8 +41,10 @@ spot_adverbs: [right, just, directly, immediately]
 # goes (the place the thing stood when the answer began), it is not moved itself.
 where_words: [where]
 # "yellow cylinder -> position 2 of layer 1", "fetch the mug -> front desk top": a place after
-# an arrow, with no verb, is a step of `verb` on the thing before it (or in hand).
-arrow_place: {verb: put, arrows: ["->", "=>", "→"]}
+# an arrow, with no verb, is a step of `verb` on the thing before it (or in hand). An arrow of
+# words ("the blue block goes to position 1") only follows a thing, never an action.
+arrow_place: {verb: put, arrows: ["->", "=>", "→", "goes to", "goes onto", "goes into",
+                                  "go to", "goes on", "goes in", "go on"]}
 # A step whose place is one of these ("set it down there") means the last place named.
 place_pronouns: [there]
 # Verbs of state: never an action, and an unknown word after one is a state ("is empty").

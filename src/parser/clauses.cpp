@@ -129,15 +129,27 @@ std::vector<Keyword> elliptic_moves(std::vector<Keyword> keywords, const Labeled
 
 namespace {
 
-// Whether word `g` ends an arrow of the spec ("-" ">" for "->").
-bool arrow_ends_at(const LabeledText& text, std::size_t g, const KeywordSpec& spec) {
+// The number of words of the arrow of the spec that word `g` ends ("-" ">" for "->", "goes
+// to"), or 0.
+std::size_t arrow_ends_at(const LabeledText& text, std::size_t g, const KeywordSpec& spec) {
   std::string mark;
   for (std::size_t n = 0; n < 3 && n <= g && !has_alnum(text.words[g - n]); ++n) {
     mark = text.words[g - n] + mark;
-    if (std::find(spec.arrows.begin(), spec.arrows.end(), mark) != spec.arrows.end()) return true;
+    if (std::find(spec.arrows.begin(), spec.arrows.end(), mark) != spec.arrows.end()) return n + 1;
   }
-  return false;
+  for (const std::string& arrow : spec.arrows) {
+    const auto words = basic_tokenize(arrow);
+    if (words.empty() || words.size() > g + 1 || !has_alnum(words.front())) continue;
+    std::size_t n = 0;
+    while (n < words.size() && text.lower(g + 1 - words.size() + n) == words[n]) ++n;
+    if (n == words.size()) return n;
+  }
+  return 0;
 }
+
+// Whether the arrow ending at `g` is made of words ("the blue block goes to ..."): it follows
+// the thing itself, never an action ("go to the kitchen").
+bool word_arrow_at(const LabeledText& text, std::size_t g) { return has_alnum(text.words[g]); }
 
 // The keywords with a step of the arrow verb put in at arrow `g`, to the place after it, or
 // nullopt when no place alone follows the arrow.
@@ -148,11 +160,16 @@ std::optional<std::vector<Keyword>> arrow_step(std::vector<Keyword> keywords, st
   std::string place;
   for (std::size_t i = g + 1; i < stop; ++i)
     if (has_alnum(text.words[i])) place += (place.empty() ? "" : " ") + text.words[i];
-  const auto ids = map::ground(map, place, spec.words);
+  auto ids = map::ground(map, place, spec.words);
+  if (ids.empty()) ids = map::ground(map, respelt(place, map_words(map)), spec.words);
   auto in = [&](std::size_t from, std::size_t to) {
     return [=](const Keyword& k) { return k.word >= from && k.word < to; };
   };
   auto is_action = [](const Keyword& k) { return k.role == "Action"; };
+  // "the blue block goes to position 1": the arrow's own words are no action.
+  const std::size_t arrow = g + 1 - arrow_ends_at(text, g, spec);
+  const bool words = word_arrow_at(text, g);
+  if (words) std::erase_if(keywords, [&](const Keyword& k) { return in(arrow, g + 1)(k); });
   const auto before = std::find_if(keywords.begin(), keywords.end(), in(clause, g));
   if (ids.size() != 1 || map.find_object(ids.front()) ||
       std::any_of(keywords.begin(), keywords.end(),
@@ -174,7 +191,13 @@ std::optional<std::vector<Keyword>> arrow_step(std::vector<Keyword> keywords, st
       thing = Keyword{name, "Target", text.line_of(first), first, false};
     if (thing) keywords.push_back(*thing);
   }
-  if (!acted && !thing) return std::nullopt;
+  // "both drinks on the table now, go to the desk": a relation or a mark between the thing
+  // and a word arrow makes it no arrow ("the blue blok goes to": a misspelt word may stand).
+  bool next_to_thing = thing.has_value();
+  for (std::size_t i = thing ? thing->word + word_count(thing->text) : arrow; i < arrow; ++i)
+    if (!starts_with_letter(text.words[i]) || spec.words.relations.count(text.lower(i)))
+      next_to_thing = false;
+  if ((!acted && !thing) || (words && (acted || !next_to_thing))) return std::nullopt;
   // "move object_5 -> position_23": a verb before the arrow that places things and names no
   // place yet takes the place itself.
   const auto last_action = std::find_if(keywords.rbegin(), keywords.rend(), [&](const Keyword& k) {

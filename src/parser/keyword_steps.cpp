@@ -18,9 +18,6 @@ constexpr std::size_t kLongestApposition = 12;  // words between brackets after 
 bool opens_bracket(const std::string& w) { return w == "(" || w == "["; }
 bool closes_bracket(const std::string& w) { return w == ")" || w == "]"; }
 
-std::size_t word_count(const std::string& text) {
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), ' ')) + 1;
-}
 
 // What stands in brackets right after word `end` ("(object 4)"), or "".
 std::string apposition_at(const LabeledText& text, std::size_t end) {
@@ -35,6 +32,10 @@ std::string apposition_at(const LabeledText& text, std::size_t end) {
 }
 
 }  // namespace
+
+std::size_t word_count(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), ' ')) + 1;
+}
 
 constexpr std::size_t kHeaderMarkerWords = 6;  // words of "### Step 1:", where a number may be
 
@@ -371,10 +372,12 @@ Rewording rewording_at(const LabeledText& text, const Keyword& k, std::size_t st
     if (clause >= k.word) return {};  // the phrase is the item's number
     ++clause;                         // past "step 5"
   }
-  // "no wait, slot 1 has the bag, use slot 2": the reason before the last clause mark asks
-  // nothing; the clause of the phrase holds only fillers.
+  // "no wait, slot 1 has the bag, use slot 2", "- no wait, position 1 has the juice. position
+  // 2": the reason before the last clause mark or sentence end asks nothing; the clause of the
+  // phrase holds only fillers.
   for (std::size_t i = clause; i < k.word; ++i)
-    if (spec.clause_marks.count(text.words[i])) clause = i + 1;
+    if (spec.clause_marks.count(text.words[i]) || spec.sentence_ends.count(text.words[i]))
+      clause = i + 1;
   for (std::size_t i = clause; i < k.word; ++i)
     if (has_alnum(text.words[i]) && !filler(i) && !known.count(text.lower(i))) return {};
   for (std::size_t i = k.word + word_count(k.text);
@@ -387,16 +390,20 @@ Rewording rewording_at(const LabeledText& text, const Keyword& k, std::size_t st
 
 // "put it on slot 1 of the pickup tray - no wait, use slot 2": a correcting phrase that names
 // several things is read within what the phrase it replaces is part of.
-std::string in_place_of(const std::string& phrase, const std::string& old,
+std::string in_place_of(const std::string& phrase, const std::vector<StepPhrase>& old,
                         const map::SemanticMap& map, const KeywordSpec& spec) {
   if (map::ground(map, phrase, spec.words).size() == 1) return phrase;
-  const auto was = map::ground(map, old, spec.words);
-  const map::Location* place = was.size() == 1 ? map.find_location(was.front()) : nullptr;
-  const map::Location* parent =
-      place && place->parent ? map.find_location(*place->parent) : nullptr;
-  if (!parent) return phrase;
-  const std::string within = phrase + " of " + parent->name;
-  return map::ground(map, within, spec.words).size() == 1 ? within : phrase;
+  // "put it in the fridge on position 1 - no wait, position 2": within the fridge too.
+  for (const StepPhrase& was_phrase : old) {
+    const auto was = map::ground(map, was_phrase.text, spec.words);
+    const map::Location* place = was.size() == 1 ? map.find_location(was.front()) : nullptr;
+    for (int up = 0; place && up < 2; ++up) {
+      const std::string within = phrase + " of " + place->name;
+      if (map::ground(map, within, spec.words).size() == 1) return within;
+      place = place->parent ? map.find_location(*place->parent) : nullptr;
+    }
+  }
+  return phrase;
 }
 
 // The role a correcting phrase takes in the step it rewords: a place's (the step's own place
@@ -559,7 +566,7 @@ class StepGatherer {
     const std::string role = reworded_role(k, again, map_, spec_);
     StepPhrase phrase = phrase_of(k);
     if (const auto old = again.spans.find(role); old != again.spans.end())
-      phrase.text = in_place_of(phrase.text, old->second.front().text, map_, spec_);
+      phrase.text = in_place_of(phrase.text, old->second, map_, spec_);
     again.spans[role] = {phrase};
     steps_.push_back(std::move(again));
     return true;

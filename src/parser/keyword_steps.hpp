@@ -49,6 +49,9 @@ struct StepKeywords {
   std::optional<std::size_t> rewords;  // the action word of the step it is a new copy of
 };
 
+// The words of a keyword's text (its words are joined by single spaces).
+std::size_t word_count(const std::string& text);
+
 // Whether a phrase is, word for word, the name or id of something of the map.
 bool is_exact_name(const map::SemanticMap& map, const std::string& phrase);
 // Whether `word` stands right before word `i`, determiners and brackets aside ("to the desk").

@@ -339,13 +339,21 @@ std::pair<std::size_t, std::size_t> widened(const LabeledText& text,
   const std::size_t alone = map::ground(map, words_between(text, first, end), spec.words).size();
   std::pair<std::size_t, std::size_t> best{first, end};
   std::size_t fewest = alone == 0 ? SIZE_MAX : alone;
+  // "position of the pickup / counter": a phrase ends where a name of the map ends.
+  std::set<std::string> last_words;
+  for (const auto& l : map.locations)
+    if (const auto w = basic_tokenize(l.name); !w.empty()) last_words.insert(w.back());
+  for (const auto& o : map.objects)
+    if (const auto w = basic_tokenize(o.name); !w.empty()) last_words.insert(w.back());
+  auto ends_a_name = [&](std::size_t to) { return last_words.count(text.lower(to - 1)) > 0; };
   for (std::size_t b = 0; b <= before; ++b)
     for (std::size_t a = 0; a <= after; ++a) {
       if (a == 0 && b == 0) continue;
       const std::string phrase = words_between(text, first - b, end + a);
       const std::size_t fits = map::ground(map, phrase, spec.words).size();
       if (fits == 0) continue;
-      if (fits < fewest || (fits == fewest && is_exact_name(map, phrase))) {
+      const bool ends_now = ends_a_name(end + a) && !ends_a_name(best.second);
+      if (fits < fewest || (fits == fewest && (is_exact_name(map, phrase) || ends_now))) {
         best = {first - b, end + a};
         fewest = fits;
       }

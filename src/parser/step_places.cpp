@@ -53,8 +53,8 @@ std::size_t distance(const std::string& a, const std::string& b, std::size_t bou
 
 // The phrase with each word the map lacks replaced by the one map word nearest to it with the
 // same first letter (a slip seldom hits the first: "till" is no "sill"): one edit for words of
-// 5 to 7 letters, two from 8 on, and for a word of 3 or 4 letters only one letter left out or
-// two swapped ("blu", "opne"); a word with two nearest stays.
+// 5 to 7 letters, two from 8 on, and for a word of 3 or 4 letters only one letter left out,
+// one doubled, or two swapped ("blu", "mugg", "opne"); a word with two nearest stays.
 std::string respelt(const std::string& phrase, const std::set<std::string>& known) {
   constexpr std::size_t kShort = 3, kShortest = 5, kLong = 8, kLongestWord = 40;
   std::string out;
@@ -68,8 +68,9 @@ std::string respelt(const std::string& phrase, const std::set<std::string>& know
       int ties = 0;
       for (const std::string& k : known) {
         // A short word only with a letter left out or two swapped ("blu", "opne").
+        const bool doubled = word.size() == k.size() + 1 && word.back() == word[word.size() - 2];
         const bool slip =
-            k.size() == word.size() + 1 ||
+            k.size() == word.size() + 1 || doubled ||
             (k.size() == word.size() && std::is_permutation(k.begin(), k.end(), word.begin()));
         if (k.empty() || k.front() != word.front() || (short_word && !slip)) continue;
         const std::size_t d = distance(word, k, bound);
@@ -108,6 +109,8 @@ std::vector<std::string> StepReader::candidates(const std::string& phrase, bool 
     if (auto place = relative_place(trimmed(phrase));
         place.size() == 1 || (ids.empty() && !place.empty()))
       return place;
+  if (ids.empty())
+    if (auto place = with_the_maps_spot_word(trimmed(phrase)); place.size() == 1) return place;
   // "the yelow cylinder on positon 3": a name that fits nothing is read with its misspelt
   // words as the map's, once, when that fits something.
   if (const std::string fixed = respelt(trimmed(phrase), known_);
@@ -118,6 +121,25 @@ std::vector<std::string> StepReader::candidates(const std::string& phrase, bool 
       return again;
     }
   return ids;
+}
+
+// "slot 3 of layer 2" on a map whose slots are "position 3 of layer 2": a spot word the map
+// does not use read as each one it does; the one place that fits, if one does.
+std::vector<std::string> StepReader::with_the_maps_spot_word(const std::string& phrase) const {
+  auto words = basic_tokenize(phrase);
+  std::set<std::string> fits;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (!spec_.spot_words.count(words[i]) || known_.count(words[i])) continue;
+    const std::string said = words[i];
+    for (const std::string& spot : spec_.spot_words) {
+      if (!known_.count(spot)) continue;
+      words[i] = spot;
+      if (const auto ids = map::ground(state_.world, joined(words), spec_.words); ids.size() == 1)
+        fits.insert(ids.front());
+    }
+    words[i] = said;
+  }
+  return fits.size() == 1 ? std::vector<std::string>{*fits.begin()} : std::vector<std::string>{};
 }
 
 // "palce it on top of the desk": an action word the spec lacks read as the one spec verb

@@ -44,8 +44,10 @@ void StepReader::read(StepKeywords step, const std::string& where) {
   // verb that does not open its line tells what the list did.
   if (!step.corrects && closes_the_list(step) && !opens_line(step.word, true)) return;
   // "Got it, you want the red objects on layer 3. Here are the steps:": before the list, a
-  // verb in another form than the spec's tells; it never asks.
-  if (step.line < first_list_line() && !is_listed_verb(step.verb, spec_)) return;
+  // verb in another form than the spec's, or one the tagger did not find ("so the cylinder
+  // goes to position 1"), tells; it never asks.
+  if (step.line < first_list_line() && (step.inferred || !is_listed_verb(step.verb, spec_)))
+    return;
   const std::size_t errors_before = result_.errors.size();
   const StepState before = state_;
   // Any later step ends a transient condition, even one that turns out faulty.
@@ -236,7 +238,13 @@ std::string StepReader::untagged_destination(const StepKeywords& step,
 // (or after any relation but a source, with `any_relation`) in its clause when they name
 // nothing of the map ("place the yellow block in the bin"), else "".
 std::string StepReader::untagged_place(const StepKeywords& step, bool any_relation) const {
-  if (step.spans.count("destination") || step.spans.count("location") ||
+  // "move the mug from table 3 to the dish kart": where it comes from is no place to put it.
+  const auto location = step.spans.find("location");
+  const bool source_only =
+      location != step.spans.end() &&
+      std::all_of(location->second.begin(), location->second.end(),
+                  [&](const StepPhrase& p) { return is_source(p); });
+  if (step.spans.count("destination") || (location != step.spans.end() && !source_only) ||
       !verb_uses(step.verb, "destination", spec_))
     return "";
   auto tagged = [&](std::size_t i) {
@@ -273,12 +281,15 @@ bool StepReader::names_a_source(const StepKeywords& step) const {
 
 // Of several places, those said to be where the target comes from ("from the bar") are not
 // where it goes, when another place is.
+// Whether a place phrase says where a thing comes from: "from (the) side table".
+bool StepReader::is_source(const StepPhrase& p) const {
+  std::size_t before = p.first;
+  while (before > 0 && spec_.words.ignored.count(text_.lower(before - 1))) --before;
+  return before > 0 && spec_.sources.count(text_.lower(before - 1)) > 0;
+}
+
 void StepReader::drop_sources(std::vector<StepPhrase>& places) const {
-  auto source = [&](const StepPhrase& p) {  // "from (the) side table"
-    std::size_t before = p.first;
-    while (before > 0 && spec_.words.ignored.count(text_.lower(before - 1))) --before;
-    return before > 0 && spec_.sources.count(text_.lower(before - 1)) > 0;
-  };
+  auto source = [&](const StepPhrase& p) { return is_source(p); };
   if (places.size() > 1 && !std::all_of(places.begin(), places.end(), source))
     std::erase_if(places, source);
 }
@@ -289,7 +300,7 @@ void StepReader::drop_lone_source(StepKeywords& step, const atl::Atom& condition
   auto it = step.spans.find("destination");
   if (!uses(condition, "destination") || it == step.spans.end() || it->second.size() != 1) return;
   const StepPhrase& p = it->second.front();
-  if (p.first == 0 || !spec_.sources.count(text_.lower(p.first - 1))) return;
+  if (!is_source(p)) return;
   const std::size_t after = p.end;
   if (after < text_.words.size() && text_.sentences[after] == text_.sentences[p.first] &&
       text_.lower(after) == "to")

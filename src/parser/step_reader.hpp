@@ -71,6 +71,7 @@ class StepReader {
   void things_that_say_where(StepKeywords& step) const;
   void part_of_place(StepKeywords& step) const;
   void free_spot_in_place(StepKeywords& step) const;
+  bool is_source(const StepPhrase& p) const;
   std::string container_of(const std::string& id, const atl::Atom& condition) const;
   const atl::TypeSpec* target_type(const atl::Atom& condition) const;
   bool fits_target(const std::string& id, const atl::Atom& condition) const;
@@ -78,6 +79,7 @@ class StepReader {
   std::vector<std::string> ordinal_place(const std::string& phrase) const;
   std::vector<std::string> relative_place(const std::string& phrase) const;
   std::vector<std::string> free_slot_named(const std::string& phrase) const;
+  std::vector<std::string> with_the_maps_spot_word(const std::string& phrase) const;
   std::set<std::string> taken_places() const;
   std::optional<map::Vec3> where_now(const std::string& id) const;
   std::vector<std::string> spot_between(const map::Vec3& a, const map::Vec3& b) const;
