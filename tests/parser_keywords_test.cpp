@@ -381,6 +381,11 @@ TEST(Keywords, ACorrectionTakesBackTheStepBeforeIt) {
                "table/d . | Correction : step 1 should be position 2 of layer 2 , since "
                "position 1 of layer 2 holds/A the blue block/T .",
                {"On(cookie_box, position_22)", "On(nut, table_position_9)"});
+  // The item may be named a few words into the correction.
+  expect_goals("cargo_sorting",
+               "1 . Pick/A up object/T 5/t . | 2 . Place/A it/T on position/D 34/d . | Oops , "
+               "one fix : in step 2 , use position/D 33/d instead .",
+               {"On(object_5, position_33)"});
   // "step 2" is the item it names, never the new phrase.
   expect_goals("cargo_sorting",
                "1 . Pick/A up object/T 3/t . | 2 . Place/A it/T on position/D 12/d . | "
@@ -1060,6 +1065,16 @@ TEST(Keywords, APlaceNamedByTheThingsAroundIt) {
   // A thing between two others: the one on the spot between them.
   expect_goals("household_service", "Pick/A up the drink/T between/T the water/T and the milk/T .",
                {"Holding(tea)"});
+  // Between two things, the second's place narrowing the first (two blue blocks).
+  expect_goals("household_service",
+               "Pick/A the green/T block/t and put/A it/T in the free slot/D between/d the/d "
+               "blue/d block/d and/d the/d yellow/d block/d on/d layer/d 2/d .",
+               {"On(object_2, position_22)"});
+  // A spot word the map does not use: the one it does.
+  expect_goals("cargo_sorting",
+               "Pick/A up the blue/T ball/t and put/A it/T on slot/D 3/d of/d "
+               "layer/d 2/d .",
+               {"On(object_3, position_23)"});
   // "hold the ball above the table" says where it is held, not which ball.
   expect_goals("cargo_sorting", "Hold/A the green/T ball/t above the table .",
                {"Holding(object_7)"});
@@ -1293,6 +1308,40 @@ TEST(Keywords, StepsTextPassesOverReasoningAndReadsJsonLists) {
   // The map's ids written as they are read with spaces; other underscores stay.
   EXPECT_EQ(steps("1. Pick up the ball (object_9) and place it on position_34, not_an_id."),
             "1. Pick up the ball (object 9) and place it on position 34, not_an_id.");
+  // Short forms before a number read in full; other words that begin so stay.
+  EXPECT_EQ(steps("1. grab obj 3, set it on pos. 34 (posh pos)"),
+            "1. grab object 3, set it on position 34 (posh pos)");
+}
+
+TEST(Keywords, WordsThatSayWhenOrWhyAskNothing) {
+  const std::string placed =
+      "1 . Pick/A up the milk/T . | 2 . Place/A it/T on position/D 15/d "
+      "of/d the/d table/d . | 3 . ";
+  // "Wait until ..." is no correction, and the user's taking asks nothing of the robot.
+  const ParseResult waits = expect_one_error(
+      "household_service", placed + "Wait until the user takes/A the milk/T .", "'wait'");
+  EXPECT_EQ(goals_of(waits), Texts{"On(milk, table_position_15)"});
+  // What is told after "that" is no state of the step.
+  expect_one_error("household_service", placed + "Tell the user that the milk/T is ready .",
+                   "'tell'");
+  // "so it faces": a purpose, up to the next clause; "rotate" is still reported.
+  const ParseResult rotates =
+      expect_one_error("cargo_sorting",
+                       "pick/A object/T 7/t -> place/A on position/D 15/d ; then rotate/A object/T "
+                       "10/t so it faces/A "
+                       "the camera ; pick/A object/T 1/t -> place/A on position/D 12/d",
+                       "'rotate'");
+  EXPECT_EQ(goals_of(rotates), (Texts{"On(object_7, position_15)", "On(object_1, position_12)"}));
+}
+
+TEST(Keywords, AThingThatGoesToAPlaceIsPutThere) {
+  expect_goals("cargo_sorting", "1 . Then the blue/T block/t goes to position 1 of layer 3",
+               {"On(object_10, position_31)"});
+  // Only right after the thing: "go to" after other words is going there.
+  expect_goals("household_service",
+               "1 . Put/A the coke/T on position/D 16/d of/d the/d table/d . | 2 . Both drinks/T "
+               "on the table now , go/A to the desk/L",
+               {"On(coke, table_position_16)", "Near(desk)"});
 }
 
 TEST(Keywords, ABadSpecValueIsAnErrorWithItsLine) {

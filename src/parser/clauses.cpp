@@ -305,7 +305,7 @@ bool opens_with_unknown_verb(const LabeledText& text, const std::vector<Label>& 
   // "- Everything is in place": a state told ("Tell the user that the juice is ready" tells
   // none: the state is the subordinate clause's).
   for (std::size_t i = c.verb; i < c.stop && !spec.subordinators.count(text.lower(i)) &&
-                              !spec.complements.count(text.lower(i));
+                               !spec.complements.count(text.lower(i));
        ++i)
     if (spec.states.count(text.words[i])) return false;
   const bool item = bare && c.opens_line;

@@ -22,9 +22,9 @@ std::size_t first_word_from(const LabeledText& text, std::size_t i) {
 
 std::size_t item_named_after(const LabeledText& text, std::size_t i, const KeywordSpec& spec) {
   constexpr std::size_t kWordsBefore = 4;  // "one fix: in step 4"
-  for (std::size_t j = i; j < text.words.size() && j < i + kWordsBefore &&
-                          text.sentences[j] == text.sentences[i] &&
-                          !is_action_word(text.words[j], spec);
+  for (std::size_t j = i;
+       j < text.words.size() && j < i + kWordsBefore && text.sentences[j] == text.sentences[i] &&
+       !is_action_word(text.words[j], spec);
        ++j)
     if (spec.list_words.count(text.lower(j)) && item_number_at(text, j, spec) > 0) return j;
   return text.words.size();

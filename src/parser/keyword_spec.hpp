@@ -46,14 +46,14 @@ struct KeywordSpec {
   std::vector<std::string> others;        // "as well": a step on another thing than before
   std::set<std::string> complements;      // "that" of "tell the user that ...": what is said
   std::set<std::string> not_corrections_before;  // "of" of "instead of": no correction
-  std::set<std::string> subjects;         // "it", "there": a word after one narrates ("it sits")
-  std::vector<std::string> politeness;    // "please", "for me": part of no name
-  std::vector<std::string> corrections;   // "wait", "actually": takes back a step
-  std::set<std::string> clause_marks;     // "-", ",": a correction may open the clause after one
-  std::set<std::string> rewordings;       // "make that": a correction naming only a new phrase
-  std::vector<std::string> repeats;       // "do the same": the step before, on a new thing
-  std::set<std::string> sources;          // "from": "X from Y" says where X is, not where it goes
-  std::set<std::string> list_words;       // "step" of "Step 3:", a list item's number
+  std::set<std::string> subjects;        // "it", "there": a word after one narrates ("it sits")
+  std::vector<std::string> politeness;   // "please", "for me": part of no name
+  std::vector<std::string> corrections;  // "wait", "actually": takes back a step
+  std::set<std::string> clause_marks;    // "-", ",": a correction may open the clause after one
+  std::set<std::string> rewordings;      // "make that": a correction naming only a new phrase
+  std::vector<std::string> repeats;      // "do the same": the step before, on a new thing
+  std::set<std::string> sources;         // "from": "X from Y" says where X is, not where it goes
+  std::set<std::string> list_words;      // "step" of "Step 3:", a list item's number
   std::vector<std::string> question_markers;  // "QUESTION:": the answer asks, it gives no steps
   std::vector<std::string> reasoning_labels;  // "reasoning": "Reasoning: ..." is no answer
   std::map<std::string, int> ordinals;        // "second" -> 2, "last" -> -1

@@ -18,7 +18,6 @@ constexpr std::size_t kLongestApposition = 12;  // words between brackets after 
 bool opens_bracket(const std::string& w) { return w == "(" || w == "["; }
 bool closes_bracket(const std::string& w) { return w == ")" || w == "]"; }
 
-
 // What stands in brackets right after word `end` ("(object 4)"), or "".
 std::string apposition_at(const LabeledText& text, std::size_t end) {
   if (end >= text.words.size() || !opens_bracket(text.words[end])) return "";
@@ -364,8 +363,7 @@ Rewording rewording_at(const LabeledText& text, const Keyword& k, std::size_t st
   };
   Rewording r{first + n, 0};
   while (r.asks < k.word && !has_alnum(text.words[r.asks])) ++r.asks;
-  if (const std::size_t item = item_named_after(text, r.asks, spec); item < k.word)
-    r.asks = item;
+  if (const std::size_t item = item_named_after(text, r.asks, spec); item < k.word) r.asks = item;
   std::size_t clause = r.asks;
   if (spec.list_words.count(text.lower(r.asks)) && (r.item = item_number_at(text, r.asks, spec))) {
     while (clause < k.word && !is_number(text.words[clause])) ++clause;

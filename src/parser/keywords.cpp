@@ -94,8 +94,8 @@ std::string expanded(std::string text, const std::map<std::string, std::string>&
     }
     const auto full = abbreviations.find(detail::lower(text.substr(i, end - i)));
     std::size_t number = end;
-    while (number < text.size() && number - end < 2 && (text[number] == '.' || text[number] == '_' ||
-                                                        text[number] == ' '))
+    while (number < text.size() && number - end < 2 &&
+           (text[number] == '.' || text[number] == '_' || text[number] == ' '))
       ++number;
     const bool starts_word = i == 0 || !std::isalnum(static_cast<unsigned char>(text[i - 1]));
     if (full != abbreviations.end() && starts_word && number > end && number < text.size() &&

@@ -643,7 +643,8 @@ void misspelt_item_verbs(const LabeledText& text, const std::set<std::string>& k
 // after the quote that closes the new step, the words on its line say why.
 void reason_after_quote(const LabeledText& text, std::size_t item, std::vector<Label>& labels) {
   std::size_t open = item;
-  while (open < labels.size() && text.line_of(open) == text.line_of(item) && text.words[open] != "\"")
+  while (open < labels.size() && text.line_of(open) == text.line_of(item) &&
+         text.words[open] != "\"")
     ++open;
   std::size_t close = open + 1;
   while (close < labels.size() && text.line_of(close) == text.line_of(item) &&

@@ -151,9 +151,8 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
   // ends in a word of its name or shape ("the blue one" shortens no name) and the step does
   // not say it means another ("grab the block as well").
   auto says_another = [&] {
-    for (std::size_t i = step.word; i < text_.words.size() &&
-                                    text_.sentences[i] == text_.sentences[step.word];
-         ++i)
+    for (std::size_t i = step.word;
+         i < text_.words.size() && text_.sentences[i] == text_.sentences[step.word]; ++i)
       for (const std::string& other : spec_.others) {
         const auto words = basic_tokenize(other);
         std::size_t n = 0;

@@ -224,8 +224,18 @@ std::vector<std::string> StepReader::relative_place(const std::string& phrase) c
     if (words[i] != "between") continue;
     const auto split = std::find(words.begin() + static_cast<long>(i), words.end(), "and");
     const auto and_at = static_cast<std::size_t>(split - words.begin());
-    const auto a = one(i + 1, and_at),
-               b = and_at < words.size() ? one(and_at + 1, words.size()) : std::nullopt;
+    auto a = one(i + 1, and_at);
+    const auto b = and_at < words.size() ? one(and_at + 1, words.size()) : std::nullopt;
+    // "between the blue block and the yellow block on layer 2": where the second stands says
+    // where the first does too, when the first alone fits several.
+    const auto relation = std::find_if(
+        split, words.end(), [&](const auto& w) { return spec_.words.relations.count(w); });
+    if (!a && b && relation != words.end()) {
+      std::vector<std::string> with(words.begin() + static_cast<long>(i) + 1, split);
+      with.insert(with.end(), relation, words.end());
+      const auto ids = map::ground(state_.world, joined(with), spec_.words);
+      if (ids.size() == 1) a = ids.front();
+    }
     const auto pa = a ? where_now(*a) : std::nullopt, pb = b ? where_now(*b) : std::nullopt;
     if (pa && pb) return things_at(words, i, spot_between(*pa, *pb));
   }

@@ -46,8 +46,7 @@ void StepReader::read(StepKeywords step, const std::string& where) {
   // "Got it, you want the red objects on layer 3. Here are the steps:": before the list, a
   // verb in another form than the spec's, or one the tagger did not find ("so the cylinder
   // goes to position 1"), tells; it never asks.
-  if (step.line < first_list_line() && (step.inferred || !is_listed_verb(step.verb, spec_)))
-    return;
+  if (step.line < first_list_line() && (step.inferred || !is_listed_verb(step.verb, spec_))) return;
   const std::size_t errors_before = result_.errors.size();
   const StepState before = state_;
   // Any later step ends a transient condition, even one that turns out faulty.
@@ -240,10 +239,9 @@ std::string StepReader::untagged_destination(const StepKeywords& step,
 std::string StepReader::untagged_place(const StepKeywords& step, bool any_relation) const {
   // "move the mug from table 3 to the dish kart": where it comes from is no place to put it.
   const auto location = step.spans.find("location");
-  const bool source_only =
-      location != step.spans.end() &&
-      std::all_of(location->second.begin(), location->second.end(),
-                  [&](const StepPhrase& p) { return is_source(p); });
+  const bool source_only = location != step.spans.end() &&
+                           std::all_of(location->second.begin(), location->second.end(),
+                                       [&](const StepPhrase& p) { return is_source(p); });
   if (step.spans.count("destination") || (location != step.spans.end() && !source_only) ||
       !verb_uses(step.verb, "destination", spec_))
     return "";
