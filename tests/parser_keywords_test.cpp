@@ -1334,6 +1334,33 @@ TEST(Keywords, WordsThatSayWhenOrWhyAskNothing) {
   EXPECT_EQ(goals_of(rotates), (Texts{"On(object_7, position_15)", "On(object_1, position_12)"}));
 }
 
+TEST(Keywords, WhatSetWTaught) {
+  // Two corrections with a comma between them are one.
+  expect_goals("cargo_sorting",
+               "1 . pick/A up the red/T ball/t | 2 . place/A it/T on position/D 3/d of/d layer/d "
+               "2/d , sorry , i mean position/D 4/d of/d layer/d 3/d",
+               {"On(object_9, position_34)"});
+  // "Let me start over." and a list begun again at 1.
+  expect_goals("cargo_sorting",
+               "1 . Pick/A up the yellow/T cylinder/t | 2 . Place/A it/T on | | Let me start over "
+               ". | | 1 . Pick/A up the yellow/T cylinder/t . | 2 . Place/A it/T on position/D "
+               "5/d of/d layer/d 1/d .",
+               {"On(object_8, position_15)"});
+  // A misspelt ordinal, and a name the tagger split at a misspelt word.
+  expect_goals("household_service",
+               "1 . pik/A up the yelow/T block/T | 2 . put/A it/T on the frist position/D of/d "
+               "layer/d 3/d",
+               {"On(object_4, position_31)"});
+  // Where a thing comes from tagged as where it goes, and where it goes as a thing.
+  expect_goals("household_service",
+               "move/A the nut/T from position/D 9/d of/d the/d table/d to position/T 1/t of/t "
+               "the/t fridge/t",
+               {"On(nut, fridge_position_1)"});
+  // Politeness after an arrow's place.
+  expect_goals("household_service", "take/A the nut/T -> top of the desk too",
+               {"On(nut, desk_top)"});
+}
+
 TEST(Keywords, AThingThatGoesToAPlaceIsPutThere) {
   expect_goals("cargo_sorting", "1 . Then the blue/T block/t goes to position 1 of layer 3",
                {"On(object_10, position_31)"});

@@ -84,7 +84,8 @@ extremes: {top: highest, topmost: highest, highest: highest, upper: highest, upp
 # in its own sentence asks for something; the rest of that sentence says why.
 corrections: [wait, actually, correction, corrected, instead, oops, sorry, "scratch that",
               "on second thought", "let me correct", "let me fix", "let me redo", hmm, no,
-              "i mean"]
+              "i mean", "let me start over", "let me start again", "let me try again",
+              "starting over", "start over"]
 # After one of these a correction may open its clause ("on position 1 - wait, position 3",
 # "on position 3 of layer 2, wait no - position 4").
 clause_marks: ["-", "—", "–", ","]
@@ -120,7 +121,7 @@ actions:
   pick: [pick, grab, grasp, take, lift, fetch, get, retrieve, collect, hold, seize, snatch,
          carry, bring]
   move_to: [go, move, navigate, drive, head, walk, come, proceed, travel, approach, return,
-            roll]
+            roll, goto]
   open: [open]
 
 # Inflected action words ("the robot places it", "after picking it up"): a word not under

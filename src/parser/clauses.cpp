@@ -157,6 +157,11 @@ std::optional<std::vector<Keyword>> arrow_step(std::vector<Keyword> keywords, st
                                                std::size_t stop, std::size_t clause,
                                                const LabeledText& text, const map::SemanticMap& map,
                                                const KeywordSpec& spec) {
+  // "take jeans -> drying rack too": politeness after the place is no part of it.
+  while (stop > g + 1 && (!has_alnum(text.words[stop - 1]) ||
+                          std::find(spec.politeness.begin(), spec.politeness.end(),
+                                    text.lower(stop - 1)) != spec.politeness.end()))
+    --stop;
   std::string place;
   for (std::size_t i = g + 1; i < stop; ++i)
     if (has_alnum(text.words[i])) place += (place.empty() ? "" : " ") + text.words[i];

@@ -88,10 +88,18 @@ std::size_t correction_at(const LabeledText& text, std::size_t i, const KeywordS
   const std::size_t next = i + n;
   if (next >= text.words.size() || text.line_of(next) != text.line_of(i)) return n;
   if (spec.not_corrections_before.count(text.lower(next))) return 0;
-  // "no wait, ...", "sorry i mean ...": one correction after another is one correction.
-  const std::size_t another = correction_words_at(text, next, spec);
-  if (!has_alnum(text.words[next]) || is_action_word(text.words[next], spec) || another > 0)
-    return n + another;
+  // "no wait, ...", "sorry, i mean ...": one correction after another is one correction.
+  std::size_t after = next;
+  while (after < text.words.size() && text.line_of(after) == text.line_of(i) &&
+         !has_alnum(text.words[after]))
+    ++after;
+  if (const std::size_t another =
+          after < text.words.size() && text.line_of(after) == text.line_of(i)
+              ? correction_words_at(text, after, spec)
+              : 0;
+      another > 0)
+    return after - i + another;
+  if (!has_alnum(text.words[next]) || is_action_word(text.words[next], spec)) return n;
   return 0;
 }
 

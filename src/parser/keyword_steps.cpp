@@ -261,6 +261,13 @@ void extend_by_misspelt_words(const LabeledText& text, StepPhrase& p,
 
 std::vector<Keyword> join_split_names(std::vector<Keyword> keywords, const LabeledText& text,
                                       const map::SemanticMap& map) {
+  const std::set<std::string> known = map_words(map);
+  // "the yelow / block": a first span that names nothing, with the next one a name once its
+  // misspelt words are read as the map's.
+  auto misspelt_half = [&](const Keyword& first, const Keyword& k) {
+    return k.role == first.role && map::ground(map, first.text, {}).empty() &&
+           map::ground(map, respelt(first.text + " " + k.text, known), {}).size() == 1;
+  };
   std::vector<Keyword> out;
   for (Keyword& k : keywords) {
     // "the teacher / ' / s desk": an apostrophe between the two belongs to the name.
@@ -268,7 +275,8 @@ std::vector<Keyword> join_split_names(std::vector<Keyword> keywords, const Label
     const std::string gap = !out.empty() && k.word == end + 1 && text.words[end] == "'" ? " '" : "";
     if (!out.empty() && k.role != "Action" && out.back().role != "Action" &&
         k.line == out.back().line && (k.word == end || !gap.empty()) &&
-        is_exact_name(map, out.back().text + gap + " " + k.text)) {
+        (is_exact_name(map, out.back().text + gap + " " + k.text) ||
+         (gap.empty() && misspelt_half(out.back(), k)))) {
       Keyword& first = out.back();
       first.text += gap + " " + k.text;
       const auto ids = map::ground(map, first.text, {});
@@ -601,7 +609,14 @@ class StepGatherer {
     const bool joined_thing = k.role == "Target" && spans.count("location") &&
                               !spans.count("destination") &&
                               preceded_by(text_, k.word, spec_, "and");
-    // "move [x] from [a] to [b]" with b tagged as a thing: after "to", a place is where it goes.
+    // "move [x] from [a] to [b]" with a tagged as where it goes: after "from", where it is.
+    const bool after_source =
+        std::any_of(spec_.sources.begin(), spec_.sources.end(),
+                    [&](const auto& w) { return preceded_by(text_, k.word, spec_, w); });
+    if (k.role == "Destination" && after_source && spans.count("target") &&
+        !spans.count("location"))
+      return "location";
+    // ... with b tagged as a thing: after "to", a place is where it goes.
     if (k.role == "Target" && spans.count("location") && !spans.count("destination") &&
         preceded_by(text_, k.word, spec_, "to") && names_places(map_, k.text, spec_))
       return "destination";

@@ -140,8 +140,15 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
   }
   // A place the condition does not use: "grasp the blue block on layer 3" tagged as target
   // "blue block" and location (or destination) "layer 3".
+  // For a thing, not a place after "to": that is where it goes ("move the flower from the
+  // bucket to the sales counter" with the counter tagged as a location).
+  const auto targets = step.spans.find("target");
+  const bool of_target = targets != step.spans.end() &&
+                         std::any_of(targets->second.begin(), targets->second.end(),
+                                     [&](const StepPhrase& t) { return t.first == phrase.first; });
   for (const char* role : {"location", "destination"})
-    if (!uses(condition, role) && step.spans.count(role)) {
+    if (!uses(condition, role) && step.spans.count(role) &&
+        !(of_target && preceded_by(text_, step.spans.at(role).front().first, spec_, "to"))) {
       auto on = map::ground(state_.world,
                             trimmed(phrase.text) + " on " + step.spans.at(role).front().text,
                             spec_.words);

@@ -434,6 +434,11 @@ std::vector<std::string> StepReader::ordinal_place(const std::string& phrase) co
   for (auto& w : basic_tokenize(phrase))
     if (!spec_.words.ignored.count(w)) words.push_back(std::move(w));
   if (words.size() < 2) return {};
+  // "the frist position": an ordinal misspelt as names are.
+  std::set<std::string> ordinal_words;
+  for (const auto& [word, n] : spec_.ordinals) ordinal_words.insert(word);
+  for (const auto& [word, highest] : spec_.extremes) ordinal_words.insert(word);
+  words[0] = respelt(words[0], ordinal_words);
   const auto ordinal = spec_.ordinals.find(words[0]);
   const auto extreme = spec_.extremes.find(words[0]);
   if (ordinal == spec_.ordinals.end() && extreme == spec_.extremes.end()) return {};
