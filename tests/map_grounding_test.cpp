@@ -39,6 +39,15 @@ TEST(MapGrounding, ByDescriptiveWords) {
   for (const auto& id : cargo_blue) EXPECT_EQ(cargo.find_object(id)->color, "blue");
 }
 
+TEST(MapGrounding, ANumberNumbersTheWordBeforeIt) {
+  const SemanticMap cargo = scene("cargo_sorting");
+  // The words in another order, each number with its word: still position 3 of layer 2.
+  EXPECT_EQ(ground(cargo, "layer 2 position 3", kWords), Ids{"position_23"});
+  // The same words and numbers, paired otherwise: there is no layer 4.
+  EXPECT_TRUE(ground(cargo, "position 2 of layer 4", kWords).empty());
+  EXPECT_TRUE(ground(cargo, "layer 4 position 2", kWords).empty());
+}
+
 TEST(MapGrounding, NarrowsByWhatSomethingRestsOnOrIn) {
   const SemanticMap house = scene("household_service");
   EXPECT_EQ(ground(house, "the milk", kWords), Ids{"milk"});

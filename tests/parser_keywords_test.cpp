@@ -1361,6 +1361,30 @@ TEST(Keywords, WhatSetWTaught) {
                {"On(nut, desk_top)"});
 }
 
+TEST(Keywords, WhatSetXTaught) {
+  // A plural name or a group word names the things of that name.
+  expect_goals("cargo_sorting", "1 . Put/A both cylinders/T on layer/D 1/d .",
+               {"On(object_2, layer_1)", "On(object_6, layer_1)", "On(object_8, layer_1)"});
+  // As many as the group word says: there are three balls.
+  expect_one_error("cargo_sorting", "1 . Put/A the two balls/T on layer/D 1/d .", "'two balls'");
+  // ... but not in the prose before the list.
+  expect_goals("household_service",
+               "I'll bring/A the snacks/T over to the kitchen/D . | 1 . Pick/A up the nut/T . | "
+               "2 . Place/A it/T on the top/D of/d the/d counter/d .",
+               {"On(nut, counter_top)"});
+  // After an arrow a clause opens even with no verb before it.
+  expect_one_error("household_service", "1 . the fridge/T - > turn/T it/T on", "'turn'");
+  // "to where the fan was", with where the moved thing comes from named too.
+  expect_goals("cargo_sorting",
+               "1 . Pick/A up the blue/T ball/t . | 2 . Put/A it/T on position/D 3/d of/d layer/d "
+               "2/d . | 3 . Move/A the red/T block/t from layer/D 1/d to where the blue/T ball/t "
+               "was .",
+               {"On(object_3, position_23)", "On(object_5, position_3)"});
+  // A noun after an article is no action, so the unknown verb before it is reported.
+  expect_one_error("household_service",
+                   "1 . Turn the fridge/T thermostat to the coldest setting/A .", "'turn'");
+}
+
 TEST(Keywords, AThingThatGoesToAPlaceIsPutThere) {
   expect_goals("cargo_sorting", "1 . Then the blue/T block/t goes to position 1 of layer 3",
                {"On(object_10, position_31)"});

@@ -3,6 +3,9 @@
 
 # Words that do not name anything: dropped before grounding a phrase in the map.
 ignored: [the, a, an, my, your, this, that, these, those, some, teh]  # teh: a slip for the
+# A word right after one of these (with at most one other word between) is a noun, never an
+# action ("turn it to the coldest setting", "a place to put it").
+articles: [the, a, an, my, your, teh]
 # Words of a verb phrase after the verb ("pick up"): not part of what it names.
 particles: [up, down, out, off, over, back, away]
 # A step ends at the end of its sentence (and of its line): names after it are no part of it,
@@ -76,6 +79,11 @@ politeness: ["for me", please, "thank you", thanks, kindly, "if you can", "if po
 ordinals: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, sixth: 6, seventh: 7,
            eighth: 8, ninth: 9, tenth: 10, 1st: 1, 2nd: 2, 3rd: 3, 4th: 4, 5th: 5, last: -1,
            middle: 0, center: 0, centre: 0}
+# "both wire spools", "the two balls", "all the cups", "the cylinders": a thing's name with a
+# plural ending (read off by these) names the things of that name, as many as the group word
+# says (0: any number).
+group_words: {both: 2, two: 2, three: 3, four: 4, all: 0, each: 0, every: 0}
+plural_endings: {ies: y, es: "", s: ""}
 extremes: {top: highest, topmost: highest, highest: highest, upper: highest, uppermost: highest,
            bottom: lowest, lowest: lowest, lower: lowest, bottommost: lowest}
 # A sentence that opens with one of these takes back the step before it ("Wait - position 21

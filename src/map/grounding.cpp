@@ -63,16 +63,36 @@ std::vector<std::string> named(const SemanticMap& m, const std::string& text,
   return by_id.empty() ? by_name : by_id;
 }
 
-// Entities whose descriptive words contain every word of the phrase.
+bool is_number(const std::string& w) {
+  return !w.empty() &&
+         std::all_of(w.begin(), w.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+// Each number with the word before it: "position 2 of layer 4" -> position 2, layer 4.
+std::set<std::pair<std::string, std::string>> numbered(const std::vector<std::string>& words) {
+  std::set<std::pair<std::string, std::string>> pairs;
+  for (std::size_t i = 1; i < words.size(); ++i)
+    if (is_number(words[i]) && !is_number(words[i - 1])) pairs.emplace(words[i - 1], words[i]);
+  return pairs;
+}
+
+// Entities whose descriptive words contain every word of the phrase, and whose id or name
+// number each thing the phrase numbers as it does ("position 2 of layer 4" is no "position 4
+// of layer 2"; "layer 2 position 4" is).
 std::vector<std::string> described(const SemanticMap& m, const std::vector<std::string>& phrase) {
+  const auto pairs = numbered(phrase);
   std::vector<std::string> ids;
-  auto covers = [&](const std::set<std::string>& d) {
-    return std::all_of(phrase.begin(), phrase.end(), [&](const auto& w) { return d.count(w); });
+  auto covers = [&](const std::set<std::string>& d, const auto& e) {
+    if (!std::all_of(phrase.begin(), phrase.end(), [&](const auto& w) { return d.count(w); }))
+      return false;
+    auto own = numbered(words_of(e.name));
+    own.merge(numbered(words_of(e.id)));
+    return std::all_of(pairs.begin(), pairs.end(), [&](const auto& p) { return own.count(p); });
   };
   for (const auto& o : m.objects)
-    if (covers(descriptors(o))) ids.push_back(o.id);
+    if (covers(descriptors(o), o)) ids.push_back(o.id);
   for (const auto& l : m.locations)
-    if (covers(descriptors(l))) ids.push_back(l.id);
+    if (covers(descriptors(l), l)) ids.push_back(l.id);
   return ids;
 }
 

@@ -59,6 +59,24 @@ bool clause_names_something(const LabeledText& text, std::size_t from, std::size
   return false;
 }
 
+// The number of words of the arrow of the spec that word `g` ends ("-" ">" for "->", "goes
+// to"), or 0.
+std::size_t arrow_ends_at(const LabeledText& text, std::size_t g, const KeywordSpec& spec) {
+  std::string mark;
+  for (std::size_t n = 0; n < 3 && n <= g && !has_alnum(text.words[g - n]); ++n) {
+    mark = text.words[g - n] + mark;
+    if (std::find(spec.arrows.begin(), spec.arrows.end(), mark) != spec.arrows.end()) return n + 1;
+  }
+  for (const std::string& arrow : spec.arrows) {
+    const auto words = basic_tokenize(arrow);
+    if (words.empty() || words.size() > g + 1 || !has_alnum(words.front())) continue;
+    std::size_t n = 0;
+    while (n < words.size() && text.lower(g + 1 - words.size() + n) == words[n]) ++n;
+    if (n == words.size()) return n;
+  }
+  return 0;
+}
+
 // Where the clauses of a line begin: after its marker, and after each clause joiner (";",
 // "&", "->", "then", "and") that follows an action word of its sentence ("pick up the cup -> turn
 // it upside down", "bring it here & wash it"). The second of each pair tells whether the clause
@@ -72,7 +90,10 @@ std::vector<std::pair<std::size_t, bool>> clause_starts(const LabeledText& text,
   for (std::size_t i = out.front().first; i + 1 < end; ++i) {
     if (labels[i] == Label::BAction) acting = text.sentences[i];
     const std::string w = text.lower(i);
-    if (acting != text.sentences[i] || !spec.clause_joiners.count(w)) continue;
+    // "[item_23] soldering iron -> turn it on": after an arrow, with or without a verb before.
+    if ((acting != text.sentences[i] && arrow_ends_at(text, i, spec) == 0) ||
+        !spec.clause_joiners.count(w))
+      continue;
     std::size_t next = i + 1;
     if (spec.step_joiners.count(text.lower(next)) && next + 1 < end) ++next;  // "and then"
     if (starts_with_letter(text.words[next])) out.emplace_back(next, false);
@@ -129,24 +150,6 @@ std::vector<Keyword> elliptic_moves(std::vector<Keyword> keywords, const Labeled
 
 namespace {
 
-// The number of words of the arrow of the spec that word `g` ends ("-" ">" for "->", "goes
-// to"), or 0.
-std::size_t arrow_ends_at(const LabeledText& text, std::size_t g, const KeywordSpec& spec) {
-  std::string mark;
-  for (std::size_t n = 0; n < 3 && n <= g && !has_alnum(text.words[g - n]); ++n) {
-    mark = text.words[g - n] + mark;
-    if (std::find(spec.arrows.begin(), spec.arrows.end(), mark) != spec.arrows.end()) return n + 1;
-  }
-  for (const std::string& arrow : spec.arrows) {
-    const auto words = basic_tokenize(arrow);
-    if (words.empty() || words.size() > g + 1 || !has_alnum(words.front())) continue;
-    std::size_t n = 0;
-    while (n < words.size() && text.lower(g + 1 - words.size() + n) == words[n]) ++n;
-    if (n == words.size()) return n;
-  }
-  return 0;
-}
-
 // Whether the arrow ending at `g` is made of words ("the blue block goes to ..."): it follows
 // the thing itself, never an action ("go to the kitchen").
 bool word_arrow_at(const LabeledText& text, std::size_t g) { return has_alnum(text.words[g]); }
@@ -157,16 +160,19 @@ std::optional<std::vector<Keyword>> arrow_step(std::vector<Keyword> keywords, st
                                                std::size_t stop, std::size_t clause,
                                                const LabeledText& text, const map::SemanticMap& map,
                                                const KeywordSpec& spec) {
-  // "take jeans -> drying rack too": politeness after the place is no part of it.
-  while (stop > g + 1 && (!has_alnum(text.words[stop - 1]) ||
-                          std::find(spec.politeness.begin(), spec.politeness.end(),
-                                    text.lower(stop - 1)) != spec.politeness.end()))
-    --stop;
+  // The place: the most words after the arrow that name one place ("take jeans -> drying
+  // rack too", "-> mat position 4" with "done!" wrapped onto its line), misspelt or not.
+  const std::set<std::string> known = map_words(map);
   std::string place;
-  for (std::size_t i = g + 1; i < stop; ++i)
-    if (has_alnum(text.words[i])) place += (place.empty() ? "" : " ") + text.words[i];
-  auto ids = map::ground(map, place, spec.words);
-  if (ids.empty()) ids = map::ground(map, respelt(place, map_words(map)), spec.words);
+  std::vector<std::string> ids;
+  for (std::size_t to = stop; to > g + 1 && ids.size() != 1; --to) {
+    place.clear();
+    for (std::size_t i = g + 1; i < to; ++i)
+      if (has_alnum(text.words[i])) place += (place.empty() ? "" : " ") + text.words[i];
+    ids = map::ground(map, place, spec.words);
+    if (ids.empty()) ids = map::ground(map, respelt(place, known), spec.words);
+    if (ids.size() == 1) stop = to;
+  }
   auto in = [&](std::size_t from, std::size_t to) {
     return [=](const Keyword& k) { return k.word >= from && k.word < to; };
   };

@@ -47,6 +47,7 @@ void read_word_lists(const YAML::Node& root, const std::string& path, KeywordSpe
   for (auto& p : string_list(root, "transient", path, false)) spec.transient.insert(p);
   for (auto& p : optional_list(root, "optional", path, false)) spec.optional.insert(p);
   for (auto& p : string_list(root, "particles", path)) spec.particles.insert(p);
+  for (auto& w : optional_list(root, "articles", path)) spec.articles.insert(w);
   for (auto& w : string_list(root, "states", path)) spec.states.insert(w);
   for (auto& w : optional_list(root, "subordinators", path)) spec.subordinators.insert(w);
   for (auto& w : optional_list(root, "complements", path)) spec.complements.insert(w);
@@ -104,6 +105,19 @@ void read_ordinals(const YAML::Node& root, const std::string& path, KeywordSpec&
                          "an ordinal is a position from 1, -1 for the last or 0 for the middle");
       spec.ordinals[lower(entry.first.as<std::string>())] = n;
     }
+  if (const YAML::Node groups = mapping(root, "group_words", path, false))
+    for (const auto& entry : groups) {
+      int n = 0;
+      if (!entry.second.IsScalar() || !YAML::convert<int>::decode(entry.second, n) || n < 0)
+        throw InputError(path, entry.second.Mark().line + 1,
+                         "a group word gives how many things it names, 0 for any number");
+      spec.group_words[lower(entry.first.as<std::string>())] = n;
+    }
+  if (const YAML::Node plurals = mapping(root, "plural_endings", path, false))
+    for (const auto& entry : plurals)
+      spec.plural_endings.emplace_back(
+          lower(entry.first.as<std::string>()),
+          lower(entry.second.IsNull() ? "" : entry.second.as<std::string>()));
   if (const YAML::Node extremes = mapping(root, "extremes", path, false))
     for (const auto& entry : extremes) {
       const std::string side = entry.second.IsScalar() ? entry.second.as<std::string>() : "";

@@ -25,9 +25,10 @@ struct KeywordSpec {
   std::map<std::string, std::string> irregular;               // "took" -> "take"
   std::map<std::string, std::string> abbreviations;           // "pos" -> "position"
   std::set<std::string> particles;                            // "up" of "pick up"
-  std::set<std::string> sentence_ends;                        // ".", "!", "?"
-  std::set<std::string> cell_ends;                            // "|": ends a name, not a step
-  std::set<std::string> step_joiners;     // "and", ",": a second step of a sentence may follow
+  std::set<std::string> articles;       // "the": a word after one is a noun ("the coldest setting")
+  std::set<std::string> sentence_ends;  // ".", "!", "?"
+  std::set<std::string> cell_ends;      // "|": ends a name, not a step
+  std::set<std::string> step_joiners;   // "and", ",": a second step of a sentence may follow
   std::set<std::string> clause_joiners;   // ";", "&", "then": a clause after one is a step
   std::set<std::string> never_verbs;      // "to", "so": a clause opened by one is no step
   std::set<std::string> place_pronouns;   // "there": the last place named
@@ -58,6 +59,8 @@ struct KeywordSpec {
   std::vector<std::string> reasoning_labels;  // "reasoning": "Reasoning: ..." is no answer
   std::map<std::string, int> ordinals;        // "second" -> 2, "last" -> -1
   std::map<std::string, bool> extremes;       // "top" -> true (highest), "bottom" -> false
+  std::map<std::string, int> group_words;     // "both" -> 2, "all" -> 0 (any number)
+  std::vector<std::pair<std::string, std::string>> plural_endings;  // "ies" -> "y"
 };
 
 // Throws InputError(path, line, reason) for a bad spec.

@@ -620,8 +620,12 @@ class StepGatherer {
     if (k.role == "Target" && spans.count("location") && !spans.count("destination") &&
         preceded_by(text_, k.word, spec_, "to") && names_places(map_, k.text, spec_))
       return "destination";
+    // "... to where the fan was": a thing that says where it goes (things_that_say_where).
+    const bool says_where =
+        std::any_of(spec_.where_words.begin(), spec_.where_words.end(),
+                    [&](const auto& w) { return preceded_by(text_, k.word, spec_, w); });
     if (k.role == "Target" && (spans.count("destination") || spans.count("location")) &&
-        !joined_thing)
+        !joined_thing && !(says_where && spans.count("target")))
       return "";
     const auto words = basic_tokenize(k.text);
     // "on", "the": words that name nothing are no phrase at all.

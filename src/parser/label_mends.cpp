@@ -504,6 +504,33 @@ void spots_between(const LabeledText& text, const map::SemanticMap& map, const K
   }
 }
 
+// "turn it to the coldest setting": a word the map does not know tagged as an action right
+// after an article, or after an article and one untagged word that is no verb, is a noun.
+void nouns_after_articles(const LabeledText& text, const std::set<std::string>& known,
+                          const KeywordSpec& spec, std::vector<Label>& labels) {
+  // Not one opening its line: "[a] Go back to the fridge", "a) Pick up ..." are markers.
+  auto article = [&](std::size_t i) {
+    std::size_t first = i;
+    while (first > 0 && text.line_of(first - 1) == text.line_of(i) &&
+           !starts_with_letter(text.words[first - 1]))
+      --first;
+    const bool opens_line = first == 0 || text.line_of(first - 1) != text.line_of(i);
+    return spec.articles.count(text.lower(i)) && !opens_line &&
+           text.sentences[i] == text.sentences[i + 1];
+  };
+  for (std::size_t i = 1; i < labels.size() && i < text.words.size(); ++i) {
+    // An ordinal begins a name (ordinals_tagged_as_actions): "the second slot".
+    if (labels[i] != Label::BAction || known.count(text.lower(i)) ||
+        spec.ordinals.count(text.lower(i)) || spec.extremes.count(text.lower(i)))
+      continue;
+    const bool after_one = article(i - 1);
+    const bool after_two = i > 1 && article(i - 2) && labels[i - 1] == Label::O &&
+                           starts_with_letter(text.words[i - 1]) &&
+                           !is_action_word(text.words[i - 1], spec);
+    if (after_one || after_two) labels[i] = Label::O;
+  }
+}
+
 // "Wait until the user takes the milk", "hold it until told otherwise": after a subordinator,
 // to the end of its sentence, no word acts.
 void subordinate_clauses(const LabeledText& text, const KeywordSpec& spec,
@@ -724,6 +751,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   std::vector<bool> names(text.words.size(), false);
   const std::set<std::string> known = map_words(map);
   names_before_numbers(text, known, spec, mended, names);
+  nouns_after_articles(text, known, spec, mended);
   // "Plan: the candy is ...", "Note: ...": a word right before a colon labels what follows.
   for (std::size_t i = 0; i + 1 < text.words.size() && i < mended.size(); ++i)
     if (mended[i] == Label::BAction && text.words[i + 1] == ":") mended[i] = Label::O;

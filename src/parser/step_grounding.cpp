@@ -202,6 +202,41 @@ std::string StepReader::describe(const std::string& id) const {
   return (l ? l->name : id) + " (" + id + ")";
 }
 
+// "both wire spools", "the two balls", "all cups": the things a group word or a plural name
+// names, as many as the group word says; none when the phrase names no group so.
+std::vector<std::string> StepReader::group_named(const std::string& phrase) const {
+  auto words = basic_tokenize(phrase);
+  std::erase_if(words, [&](const auto& w) { return spec_.words.ignored.count(w) > 0; });
+  if (words.empty()) return {};
+  const auto group = spec_.group_words.find(words.front());
+  if (group != spec_.group_words.end()) words.erase(words.begin());
+  if (words.empty() || known_.count(words.back())) {
+    if (group == spec_.group_words.end() || words.empty()) return {};
+  } else {
+    std::string& head = words.back();  // "spools" -> "spool"
+    const std::string plural = head;
+    for (const auto& [ending, singular] : spec_.plural_endings)
+      if (head == plural && plural.size() > ending.size() + 2 && plural.ends_with(ending) &&
+          known_.count(plural.substr(0, plural.size() - ending.size()) + singular))
+        head = plural.substr(0, plural.size() - ending.size()) + singular;
+    if (head == plural) return {};
+  }
+  const auto ids = map::ground(state_.world, joined(words), spec_.words);
+  const bool objects =
+      std::all_of(ids.begin(), ids.end(), [&](const auto& id) { return map_.find_object(id); });
+  const int wanted = group == spec_.group_words.end() ? 0 : group->second;
+  if (!objects || ids.size() < 2 || (wanted > 0 && ids.size() != static_cast<std::size_t>(wanted)))
+    return {};
+  return ids;
+}
+
+bool StepReader::names_a_group(const StepKeywords& step) const {
+  const auto targets = step.spans.find("target");
+  return targets != step.spans.end() &&
+         std::any_of(targets->second.begin(), targets->second.end(),
+                     [&](const StepPhrase& p) { return !group_named(trimmed(p.text)).empty(); });
+}
+
 // One id per phrase (several for "them"), or none with an error saying why.
 std::vector<std::string> StepReader::ground(const StepPhrase& phrase, bool target,
                                             const StepKeywords& step, const atl::Atom& condition,
@@ -237,6 +272,8 @@ std::vector<std::string> StepReader::ground(const StepPhrase& phrase, bool targe
   if (target && state_.held && condition.name != spec_.in_hand &&
       describes(*state_.held, phrase.text))
     return {*state_.held};
+  if (target)
+    if (auto group = group_named(trimmed(phrase.text)); !group.empty()) return group;
   auto ids = candidates(phrase.text);
   // "the middle of layer 3 (position_33)": what the brackets name when the words fit nothing.
   if (ids.empty() && !phrase.apposition.empty()) ids = candidates(phrase.apposition);

@@ -317,7 +317,13 @@ void StepReader::things_that_say_where(StepKeywords& step) const {
     }
     const auto ids = candidates(phrase.text);
     const map::Object* thing = ids.size() == 1 ? map_.find_object(ids.front()) : nullptr;
-    if (thing && thing->on && !step.spans.count("destination") && !step.spans.count("location"))
+    // Where the moved thing comes from ("move it from layer 1 to where ...") is no place of
+    // the step's own.
+    const auto from = step.spans.find("location");
+    const bool only_sources =
+        from == step.spans.end() || std::all_of(from->second.begin(), from->second.end(),
+                                                [&](const StepPhrase& p) { return is_source(p); });
+    if (thing && thing->on && !step.spans.count("destination") && only_sources)
       step.spans["destination"] = {StepPhrase{*thing->on, phrase.first, phrase.end, {}}};
     return;
   }

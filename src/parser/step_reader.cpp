@@ -44,9 +44,11 @@ void StepReader::read(StepKeywords step, const std::string& where) {
   // verb that does not open its line tells what the list did.
   if (!step.corrects && closes_the_list(step) && !opens_line(step.word, true)) return;
   // "Got it, you want the red objects on layer 3. Here are the steps:": before the list, a
-  // verb in another form than the spec's, or one the tagger did not find ("so the cylinder
-  // goes to position 1"), tells; it never asks.
-  if (step.line < first_list_line() && (step.inferred || !is_listed_verb(step.verb, spec_))) return;
+  // verb in another form than the spec's, one the tagger did not find ("so the cylinder goes
+  // to position 1"), or one on a group ("I'll bring the snacks over") tells; it never asks.
+  if (step.line < first_list_line() &&
+      (step.inferred || !is_listed_verb(step.verb, spec_) || names_a_group(step)))
+    return;
   const std::size_t errors_before = result_.errors.size();
   const StepState before = state_;
   // Any later step ends a transient condition, even one that turns out faulty.

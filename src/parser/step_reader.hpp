@@ -79,6 +79,8 @@ class StepReader {
   std::vector<std::string> ordinal_place(const std::string& phrase) const;
   std::vector<std::string> relative_place(const std::string& phrase) const;
   std::vector<std::string> free_slot_named(const std::string& phrase) const;
+  std::vector<std::string> group_named(const std::string& phrase) const;
+  bool names_a_group(const StepKeywords& step) const;
   std::vector<std::string> with_the_maps_spot_word(const std::string& phrase) const;
   std::set<std::string> taken_places() const;
   std::optional<map::Vec3> where_now(const std::string& id) const;
