@@ -1308,6 +1308,10 @@ TEST(Keywords, StepsTextPassesOverReasoningAndReadsJsonLists) {
   // The map's ids written as they are read with spaces; other underscores stay.
   EXPECT_EQ(steps("1. Pick up the ball (object_9) and place it on position_34, not_an_id."),
             "1. Pick up the ball (object 9) and place it on position 34, not_an_id.");
+  // "Plan:" prose before a list is passed over; a plan that is the whole answer is not.
+  EXPECT_EQ(steps("Plan: move it, then keep it.\n\nAnswer:\n1. Pick up object 1.\n").find("keep"),
+            std::string::npos);
+  EXPECT_NE(steps("Plan: pick up object 1, then keep it.").find("keep"), std::string::npos);
   // Short forms before a number read in full; other words that begin so stay.
   EXPECT_EQ(steps("1. grab obj 3, set it on pos. 34 (posh pos)"),
             "1. grab object 3, set it on position 34 (posh pos)");
@@ -1383,6 +1387,38 @@ TEST(Keywords, WhatSetXTaught) {
   // A noun after an article is no action, so the unknown verb before it is reported.
   expect_one_error("household_service",
                    "1 . Turn the fridge/T thermostat to the coldest setting/A .", "'turn'");
+}
+
+TEST(Keywords, WhatSetYTaught) {
+  // A letter that ends a name is no article.
+  expect_goals("eval/parser_maps/toy_store.xml", "1 . Go/A to shelf/L A .", {"Near(shelf_a)"});
+  expect_goals("eval/parser_maps/toy_store.xml", "1 . Go/A to shelf/L b .", {"Near(shelf_b)"});
+  // "..., I mean the ball bin": a correction of two words needs no mark after it.
+  expect_goals("eval/parser_maps/toy_store.xml",
+               "1 . Take/A the whistle/T . | 2 . Put/A it/T in the bargain/D bin/d , I mean the "
+               "ball/D bin/d .",
+               {"On(whistle, ball_bin)"});
+  // "Same for X:" followed by steps of its own: X is what their "it" means.
+  expect_goals("cargo_sorting",
+               "1 . Move/A the red/T block/t to position/D 15/d . | 2 . Same for the blue ball "
+               "[ object 3 ] : take/A it/T from the table/L and put/A it/T on position/D 14/d .",
+               {"On(object_5, position_15)", "On(object_3, position_14)"});
+  // An ordinal place says where a thing is.
+  expect_goals("household_service",
+               "1 . grab/A the blue/T block/t on the top/L layer/l of/l the/l shelf/l",
+               {"Holding(object_6)"});
+  // "there" after a place the map lacks is no place the map has.
+  const ParseResult there = parse("household_service",
+                                  "1 . Pick/A up the water/T . | 2 . Put/A it/T down on "
+                                  "position/D 34/d . | 3 . take/A the nut/T to the dining room "
+                                  "and put/A it/T down there");
+  EXPECT_EQ(goals_of(there), Texts{"On(water, position_34)"});
+  EXPECT_FALSE(there.errors.empty());
+  // "Pick up the block" after the green block was put down is not that block again.
+  expect_one_error("cargo_sorting",
+                   "1 . Pick/A up the green/T block/t . | 2 . Place/A it/T on position/D 22/d . | "
+                   "3 . Pick/A up the block/T .",
+                   "ambiguous");
 }
 
 TEST(Keywords, AThingThatGoesToAPlaceIsPutThere) {

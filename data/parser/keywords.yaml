@@ -109,7 +109,7 @@ rewordings: [make, that, it, rather, i, mean, use, instead, better, no, not, sho
 repeats: ["do the same", "the same", "same", "repeat", "do likewise", "likewise"]
 # A paragraph opened by one of these and ":" is the model thinking aloud before its list, not
 # steps ("Reasoning: the milk is on the bar, so ..."); <think> blocks are passed over too.
-reasoning_labels: [reasoning, thinking, thoughts, "thought process", analysis, rationale]
+reasoning_labels: [reasoning, thinking, thoughts, "thought process", analysis, rationale, plan]
 # An answer with a line that opens with one of these (markdown aside) asks the user instead of
 # giving steps: it gives no goals (as data/reasoning/filter.yaml's question_markers).
 question_markers: ["QUESTION:", "CLARIFY:"]

@@ -55,9 +55,18 @@ inline bool opens_list_item(std::string_view line) {
 }
 
 // A paragraph that opens with "Reasoning:" (a label of `labels`, then ":") up to the first
-// list item or blank line.
+// list item or blank line, when a list follows it ("Plan: pick up the cup, then ..." alone is
+// the answer).
 inline std::string without_reasoning_paragraphs(std::string text,
                                                 const std::vector<std::string>& labels) {
+  std::size_t last_item = 0;  // where the last list item's line starts, +1
+  for (std::size_t start = 0; start < text.size();) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    if (opens_list_item(lower(trim(std::string_view(text).substr(start, end - start)))))
+      last_item = start + 1;
+    start = end + 1;
+  }
   bool blanking = false;
   for (std::size_t start = 0; start < text.size();) {
     std::size_t end = text.find('\n', start);
@@ -67,7 +76,8 @@ inline std::string without_reasoning_paragraphs(std::string text,
     std::erase_if(bare, [](char ch) { return ch == '*' || ch == '#' || ch == '_'; });
     bare = trim(bare);
     for (const auto& label : labels)
-      if (bare.starts_with(label) && bare.size() > label.size() && bare[label.size()] == ':')
+      if (bare.starts_with(label) && bare.size() > label.size() && bare[label.size()] == ':' &&
+          start + 1 < last_item)
         blanking = true;
     if (line.empty() || (opens_list_item(line) && !bare.starts_with("step"))) blanking = false;
     if (blanking) blank(text, start, end);

@@ -44,14 +44,21 @@ std::set<std::string> descriptors(const Location& l) {
   return d;
 }
 
+// The words but the ignored ones, save the last: "shelf A" ends in a letter, not an article.
+std::vector<std::string> without_ignored(std::vector<std::string> words,
+                                         const std::set<std::string>& ignored) {
+  std::vector<std::string> kept;
+  for (std::size_t i = 0; i < words.size(); ++i)
+    if (!ignored.count(words[i]) || (i + 1 == words.size() && i > 0))
+      kept.push_back(std::move(words[i]));
+  return kept;
+}
+
 // Entities whose id or name is exactly the phrase (both without the ignored words).
 std::vector<std::string> named(const SemanticMap& m, const std::string& text,
                                const std::set<std::string>& ignored) {
   auto significant = [&](const std::string& s) {
-    std::vector<std::string> kept;
-    for (auto& w : words_of(s))
-      if (!ignored.count(w)) kept.push_back(std::move(w));
-    return joined(kept);
+    return joined(without_ignored(words_of(s), ignored));
   };
   std::vector<std::string> by_id, by_name;
   auto check = [&](const auto& e) {
@@ -100,9 +107,7 @@ std::vector<std::string> described(const SemanticMap& m, const std::vector<std::
 
 std::vector<std::string> ground(const SemanticMap& map, std::string_view phrase,
                                 const GroundingWords& words) {
-  std::vector<std::string> kept;
-  for (auto& w : words_of(phrase))
-    if (!words.ignored.count(w)) kept.push_back(std::move(w));
+  std::vector<std::string> kept = without_ignored(words_of(phrase), words.ignored);
   if (kept.empty()) return {};
   if (auto ids = named(map, joined(kept), words.ignored); !ids.empty()) return ids;
 

@@ -99,7 +99,8 @@ std::size_t correction_at(const LabeledText& text, std::size_t i, const KeywordS
               : 0;
       another > 0)
     return after - i + another;
-  if (!has_alnum(text.words[next]) || is_action_word(text.words[next], spec)) return n;
+  // "..., I mean the ball bin": a correction of several words needs nothing after it.
+  if (!has_alnum(text.words[next]) || is_action_word(text.words[next], spec) || n > 1) return n;
   return 0;
 }
 

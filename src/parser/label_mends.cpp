@@ -109,6 +109,16 @@ void label_untagged_names(const LabeledText& text, const map::SemanticMap& map,
     while (after < text.words.size() && std::find(spec.politeness.begin(), spec.politeness.end(),
                                                   text.lower(after)) != spec.politeness.end())
       ++after;
+    // "the blue ball [object_3]: take it": past the bracket that says which one.
+    if (after < text.words.size() && (text.words[after] == "[" || text.words[after] == "(")) {
+      std::size_t close = after + 1;
+      while (close < text.words.size() && close - after <= kLongestName &&
+             text.line_of(close) == text.line_of(i) && text.words[close] != "]" &&
+             text.words[close] != ")")
+        ++close;
+      if (close < text.words.size() && (text.words[close] == "]" || text.words[close] == ")"))
+        after = close + 1;
+    }
     const bool topic = after + 1 < labels.size() && after + 1 < text.words.size() &&
                        (text.words[after] == ":" || text.words[after] == ",") &&
                        labels[after + 1] == Label::BAction &&
@@ -328,10 +338,12 @@ std::pair<std::size_t, std::size_t> widened(const LabeledText& text,
   constexpr std::size_t kWiden = 3;  // words taken in on either side
   auto can_take = [&](std::size_t i) {
     const std::string w = text.lower(i);
+    // "shelf / A", "shelf_a": a letter the map names things by is no article.
+    const bool letter = text.words[i].size() == 1;
     return i < labels.size() && labels[i] != Label::BAction &&
            text.sentences[i] == text.sentences[first] && known.count(w) &&
-           !spec.words.ignored.count(w) && !spec.words.relations.count(w) && w != "of" &&
-           !is_pronoun(w, spec);
+           (letter || !spec.words.ignored.count(w)) && !spec.words.relations.count(w) &&
+           w != "of" && !is_pronoun(w, spec);
   };
   std::size_t before = 0, after = 0;
   while (before < kWiden && first > before && can_take(first - before - 1)) ++before;
@@ -572,6 +584,14 @@ void repeat_openings(const LabeledText& text, std::vector<Label>& labels,
                        spec.step_joiners.count(text.lower(before - 1));
     const std::size_t n = opens ? words_of_phrase_at(text, i, spec.repeats) : 0;
     if (n == 0 || i + n > labels.size()) continue;
+    // "Same for the blue ball: take it ... and put it ...": steps of its own clause say what
+    // is done; the thing named is what their "it" means.
+    bool acted = false;
+    for (std::size_t j = i + n; j < labels.size() && text.sentences[j] == text.sentences[i] &&
+                                !spec.clause_joiners.count(text.lower(j));
+         ++j)
+      acted = acted || labels[j] == Label::BAction;
+    if (acted) continue;
     for (std::size_t j = i; j < i + n; ++j) labels[j] = Label::O;
     labels[i + n - 1] = Label::BAction;
     inferred[i + n - 1] = true;

@@ -31,7 +31,9 @@ std::string StepReader::trimmed(std::string phrase) const {
       }
     if (const std::size_t space = phrase.rfind(' '); space != std::string::npos) {
       const std::string last = lower(phrase.substr(space + 1));
-      if (spec_.words.relations.count(last) || spec_.words.ignored.count(last)) {
+      // "shelf A", "slot 3 of shelf a": a letter that ends a name of the map is no article.
+      const bool letter = last.size() == 1 && is_exact_name(map_, phrase);
+      if (spec_.words.relations.count(last) || (spec_.words.ignored.count(last) && !letter)) {
         phrase.erase(space);
         more = true;
       }
@@ -129,7 +131,9 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
            text_.sentences[i] == text_.sentences[at] && has_alnum(text_.words[i]);
            ++i) {
         place += " " + text_.words[i];
-        const auto where = map::ground(state_.world, place, spec_.words);
+        // "the blue block on the top layer of the shelf": an ordinal place says where too.
+        auto where = map::ground(state_.world, place, spec_.words);
+        if (where.size() != 1) where = ordinal_place(place);
         if (where.size() != 1 || map_.find_object(where.front())) continue;
         std::vector<std::string> inside;
         for (const auto& id : ids)
@@ -169,7 +173,15 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
       }
     return false;
   };
-  if (auto named = one_of(state_.mentioned); named.size() == 1 && !says_another()) {
+  // Nor does "Pick up the block" after the green block was put down mean that one again.
+  auto put_down = [&](const std::string& id) {
+    return condition.name == spec_.in_hand &&
+           std::any_of(result_.goals.begin(), result_.goals.end(), [&](const Goal& g) {
+             return g.target == id && g.condition.name != spec_.in_hand;
+           });
+  };
+  if (auto named = one_of(state_.mentioned);
+      named.size() == 1 && !says_another() && !put_down(named.front())) {
     const auto words = basic_tokenize(trimmed(phrase.text));
     const map::Object* o = state_.world.find_object(named.front());
     const auto name = basic_tokenize(o ? o->name + " " + o->shape : named.front());
@@ -246,6 +258,10 @@ std::vector<std::string> StepReader::ground(const StepPhrase& phrase, bool targe
                                    map::ground(state_.world, phrase.text, spec_.words).empty()
                                ? first_word(phrase.text)
                                : lower(phrase.text);
+  if (!target && state_.last_place_lacking && spec_.place_pronouns.count(word)) {
+    result_.errors.push_back(where + ": '" + phrase.text + "' refers to what the map lacks");
+    return {};
+  }
   if (target && is_pronoun(word, spec_)) {
     if (state_.last_unknown) {
       result_.errors.push_back(where + ": '" + phrase.text + "' refers to what the map lacks");

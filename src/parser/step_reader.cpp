@@ -35,7 +35,7 @@ StepReader::StepReader(const KeywordSpec& spec, const LabeledText& text,
       never_(library.unachievable_predicates()),
       known_(map_words(map)),
       result_(result),
-      state_{map, std::nullopt, {}, false, {}, std::nullopt, false} {
+      state_{map, std::nullopt, {}, false, {}, std::nullopt, false, false} {
   find_list_lines();
 }
 
@@ -72,15 +72,18 @@ void StepReader::read(StepKeywords step, const std::string& where) {
     } else if (condition) {
       // "Carry the chips to the sofa": a verb of carrying that also places, with words after
       // "to" the tagger left out and the map lacks, is no mere pick.
-      if (const std::string lacking = untagged_destination(step, *condition); !lacking.empty())
+      if (const std::string lacking = untagged_destination(step, *condition); !lacking.empty()) {
         result_.errors.push_back(where + ": the map has nothing called '" + lacking + "'");
-      else
+        state_.last_place_lacking = true;
+      } else {
         read_condition(step, *condition, where);
+      }
     } else if (!step.inferred || opens_line(step.word)) {
       // A verb we supplied that fits nothing was a word of prose, unless it opens its line.
       const std::string untagged = untagged_object(text_, step.word, spec_);
       if (const std::string lacking = untagged_place(step, true); !lacking.empty()) {
         result_.errors.push_back(where + ": the map has nothing called '" + lacking + "'");
+        state_.last_place_lacking = true;
       } else if (!untagged.empty() && !step.spans.count("target")) {
         result_.errors.push_back(where + ": the map has nothing called '" + untagged + "'");
         state_.last_unknown = true;
@@ -162,7 +165,9 @@ std::string StepReader::container_of(const std::string& id, const atl::Atom& con
 // place but "there", or a relation with nothing after it, in its clause puts the thing on the
 // last place named.
 void StepReader::place_pronoun(StepKeywords& step) const {
-  if (!state_.last_place || step.spans.count("destination") || step.spans.count("location")) return;
+  if ((!state_.last_place && !state_.last_place_lacking) || step.spans.count("destination") ||
+      step.spans.count("location"))
+    return;
   for (std::size_t i = step.word + 1;
        i < text_.words.size() && text_.sentences[i] == text_.sentences[step.word] &&
        !is_action_word(text_.words[i], spec_) && !spec_.clause_joiners.count(text_.lower(i));
@@ -173,7 +178,10 @@ void StepReader::place_pronoun(StepKeywords& step) const {
         (i + 1 >= text_.words.size() || text_.sentences[i + 1] != text_.sentences[step.word] ||
          !has_alnum(text_.words[i + 1]) || spec_.clause_joiners.count(text_.lower(i + 1)));
     if (spec_.place_pronouns.count(text_.lower(i)) || bare_relation) {
-      step.spans["destination"] = {{*state_.last_place, i, i + 1, {}}};
+      // "take it to the dining room and put it down there" with no dining room: there is
+      // what the map lacks (ground says so).
+      step.spans["destination"] = {
+          {state_.last_place_lacking ? text_.lower(i) : *state_.last_place, i, i + 1, {}}};
       return;
     }
   }
@@ -626,6 +634,7 @@ void StepReader::read_condition(const StepKeywords& step, const atl::Atom& condi
         targets.size() > 1 && phrases.size() == targets.size() ? phrases.size() : 1;
     for (std::size_t i = 0; i < n; ++i) {
       const auto ids = ground(phrases[i], false, step, condition, where);
+      state_.last_place_lacking = ids.empty();
       if (ids.empty()) {
         grounded = false;
       } else {

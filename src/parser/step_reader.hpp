@@ -29,6 +29,7 @@ struct StepState {
   std::vector<std::string> mentioned;     // every id the steps named, in order
   std::optional<std::string> last_place;  // the last place a step named
   bool went_since_target = false;         // a step with no target named it, after the last one
+  bool last_place_lacking = false;        // the last place a step named is one the map lacks
 };
 
 class StepReader {
