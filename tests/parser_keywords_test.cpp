@@ -1308,6 +1308,10 @@ TEST(Keywords, StepsTextPassesOverReasoningAndReadsJsonLists) {
   // The map's ids written as they are read with spaces; other underscores stay.
   EXPECT_EQ(steps("1. Pick up the ball (object_9) and place it on position_34, not_an_id."),
             "1. Pick up the ball (object 9) and place it on position 34, not_an_id.");
+  // Inline items end where the next begins, so "cupboard 2" is no name.
+  EXPECT_EQ(steps("1. open the top drawer 2. pick up object 1 3. place it on layer 2"),
+            "1. open the top drawer. 2. pick up object 1. 3. place it on layer 2");
+  EXPECT_EQ(steps("1. put it on position 2. Then stop."), "1. put it on position 2. Then stop.");
   // "Plan:" prose before a list is passed over; a plan that is the whole answer is not.
   EXPECT_EQ(steps("Plan: move it, then keep it.\n\nAnswer:\n1. Pick up object 1.\n").find("keep"),
             std::string::npos);
@@ -1419,6 +1423,19 @@ TEST(Keywords, WhatSetYTaught) {
                    "1 . Pick/A up the green/T block/t . | 2 . Place/A it/T on position/D 22/d . | "
                    "3 . Pick/A up the block/T .",
                    "ambiguous");
+}
+
+TEST(Keywords, WhatSetZTaught) {
+  // "Let me restart the list:" takes back the list before it.
+  expect_goals("cargo_sorting",
+               "1 . Pick/A up the red/T bl | | Let me restart the list : | | 1 . Pick/A up the "
+               "red/T ball/t . | 2 . Place/A it/T on position/D 4/d of/d layer/d 2/d .",
+               {"On(object_9, position_24)"});
+  // A thing named by the thing next to it, when its name alone names one.
+  expect_goals("eval/parser_maps/science_lab.xml",
+               "1 . Pick/A up the flask/T next/t to/t the/t blue/t beaker/t . | 2 . Place/A it/T "
+               "on the last position/D of/d the/d beaker/d tray/D .",
+               {"On(flask, tray_position_4)"});
 }
 
 TEST(Keywords, AThingThatGoesToAPlaceIsPutThere) {

@@ -93,7 +93,7 @@ extremes: {top: highest, topmost: highest, highest: highest, upper: highest, upp
 corrections: [wait, actually, correction, corrected, instead, oops, sorry, "scratch that",
               "on second thought", "let me correct", "let me fix", "let me redo", hmm, no,
               "i mean", "let me start over", "let me start again", "let me try again",
-              "starting over", "start over"]
+              "starting over", "start over", "let me restart", restarting, restart]
 # After one of these a correction may open its clause ("on position 1 - wait, position 3",
 # "on position 3 of layer 2, wait no - position 4").
 clause_marks: ["-", "—", "–", ","]

@@ -54,6 +54,25 @@ inline bool opens_list_item(std::string_view line) {
          lower(s.substr(0, 5)) == "step ";
 }
 
+// Where the inline items of a line begin ("1. open the cupboard 2. light the burner 3. grab
+// the dish"): the offsets of the spaces before " 2.", " 3.", ..., when the line opens with
+// item 1 and holds items 2 and 3 at least (one number alone may end a name: "position 2.");
+// none otherwise.
+inline std::vector<std::size_t> inline_item_starts(std::string_view line) {
+  std::vector<std::size_t> starts;
+  const std::size_t first = line.find_first_not_of(" \t*#-");
+  if (first == std::string_view::npos || line.substr(first, 2) != "1.") return starts;
+  for (std::size_t at = first + 2;;) {
+    const std::string mark = " " + std::to_string(starts.size() + 2) + ". ";
+    const std::size_t next = line.find(mark, at);
+    if (next == std::string_view::npos) break;
+    starts.push_back(next);
+    at = next + mark.size() - 1;
+  }
+  if (starts.size() < 2) starts.clear();
+  return starts;
+}
+
 // A paragraph that opens with "Reasoning:" (a label of `labels`, then ":") up to the first
 // list item or blank line, when a list follows it ("Plan: pick up the cup, then ..." alone is
 // the answer).

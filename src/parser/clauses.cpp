@@ -90,6 +90,12 @@ std::vector<std::pair<std::size_t, bool>> clause_starts(const LabeledText& text,
   for (std::size_t i = out.front().first; i + 1 < end; ++i) {
     if (labels[i] == Label::BAction) acting = text.sentences[i];
     const std::string w = text.lower(i);
+    // "1. open the cupboard. 2. light the burner.": an inline item opens as a line's does.
+    if (spec.sentence_ends.count(w) && i + 3 < end && is_number(text.words[i + 1]) &&
+        text.words[i + 2] == "." && starts_with_letter(text.words[i + 3])) {
+      out.emplace_back(i + 3, true);
+      continue;
+    }
     // "[item_23] soldering iron -> turn it on": after an arrow, with or without a verb before.
     if ((acting != text.sentences[i] && arrow_ends_at(text, i, spec) == 0) ||
         !spec.clause_joiners.count(w))

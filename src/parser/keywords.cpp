@@ -108,6 +108,24 @@ std::string expanded(std::string text, const std::map<std::string, std::string>&
   return text;
 }
 
+// "1. open the cupboard 2. light the burner 3. grab the dish": a full stop before each inline
+// item, so that "cupboard 2" is no name; lines keep their numbers.
+std::string inline_items_ended(std::string text) {
+  for (std::size_t start = 0; start < text.size();) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const auto starts =
+        detail::inline_item_starts(std::string_view(text).substr(start, end - start));
+    for (auto at = starts.rbegin(); at != starts.rend(); ++at)
+      if (std::ispunct(static_cast<unsigned char>(text[start + *at - 1])) == 0) {
+        text.insert(start + *at, ".");
+        ++end;
+      }
+    start = end + 1;
+  }
+  return text;
+}
+
 // Whether a line of the text opens with a question marker ("**QUESTION:** Which ..."), in
 // any case.
 bool asks(const std::string& text, const std::vector<std::string>& markers) {
@@ -128,7 +146,7 @@ std::string KeywordParser::steps_text(std::string_view answer, const map::Semant
       detail::answer_text(answer, spec_->reasoning_labels, spec_->words.relations);
   return asks(text, spec_->question_markers)
              ? std::string()
-             : expanded(spaced_ids(text, map), spec_->abbreviations);
+             : expanded(spaced_ids(inline_items_ended(text), map), spec_->abbreviations);
 }
 
 bool KeywordParser::means_an_action(const std::string& word) const {

@@ -351,12 +351,14 @@ std::pair<std::size_t, std::size_t> widened(const LabeledText& text,
   const std::size_t alone = map::ground(map, words_between(text, first, end), spec.words).size();
   std::pair<std::size_t, std::size_t> best{first, end};
   std::size_t fewest = alone == 0 ? SIZE_MAX : alone;
-  // "position of the pickup / counter": a phrase ends where a name of the map ends.
+  // "position of the pickup / counter": a phrase ends where a name of the map ends, of a
+  // place for a place's span ("position of the beaker / tray", though "beaker" ends a thing's).
+  const bool place = labels[first] != Label::BTarget && labels[first] != Label::ITarget;
   std::set<std::string> last_words;
   for (const auto& l : map.locations)
-    if (const auto w = basic_tokenize(l.name); !w.empty()) last_words.insert(w.back());
+    if (const auto w = basic_tokenize(l.name); !w.empty() && place) last_words.insert(w.back());
   for (const auto& o : map.objects)
-    if (const auto w = basic_tokenize(o.name); !w.empty()) last_words.insert(w.back());
+    if (const auto w = basic_tokenize(o.name); !w.empty() && !place) last_words.insert(w.back());
   auto ends_a_name = [&](std::size_t to) { return last_words.count(text.lower(to - 1)) > 0; };
   for (std::size_t b = 0; b <= before; ++b)
     for (std::size_t a = 0; a <= after; ++a) {

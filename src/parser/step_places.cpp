@@ -218,8 +218,11 @@ std::vector<std::string> StepReader::relative_place(const std::string& phrase) c
                       below = words_at(words, i, spec_.below);
     if (const std::size_t n = std::max({beside, above, below}); n > 0) {
       const auto thing = one(i + n, words.size());
+      // "the flask next to the blue beaker": beside a thing, the spots taken or not.
+      const bool of_things = !head_things(words, i).empty();
       if (const map::Object* o = thing ? state_.world.find_object(*thing) : nullptr; o && o->on)
-        return things_at(words, i, beside > 0 ? spot_beside(*o->on) : spot_over(*o->on, above > 0));
+        return things_at(
+            words, i, beside > 0 ? spot_beside(*o->on, !of_things) : spot_over(*o->on, above > 0));
     }
     if (words[i] != "between") continue;
     const auto split = std::find(words.begin() + static_cast<long>(i), words.end(), "and");
@@ -244,15 +247,22 @@ std::vector<std::string> StepReader::relative_place(const std::string& phrase) c
 
 // "the drink between the water and the milk": when the words before the relation name things
 // (not a spot), the things of that name standing on the spots found; else the spots.
+std::vector<std::string> StepReader::head_things(const std::vector<std::string>& words,
+                                                 std::size_t relation) const {
+  auto head = map::ground(state_.world,
+                          joined({words.begin(), words.begin() + static_cast<long>(relation)}),
+                          spec_.words);
+  if (!std::all_of(head.begin(), head.end(), [&](const auto& id) { return map_.find_object(id); }))
+    head.clear();
+  return head;
+}
+
 std::vector<std::string> StepReader::things_at(const std::vector<std::string>& words,
                                                std::size_t relation,
                                                std::vector<std::string> spots) const {
-  const auto head = map::ground(
-      state_.world, joined({words.begin(), words.begin() + static_cast<long>(relation)}),
-      spec_.words);
-  if (head.empty() ||
-      !std::all_of(head.begin(), head.end(), [&](const auto& id) { return map_.find_object(id); }))
-    return spots;
+  const auto head = head_things(words, relation);
+  if (head.empty()) return spots;
+  if (head.size() == 1) return head;  // "the flask next to the beaker": the one flask
   std::vector<std::string> things;
   for (const std::string& id : head)
     if (const auto* o = state_.world.find_object(id);
@@ -383,9 +393,10 @@ void StepReader::free_spot_in_place(StepKeywords& step) const {
   }
 }
 
-// The free slots nearest to slot or place `at`, beside it under the same parent (or in it):
-// one, or the ones equally near; a surface itself, which has room beside what stands on it.
-std::vector<std::string> StepReader::spot_beside(const std::string& at) const {
+// The free slots (any, without `free_only`) nearest to slot or place `at`, beside it under the
+// same parent (or in it): one, or the ones equally near; a surface itself, which has room
+// beside what stands on it.
+std::vector<std::string> StepReader::spot_beside(const std::string& at, bool free_only) const {
   const map::Location* place = state_.world.find_location(at);
   if (!place) return {};
   // "next to the coke on the counter top": on a surface, beside a thing is the surface.
@@ -396,7 +407,8 @@ std::vector<std::string> StepReader::spot_beside(const std::string& at) const {
   std::vector<std::string> best;
   double best_distance = 0;
   for (const auto& l : state_.world.locations) {
-    if (l.kind != map::LocationKind::Slot || l.id == at || l.parent != parent || taken.count(l.id))
+    if (l.kind != map::LocationKind::Slot || l.id == at || l.parent != parent ||
+        (free_only && taken.count(l.id)))
       continue;
     const double d = std::hypot(l.position.x - place->position.x, l.position.y - place->position.y,
                                 l.position.z - place->position.z);

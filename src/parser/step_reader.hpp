@@ -86,7 +86,9 @@ class StepReader {
   std::set<std::string> taken_places() const;
   std::optional<map::Vec3> where_now(const std::string& id) const;
   std::vector<std::string> spot_between(const map::Vec3& a, const map::Vec3& b) const;
-  std::vector<std::string> spot_beside(const std::string& at) const;
+  std::vector<std::string> spot_beside(const std::string& at, bool free_only = true) const;
+  std::vector<std::string> head_things(const std::vector<std::string>& words,
+                                       std::size_t relation) const;
   std::vector<std::string> spot_over(const std::string& at, bool up) const;
   std::vector<std::string> things_at(const std::vector<std::string>& words, std::size_t relation,
                                      std::vector<std::string> spots) const;

@@ -47,6 +47,26 @@ Tagger::Tagger(WordPiece tokenizer, TokenClassifier model)
     throw std::invalid_argument("the vocabulary and the model differ in size");
 }
 
+namespace {
+
+// The words of a line cut where its inline items begin (inline_item_starts), or whole.
+std::vector<std::vector<std::string>> inline_items(const std::vector<std::string>& words,
+                                                   std::string_view line) {
+  const std::size_t items = detail::inline_item_starts(line).size() + 1;
+  std::vector<std::vector<std::string>> out(1);
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    // An item's number after the full stop that ends the item before it: "burner . 2 ."
+    const bool opens = items > 1 && out.size() < items && i + 1 < words.size() && i > 0 &&
+                       words[i] == std::to_string(out.size() + 1) && words[i + 1] == "." &&
+                       words[i - 1] == ".";
+    if (opens && !out.back().empty()) out.emplace_back();
+    out.back().push_back(words[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
 TaggedText Tagger::tag(std::string_view text) const {
   std::vector<std::string_view> lines;
   for (std::size_t pos = 0; pos < text.size();) {
@@ -73,11 +93,15 @@ TaggedText Tagger::tag(std::string_view text) const {
       std::move(more.begin(), more.end(), std::back_inserter(words));
     }
     if (words.empty()) continue;
-    std::vector<Label> labels;
-    tag_line(words, labels);
-    out.lines.insert(out.lines.end(), words.size(), line);
-    std::move(words.begin(), words.end(), std::back_inserter(out.words));
-    out.labels.insert(out.labels.end(), labels.begin(), labels.end());
+    // "1. open the cupboard. 2. light the burner. 3. ...": each inline item is tagged alone,
+    // as the lines of a list are.
+    for (const auto& item : inline_items(words, lines[i])) {
+      std::vector<Label> labels;
+      tag_line(item, labels);
+      out.lines.insert(out.lines.end(), item.size(), line);
+      out.words.insert(out.words.end(), item.begin(), item.end());
+      out.labels.insert(out.labels.end(), labels.begin(), labels.end());
+    }
   }
   return out;
 }
