@@ -1438,6 +1438,30 @@ TEST(Keywords, WhatSetZTaught) {
                {"On(flask, tray_position_4)"});
 }
 
+TEST(Keywords, WhatSetAATaught) {
+  // "2. now stack ...": an adverb before an unknown verb.
+  expect_one_error("cargo_sorting",
+                   "1 . Pick/A up the red/T ball/t . | 2 . now stack the blue/T ball/t on top of "
+                   "the yellow/T block/t",
+                   "'stack'");
+  // 'Say "..."': what is said is no state told.
+  expect_one_error("household_service",
+                   "1 . Say \" Your cookie/T is on the desk/D \" to the user .", "'say'");
+  // "potting / bench slot 4" split by the tagger; "glovs and" with the joiner.
+  expect_goals("eval/parser_maps/garden_shed.xml",
+               "1 . bring/A the bag/T of/t mulch/t to the potting/T bench/D slot/d 4/d | 2 . "
+               "grab/A the pair/T of/t glovs/t and/t move/A them/T to the potting/D bench/d , "
+               "slot/D 6/d",
+               {"On(mulch_bag, bench_slot_4)", "On(gloves, bench_slot_6)"});
+  // A thing and its place tagged as one, the place ambiguous: reported, no holding left.
+  const ParseResult bench = expect_one_error(
+      "eval/parser_maps/garden_shed.xml",
+      "1 . Pick/A up the pair/T of/t gloves/t . | 2 . Place/A the pair/T of/t gloves/t on/t "
+      "the/t bench/t .",
+      "ambiguous");
+  EXPECT_TRUE(bench.goals.empty());
+}
+
 TEST(Keywords, AThingThatGoesToAPlaceIsPutThere) {
   expect_goals("cargo_sorting", "1 . Then the blue/T block/t goes to position 1 of layer 3",
                {"On(object_10, position_31)"});

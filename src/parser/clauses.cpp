@@ -321,8 +321,9 @@ bool opens_with_unknown_verb(const LabeledText& text, const std::vector<Label>& 
   if (is_exact_name(map, words)) return false;
   // "- Everything is in place": a state told ("Tell the user that the juice is ready" tells
   // none: the state is the subordinate clause's).
+  // ('Say "Your cookie is on the desk"': what stands in quotes is said, too).
   for (std::size_t i = c.verb; i < c.stop && !spec.subordinators.count(text.lower(i)) &&
-                               !spec.complements.count(text.lower(i));
+                               !spec.complements.count(text.lower(i)) && text.words[i] != "\"";
        ++i)
     if (spec.states.count(text.words[i])) return false;
   const bool item = bare && c.opens_line;
@@ -350,7 +351,9 @@ std::vector<std::string> unknown_imperatives(const LabeledText& text,
     for (auto [verb, opens_line] : clause_starts(text, labels, first, end, spec)) {
       if (opens_line && !marked) continue;  // a line of prose, not a list item
       // "3. Then sweep the bench": a joiner opening the item leaves the verb in lower case.
-      const bool joined = verb + 2 < end && spec.step_joiners.count(text.lower(verb));
+      // ... as does an adverb that opens no clause of its own ("2. now stack the ball ...").
+      const bool joined = verb + 2 < end && (spec.step_joiners.count(text.lower(verb)) ||
+                                             spec.never_verbs.count(text.lower(verb)));
       if (joined) ++verb;
       if (verb + 1 >= end) continue;
       const Clause c{verb, clause_end(text, verb, end, spec), opens_line, joined};

@@ -367,7 +367,12 @@ std::pair<std::size_t, std::size_t> widened(const LabeledText& text,
       const std::size_t fits = map::ground(map, phrase, spec.words).size();
       if (fits == 0) continue;
       const bool ends_now = ends_a_name(end + a) && !ends_a_name(best.second);
-      if (fits < fewest || (fits == fewest && (is_exact_name(map, phrase) || ends_now))) {
+      // "potting / bench slot 4": taking in a span the tagger split off explains its words.
+      bool takes_span = false;
+      for (std::size_t j = first - b; j < end + a; ++j)
+        takes_span = takes_span || ((j < first || j >= end) && is_name_label(labels[j]));
+      if (fits < fewest ||
+          (fits == fewest && (is_exact_name(map, phrase) || ends_now || takes_span))) {
         best = {first - b, end + a};
         fewest = fits;
       }

@@ -329,11 +329,24 @@ void StepReader::split_target_place(StepKeywords& step, const atl::Atom& conditi
   const bool placed = step.spans.count(role) > 0;
   if (placed && !candidates(phrase.text, false).empty()) return;
   const auto words = basic_tokenize(phrase.text);
+  // "the ball of twine on slot 6 of the potting / bench": the rest of the place right after.
+  const StepPhrase* next = placed && step.spans.at(role).front().first == phrase.end
+                               ? &step.spans.at(role).front()
+                               : nullptr;
   for (std::size_t i = 1; i + 1 < words.size(); ++i) {
     if (!spec_.words.relations.count(words[i])) continue;
     std::vector<std::string> after(words.begin() + static_cast<long>(i) + 1, words.end());
+    if (next) {
+      const std::string whole = joined(after) + " " + next->text;
+      if (const auto place = map::ground(map_, whole, spec_.words);
+          place.size() == 1 && !map_.find_object(place.front()))
+        step.spans[role] = {{whole, phrase.first + i + 1, next->end, {}}};
+    }
+    // "put the gloves on the bench" with two benches: split so that the place is reported.
     const auto place = map::ground(map_, joined(after), spec_.words);
-    if (place.size() != 1 || map_.find_object(place.front())) continue;
+    if (place.empty() || std::any_of(place.begin(), place.end(),
+                                     [&](const auto& id) { return map_.find_object(id); }))
+      continue;
     const std::size_t at = phrase.first + i;
     if (!placed) step.spans[role] = {{joined(after), at + 1, phrase.end, {}}};
     phrase.text = joined({words.begin(), words.begin() + static_cast<long>(i)});
