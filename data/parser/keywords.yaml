@@ -59,6 +59,8 @@ others: [too, also, "as well", another, other]
 # do ("Wait until the user takes the milk", "... so the robot is ready to fetch more"); not
 # when it opens the sentence ("So, pick up the cup first.").
 subordinators: [until, till, because, so]
+# ... unless one of these follows it in the clause: "so the arm can grab the cylinder" asks.
+modals: [can, should, will, must, could, would, may, needs]
 # ... and after one of these, what is said ("Tell the user that the juice is ready"): its
 # verb of state does not make the clause a state told.
 complements: [that]

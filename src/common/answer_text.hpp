@@ -94,9 +94,15 @@ inline std::string without_reasoning_paragraphs(std::string text,
     std::string bare = line;
     std::erase_if(bare, [](char ch) { return ch == '*' || ch == '#' || ch == '_'; });
     bare = trim(bare);
+    // "Plan:" alone on its line before "Step 1 - ...": a heading of the list, no thoughts.
+    std::size_t next = end + 1;
+    while (next < text.size() && (text[next] == '\n' || text[next] == ' ')) ++next;
+    const std::size_t next_end = std::min(text.find('\n', next), text.size());
+    const bool heads_list =
+        next < text.size() && opens_list_item(std::string_view(text).substr(next, next_end - next));
     for (const auto& label : labels)
       if (bare.starts_with(label) && bare.size() > label.size() && bare[label.size()] == ':' &&
-          start + 1 < last_item)
+          start + 1 < last_item && !(bare.size() == label.size() + 1 && heads_list))
         blanking = true;
     if (line.empty() || (opens_list_item(line) && !bare.starts_with("step"))) blanking = false;
     if (blanking) blank(text, start, end);

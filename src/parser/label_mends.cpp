@@ -551,7 +551,7 @@ void nouns_after_articles(const LabeledText& text, const std::set<std::string>& 
 }
 
 // "Wait until the user takes the milk", "hold it until told otherwise": after a subordinator,
-// to the end of its sentence, no word acts.
+// to the end of its clause, no word acts, unless a modal says it asks ("so the arm can grab").
 void subordinate_clauses(const LabeledText& text, const KeywordSpec& spec,
                          std::vector<Label>& labels) {
   for (std::size_t i = 0; i < text.words.size() && i < labels.size(); ++i) {
@@ -564,11 +564,15 @@ void subordinate_clauses(const LabeledText& text, const KeywordSpec& spec,
     if (!spec.subordinators.count(text.lower(i)) || opening == i ||
         !(spec.subjects.count(next) || spec.words.ignored.count(next)))
       continue;
+    auto in_clause = [&](std::size_t j) {
+      return j < labels.size() && text.sentences[j] == text.sentences[i] &&
+             !spec.clause_joiners.count(text.lower(j));
+    };
     std::size_t j = i + 1;
-    for (; j < labels.size() && text.sentences[j] == text.sentences[i] &&
-           !spec.clause_joiners.count(text.lower(j));
-         ++j)
-      if (labels[j] == Label::BAction) labels[j] = Label::O;
+    bool asks = false;
+    for (; in_clause(j); ++j) asks = asks || spec.modals.count(text.lower(j));
+    for (std::size_t k = i + 1; !asks && k < j; ++k)
+      if (labels[k] == Label::BAction) labels[k] = Label::O;
     i = j - 1;
   }
 }
