@@ -1444,6 +1444,10 @@ TEST(Keywords, WhatSetAATaught) {
                    "1 . Pick/A up the red/T ball/t . | 2 . now stack the blue/T ball/t on top of "
                    "the yellow/T block/t",
                    "'stack'");
+  // A list item of saying is an action outside the robot's, whatever it names.
+  expect_one_error("household_service",
+                   "1 ) pick/A up object/T 3/t | 2 ) tell the user the blocks are sorted",
+                   "'tell'");
   // 'Say "..."': what is said is no state told.
   expect_one_error("household_service",
                    "1 . Say \" Your cookie/T is on the desk/D \" to the user .", "'say'");

@@ -62,8 +62,10 @@ subordinators: [until, till, because, so]
 # ... unless one of these follows it in the clause: "so the arm can grab the cylinder" asks.
 modals: [can, should, will, must, could, would, may, needs]
 # ... and after one of these, what is said ("Tell the user that the juice is ready"): its
-# verb of state does not make the clause a state told.
+# verb of state does not make the clause a state told; nor does one after a verb of saying
+# ("tell the user the blocks are sorted"), which is never a state told itself.
 complements: [that]
+saying_verbs: [tell, say, inform, notify, announce, report, let, ask, remind]
 # An unknown verb after one of these tells what is, it asks for nothing ("it sits at the end").
 subjects: [it, they, there, which, that, who, you, we, i]
 # "X on Y" narrows X to what rests on or in Y ("the ball at position 3" too).

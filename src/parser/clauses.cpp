@@ -322,7 +322,11 @@ bool opens_with_unknown_verb(const LabeledText& text, const std::vector<Label>& 
   // "- Everything is in place": a state told ("Tell the user that the juice is ready" tells
   // none: the state is the subordinate clause's).
   // ('Say "Your cookie is on the desk"': what stands in quotes is said, too).
-  for (std::size_t i = c.verb; i < c.stop && !spec.subordinators.count(text.lower(i)) &&
+  // "4) tell the user the blocks are sorted": a list item of saying is an action outside the
+  // robot's, whatever it names.
+  const bool says = spec.saying_verbs.count(w) > 0;
+  if (says && c.opens_line && bare) return true;
+  for (std::size_t i = c.verb; !says && i < c.stop && !spec.subordinators.count(text.lower(i)) &&
                                !spec.complements.count(text.lower(i)) && text.words[i] != "\"";
        ++i)
     if (spec.states.count(text.words[i])) return false;

@@ -51,6 +51,7 @@ void read_word_lists(const YAML::Node& root, const std::string& path, KeywordSpe
   for (auto& w : string_list(root, "states", path)) spec.states.insert(w);
   for (auto& w : optional_list(root, "subordinators", path)) spec.subordinators.insert(w);
   for (auto& w : optional_list(root, "complements", path)) spec.complements.insert(w);
+  for (auto& w : optional_list(root, "saying_verbs", path)) spec.saying_verbs.insert(w);
   for (auto& w : optional_list(root, "modals", path)) spec.modals.insert(w);
   spec.others = optional_list(root, "others", path);
   for (auto& w : optional_list(root, "not_corrections_before", path))

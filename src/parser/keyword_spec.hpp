@@ -46,7 +46,9 @@ struct KeywordSpec {
   std::set<std::string> subordinators;    // "until": what follows in its sentence asks nothing
   std::vector<std::string> others;        // "as well": a step on another thing than before
   std::set<std::string> modals;           // "can" of "so the arm can grab ...": it asks
-  std::set<std::string> complements;      // "that" of "tell the user that ...": what is said
+  std::set<std::string> complements;
+  std::set<std::string> saying_verbs;  // "tell": what follows is said, not a state told      //
+                                       // "that" of "tell the user that ...": what is said
   std::set<std::string> not_corrections_before;  // "of" of "instead of": no correction
   std::set<std::string> subjects;        // "it", "there": a word after one narrates ("it sits")
   std::vector<std::string> politeness;   // "please", "for me": part of no name
