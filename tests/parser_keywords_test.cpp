@@ -1466,6 +1466,38 @@ TEST(Keywords, WhatSetAATaught) {
   EXPECT_TRUE(bench.goals.empty());
 }
 
+TEST(Keywords, WhatSetABTaught) {
+  // A name across the tagger's spans and a hyphen.
+  expect_goals("eval/parser_maps/restaurant_kitchen.xml", "1 . Open/A the walk/T - in fridge/L .",
+               {"Open(walk_in_fridge)"});
+  // "take X to the bedroom" with no bedroom: reported, no holding.
+  const ParseResult taken = expect_one_error(
+      "household_service", "1 . take/A the candy/T to the bedroom", "nothing called 'bedroom'");
+  EXPECT_TRUE(taken.goals.empty());
+  // ... but "to" and a verb says why.
+  expect_goals("cargo_sorting", "1 . Collect/A the green/T sphere/t to make room .",
+               {"Holding(object_7)"});
+  // "the top layer, first position" with "position" tagged as the verb it also is.
+  expect_goals("cargo_sorting",
+               "1 . Pick/A up the green/T ball/t and set/A it/T down on the top/D layer/d , first "
+               "position/A .",
+               {"On(object_7, position_31)"});
+  // "- position 3 was freed" under a step is a note.
+  expect_goals("cargo_sorting",
+               "- Pick/A up the yellow/T cylinder/t . | - Place/A it/T on position/D 3/d . | - "
+               "position 3 was freed in step 1",
+               {"On(object_8, position_3)"});
+  // "open the dishwasher and put the whisk inside".
+  expect_goals("household_service",
+               "1 . Pick/A up the juice/T . | 2 . open/A the fridge/T and put/A it/T inside",
+               {"Open(fridge)", "On(juice, fridge)"});
+  // "step 3: same with ..." after a list word's marker.
+  expect_goals("household_service",
+               "step 1 : grab/A the nut/T , set/A it/T down on the top/D of/d the/d desk/d | "
+               "step 2 : same with the candy/T",
+               {"On(nut, desk_top)", "On(candy, desk_top)"});
+}
+
 TEST(Keywords, AThingThatGoesToAPlaceIsPutThere) {
   expect_goals("cargo_sorting", "1 . Then the blue/T block/t goes to position 1 of layer 3",
                {"On(object_10, position_31)"});

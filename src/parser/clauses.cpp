@@ -12,10 +12,6 @@
 
 namespace llmbt::parser {
 
-namespace {
-
-// Where a list item's words begin after its marker ("4.", "-", "(b)", "Step 2 —", "**Step 3:**"),
-// or `first` when the line has no marker.
 std::size_t after_marker(const LabeledText& text, std::size_t first, std::size_t end) {
   const auto& words = text.words;
   std::size_t verb = first;
@@ -29,6 +25,8 @@ std::size_t after_marker(const LabeledText& text, std::size_t first, std::size_t
   }
   return verb;
 }
+
+namespace {
 
 // Whether the clause's words from `from` (up to a clause's end) name one thing of the map:
 // "it" right after the verb, the words after it up to some point ("Push the brown box aside"),

@@ -398,8 +398,8 @@ Rewording rewording_at(const LabeledText& text, const Keyword& k, std::size_t st
 // several things is read within what the phrase it replaces is part of.
 std::string in_place_of(const std::string& phrase, const std::vector<StepPhrase>& old,
                         const map::SemanticMap& map, const KeywordSpec& spec) {
-  if (map::ground(map, phrase, spec.words).size() == 1) return phrase;
-  // "put it in the fridge on position 1 - no wait, position 2": within the fridge too.
+  // "put it in the fridge on position 1 - no wait, position 2": within the fridge, even
+  // where the phrase alone names one place too ("layer 2, position 3 - no wait, position 2").
   for (const StepPhrase& was_phrase : old) {
     const auto was = map::ground(map, was_phrase.text, spec.words);
     const map::Location* place = was.size() == 1 ? map.find_location(was.front()) : nullptr;
@@ -409,7 +409,7 @@ std::string in_place_of(const std::string& phrase, const std::vector<StepPhrase>
       place = place->parent ? map.find_location(*place->parent) : nullptr;
     }
   }
-  return phrase;
+  return phrase;  // the phrase alone, as it names what it names
 }
 
 // The role a correcting phrase takes in the step it rewords: a place's (the step's own place

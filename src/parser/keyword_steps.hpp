@@ -49,6 +49,10 @@ struct StepKeywords {
   std::optional<std::size_t> rewords;  // the action word of the step it is a new copy of
 };
 
+// Where a list item's words begin after its marker ("4.", "-", "(b)", "Step 2 —", "**Step
+// 3:**") on the line of words [first, end), or `first` when the line has no marker.
+std::size_t after_marker(const LabeledText& text, std::size_t first, std::size_t end);
+
 // The words of a keyword's text (its words are joined by single spaces).
 std::size_t word_count(const std::string& text);
 

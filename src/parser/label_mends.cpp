@@ -424,6 +424,33 @@ void widen_to_map_names(const LabeledText& text, const map::SemanticMap& map,
   }
 }
 
+// "the walk/B-Target - in fridge/B-Location": a name the tagger began, whose words with the
+// ones after it (a hyphen between words too) are exactly a name of the map, is that one name.
+void names_across_spans(const LabeledText& text, const map::SemanticMap& map,
+                        const std::set<std::string>& known, std::vector<Label>& labels) {
+  for (std::size_t i = 0; i < labels.size() && i < text.words.size(); ++i) {
+    if (labels[i] != Label::BTarget && labels[i] != Label::BDestination &&
+        labels[i] != Label::BLocation)
+      continue;
+    auto same = [&](std::size_t j) {
+      return j < text.words.size() && j < labels.size() && text.sentences[j] == text.sentences[i] &&
+             labels[j] != Label::BAction && (known.count(text.lower(j)) || text.words[j] == "-");
+    };
+    std::size_t best = i;
+    for (std::size_t to = i + 2; to - i <= kLongestName && same(to - 1); ++to)
+      if (is_exact_name(map, words_between(text, i, to))) best = to;
+    bool split = false;  // the tagger's labels are not already this one span
+    for (std::size_t j = i + 1; j < best; ++j) split = split || labels[j] != inside(labels[i]);
+    if (best == i || !split) continue;
+    const auto ids = map::ground(map, words_between(text, i, best), {});
+    const Label begin = !ids.empty() && map.find_object(ids.front()) ? Label::BTarget
+                        : labels[i] == Label::BLocation              ? Label::BLocation
+                                                                     : Label::BDestination;
+    for (std::size_t j = i; j < best; ++j) labels[j] = j == i ? begin : inside(begin);
+    i = best - 1;
+  }
+}
+
 // "Go to the book / return / bin" with "return" tagged as the verb it also is: an action word
 // inside words that are, together, exactly a name of the map is part of that name.
 void verbs_inside_names(const LabeledText& text, const map::SemanticMap& map,
@@ -525,6 +552,7 @@ void spots_between(const LabeledText& text, const map::SemanticMap& map, const K
 
 // "turn it to the coldest setting": a word the map does not know tagged as an action right
 // after an article, or after an article and one untagged word that is no verb, is a noun.
+// So is a map word after an ordinal ("first position").
 void nouns_after_articles(const LabeledText& text, const std::set<std::string>& known,
                           const KeywordSpec& spec, std::vector<Label>& labels) {
   // Not one opening its line: "[a] Go back to the fridge", "a) Pick up ..." are markers.
@@ -548,6 +576,15 @@ void nouns_after_articles(const LabeledText& text, const std::set<std::string>& 
                            !is_action_word(text.words[i - 1], spec);
     if (after_one || after_two) labels[i] = Label::O;
   }
+  // "on the top layer, first position": a map word tagged as an action after an ordinal is a
+  // place's name, the ordinal its first word.
+  for (std::size_t i = 1; i < labels.size() && i < text.words.size(); ++i)
+    if (labels[i] == Label::BAction && known.count(text.lower(i)) && labels[i - 1] == Label::O &&
+        text.sentences[i - 1] == text.sentences[i] &&
+        (spec.ordinals.count(text.lower(i - 1)) || spec.extremes.count(text.lower(i - 1)))) {
+      labels[i - 1] = Label::BDestination;
+      labels[i] = Label::IDestination;
+    }
 }
 
 // "Wait until the user takes the milk", "hold it until told otherwise": after a subordinator,
@@ -589,7 +626,11 @@ void repeat_openings(const LabeledText& text, std::vector<Label>& labels,
            !spec.sentence_ends.count(text.words[before - 1]) &&
            !spec.clause_joiners.count(text.words[before - 1]))
       --before;
-    const bool opens = before == 0 || text.line_of(before - 1) != text.line_of(i) ||
+    std::size_t line = i, line_end = i;  // "step 3: same with the pepper grinder"
+    while (line > 0 && text.line_of(line - 1) == text.line_of(i)) --line;
+    while (line_end < text.words.size() && text.line_of(line_end) == text.line_of(i)) ++line_end;
+    const bool opens = after_marker(text, line, line_end) == i || before == 0 ||
+                       text.line_of(before - 1) != text.line_of(i) ||
                        spec.sentence_ends.count(text.words[before - 1]) ||
                        spec.clause_joiners.count(text.lower(before - 1)) ||
                        spec.step_joiners.count(text.lower(before - 1));
@@ -648,14 +689,18 @@ void list_item_verbs(const LabeledText& text, std::vector<Label>& labels,
         std::any_of(labels.begin() + static_cast<long>(first),
                     labels.begin() + static_cast<long>(std::min(end, labels.size())),
                     [](Label l) { return l != Label::O; });
-    // "4. both apples on display, go back to the stockroom": or right after a clause mark.
+    // "4. both apples on display, go back to the stockroom", "3. Both are ready to go out
+    // now. Go to the dish pit.": or right after a clause mark or a sentence's end.
     if (marked && !tagged && verb < end && !is_listed_verb(text.lower(verb), spec))
       for (std::size_t i = verb + 1; i + 1 < end; ++i)
-        if (spec.clause_marks.count(text.words[i]) && is_listed_verb(text.lower(i + 1), spec)) {
+        if ((spec.clause_marks.count(text.words[i]) || spec.sentence_ends.count(text.words[i])) &&
+            is_listed_verb(text.lower(i + 1), spec)) {
           verb = i + 1;
           break;
         }
-    if (marked && !tagged && verb < end && is_listed_verb(text.lower(verb), spec)) {
+    // "- position 3 was freed in step 1": a word before a number names a place.
+    const bool numbered = verb + 1 < end && is_number(text.words[verb + 1]);
+    if (marked && !tagged && verb < end && is_listed_verb(text.lower(verb), spec) && !numbered) {
       labels[verb] = Label::BAction;
       inferred[verb] = true;
     }
@@ -789,6 +834,7 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   names_before_of(text, known, mended);
   names_tagged_as_actions(text, known, spec, mended);
   verbs_inside_names(text, map, known, mended);
+  names_across_spans(text, map, known, mended);
   inferred = missed_actions(text, mended, names, spec);
   for (std::size_t i = 0; i < inferred.size() && i < mended.size(); ++i)
     if (inferred[i]) mended[i] = Label::BAction;

@@ -335,6 +335,9 @@ bool StepReader::ground_targets(const StepKeywords& step, const atl::Atom& condi
   if (grounded && !container_for_it) {
     state_.last_targets = targets;
     state_.went_since_target = false;
+    // "open the dishwasher and put the whisk inside": a place acted on is the last place too.
+    if (targets.size() == 1 && map_.find_location(targets.front()))
+      state_.last_place = targets.front();
   }
   state_.last_unknown = !grounded;
   return grounded;

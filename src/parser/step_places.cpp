@@ -358,7 +358,9 @@ void StepReader::part_of_place(StepKeywords& step) const {
         if (&p != &whole) parts.push_back(p.text);
       for (const std::string& part : parts) {
         if (part.empty()) continue;
-        const auto named = candidates(trimmed(part) + " of " + whole_name, false);
+        auto named = candidates(trimmed(part) + " of " + whole_name, false);
+        // "to the pass, in the free spot between the burger and the bottle": the part alone.
+        if (named.size() != 1 && place) named = candidates(trimmed(part), false);
         if (named.size() == 1 && map_.find_location(named[0]) &&
             (place ? named[0] != place->id && map::within(map_, named[0], place->id)
                    : candidates(part, false).size() != 1)) {

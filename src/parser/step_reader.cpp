@@ -252,8 +252,11 @@ std::string StepReader::untagged_place(const StepKeywords& step, bool any_relati
   const bool source_only = location != step.spans.end() &&
                            std::all_of(location->second.begin(), location->second.end(),
                                        [&](const StepPhrase& p) { return is_source(p); });
+  // "take the candy to the bedroom": after "to" and an article, a verb that only takes carries
+  // it there ("collect the sphere to make room" says why).
+  const bool only_takes = !verb_uses(step.verb, "destination", spec_);
   if (step.spans.count("destination") || (location != step.spans.end() && !source_only) ||
-      !verb_uses(step.verb, "destination", spec_))
+      (only_takes && any_relation))
     return "";
   auto tagged = [&](std::size_t i) {
     return std::any_of(step.spans.begin(), step.spans.end(), [&](const auto& role) {
@@ -269,6 +272,9 @@ std::string StepReader::untagged_place(const StepKeywords& step, bool any_relati
     if (!has_alnum(w) || spec_.step_joiners.count(w) ||
         (after_to && (tagged(i) || is_action_word(w, spec_))))
       break;
+    if (after_to && words.empty() && only_takes && !spec_.articles.count(w) &&
+        !spec_.words.ignored.count(text_.lower(i - 1)))
+      return "";
     if (after_to && !spec_.words.ignored.count(w)) words += (words.empty() ? "" : " ") + w;
     after_to = after_to || w == "to" ||
                (any_relation && spec_.words.relations.count(w) && !spec_.sources.count(w));
