@@ -140,6 +140,9 @@ actions:
 # `actions` is tried without each suffix (with the replacement), then with an `e`, then with a
 # doubled last letter undone; irregular forms are looked up.
 suffixes: {ies: y, ied: y, ing: "", es: "", ed: "", s: ""}
+# A list item opening in lower case with a word of 6 letters or more ending in one of these is
+# a note ("- needed to write on the box"), never an action outside the allowed ones.
+participles: [ed, ing]
 # Short forms before a number, read in full before tagging ("pos 34", "obj_5").
 abbreviations: {pos: position, posn: position, obj: object, loc: location}
 irregular: {took: take, taken: take, got: get, brought: bring, held: hold, went: go, drove: drive, came: come, laid: lay, left: leave, put: put, set: set}

@@ -300,6 +300,12 @@ bool opens_with_unknown_verb(const LabeledText& text, const std::vector<Label>& 
       spec.subjects.count(w) || is_pronoun(w, spec) || spec.ordinals.count(w) ||
       spec.words.relations.count(w))
     return false;
+  // "- needed to write on the box": a verb's inflection opening a note is no imperative.
+  constexpr std::size_t kShortestInflection = 6;  // "needed", "placing"; not "feed", "bring"
+  if (c.opens_line && !capital && w.size() >= kShortestInflection &&
+      std::any_of(spec.participles.begin(), spec.participles.end(),
+                  [&](const auto& ending) { return w.ends_with(ending); }))
+    return false;
   // "- currently on position 1 of layer 1": an adverb and where the thing is, no verb.
   constexpr std::size_t kShortestAdverb = 5;
   if (w.size() >= kShortestAdverb && w.ends_with("ly") && c.verb + 1 < c.stop &&

@@ -24,6 +24,7 @@ struct KeywordSpec {
   std::vector<std::pair<std::string, std::string>> suffixes;  // "ing" -> "": placing -> place
   std::map<std::string, std::string> irregular;               // "took" -> "take"
   std::map<std::string, std::string> abbreviations;           // "pos" -> "position"
+  std::vector<std::string> participles;                       // "ed": "needed" opens a note
   std::set<std::string> particles;                            // "up" of "pick up"
   std::set<std::string> articles;       // "the": a word after one is a noun ("the coldest setting")
   std::set<std::string> sentence_ends;  // ".", "!", "?"

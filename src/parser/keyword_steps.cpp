@@ -70,8 +70,12 @@ LabeledText::LabeledText(const std::vector<std::string>& w, const std::vector<in
     const bool acts = std::any_of(words.begin() + static_cast<long>(first),
                                   words.begin() + static_cast<long>(end),
                                   [&](const auto& x) { return is_action_word(x, spec); });
-    // "### Task: move the balls to layer 1" is a title: a "##" line acts only when numbered.
-    const bool header = end - first > 2 && words[first] == "#" && words[first + 1] == "#";
+    // "### Task: move the balls to layer 1" is a title: a "##" line acts only when numbered;
+    // so is "# Swap the tape rolls" ("# ii: Rotate ...", "# 1. Pick ..." are markers).
+    const bool header =
+        end - first > 2 && words[first] == "#" &&
+        (words[first + 1] == "#" ||
+         (end - first > 3 && starts_with_letter(words[first + 1]) && has_alnum(words[first + 2])));
     const bool numbered =
         std::any_of(words.begin() + static_cast<long>(first),
                     words.begin() + static_cast<long>(std::min(end, first + kHeaderMarkerWords)),

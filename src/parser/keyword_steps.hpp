@@ -53,6 +53,9 @@ struct StepKeywords {
 // 3:**") on the line of words [first, end), or `first` when the line has no marker.
 std::size_t after_marker(const LabeledText& text, std::size_t first, std::size_t end);
 
+// Words [from, to) of the text in lower case, joined by spaces.
+std::string words_between(const LabeledText& text, std::size_t from, std::size_t to);
+
 // The words of a keyword's text (its words are joined by single spaces).
 std::size_t word_count(const std::string& text);
 

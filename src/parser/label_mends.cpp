@@ -304,12 +304,6 @@ void names_tagged_as_actions(const LabeledText& text, const std::set<std::string
   }
 }
 
-std::string words_between(const LabeledText& text, std::size_t from, std::size_t to) {
-  std::string out;
-  for (std::size_t i = from; i < to; ++i) out += (out.empty() ? "" : " ") + text.lower(i);
-  return out;
-}
-
 }  // namespace
 
 bool is_exact_name(const map::SemanticMap& map, const std::string& phrase) {
@@ -798,10 +792,7 @@ void corrected_items(const LabeledText& text, const map::SemanticMap& map,
         break;
       }
     }
-    if (in_clause(j)) {  // it has a verb: after a quoted new step, the reason for it
-      reason_after_quote(text, i, labels);
-      continue;
-    }
+    if (in_clause(j)) continue;  // it has a verb
     for (j = i + 2;
          in_clause(j) && text.sentences[j] == text.sentences[i] && !is_name_label(labels[j]); ++j)
       if (const std::size_t n = untagged_name_at(text, labels, j, map, naming, spec); n > 0) {
@@ -812,6 +803,12 @@ void corrected_items(const LabeledText& text, const map::SemanticMap& map,
 }
 
 }  // namespace
+
+std::string words_between(const LabeledText& text, std::size_t from, std::size_t to) {
+  std::string out;
+  for (std::size_t i = from; i < to; ++i) out += (out.empty() ? "" : " ") + text.lower(i);
+  return out;
+}
 
 std::set<std::string> map_words(const map::SemanticMap& map) {
   std::set<std::string> words = naming_words(map);
@@ -859,6 +856,9 @@ std::vector<Label> mend_labels(const LabeledText& text, const std::vector<Label>
   unknown_modifiers(text, known, spec, mended);
   states_of_named_things(text, known, spec, mended);  // after every pass that finds verbs
   subordinate_clauses(text, spec, mended);
+  // After every pass that labels names: the reason after a quoted new step stays a reason.
+  for (std::size_t i = 0; i < mended.size(); ++i)
+    if (corrected_item_at(text, i, spec)) reason_after_quote(text, i, mended);
   return mended;
 }
 

@@ -95,6 +95,16 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
       if (!with.empty()) fit = std::move(with);
     }
     if (fit.size() == 1) return fit;
+    // "the red block (the one on layer 1)": where the bracket says it stands.
+    const auto words = basic_tokenize(phrase.apposition);
+    const auto relation = std::find_if(words.begin(), words.end(), [&](const auto& w) {
+      return spec_.words.relations.count(w) > 0;
+    });
+    if (relation != words.end()) {
+      const auto where = one_of(map::ground(
+          state_.world, trimmed(phrase.text) + " " + joined({relation, words.end()}), spec_.words));
+      if (where.size() == 1) return where;
+    }
   }
   // "Place the blue cube on position 14" after picking one: the one in hand.
   if (state_.held && condition.name != spec_.in_hand && contains(ids, *state_.held))

@@ -392,6 +392,8 @@ void StepReader::free_spot_in_place(StepKeywords& step) const {
           map::within(state_.world, l.id, ids.front()))
         free.push_back(l.id);
     if (free.size() == 1) p.text = free.front();
+    // "the empty spot on layer 3" with several free: the spot, which names none of them alone.
+    if (free.size() > 1) p.text = words_between(text_, before - 2, p.end);
   }
 }
 

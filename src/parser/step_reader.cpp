@@ -215,6 +215,26 @@ bool StepReader::read_untagged(StepKeywords& step, const std::string& where) {
         return std::any_of(role.second.begin(), role.second.end(),
                            [&](const StepPhrase& p) { return p.first == first; });
       });
+  // "bring the beer to the table" with no beer: the words before the places name what the map
+  // lacks, the step is not on what the hand last held.
+  std::size_t places = text_.words.size();
+  for (const auto& [role, phrases] : step.spans)
+    for (const StepPhrase& p : phrases) places = std::min(places, p.first);
+  std::string thing;
+  for (std::size_t i = first;
+       i < places && text_.sentences[i] == text_.sentences[step.word] &&
+       starts_with_letter(text_.words[i]) && !spec_.words.relations.count(text_.lower(i)) &&
+       text_.lower(i) != "to";
+       ++i)
+    thing += (thing.empty() ? "" : " ") + text_.words[i];
+  const bool after_article = first > 0 && spec_.articles.count(text_.lower(first - 1)) > 0;
+  if (!step.spans.empty() && !thing.empty() && after_article &&
+      verb_uses(step.verb, "target", spec_) && candidates(thing).empty() &&
+      !known_.count(detail::lower(first_word(thing)))) {
+    result_.errors.push_back(where + ": the map has nothing called '" + thing + "'");
+    state_.last_unknown = true;
+    return false;
+  }
   if (!step.spans.empty() && (untagged.empty() || (!names_a_source(step) && !one_thing)))
     return true;
   if (!ids.empty()) {
