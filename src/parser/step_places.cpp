@@ -380,7 +380,8 @@ void StepReader::free_spot_in_place(StepKeywords& step) const {
   for (StepPhrase& p : it->second) {
     std::size_t before = p.first;
     while (before > 0 && spec_.words.ignored.count(text_.lower(before - 1))) --before;
-    if (before < 2 || !spec_.words.relations.count(text_.lower(before - 1)) ||
+    if (before < 2 || before - 2 <= step.word ||
+        !spec_.words.relations.count(text_.lower(before - 1)) ||
         !spec_.spot_words.count(text_.lower(before - 2)))
       continue;
     const auto ids = candidates(p.text);
