@@ -1316,6 +1316,9 @@ TEST(Keywords, StepsTextPassesOverReasoningAndReadsJsonLists) {
   EXPECT_EQ(steps("Plan: move it, then keep it.\n\nAnswer:\n1. Pick up object 1.\n").find("keep"),
             std::string::npos);
   EXPECT_NE(steps("Plan: pick up object 1, then keep it.").find("keep"), std::string::npos);
+  // Numbers in words after a word the map numbers by.
+  EXPECT_EQ(steps("1. Pick up object one and put it on layer two, one at a time."),
+            "1. Pick up object 1 and put it on layer 2, one at a time.");
   // Short forms before a number read in full; other words that begin so stay.
   EXPECT_EQ(steps("1. grab obj 3, set it on pos. 34 (posh pos)"),
             "1. grab object 3, set it on position 34 (posh pos)");
@@ -1496,6 +1499,22 @@ TEST(Keywords, WhatSetABTaught) {
                "step 1 : grab/A the nut/T , set/A it/T down on the top/D of/d the/d desk/d | "
                "step 2 : same with the candy/T",
                {"On(nut, desk_top)", "On(candy, desk_top)"});
+}
+
+TEST(Keywords, WhatSetADTaught) {
+  // A bracket after one more word says which: "the yellow one (the block)".
+  expect_goals("household_service",
+               "1 . fetch/A the yellow/T one ( the block ) and drop/A it/T on position/D 5/d of/d "
+               "layer/d 2/d",
+               {"On(object_4, position_25)"});
+  // "the drawer below (drawer 2 of desk 1)": the name in the bracket.
+  expect_goals("eval/parser_maps/open_office.xml",
+               "1 . open/A drawer/D 1/d of/d desk/d 1/d | 2 . put/A the usb/T stick/t in the "
+               "drawer/D below ( drawer/D 2/d of/d desk/d 1/d )",
+               {"Open(desk_1_drawer_1)", "On(usb_stick, desk_1_drawer_2)"});
+  // "pick [phone_charger]" with no phone charger is reported.
+  expect_one_error("eval/parser_maps/open_office.xml", "1 . pick/A [ phone _ charger ]",
+                   "nothing called 'phone charger'");
 }
 
 TEST(Keywords, AThingThatGoesToAPlaceIsPutThere) {

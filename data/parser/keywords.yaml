@@ -143,6 +143,9 @@ suffixes: {ies: y, ied: y, ing: "", es: "", ed: "", s: ""}
 # A list item opening in lower case with a word of 6 letters or more ending in one of these is
 # a note ("- needed to write on the box"), never an action outside the allowed ones.
 participles: [ed, ing]
+# Numbers in words after a word the map numbers things by ("desk one" -> "desk 1").
+number_words: {one: 1, two: 2, three: 3, four: 4, five: 5, six: 6, seven: 7, eight: 8,
+               nine: 9, ten: 10}
 # Short forms before a number, read in full before tagging ("pos 34", "obj_5").
 abbreviations: {pos: position, posn: position, obj: object, loc: location}
 irregular: {took: take, taken: take, got: get, brought: bring, held: hold, went: go, drove: drive, came: come, laid: lay, left: leave, put: put, set: set}

@@ -93,6 +93,9 @@ void read_inflections(const YAML::Node& root, const std::string& path, KeywordSp
   for (const auto& entry : mapping(root, "irregular", path, true))
     spec.irregular[lower(entry.first.as<std::string>())] = lower(entry.second.as<std::string>());
   spec.participles = optional_list(root, "participles", path);
+  if (const YAML::Node numbers = mapping(root, "number_words", path, false))
+    for (const auto& entry : numbers)
+      spec.number_words[lower(entry.first.as<std::string>())] = entry.second.as<std::string>();
   if (const YAML::Node abbreviations = mapping(root, "abbreviations", path, false))
     for (const auto& entry : abbreviations)
       spec.abbreviations[lower(entry.first.as<std::string>())] =

@@ -24,6 +24,7 @@ struct KeywordSpec {
   std::vector<std::pair<std::string, std::string>> suffixes;  // "ing" -> "": placing -> place
   std::map<std::string, std::string> irregular;               // "took" -> "take"
   std::map<std::string, std::string> abbreviations;           // "pos" -> "position"
+  std::map<std::string, std::string> number_words;            // "one" -> "1"
   std::vector<std::string> participles;                       // "ed": "needed" opens a note
   std::set<std::string> particles;                            // "up" of "pick up"
   std::set<std::string> articles;       // "the": a word after one is a noun ("the coldest setting")

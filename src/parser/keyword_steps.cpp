@@ -517,11 +517,18 @@ class StepGatherer {
     extend_by_modifiers(text_, p, tagged_, known_, map_, spec_);
     extend_by_misspelt_words(text_, p, tagged_, known_, map_, spec_);
     extend_to_bracket(text_, p, known_);
-    p.apposition = apposition_at(text_, p.end);
+    // "the yellow one (the block)", "the drawer below (drawer 2 of desk 1)": one untagged word
+    // may stand between the phrase and the bracket that says which.
+    std::size_t at = p.end;
+    if (at + 1 < text_.words.size() && !tagged_.count(at) && starts_with_letter(text_.words[at]) &&
+        !spec_.words.relations.count(text_.lower(at)) && text_.lower(at) != "to" &&
+        opens_bracket(text_.words[at + 1]) && text_.line_of(at) == text_.line_of(p.first))
+      ++at;
+    p.apposition = apposition_at(text_, at);
     // "take the milk to the desk (put it on desk_top)": a bracket opening with a verb is a step.
-    if (!p.apposition.empty() && opens_bracket_with_verb(text_, p.end + 1, actions_))
+    if (!p.apposition.empty() && opens_bracket_with_verb(text_, at + 1, actions_))
       p.apposition.clear();
-    if (!p.apposition.empty()) bracket_end_ = p.end + word_count(p.apposition) + 2;
+    if (!p.apposition.empty()) bracket_end_ = at + word_count(p.apposition) + 2;
     return p;
   }
 
@@ -712,6 +719,8 @@ std::string untagged_object(const LabeledText& text, std::size_t verb, const Key
     if (!same_line(i)) break;
     const std::string w = text.lower(i);
     if (out.empty() && w == "to") continue;  // "go to the hallway"
+    // "pick [phone_charger]": the names in a bracket after the verb, an id's words.
+    if ((out.empty() && opens_bracket(w)) || (!out.empty() && w == "_")) continue;
     // "the roll of labels": a verb right after an article is a name's noun.
     const bool after_article = spec.words.ignored.count(text.lower(i - 1)) > 0;
     if (!has_alnum(w) || w == "to" || spec.words.relations.count(w) || spec.step_joiners.count(w) ||

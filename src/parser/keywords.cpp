@@ -1,10 +1,12 @@
 #include "llmbt/parser/keywords.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "../common/answer_text.hpp"
 #include "keyword_spec.hpp"
 #include "keyword_steps.hpp"
+#include "llmbt/parser/wordpiece.hpp"
 #include "step_reader.hpp"
 
 namespace llmbt::parser {
@@ -126,6 +128,42 @@ std::string inline_items_ended(std::string text) {
   return text;
 }
 
+// "go to desk one" -> "go to desk 1": a number in words after a word the map's names number
+// things by.
+std::string numbers_in_digits(std::string text, const map::SemanticMap& map,
+                              const std::map<std::string, std::string>& number_words) {
+  std::set<std::string> numbered;  // "desk" of "desk 1", "position" of "position 2 of ..."
+  auto add = [&](std::string name) {
+    std::replace(name.begin(), name.end(), '_', ' ');  // ids: "object_5"
+    const auto words = basic_tokenize(name);
+    for (std::size_t i = 1; i < words.size(); ++i)
+      if (is_number(words[i])) numbered.insert(words[i - 1]);
+  };
+  for (const auto& l : map.locations)
+    for (const std::string* name : {&l.name, &l.id}) add(*name);
+  for (const auto& o : map.objects)
+    for (const std::string* name : {&o.name, &o.id}) add(*name);
+  auto letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; };
+  std::string last;  // the word before, lower case
+  for (std::size_t i = 0; i < text.size();) {
+    if (!letter(text[i])) {
+      if (text[i] != ' ') last.clear();
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    while (end < text.size() && letter(text[end])) ++end;
+    const std::string word = detail::lower(text.substr(i, end - i));
+    if (const auto n = number_words.find(word); n != number_words.end() && numbered.count(last)) {
+      text.replace(i, end - i, n->second);
+      end = i + n->second.size();
+    }
+    last = word;
+    i = end;
+  }
+  return text;
+}
+
 // Whether a line of the text opens with a question marker ("**QUESTION:** Which ..."), in
 // any case.
 bool asks(const std::string& text, const std::vector<std::string>& markers) {
@@ -146,7 +184,9 @@ std::string KeywordParser::steps_text(std::string_view answer, const map::Semant
       detail::answer_text(answer, spec_->reasoning_labels, spec_->words.relations);
   return asks(text, spec_->question_markers)
              ? std::string()
-             : expanded(spaced_ids(inline_items_ended(text), map), spec_->abbreviations);
+             : numbers_in_digits(
+                   expanded(spaced_ids(inline_items_ended(text), map), spec_->abbreviations), map,
+                   spec_->number_words);
 }
 
 bool KeywordParser::means_an_action(const std::string& word) const {

@@ -301,6 +301,12 @@ std::vector<std::string> StepReader::ground(const StepPhrase& phrase, bool targe
     return {*state_.held};
   if (target)
     if (auto group = group_named(trimmed(phrase.text)); !group.empty()) return group;
+  // "put it in the drawer below (drawer 2 of desk 1)": a bracket that is a name says which.
+  if (!phrase.apposition.empty() && is_exact_name(map_, phrase.apposition) &&
+      !is_exact_name(map_, trimmed(phrase.text)))
+    if (auto named = map::ground(state_.world, phrase.apposition, spec_.words);
+        named.size() == 1 && (map_.find_object(named.front()) != nullptr) == target)
+      return named;
   auto ids = candidates(phrase.text);
   // "the middle of layer 3 (position_33)": what the brackets name when the words fit nothing.
   if (ids.empty() && !phrase.apposition.empty()) ids = candidates(phrase.apposition);

@@ -369,6 +369,21 @@ void StepReader::part_of_place(StepKeywords& step) const {
         }
       }
     }
+    // "put it in the drawer below (drawer 2 of desk 1)": a name of the map that one of the
+    // other phrases fits is the place they all mean.
+    for (const StepPhrase& exact : phrases) {
+      if (!is_exact_name(map_, trimmed(exact.text))) continue;
+      const auto id = candidates(exact.text, false);
+      const bool fits_all =
+          id.size() == 1 && std::all_of(phrases.begin(), phrases.end(), [&](const StepPhrase& p) {
+            const auto ids = candidates(trimmed(p.text), false);  // "the drawer below"
+            return &p == &exact || std::find(ids.begin(), ids.end(), id.front()) != ids.end();
+          });
+      if (fits_all && phrases.size() > 1) {
+        phrases = {StepPhrase{id.front(), phrases.front().first, phrases.back().end, {}}};
+        return;
+      }
+    }
   }
 }
 

@@ -206,7 +206,8 @@ bool StepReader::read_untagged(StepKeywords& step, const std::string& where) {
   std::size_t first = step.word + 1;
   while (first < text_.words.size() &&
          (spec_.particles.count(text_.lower(first)) ||
-          spec_.words.ignored.count(text_.lower(first)) || text_.lower(first) == "to"))
+          spec_.words.ignored.count(text_.lower(first)) || text_.lower(first) == "to" ||
+          text_.words[first] == "(" || text_.words[first] == "["))
     ++first;
   const auto ids = untagged.empty() ? std::vector<std::string>{} : candidates(untagged);
   const bool one_thing =
