@@ -1517,6 +1517,22 @@ TEST(Keywords, WhatSetADTaught) {
                    "nothing called 'phone charger'");
 }
 
+TEST(Keywords, WhatSetAETaught) {
+  // "b.. no actually slot 2 of rack B": the correction opens no name.
+  expect_goals("eval/parser_maps/hospital_lab.xml",
+               "1 . pick/A up the orange/T centrifuge/t tube/t and put/A it/T on slot/D 3/d of/d "
+               "rack/d b/d . . no/T actually/t slot/t 2/t of/t rack/t B/t",
+               {"On(centrifuge_tube, rack_b_slot_2)"});
+  // "the last slot of rack A": the letter stays with the ordinal's place.
+  expect_goals("eval/parser_maps/hospital_lab.xml",
+               "1 . Pick/A up the purple/T blood/t tube/t from slot/L 2/l of/l rack/l A/l . | 2 . "
+               "Put/A it/T in the last slot/D of/d rack/d A .",
+               {"On(tube_2, rack_a_slot_6)"});
+  // "grab the pipette, it goes on the left tray".
+  expect_goals("eval/parser_maps/hospital_lab.xml",
+               "1 . grab/A the pipette/T , it/T goes/A on the left/D tray/d", {"On(pipette, left_tray)"});
+}
+
 TEST(Keywords, AThingThatGoesToAPlaceIsPutThere) {
   expect_goals("cargo_sorting", "1 . Then the blue/T block/t goes to position 1 of layer 3",
                {"On(object_10, position_31)"});

@@ -34,7 +34,7 @@ spot_words: [slot, spot, gap, space, place, position, room, opening]
 # of them that is free.
 free_words: [empty, free, vacant, unused, spare]
 # "the free spot next to the baguette": the free slot nearest the thing, beside its own.
-beside: ["next to", beside, near, "close to"]
+beside: ["next to", beside, near, "close to", after]
 # "the spot right above the juice": the nearest slot straight over (under) the thing's place.
 above: [above]
 below: [below, under, beneath, underneath]

@@ -212,6 +212,18 @@ std::optional<std::vector<Keyword>> arrow_step(std::vector<Keyword> keywords, st
   for (std::size_t i = thing ? thing->word + word_count(thing->text) : arrow; i < arrow; ++i)
     if (!starts_with_letter(text.words[i]) || spec.words.relations.count(text.lower(i)))
       next_to_thing = false;
+  // "grab the pipette, it goes on the left tray": "it" right before a word arrow is what goes,
+  // whatever acted before it.
+  const auto pronoun = std::find_if(keywords.begin(), keywords.end(), [&](const Keyword& k) {
+    return k.role == "Target" && k.word + word_count(k.text) == arrow &&
+           is_pronoun(detail::lower(k.text), spec);
+  });
+  if (words && acted && pronoun != keywords.end()) {
+    std::erase_if(keywords, in(g + 1, stop));
+    keywords.push_back({spec.arrow_verb, "Action", text.line_of(g), pronoun->word, true});
+    keywords.push_back({place, "Destination", text.line_of(g), g + 1, false});
+    return keywords;
+  }
   if ((!acted && !thing) || (words && (acted || !next_to_thing))) return std::nullopt;
   // "move object_5 -> position_23": a verb before the arrow that places things and names no
   // place yet takes the place itself.

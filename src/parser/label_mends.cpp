@@ -212,7 +212,10 @@ void unknown_modifiers(const LabeledText& text, const std::set<std::string>& kno
         !spec.states.count(w) && !spec.subjects.count(w) && !spec.step_joiners.count(w) &&
         !spec.never_verbs.count(w) && !spec.ordinals.count(w) && !spec.extremes.count(w) &&
         !spec.list_words.count(w) && !spec.sources.count(w) && !spec.rewordings.count(w) &&
-        !opens_item_in_capitals(text, i - 1) && w != "to" && w != "of";
+        std::find(spec.corrections.begin(), spec.corrections.end(), w) ==
+            spec.corrections.end() &&  // "no actually / slot 2 of rack B"
+        !opens_item_in_capitals(text, i - 1) &&
+        w != "to" && w != "of";
     if (!modifier) continue;
     labels[i - 1] = l;
     labels[i] = inside(l);
@@ -342,7 +345,14 @@ std::pair<std::size_t, std::size_t> widened(const LabeledText& text,
   std::size_t before = 0, after = 0;
   while (before < kWiden && first > before && can_take(first - before - 1)) ++before;
   while (after < kWiden && end + after < text.words.size() && can_take(end + after)) ++after;
-  const std::size_t alone = map::ground(map, words_between(text, first, end), spec.words).size();
+  // "the last slot of rack / A": an ordinal's place is named by the words after it.
+  auto fitting = [&](std::size_t from, std::size_t to) {
+    if (from < to &&
+        (spec.ordinals.count(text.lower(from)) || spec.extremes.count(text.lower(from))))
+      ++from;
+    return map::ground(map, words_between(text, from, to), spec.words).size();
+  };
+  const std::size_t alone = fitting(first, end);
   std::pair<std::size_t, std::size_t> best{first, end};
   std::size_t fewest = alone == 0 ? SIZE_MAX : alone;
   // "position of the pickup / counter": a phrase ends where a name of the map ends, of a
@@ -358,7 +368,7 @@ std::pair<std::size_t, std::size_t> widened(const LabeledText& text,
     for (std::size_t a = 0; a <= after; ++a) {
       if (a == 0 && b == 0) continue;
       const std::string phrase = words_between(text, first - b, end + a);
-      const std::size_t fits = map::ground(map, phrase, spec.words).size();
+      const std::size_t fits = fitting(first - b, end + a);
       if (fits == 0) continue;
       const bool ends_now = ends_a_name(end + a) && !ends_a_name(best.second);
       // "potting / bench slot 4": taking in a span the tagger split off explains its words.

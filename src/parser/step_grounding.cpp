@@ -32,7 +32,9 @@ std::string StepReader::trimmed(std::string phrase) const {
     if (const std::size_t space = phrase.rfind(' '); space != std::string::npos) {
       const std::string last = lower(phrase.substr(space + 1));
       // "shelf A", "slot 3 of shelf a": a letter that ends a name of the map is no article.
-      const bool letter = last.size() == 1 && is_exact_name(map_, phrase);
+      const bool letter =
+          last.size() == 1 && (std::isupper(static_cast<unsigned char>(phrase.back())) != 0 ||
+                               is_exact_name(map_, phrase));
       if (spec_.words.relations.count(last) || spec_.step_joiners.count(last) ||
           (spec_.words.ignored.count(last) && !letter)) {
         phrase.erase(space);

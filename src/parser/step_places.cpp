@@ -469,8 +469,10 @@ std::vector<std::string> StepReader::spot_between(const map::Vec3& a, const map:
 // furniture called shelf: the highest of its parts.
 std::vector<std::string> StepReader::ordinal_place(const std::string& phrase) const {
   std::vector<std::string> words;
-  for (auto& w : basic_tokenize(phrase))
-    if (!spec_.words.ignored.count(w)) words.push_back(std::move(w));
+  const auto all = basic_tokenize(phrase);
+  for (std::size_t i = 0; i < all.size(); ++i)  // "of rack A": a last letter is no article
+    if (!spec_.words.ignored.count(all[i]) || (i + 1 == all.size() && all[i].size() == 1))
+      words.push_back(all[i]);
   if (words.size() < 2) return {};
   // "the frist position": an ordinal misspelt as names are.
   std::set<std::string> ordinal_words;
