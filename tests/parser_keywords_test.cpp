@@ -1530,7 +1530,20 @@ TEST(Keywords, WhatSetAETaught) {
                {"On(tube_2, rack_a_slot_6)"});
   // "grab the pipette, it goes on the left tray".
   expect_goals("eval/parser_maps/hospital_lab.xml",
-               "1 . grab/A the pipette/T , it/T goes/A on the left/D tray/d", {"On(pipette, left_tray)"});
+               "1 . grab/A the pipette/T , it/T goes/A on the left/D tray/d",
+               {"On(pipette, left_tray)"});
+}
+
+TEST(Keywords, WhatSetAFTaught) {
+  // "an empty position of layer 2" with several free, the place tagged as where it is.
+  expect_one_error("cargo_sorting",
+                   "1 . Pick/A up the yellow/T cylinder/t . | 2 . Place/A it/T on an empty "
+                   "position of layer/L 2/l .",
+                   "position of layer 2");
+  // "the milk an put it": a verb before "it" after a misspelt "and" is no noun.
+  expect_goals("household_service",
+               "1 . grab/A the milk/T an put/A it/T on the top/D of/d the/d counter/d",
+               {"On(milk, counter_top)"});
 }
 
 TEST(Keywords, AThingThatGoesToAPlaceIsPutThere) {

@@ -574,6 +574,10 @@ void nouns_after_articles(const LabeledText& text, const std::set<std::string>& 
     if (labels[i] != Label::BAction || known.count(text.lower(i)) ||
         spec.ordinals.count(text.lower(i)) || spec.extremes.count(text.lower(i)))
       continue;
+    // "grab the milk an put it on ...": a verb before "it" or an article acts, a typo before it.
+    if (i + 1 < text.words.size() &&
+        (is_pronoun(text.lower(i + 1), spec) || spec.articles.count(text.lower(i + 1))))
+      continue;
     const bool after_one = article(i - 1);
     const bool after_two = i > 1 && article(i - 2) && labels[i - 1] == Label::O &&
                            starts_with_letter(text.words[i - 1]) &&

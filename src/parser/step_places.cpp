@@ -390,27 +390,31 @@ void StepReader::part_of_place(StepKeywords& step) const {
 // "to the empty spot on the top shelf": a place after a spot word and a relation is its one
 // free slot, when it has exactly one (with several, the place itself will do).
 void StepReader::free_spot_in_place(StepKeywords& step) const {
-  const auto it = step.spans.find("destination");
-  if (it == step.spans.end()) return;
-  for (StepPhrase& p : it->second) {
-    std::size_t before = p.first;
-    while (before > 0 && spec_.words.ignored.count(text_.lower(before - 1))) --before;
-    if (before < 2 || before - 2 <= step.word ||
-        !spec_.words.relations.count(text_.lower(before - 1)) ||
-        !spec_.spot_words.count(text_.lower(before - 2)))
-      continue;
-    const auto ids = candidates(p.text);
-    if (ids.size() != 1 || !map_.find_location(ids.front())) continue;
-    const std::set<std::string> taken = taken_places();
-    std::vector<std::string> free;
-    for (const auto& l : state_.world.locations)
-      if (l.kind == map::LocationKind::Slot && l.id != ids.front() && !taken.count(l.id) &&
-          map::within(state_.world, l.id, ids.front()))
-        free.push_back(l.id);
-    if (free.size() == 1) p.text = free.front();
-    // "the empty spot on layer 3" with several free: the spot, which names none of them alone.
-    if (free.size() > 1) p.text = words_between(text_, before - 2, p.end);
-  }
+  for (const char* role : {"destination", "location"})
+    if (const auto it = step.spans.find(role); it != step.spans.end())
+      for (StepPhrase& p : it->second) free_spot_in(step, p);
+}
+
+// The free spot a place phrase `p` of `step` is said to have.
+void StepReader::free_spot_in(const StepKeywords& step, StepPhrase& p) const {
+  std::size_t before = p.first;
+  while (before > 0 && spec_.words.ignored.count(text_.lower(before - 1))) --before;
+  // "the empty spot on the top shelf", "an empty position of layer 2".
+  if (before < 2 || before - 2 <= step.word ||
+      (!spec_.words.relations.count(text_.lower(before - 1)) && text_.lower(before - 1) != "of") ||
+      !spec_.spot_words.count(text_.lower(before - 2)))
+    return;
+  const auto ids = candidates(p.text);
+  if (ids.size() != 1 || !map_.find_location(ids.front())) return;
+  const std::set<std::string> taken = taken_places();
+  std::vector<std::string> free;
+  for (const auto& l : state_.world.locations)
+    if (l.kind == map::LocationKind::Slot && l.id != ids.front() && !taken.count(l.id) &&
+        map::within(state_.world, l.id, ids.front()))
+      free.push_back(l.id);
+  if (free.size() == 1) p.text = free.front();
+  // "the empty spot on layer 3" with several free: the spot, which names none of them alone.
+  if (free.size() > 1) p.text = words_between(text_, before - 2, p.end);
 }
 
 // The free slots (any, without `free_only`) nearest to slot or place `at`, beside it under the

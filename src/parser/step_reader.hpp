@@ -72,6 +72,7 @@ class StepReader {
   void things_that_say_where(StepKeywords& step) const;
   void part_of_place(StepKeywords& step) const;
   void free_spot_in_place(StepKeywords& step) const;
+  void free_spot_in(const StepKeywords& step, StepPhrase& p) const;
   bool is_source(const StepPhrase& p) const;
   std::string container_of(const std::string& id, const atl::Atom& condition) const;
   const atl::TypeSpec* target_type(const atl::Atom& condition) const;
