@@ -1546,6 +1546,18 @@ TEST(Keywords, WhatSetAFTaught) {
                {"On(milk, counter_top)"});
 }
 
+TEST(Keywords, WhatSetAGTaught) {
+  // "the block sitting on / position 1" with the place tagged as a second thing.
+  expect_goals("cargo_sorting",
+               "1 . Move/A the block/T sitting on position/T 1/t over to position/D 12/d .",
+               {"On(object_1, position_12)"});
+  // "-- actually make that position 6 of tray 2".
+  expect_goals("cargo_sorting",
+               "1 . move/A object/T 5/t to position/D 14/d - - actually make that position/D "
+               "15/d",
+               {"On(object_5, position_15)"});
+}
+
 TEST(Keywords, AThingThatGoesToAPlaceIsPutThere) {
   expect_goals("cargo_sorting", "1 . Then the blue/T block/t goes to position 1 of layer 3",
                {"On(object_10, position_31)"});

@@ -100,7 +100,9 @@ std::size_t correction_at(const LabeledText& text, std::size_t i, const KeywordS
       another > 0)
     return after - i + another;
   // "..., I mean the ball bin": a correction of several words needs nothing after it.
-  if (!has_alnum(text.words[next]) || is_action_word(text.words[next], spec) || n > 1) return n;
+  if (!has_alnum(text.words[next]) || is_action_word(text.words[next], spec) || n > 1 ||
+      spec.rewordings.count(text.lower(next)))  // "-- actually make that position 6"
+    return n;
   return 0;
 }
 

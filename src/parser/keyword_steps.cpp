@@ -655,8 +655,18 @@ class StepGatherer {
                            return spec_.words.ignored.count(detail::lower(w)) > 0;
                          });
     }();
+    // "the block sitting on / position 1" with the place tagged as a second thing: after a
+    // participle or a verb of state and a relation.
+    std::size_t relation = k.word;
+    while (relation > 0 && spec_.words.ignored.count(text_.lower(relation - 1))) --relation;
+    const bool place_after_relation =
+        relation > 1 && spec_.words.relations.count(text_.lower(relation - 1)) &&
+        (spec_.states.count(text_.lower(relation - 2)) ||
+         std::any_of(spec_.participles.begin(), spec_.participles.end(),
+                     [&](const auto& e) { return text_.lower(relation - 2).ends_with(e); })) &&
+        names_places(map_, k.text, spec_);
     if (k.role == "Target" && spans.count("target") && !spans.count("location") &&
-        (spec_.words.relations.count(words.front()) || after_relation))
+        (spec_.words.relations.count(words.front()) || after_relation || place_after_relation))
       return "location";
     return detail::lower(k.role);
   }

@@ -133,7 +133,15 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
   }
   // "the blue cube from position 2", "at position 31", "on layer 3": where it stands now,
   // unless those words say where it goes.
-  const std::size_t at = phrase.end;
+  // "the block sitting on position 1", "the cup that is on the table": past how it stands.
+  std::size_t at = phrase.end;
+  constexpr std::size_t kShortestParticiple = 5;  // "lying"
+  while (at + 1 < text_.words.size() && text_.sentences[at] == text_.sentences[phrase.first] &&
+         (spec_.states.count(text_.lower(at)) || spec_.subjects.count(text_.lower(at)) ||
+          (text_.lower(at).size() >= kShortestParticiple &&
+           std::any_of(spec_.participles.begin(), spec_.participles.end(),
+                       [&](const auto& e) { return text_.lower(at).ends_with(e); }))))
+    ++at;
   if (at + 1 < text_.words.size() && text_.sentences[at] == text_.sentences[phrase.first]) {
     const std::string relation = text_.lower(at);
     const bool source = spec_.sources.count(relation) > 0;
