@@ -581,6 +581,12 @@ TEST(OfflineStepWriter, WritesTheStepsOfDirectRequests) {
 }
 
 TEST(OfflineStepWriter, DropsPolitenessWhereverItStands) {
+  // ... with the commas around it, and "too" at the end.
+  EXPECT_EQ(offline("household_service", "Take the bread, if you can, to position 9 of the table."),
+            moved({{"the bread", "position 9 of the table"}}));
+  EXPECT_EQ(
+      offline("cargo_sorting", "put the red block on layer 2 and the blue ball on layer 2 too"),
+      moved({{"the red block", "layer 2"}, {"the blue ball", "layer 2"}}));
   const std::string milk_to_desk = moved({{"the milk", "the top of the desk"}});
   EXPECT_EQ(offline("household_service", "put the milk please on the table"),
             moved({{"the milk", "the table"}}));
@@ -601,14 +607,15 @@ TEST(OfflineStepWriter, DropsPolitenessWhereverItStands) {
 }
 
 TEST(OfflineStepWriter, DeliversWhereTheUserSaysTheyAre) {
+  // At a piece of furniture with one surface: on that surface, as users.yaml's places are.
   EXPECT_EQ(offline("household_service", "I'm at the desk, bring me the milk"),
-            moved({{"the milk", "the desk"}}));
+            moved({{"the milk", "the top of the desk"}}));
   EXPECT_EQ(offline("household_service", "bring me the milk, I\u2019m in the kitchen"),
             moved({{"the milk", "the kitchen"}}));
   EXPECT_EQ(offline("household_service", "I'm in the kitchen bring me the milk"),
             moved({{"the milk", "the kitchen"}}));
   EXPECT_EQ(offline("household_service", "bring me the milk I am at the desk"),
-            moved({{"the milk", "the desk"}}));
+            moved({{"the milk", "the top of the desk"}}));
   EXPECT_EQ(
       offline("household_service", "I am sitting at the table. Could you bring me the juice?"),
       moved({{"the juice", "the table"}}));

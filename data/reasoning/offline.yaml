@@ -11,7 +11,7 @@ politeness: [please, pls, plz, "thank you", "thank you so much", thanks, "thanks
              "if you can", "if you could", "if possible", "could you", "can you",
              "would you", "will you", "could u", "can u", "would you be so kind as to", kindly,
              robot, hey, hello, hi, okay, ok, "i want you to", "i would like you to",
-             "i'd like you to"]
+             "i'd like you to", too, "as well"]
 
 # Request openings by what they ask. `deliver` brings the objects named to where the user is;
 # `bring` to the place the request names, else to where the user is; `place` to the place the

@@ -213,6 +213,11 @@ std::pair<Words, bool> Reader::without(const Words& words,
     if (n > 0 && !in_a_name(words, i, n)) {
       found = true;
       i += n;
+      // "take the bread, if you can, to ...": the commas around it go with it.
+      if (!out.empty() && out.back() == "," && i < words.size() && words[i] == ",") {
+        out.pop_back();
+        ++i;
+      }
     } else {
       out.push_back(words[i++]);
     }
@@ -279,7 +284,13 @@ std::optional<std::size_t> Reader::place_after_subject(const Words& words, std::
 std::optional<Grounded> Reader::user_place(const Words& clause) const {
   const auto from = place_after_subject(clause, 0);
   if (!from) return std::nullopt;
-  return ground(joined(clause, *from, clause.size()), false);
+  Grounded place = ground(joined(clause, *from, clause.size()), false);
+  // "I'm at the desk": things for the user go on its top, the one surface it has.
+  std::vector<std::string> surfaces;
+  for (const auto& l : map_.locations)
+    if (l.parent == place.id && l.kind == map::LocationKind::Surface) surfaces.push_back(l.id);
+  if (surfaces.size() == 1) place.id = surfaces.front();
+  return place;
 }
 
 // The numbered steps of every request in turn, or the first question one of them raises. A
