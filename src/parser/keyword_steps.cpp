@@ -571,8 +571,8 @@ class StepGatherer {
   // correction asks for it ("Actually, make that the lower tray"); the correction takes back
   // the old one. False when `k` is no such phrase.
   bool reword(const Keyword& k) {
-    const Rewording r =
-        steps_.empty() ? Rewording{} : rewording_at(text_, k, steps_.back().word, spec_, known_);
+    if (steps_.empty()) return false;
+    const Rewording r = rewording_at(text_, k, steps_.back().word, spec_, known_);
     const StepKeywords* reworded = r.item > 0 ? last_step_of_item(r.item) : &steps_.back();
     if (r.asks == 0 || !reworded) return false;
     StepKeywords again = *reworded;
