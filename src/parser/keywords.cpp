@@ -134,7 +134,7 @@ std::string numbers_in_digits(std::string text, const map::SemanticMap& map,
                               const std::map<std::string, std::string>& number_words) {
   std::set<std::string> numbered;  // "desk" of "desk 1", "position" of "position 2 of ..."
   auto add = [&](std::string name) {
-    std::replace(name.begin(), name.end(), '_', ' ');  // ids: "object_5"
+    std::replace(name.begin(), name.end(), '_', ' ');  // an id is words joined by _
     const auto words = basic_tokenize(name);
     for (std::size_t i = 1; i < words.size(); ++i)
       if (is_number(words[i])) numbered.insert(words[i - 1]);
