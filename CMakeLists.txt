@@ -76,6 +76,7 @@ add_library(llmbt SHARED
   src/world/callback_world.cpp
   src/update/expand.cpp
   src/update/update_loop.cpp
+  src/update/lookahead.cpp
   src/update/circles.cpp
   src/update/trace.cpp
   src/plan/applicable.cpp

@@ -3,6 +3,8 @@
 // random disturbances over many seeds end in Success.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "llmbt/atl/atl.hpp"
 #include "llmbt/map/map_xml.hpp"
 #include "llmbt/update/update_loop.hpp"
@@ -21,13 +23,14 @@ struct Outcome {
 };
 
 Outcome run_map(const map::SemanticMap& m, const std::string& goals_text,
-                const std::vector<world::Disturbance>& disturbances) {
+                const std::vector<world::Disturbance>& disturbances,
+                const update::Bounds& bounds = {}, update::Trace* trace = nullptr) {
   const atl::Library lib = atl::load_library(data("atl/" + map::to_string(m.robot.kind) + ".yaml"));
   const auto goals = atl::parse_atoms(goals_text, "goals", 0);
   world::KinematicSimulator sim(m, world::load_simulator_config(data("world/simulator.yaml")),
                                 disturbances, 7);
   bt::Tree tree = update::initial_tree(lib, goals);
-  Outcome out{update::run(tree, sim, update::Task{lib, goals}, update::Bounds{}), {}, {}};
+  Outcome out{update::run(tree, sim, update::Task{lib, goals}, bounds, trace), {}, {}};
   out.not_applied = sim.pending_disturbances();
   out.final_map = sim.observe();
   return out;
@@ -208,6 +211,48 @@ TEST(FixedArm, OpensADrawerWithinReach) {
     EXPECT_EQ(out.result.verdict, update::Verdict::Success) << disturbance << out.result.reason;
     EXPECT_EQ(out.final_map.find_object("mat")->on, std::optional<std::string>("table"));
   }
+}
+
+// The cup to hold stands behind the plate's goal spot. Placed first, the plate blocks the cup;
+// held first, the cup keeps the hand from the plate: the paper's loop ends with the two goals
+// conflicting, in both orders. Looking ahead in the simulator's model, BTs Update sets the cup
+// down out of the plate's way first (a stepping stone), then reaches both goals.
+TEST(Lookahead, SetsAnObjectDownOutOfTheWayFirstWhenTheGoalsWouldFight) {
+  const char* size = R"(z="0.03" size_x="0.06" size_y="0.06" size_z="0.06")";
+  const map::SemanticMap m =
+      table_with(slot("front", 0.32, -0.12) + slot("back", 0.47, -0.12) + slot("side", 0.32, 0.24) +
+                 slot("side_back", 0.47, 0.24) + thing("cup", "back", 0.47, -0.12, size) +
+                 thing("plate", "side", 0.32, 0.24, size));
+  const char* goals = "Holding(cup); On(plate, front)";
+  update::Bounds paper;
+  paper.max_lookaheads = 0;
+  const Outcome alone = run_map(m, goals, {}, paper);
+  EXPECT_EQ(alone.result.verdict, update::Verdict::ConflictingGoals) << alone.result.reason;
+
+  std::ostringstream lines;
+  update::Trace trace(&lines);
+  const Outcome ahead = run_map(m, goals, {}, {}, &trace);
+  EXPECT_EQ(ahead.result.verdict, update::Verdict::Success) << ahead.result.reason;
+  EXPECT_NE(lines.str().find(R"("event":"lookahead","when":"start")"), std::string::npos);
+  EXPECT_NE(lines.str().find(R"("event":"stone","stone":"On(cup, )"), std::string::npos)
+      << lines.str();
+}
+
+// A task that is done as the paper's loop does it is not changed by looking ahead: the model
+// reaches the goals at the start, and the run never looks for stones.
+TEST(Lookahead, LeavesARunTheLoopCompletesAsItIs) {
+  const map::SemanticMap m = map::read_map_file(data("scenes/cargo_sorting.xml"));
+  const auto drop = world::parse_disturbances("drop@start:Place", "test");
+  update::Bounds paper;
+  paper.max_lookaheads = 0;
+  const Outcome alone = run_map(m, kCargoGoals, drop, paper);
+  std::ostringstream lines;
+  update::Trace trace(&lines);
+  const Outcome ahead = run_map(m, kCargoGoals, drop, {}, &trace);
+  EXPECT_EQ(ahead.result.verdict, update::Verdict::Success) << ahead.result.reason;
+  EXPECT_EQ(ahead.result.ticks, alone.result.ticks);
+  EXPECT_EQ(ahead.result.expansions, alone.result.expansions);
+  EXPECT_EQ(lines.str().find(R"("event":"lookahead")"), std::string::npos) << lines.str();
 }
 
 }  // namespace

@@ -5,7 +5,10 @@
 # predicates  typed parameters and a conflict `type`: Insert puts an expanded subtree before
 #             a higher-priority condition that holds and shares a type with the new
 #             preconditions (Holding and HandEmpty share `hand`); `robot: true` marks a
-#             condition about the robot itself, which as a goal comes after the others
+#             condition about the robot itself, which as a goal comes after the others;
+#             `stepping_stone: true` one BTs Update may make true for a while before the goals
+#             when they would end the run unachieved (it looks ahead in a model of the world
+#             for one from which every goal can be reached, src/update/README.md)
 # actions     params, `where` (conditions that choose, from the current world, the parameters
 #             a failed condition does not bind), `prefer` (conditions a free choice should
 #             meet when one can), `pre`, `post` (what Expand matches), `del`,
@@ -23,7 +26,7 @@ types:
   entity: {objects: true, locations: [slot, surface, layer, furniture, container]}
 
 predicates:
-  On: {params: [{object: object}, {place: place}], type: placement}
+  On: {params: [{object: object}, {place: place}], type: placement, stepping_stone: true}
   Clear: {params: [{place: spot}], type: placement}
   Holding: {params: [{object: object}], type: hand, robot: true}
   HandEmpty: {params: [], type: hand, robot: true}

@@ -11,7 +11,7 @@ types:
   entity: {objects: true, locations: [room, furniture, surface, layer, slot, container]}
 
 predicates:
-  On: {params: [{object: object}, {place: place}], type: placement}
+  On: {params: [{object: object}, {place: place}], type: placement, stepping_stone: true}
   Clear: {params: [{place: spot}], type: placement}
   Holding: {params: [{object: object}], type: hand, robot: true}
   HandEmpty: {params: [], type: hand, robot: true}

@@ -372,6 +372,11 @@ void add_run_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--max-seconds", args->bounds.max_seconds, "wall-time bound")
       ->capture_default_str();
+  cmd->add_option("--max-lookaheads", args->bounds.max_lookaheads,
+                  "times BTs Update may look ahead in a model of the world for stepping stones "
+                  "(0: the paper's loop alone)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->callback([args] {
     if (args->goals.empty() && args->steps.empty() && args->reasoning.request.empty())
       throw InputError("run", 0, "give the task as --request, --steps or --goals");

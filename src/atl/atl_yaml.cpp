@@ -164,13 +164,14 @@ Library read_library(std::string_view yaml, const std::string& source) {
 
   for (const auto& entry : section("predicates")) {
     const std::string name = entry.first.as<std::string>();
-    r.expect_keys(entry.second, {"params", "type", "robot"}, "predicate " + name);
+    r.expect_keys(entry.second, {"params", "type", "robot", "stepping_stone"}, "predicate " + name);
     if (!entry.second["type"])
       r.fail(entry.first, "predicate " + name + " needs a type (type: <conflict type>)");
     if (lib.find_predicate(name)) r.fail(entry.first, "predicate " + name + " is declared twice");
     lib.predicates.push_back({name, r.read_params(entry.second["params"], lib, name),
                               r.scalar(entry.second["type"], "the type of " + name),
                               r.flag(entry.second["robot"], "robot of " + name),
+                              r.flag(entry.second["stepping_stone"], "stepping_stone of " + name),
                               Reader::line(entry.first)});
   }
 

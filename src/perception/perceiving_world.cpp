@@ -56,6 +56,10 @@ PerceivingWorld::PerceivingWorld(world::World& world, const Camera& camera,
 
 PerceivingWorld::~PerceivingWorld() = default;
 
+std::unique_ptr<world::World> PerceivingWorld::model() const {
+  return belief_ ? belief_->model() : nullptr;
+}
+
 void PerceivingWorld::perceive() {
   const map::SemanticMap truth = world_.observe();
   tracker_.set_places(truth);

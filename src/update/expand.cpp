@@ -76,13 +76,18 @@ bool about_robot(const atl::Library& library, const atl::Atom& goal) {
   return p && p->about_robot;
 }
 
-bt::Tree initial_tree(const atl::Library& library, const std::vector<atl::Atom>& goals) {
+std::unique_ptr<bt::Node> goal_sequence(const atl::Library& library,
+                                        const std::vector<atl::Atom>& goals) {
   if (goals.empty()) throw std::invalid_argument("a task needs at least one goal");
   auto root = std::make_unique<bt::Sequence>();
   for (bool robot : {false, true})
     for (const auto& goal : goals)
       if (about_robot(library, goal) == robot) root->add(make_condition(library, goal));
-  return bt::Tree(std::move(root));
+  return root;
+}
+
+bt::Tree initial_tree(const atl::Library& library, const std::vector<atl::Atom>& goals) {
+  return bt::Tree(goal_sequence(library, goals));
 }
 
 std::vector<const bt::Condition*> higher_priority_holding(const bt::Tree& tree,

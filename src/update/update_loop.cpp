@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
 #include <sstream>
 
 #include "circles.hpp"
+#include "lookahead.hpp"
 
 namespace llmbt::update {
 namespace {
@@ -147,23 +149,43 @@ std::string join(const std::vector<std::string>& items, const std::string& sep) 
   return out;
 }
 
+// "conflicting goals: A and B undo each other", "... A, B and C ...".
+std::string conflict_reason(const std::vector<atl::Atom>& goals) {
+  std::string out;
+  for (std::size_t i = 0; i < goals.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == goals.size() ? " and " : ", ") + goals[i].text();
+  return "conflicting goals: " + out + " undo each other";
+}
+
 // How a run ends when it does not succeed.
 struct Stop {
   Verdict verdict;
   std::string reason;
+  std::vector<atl::Atom> conflicting = {};  // the goals a conflict names
 };
 
 class Loop {
  public:
+  // `so_far`: the ticks and expansions of the run before this loop, which the bounds count.
+  // `ahead`, if given, is asked at the loop's first tick, after each disturbance and when the
+  // run would first end without success (with that verdict in `so_far`, before it tries
+  // again): a run that went on another way from here, which this loop then returns, or none,
+  // and the loop goes on.
+  enum class Moment { Start, Disturbance, GivingUp };
+  using Ahead = std::function<std::optional<Result>(const Result& so_far, Moment moment)>;
   Loop(bt::Tree& tree, world::World& world, const Task& task, const Bounds& bounds, Trace* trace,
-       Observer* observer)
+       Observer* observer, const Result& so_far, std::chrono::steady_clock::time_point started,
+       Ahead ahead = {})
       : tree_(tree),
         world_(world),
         task_(task),
         bounds_(bounds),
         trace_(trace),
         observer_(observer),
-        executor_(world, task.library, trace) {
+        executor_(world, task.library, trace),
+        result_(so_far),
+        started_(started),
+        ahead_(std::move(ahead)) {
     goal_held_.assign(task.goals.size(), false);
     undone_at_.assign(task.goals.size(), 0);
     ever_held_.assign(task.goals.size(), false);
@@ -172,10 +194,13 @@ class Loop {
   }
 
   Result run() {
-    const auto started = std::chrono::steady_clock::now();
-    for (std::uint64_t tick = 1; tick <= bounds_.max_ticks; ++tick) {
+    const std::uint64_t first_tick = result_.ticks + 1;
+    for (std::uint64_t tick = first_tick; tick <= bounds_.max_ticks; ++tick) {
       result_.ticks = tick;
       const bool disturbed = apply_disturbances(tick);
+      if (ahead_ && (disturbed || tick == first_tick))
+        if (auto other = ahead_(result_, disturbed ? Moment::Disturbance : Moment::Start))
+          return *other;
       executor_.begin_tick(tick);
       const bt::Status status = tree_.tick(executor_);
       result_.max_nodes = std::max(result_.max_nodes, tree_.size());
@@ -210,8 +235,12 @@ class Loop {
                                                      ") reached" + last_failure_suffix());
         if (stop = update(tick); stop && defer(tick)) stop.reset();
       }
-      if (stop && !try_again(tick, *stop)) return finish(stop->verdict, stop->reason);
-      const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;
+      if (stop && ahead_ && attempt_ == 0 && !asked_before_giving_up_) {
+        asked_before_giving_up_ = true;
+        if (auto other = ahead_(finish(*stop), Moment::GivingUp)) return *other;
+      }
+      if (stop && !try_again(tick, *stop)) return finish(*stop);
+      const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started_;
       if (elapsed.count() > bounds_.max_seconds)
         return finish(Verdict::TimeLimit, "time limit (" + seconds_text(bounds_.max_seconds) +
                                               " s) reached" + last_failure_suffix());
@@ -366,9 +395,7 @@ class Loop {
     std::vector<int> undone;
     for (int g : order_)
       if (g == goal || undone_at_[static_cast<std::size_t>(g)] > since) undone.push_back(g);
-    if (undone.size() >= 2)
-      return {Verdict::ConflictingGoals,
-              "conflicting goals: " + goals_text(involved_with(undone)) + " undo each other"};
+    if (undone.size() >= 2) return conflict(involved_with(undone));
     return {Verdict::Unachievable, "unachievable: " + condition.text() +
                                        " (every way to achieve it led back to the world of tick " +
                                        std::to_string(since) +
@@ -494,9 +521,7 @@ class Loop {
     } else if (tried_orders_.insert({by, undone}).second) {
       rebuild(tick, by, undone);
     } else if (++undone_[{undone, by}] >= kMaxUndone) {
-      return Stop{
-          Verdict::ConflictingGoals,
-          "conflicting goals: " + goals_text(involved_with({undone, by})) + " undo each other"};
+      return conflict(involved_with({undone, by}));
     }
     return std::nullopt;
   }
@@ -624,12 +649,10 @@ class Loop {
       if (task_.goals[g] == goal) involved_[g] = true;
   }
 
-  // "A and B", "A, B and C".
-  std::string goals_text(const std::vector<int>& goals) const {
-    std::string out;
-    for (std::size_t i = 0; i < goals.size(); ++i)
-      out += (i == 0 ? "" : i + 1 == goals.size() ? " and " : ", ") + goal_text(goals[i]);
-    return out;
+  Stop conflict(const std::vector<int>& goals) const {
+    std::vector<atl::Atom> named;
+    for (int g : goals) named.push_back(task_.goals[static_cast<std::size_t>(g)]);
+    return {Verdict::ConflictingGoals, conflict_reason(named), named};
   }
 
   int origin_of(const bt::Node& node) const {
@@ -700,17 +723,19 @@ class Loop {
     return executor_.last_failure().empty() ? "" : "; last failure: " + executor_.last_failure();
   }
 
+  Result finish(const Stop& stop) {
+    finish(stop.verdict, stop.reason);
+    result_.conflicting = stop.conflicting;
+    return result_;
+  }
+
   Result finish(Verdict verdict, std::string reason) {
     result_.verdict = verdict;
     result_.reason = std::move(reason);
+    result_.conflicting.clear();
     // A bound can end the run while an action runs: stop it. Otherwise nothing runs, and the
     // statuses of the last tick stay for the pictures.
     if (tree_.status() == bt::Status::Running) tree_.halt();
-    write(result_.ticks, "verdict",
-          {Trace::text("status", to_string(verdict)), Trace::text("reason", result_.reason),
-           Trace::number("ticks", static_cast<long long>(result_.ticks)),
-           Trace::number("expansions", result_.expansions),
-           Trace::number("max_nodes", static_cast<long long>(result_.max_nodes))});
     return result_;
   }
 
@@ -727,7 +752,10 @@ class Loop {
   WorldExecutor executor_;
   map::SemanticMap map_;
   Result result_;
-  std::map<bt::NodeId, int> origin_;  // subtree root -> index of the goal it serves
+  std::chrono::steady_clock::time_point started_;
+  Ahead ahead_;                          // see the constructor
+  bool asked_before_giving_up_ = false;  // ... once
+  std::map<bt::NodeId, int> origin_;     // subtree root -> index of the goal it serves
   std::vector<bool> goal_held_;
   std::size_t most_goals_held_ = 0;
   std::map<bt::NodeId, bool> guard_held_;       // child of the root -> its guard held
@@ -769,9 +797,119 @@ std::string to_string(Verdict verdict) {
   return "?";
 }
 
+namespace {
+
+bool looks_ahead_after(Verdict v) {
+  return v == Verdict::Unachievable || v == Verdict::ConflictingGoals || v == Verdict::NoProgress;
+}
+
+// A whole run: the loop, and the lookaheads it asks for (Loop::Ahead). At the start and after a
+// disturbance, BTs Update first runs in the world's model; when it would not reach the goals
+// there, or when the real run would first end without success, it looks for stepping stones
+// (lookahead.hpp) and goes that way: each stone reached in turn as a goal of its own, then the
+// goals again. A conflict the run ends with is checked in the model.
+class Run {
+ public:
+  Run(bt::Tree& tree, world::World& world, const Task& task, const Bounds& bounds, Trace* trace,
+      Observer* observer)
+      : tree_(tree),
+        world_(world),
+        task_(task),
+        bounds_(bounds),
+        trace_(trace),
+        observer_(observer),
+        started_(std::chrono::steady_clock::now()),
+        looks_(bounds.max_lookaheads > 0 && world.model()) {}
+
+  Result run() {
+    Result r = goals_loop(Result{});
+    while (looks_ && looked_ < bounds_.max_lookaheads && looks_ahead_after(r.verdict)) {
+      const auto other = via_stepping_stones(r, "verdict", r.reason);
+      if (!other) break;
+      r = *other;
+    }
+    if (looks_ && r.verdict == Verdict::ConflictingGoals) check_conflict(r);
+    write(r.ticks, "verdict",
+          {Trace::text("status", to_string(r.verdict)), Trace::text("reason", r.reason),
+           Trace::number("ticks", static_cast<long long>(r.ticks)),
+           Trace::number("expansions", r.expansions),
+           Trace::number("max_nodes", static_cast<long long>(r.max_nodes))});
+    return r;
+  }
+
+ private:
+  Result goals_loop(const Result& so_far) {
+    Loop::Ahead ahead;
+    if (looks_) ahead = [this](const Result& at, Loop::Moment m) { return look_ahead_at(at, m); };
+    return Loop(tree_, world_, task_, bounds_, trace_, observer_, so_far, started_, ahead).run();
+  }
+
+  std::optional<Result> look_ahead_at(const Result& at, Loop::Moment moment) {
+    if (looked_ >= bounds_.max_lookaheads) return std::nullopt;
+    if (moment == Loop::Moment::GivingUp) return via_stepping_stones(at, "verdict", at.reason);
+    const Result dry = in_model(world_, task_.library, task_.goals, rollout_bounds(bounds_));
+    if (dry.verdict == Verdict::Success) return std::nullopt;
+    return via_stepping_stones(at, moment == Loop::Moment::Start ? "start" : "disturbance",
+                               "in the model: " + dry.reason);
+  }
+
+  // Looks ahead from the world as it is; with stepping stones found, reaches each in turn
+  // and then the goals again. `when` and `why` say why, for the trace.
+  std::optional<Result> via_stepping_stones(Result r, const char* when, const std::string& why) {
+    ++looked_;
+    const Lookahead l = look_ahead(world_, task_, bounds_);
+    write(r.ticks, "lookahead",
+          {Trace::text("when", when), Trace::text("reason", why), Trace::number("tried", l.tried),
+           Trace::list("stones", texts_of(l.stones))});
+    if (l.stones.empty()) return std::nullopt;
+    for (const atl::Atom& stone : l.stones) {
+      const Task to_stone{task_.library, {stone}};
+      replace_tree(to_stone.goals);
+      if (observer_) observer_->on_update(r.ticks, tree_, "stepping stone first: " + stone.text());
+      r = Loop(tree_, world_, to_stone, bounds_, trace_, observer_, r, started_).run();
+      write(r.ticks, "stone",
+            {Trace::text("stone", stone.text()), Trace::text("status", to_string(r.verdict)),
+             Trace::text("reason", r.reason)});
+    }
+    replace_tree(task_.goals);
+    if (observer_)
+      observer_->on_update(r.ticks, tree_, "the goals again after the stepping stones");
+    return goals_loop(r);
+  }
+
+  void check_conflict(Result& r) {
+    const std::vector<atl::Atom> named = verified_conflict(world_, task_, bounds_, r.conflicting);
+    write(r.ticks, "conflict_check",
+          {Trace::list("named", texts_of(r.conflicting)), Trace::list("names", texts_of(named))});
+    if (named == r.conflicting) return;
+    r.conflicting = named;
+    r.reason = conflict_reason(named);
+  }
+
+  void replace_tree(const std::vector<atl::Atom>& goals) {
+    tree_.replace(tree_.root().id(), goal_sequence(task_.library, goals));
+  }
+
+  void write(std::uint64_t tick, const char* event, const std::vector<Trace::Field>& f) {
+    if (trace_) trace_->write(tick, event, f);
+  }
+
+  bt::Tree& tree_;
+  world::World& world_;
+  const Task& task_;
+  const Bounds& bounds_;
+  Trace* trace_;
+  Observer* observer_;
+  std::chrono::steady_clock::time_point started_;
+  bool looks_;      // the world gives a model and the bounds allow looking ahead
+  int looked_ = 0;  // lookaheads so far
+};
+
+}  // namespace
+
 Result run(bt::Tree& tree, world::World& world, const Task& task, const Bounds& bounds,
            Trace* trace, Observer* observer) {
-  return Loop(tree, world, task, bounds, trace, observer).run();
+  return Run(tree, world, task, bounds, trace, observer).run();
 }
 
 }  // namespace llmbt::update

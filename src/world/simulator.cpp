@@ -538,6 +538,12 @@ void KinematicSimulator::settle() {
   if (changed || !layout_) layout_ = std::make_shared<const detail::Layout>(state_);
 }
 
+std::unique_ptr<World> KinematicSimulator::model() const {
+  auto copy = std::make_unique<KinematicSimulator>(*this);
+  copy->disturbances_.clear();
+  return copy;
+}
+
 std::vector<std::string> KinematicSimulator::pending_disturbances() const {
   std::vector<std::string> out;
   for (const Scheduled& s : disturbances_) {

@@ -41,6 +41,9 @@ struct Predicate {
   // About the robot itself (what it holds, where it stands): as a goal it comes after the goals
   // about the world in the initial tree, since reaching those uses the hand and the base.
   bool about_robot = false;
+  // A condition BTs Update may make true for a while, before the goals, when they would
+  // otherwise end the run unachieved: set an object down elsewhere first (update/lookahead).
+  bool stepping_stone = false;
   int line = 0;
 };
 

@@ -64,6 +64,8 @@ class PerceivingWorld : public world::World {
   std::string failure_reason() const override { return world_.failure_reason(); }
   std::vector<world::WorldEvent> advance(std::uint64_t tick) override;
   map::SemanticMap observe() const override { return tracker_.belief(); }
+  // The belief with the world's rules: BTs Update looks ahead in what the robot believes.
+  std::unique_ptr<world::World> model() const override;
 
   // The world's own id of a believed object (the last one an action reached for), or the id.
   std::string world_id(const std::string& id) const;

@@ -30,6 +30,9 @@ atl::Atom atom_of(const bt::Leaf& leaf);
 // The goals in one Sequence, those whose predicate is `about_robot` (Holding, Near) after the
 // others in their given order: the robot picks up or drives last, once the world is set.
 bt::Tree initial_tree(const atl::Library& library, const std::vector<atl::Atom>& goals);
+// The root of that tree, to put in place of another's.
+std::unique_ptr<bt::Node> goal_sequence(const atl::Library& library,
+                                        const std::vector<atl::Atom>& goals);
 // Whether the goal's predicate is declared `robot: true` in the library.
 bool about_robot(const atl::Library& library, const atl::Atom& goal);
 

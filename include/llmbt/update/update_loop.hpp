@@ -16,6 +16,10 @@
 // - a branch Insert added is removed once its own goal undid its condition;
 // - a run that would end without success tries again twice from the world as it is, each time
 //   choosing another way;
+// - in a world that gives a model (World::model()), it looks ahead: at the start, after a
+//   disturbance and before it gives up, for stepping stones that lead to every goal in the
+//   model (an object set down out of the way first), and it checks there the goals a conflict
+//   names;
 // - branches that keep preempting each other end it ("no progress: Water(fern) started 10 times
 //   without more goals holding");
 // - expansions, ticks and wall time are bounded, each bound ending the run with its reason.
@@ -37,6 +41,13 @@ struct Bounds {
   int max_expansions = 500;
   std::uint64_t max_ticks = 5000;
   double max_seconds = 60;  // a safety net: deterministic runs end by ticks or expansions first
+  // Looking ahead, in a world that gives a model (World::model()), before a run ends
+  // unachievable, conflicting or without progress: at most this many times in a run, each time
+  // for up to `stones_in_a_row` stepping stones among at most `lookahead_rollouts` candidates
+  // tried in the model (src/update/README.md). 0 lookaheads: the paper's loop alone.
+  int max_lookaheads = 2;
+  int stones_in_a_row = 2;
+  int lookahead_rollouts = 64;
 };
 
 enum class Verdict {
@@ -53,6 +64,7 @@ std::string to_string(Verdict verdict);
 struct Result {
   Verdict verdict = Verdict::TickLimit;
   std::string reason;  // one line: "all 2 goals hold", "unachievable: Clear(position_12) — ..."
+  std::vector<atl::Atom> conflicting;  // conflicting_goals: the goals named, in the tree's order
   std::uint64_t ticks = 0;
   int expansions = 0;
   std::size_t max_nodes = 0;

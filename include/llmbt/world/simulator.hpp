@@ -89,6 +89,8 @@ class KinematicSimulator : public World {
   // Applies the disturbances that are due and can apply, in the order given.
   std::vector<WorldEvent> advance(std::uint64_t tick) override;
   map::SemanticMap observe() const override { return state_; }
+  // A copy with no disturbances left to apply.
+  std::unique_ptr<World> model() const override;
 
   // The disturbances not applied: "SPEC: its trigger did not come" or "SPEC: cannot apply: why".
   std::vector<std::string> pending_disturbances() const;

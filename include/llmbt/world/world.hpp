@@ -8,10 +8,13 @@
 //   advance(tick)             called once before every tick of the tree; a simulator applies
 //                             its disturbances here and reports them
 //   observe()                 the current state as a semantic map
+//   model()                   optional: a copy to look ahead in (BTs Update tries a stepping
+//                             stone there before it gives up)
 //
 // Atoms (llmbt/atl/atom.hpp) are grounded: `On(object_1, position_12)`.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -47,6 +50,11 @@ class World {
   virtual std::vector<WorldEvent> advance(std::uint64_t /*tick*/) { return {}; }
 
   virtual map::SemanticMap observe() const = 0;
+
+  // A world in this one's state that shares nothing with it and has no disturbances to come:
+  // what BTs Update looks ahead in before a run ends without success (src/update/README.md).
+  // nullptr, the default: this world cannot be copied, and BTs Update does not look ahead.
+  virtual std::unique_ptr<World> model() const { return nullptr; }
 };
 
 }  // namespace llmbt::world
