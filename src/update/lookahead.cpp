@@ -99,27 +99,31 @@ struct Reached {
   std::unique_ptr<world::World> model;
 };
 
-// The stones one more step from `from` (a model): those with which every goal holds end the
-// search (`found`); those reached without that are kept for the next depth.
-std::vector<Reached> step(const Reached& from, const Task& task, const Bounds& rollout,
-                          int max_rollouts, Lookahead& found) {
+// The stones one more step from `from` (a model). Of those with which every goal holds, the
+// one that takes the fewest ticks in the model goes to `found` (a later rollout is bounded by
+// the best so far); those reached without every goal are kept for the next depth.
+std::vector<Reached> step(const Reached& from, const Task& task, Bounds rollout, int max_rollouts,
+                          Lookahead& found, std::uint64_t& best_ticks) {
   std::vector<Reached> kept;
   for (const atl::Atom& stone :
        stepping_stones(task.library, from.model->observe(), task.goals, *from.model)) {
     if (found.tried >= max_rollouts) break;
     ++found.tried;
+    rollout.max_ticks = std::min(rollout.max_ticks, best_ticks);
     Reached next{from.stones, from.model->model()};
     next.stones.push_back(stone);
     const Task first{task.library, {stone}};
     bt::Tree to_stone = initial_tree(task.library, first.goals);
-    if (run(to_stone, *next.model, first, rollout).verdict != Verdict::Success) continue;
+    const Result reached = run(to_stone, *next.model, first, rollout);
+    if (reached.verdict != Verdict::Success) continue;
     const std::unique_ptr<world::World> after = next.model->model();
     bt::Tree to_goals = initial_tree(task.library, task.goals);
-    if (run(to_goals, *after, task, rollout).verdict == Verdict::Success) {
+    const Result goals = run(to_goals, *after, task, rollout);
+    if (goals.verdict == Verdict::Success && reached.ticks + goals.ticks < best_ticks) {
+      best_ticks = reached.ticks + goals.ticks;
       found.stones = next.stones;
-      return {};
     }
-    kept.push_back(std::move(next));
+    if (goals.verdict != Verdict::Success) kept.push_back(std::move(next));
   }
   return kept;
 }
@@ -128,18 +132,19 @@ std::vector<Reached> step(const Reached& from, const Task& task, const Bounds& r
 
 Lookahead look_ahead(const world::World& world, const Task& task, const Bounds& bounds) {
   const Bounds rollout = rollout_bounds(bounds);
-  const int max_rollouts = bounds.lookahead_rollouts;
   Lookahead found;
+  std::uint64_t best_ticks = rollout.max_ticks + 1;
   std::vector<Reached> frontier;
   frontier.push_back({{}, world.model()});
   if (!frontier.front().model) return found;
   for (int depth = 0; depth < bounds.stones_in_a_row && !frontier.empty(); ++depth) {
     std::vector<Reached> next;
     for (const Reached& from : frontier) {
-      std::vector<Reached> kept = step(from, task, rollout, max_rollouts, found);
-      if (!found.stones.empty()) return found;
+      std::vector<Reached> kept =
+          step(from, task, rollout, bounds.lookahead_rollouts, found, best_ticks);
       for (Reached& r : kept) next.push_back(std::move(r));
     }
+    if (!found.stones.empty()) return found;
     frontier = std::move(next);
   }
   return found;
