@@ -848,7 +848,8 @@ class Run {
     if (looked_ >= bounds_.max_lookaheads) return std::nullopt;
     if (moment == Loop::Moment::GivingUp) return via_stepping_stones(at, "verdict", at.reason);
     const Result dry = in_model(world_, task_.library, task_.goals, rollout_bounds(bounds_));
-    if (dry.verdict == Verdict::Success) return std::nullopt;
+    // Reached there, or ended by a bound of the short run: nothing to look for.
+    if (!looks_ahead_after(dry.verdict)) return std::nullopt;
     return via_stepping_stones(at, moment == Loop::Moment::Start ? "start" : "disturbance",
                                "in the model: " + dry.reason);
   }
