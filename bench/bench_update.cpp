@@ -76,16 +76,20 @@ world::SimulatorConfig config() {
   return c;
 }
 
-void UpdateRun(benchmark::State& state) {
+// A whole run with `lookaheads` (the default 2: a dry run in the simulator's model first; 0: the
+// paper's loop alone, the baseline).
+void run_to_success(benchmark::State& state, int lookaheads) {
   const int goals = static_cast<int>(state.range(0));
   const int objects = static_cast<int>(state.range(1));
   const map::SemanticMap scene = cargo_scene(objects);
   const auto goal_atoms = goals_for(goals);
+  update::Bounds bounds{100000, 1000000, 600};
+  bounds.max_lookaheads = lookaheads;
   update::Result result;
   for (auto _ : state) {
     world::KinematicSimulator sim(scene, config());
     bt::Tree tree = update::initial_tree(library(), goal_atoms);
-    result = update::run(tree, sim, {library(), goal_atoms}, update::Bounds{100000, 1000000, 600});
+    result = update::run(tree, sim, {library(), goal_atoms}, bounds);
     if (result.verdict != update::Verdict::Success) state.SkipWithError(result.reason.c_str());
   }
   state.counters["ticks"] = static_cast<double>(result.ticks);
@@ -94,6 +98,9 @@ void UpdateRun(benchmark::State& state) {
   state.counters["ticks_per_s"] = benchmark::Counter(static_cast<double>(result.ticks),
                                                      benchmark::Counter::kIsIterationInvariantRate);
 }
+
+void UpdateRun(benchmark::State& state) { run_to_success(state, update::Bounds{}.max_lookaheads); }
+void UpdateRunPaperLoop(benchmark::State& state) { run_to_success(state, 0); }
 
 void ExpandInsert(benchmark::State& state) {
   const int goals = static_cast<int>(state.range(0));
@@ -129,6 +136,7 @@ void Sizes(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(UpdateRun)->Apply(Sizes)->Unit(benchmark::kMillisecond);
+BENCHMARK(UpdateRunPaperLoop)->Apply(Sizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(ExpandInsert)->Apply(Sizes)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <tuple>
+#include <vector>
 
 #include "llmbt/bt/tree.hpp"
 #include "scripted_executor.hpp"
@@ -168,9 +170,8 @@ TEST(Tree, ReplaceCanWrapTheOldNodeKeepingEveryUntouchedId) {
   const NodeId on_a = child(tree.root(), 0).id();
   const NodeId on_b = child(tree.root(), 1).id();
 
-  const Node& wrapped = tree.replace(on_b, [](std::unique_ptr<Node> old) {
-    return fallback(std::move(old), sequence(cond("Holding", "b"), act("Place", "b")));
-  });
+  const Node& wrapped =
+      tree.wrap(on_b, fallback(sequence(cond("Holding", "b"), act("Place", "b"))));
   EXPECT_EQ(tree.root().id(), root);
   EXPECT_EQ(child(tree.root(), 0).id(), on_a);
   EXPECT_EQ(&child(tree.root(), 1), &wrapped);
@@ -199,10 +200,47 @@ TEST(Tree, ReplaceHaltsTheRunningSubtreeAndForgetsItsIds) {
   EXPECT_EQ(tree.tick(ex), Status::Success);
 }
 
+// What goes into the tree is built before the tree changes: a wrapper or replacement that is
+// refused leaves every node, id and status as it was (the old Builder detached the node
+// first, and a builder that threw lost it or left the root null).
+TEST(Tree, ARefusedReplacementOrWrapLeavesTheTreeAsItWas) {
+  Tree tree(sequence(cond("On", "a"), sequence(cond("Ready", "b"), act("Pick", "b"))));
+  ScriptedExecutor ex;
+  ex.truth["On(a)"] = true;
+  ex.truth["Ready(b)"] = true;
+  ex.scripts["Pick(b)"] = {4, Status::Success};
+  tree.tick(ex);
+  // Every node's id, kind and status, depth first.
+  auto fingerprint = [&] {
+    std::vector<std::tuple<NodeId, NodeKind, Status, int>> nodes;
+    tree.visit(
+        [&](const Node& n, int depth) { nodes.emplace_back(n.id(), n.kind(), n.status(), depth); });
+    return nodes;
+  };
+  const auto before = fingerprint();
+  const NodeId on_a = child(tree.root(), 0).id();
+  const NodeId pick = child(child(tree.root(), 1), 1).id();
+  auto same_as_before = [&] {
+    EXPECT_EQ(fingerprint(), before);
+    EXPECT_EQ(tree.size(), 5u);
+    EXPECT_EQ(tree.find(on_a), &child(tree.root(), 0));
+    EXPECT_EQ(ex.count("halt Pick(b)"), 0);
+  };
+  EXPECT_THROW(tree.replace(on_a, nullptr), std::invalid_argument);
+  same_as_before();
+  EXPECT_THROW(tree.wrap(on_a, act("Wave", "a")), std::invalid_argument);  // a leaf
+  same_as_before();
+  EXPECT_THROW(tree.wrap(pick, fallback(cond("Holding", "b")), 2), std::invalid_argument);
+  same_as_before();
+  EXPECT_THROW(tree.replace(999, cond("On", "e")), std::invalid_argument);
+  same_as_before();
+  EXPECT_EQ(tree.tick(ex), Status::Running);  // Pick(b) still runs, uninterrupted
+}
+
 TEST(Tree, ReplaceTheRoot) {
   Tree tree(cond("On", "a"));
   const NodeId on = tree.root().id();
-  tree.replace(on, [](std::unique_ptr<Node> old) { return sequence(std::move(old)); });
+  tree.wrap(on, std::make_unique<Sequence>());
   EXPECT_EQ(tree.root().kind(), NodeKind::Sequence);
   EXPECT_EQ(child(tree.root(), 0).id(), on);
 }

@@ -154,13 +154,9 @@ Insertion insert(bt::Tree& tree, const atl::Library& library, bt::NodeId failed_
   }
 
   if (conflicts.empty()) {
-    const bt::Node& placed = tree.replace(failed_id, [&](std::unique_ptr<bt::Node> c_f) {
-      auto fallback = std::make_unique<bt::Fallback>();
-      fallback->add(std::move(c_f));
-      for (auto& alternative : expansion.alternatives(library))
-        fallback->add(std::move(alternative));
-      return fallback;
-    });
+    auto fallback = std::make_unique<bt::Fallback>();
+    for (auto& alternative : expansion.alternatives(library)) fallback->add(std::move(alternative));
+    const bt::Node& placed = tree.wrap(failed_id, std::move(fallback), 0);
     return {Insertion::Mode::Replaced, placed.id(), {}, 0};
   }
 

@@ -80,8 +80,7 @@ std::vector<atl::Atom> stepping_stones(const atl::Library& library, const map::S
   for (const atl::Predicate& p : library.predicates) {
     if (!p.stepping_stone) continue;
     for (atl::Atom& a : groundings(library, p, map))
-      if (std::find(goals.begin(), goals.end(), a) == goals.end() && !world.holds(a))
-        ranked.emplace_back(rank(a, goal_args, parents), std::move(a));
+      if (!world.holds(a)) ranked.emplace_back(rank(a, goal_args, parents), std::move(a));
   }
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const auto& a, const auto& b) { return a.first > b.first; });

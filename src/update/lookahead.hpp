@@ -17,8 +17,8 @@
 namespace llmbt::update {
 
 // The stepping stones worth trying from `map`, in the order to try them: groundings of every
-// `stepping_stone` predicate that do not hold now and are no goal, those whose arguments the
-// goals name first.
+// `stepping_stone` predicate that do not hold now, those whose arguments the goals name first.
+// A goal may be one: reached alone, without the others held, it may open the way to them.
 std::vector<atl::Atom> stepping_stones(const atl::Library& library, const map::SemanticMap& map,
                                        const std::vector<atl::Atom>& goals,
                                        const world::World& world);

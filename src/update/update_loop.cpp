@@ -352,13 +352,11 @@ class Loop {
     if (auto stop =
             expand_here(tick, served, origin, failed ? executor_.last_failure() : "", expansion))
       return stop;
-    const bt::Node& placed = tree_.replace(fallback->id(), [&](std::unique_ptr<bt::Node>) {
-      auto fresh = std::make_unique<bt::Fallback>();
-      fresh->add(make_condition(task_.library, expansion.condition));
-      for (auto& alternative : expansion.alternatives(task_.library))
-        fresh->add(std::move(alternative));
-      return fresh;
-    });
+    auto fresh = std::make_unique<bt::Fallback>();
+    fresh->add(make_condition(task_.library, expansion.condition));
+    for (auto& alternative : expansion.alternatives(task_.library))
+      fresh->add(std::move(alternative));
+    const bt::Node& placed = tree_.replace(fallback->id(), std::move(fresh));
     origin_[placed.id()] = origin;
     if (helper) helpers_.insert(placed.id());
     after_insertion(tick, expansion, {Insertion::Mode::Replaced, placed.id(), {}, 0});

@@ -35,12 +35,15 @@ class Tree {
 
   const Node* find(NodeId id) const;
 
-  // Replaces the node `target` by what `build` makes of it. `build` receives the detached,
-  // halted node and may put it inside the new subtree (keeping its id) or drop it. Returns
-  // the new subtree's root. Throws std::invalid_argument for an unknown id or a null result.
-  using Builder = std::function<std::unique_ptr<Node>(std::unique_ptr<Node> old)>;
-  const Node& replace(NodeId target, const Builder& build);
+  // Puts `subtree`, built beforehand, in the place of the node `target`, which is halted and
+  // dropped with its ids. Returns the new subtree's root. Throws std::invalid_argument for an
+  // unknown id or a null subtree, and then the tree is as it was.
   const Node& replace(NodeId target, std::unique_ptr<Node> subtree);
+  // Puts the control node `wrapper`, built beforehand, in the place of `target`, and `target`
+  // (halted, keeping its id) in `wrapper` as child number `position`: Expand's
+  // Fallback(c_f, ...). Returns the wrapper. Throws std::invalid_argument for an unknown id, a
+  // null or leaf wrapper, or a position past its children, and then the tree is as it was.
+  const Node& wrap(NodeId target, std::unique_ptr<Node> wrapper, std::size_t position = 0);
 
   // Inserts `subtree` as child number `position` of the control node `parent` (position ==
   // number of children appends). Nothing is halted: if the new subtree runs, the reactive
@@ -57,6 +60,9 @@ class Tree {
  private:
   void adopt(Node& subtree);  // gives ids to new nodes and indexes the subtree
   void disown(const Node& subtree);
+  void check_new(const Node& subtree) const;  // throws when one of its ids is in the tree
+  const Node& put_in_place(Node& old_node, std::unique_ptr<Node> subtree);
+  static std::size_t position_in(const Control& parent, const Node& child);
   Node& mutable_node(NodeId id);
 
   std::unique_ptr<Node> root_;
