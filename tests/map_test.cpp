@@ -813,4 +813,28 @@ TEST(Summary, ListsUnknownAttributesSoTyposShow) {
   EXPECT_NE(s.find("object cup: mass ns:tag multi"), std::string::npos) << s;
 }
 
+// The walk up the parents is bounded: a map not yet validated may hold a cycle or name a
+// parent it lacks.
+TEST(Ancestors, AreInnermostFirstAndEndAtACycleOrAMissingParent) {
+  const SemanticMap shelf = parse_map(R"(<semantic_map version="1" scene="s" frame="world" unit="m">
+  <robot id="robot" kind="fixed_manipulator" x="0" y="0" z="0"/>
+  <location id="shelf" name="shelf" kind="furniture" x="1" y="0" z="0"/>
+  <location id="layer" name="layer" kind="layer" parent="shelf" x="1" y="0" z="0.5"/>
+  <location id="slot" name="slot" kind="slot" parent="layer" x="1" y="0" z="0.5"/>
+</semantic_map>
+)",
+                                      "s.xml");
+  std::vector<std::string> ids;
+  for (const Location* l : ancestors(shelf, *shelf.find_location("slot"))) ids.push_back(l->id);
+  EXPECT_EQ(ids, (std::vector<std::string>{"layer", "shelf"}));
+  EXPECT_TRUE(ancestors(shelf, *shelf.find_location("shelf")).empty());
+
+  SemanticMap looped = shelf;
+  looped.locations[0].parent = "slot";  // shelf -> slot -> layer -> shelf ...
+  EXPECT_EQ(ancestors(looped, looped.locations[2]).size(), looped.locations.size());
+  EXPECT_FALSE(within(looped, "slot", "nowhere"));
+  looped.locations[0].parent = "gone";
+  EXPECT_EQ(ancestors(looped, looped.locations[2]).size(), 2u);
+}
+
 }  // namespace

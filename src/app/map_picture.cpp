@@ -46,11 +46,11 @@ std::vector<const Location*> by_depth(const SemanticMap& m) {
 // What `l` is shown with up close: the outermost location above it that is not a room
 // (itself when it stands in a room or nowhere); nullptr for a room.
 const Location* carrier_of(const SemanticMap& m, const Location* l) {
-  const Location* carrier = nullptr;
-  for (int d = 0; l && l->kind != LocationKind::Room && d <= static_cast<int>(m.locations.size());
-       ++d) {
-    carrier = l;
-    l = l->parent ? m.find_location(*l->parent) : nullptr;
+  if (!l || l->kind == LocationKind::Room) return nullptr;
+  const Location* carrier = l;
+  for (const Location* up : map::ancestors(m, *l)) {
+    if (up->kind == LocationKind::Room) break;
+    carrier = up;
   }
   return carrier;
 }

@@ -66,12 +66,7 @@ class Completion {
   }
 
  private:
-  int depth(std::size_t i) const {
-    int d = 0;
-    for (const Location* l = &m_.locations[i]; l->parent && d <= int(m_.locations.size()); ++d)
-      l = m_.find_location(*l->parent);
-    return d;
-  }
+  int depth(std::size_t i) const { return static_cast<int>(ancestors(m_, m_.locations[i]).size()); }
 
   std::size_t rank(const std::string& id) const {  // map order: objects after locations
     for (std::size_t i = 0; i < m_.locations.size(); ++i)

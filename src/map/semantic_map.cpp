@@ -434,18 +434,27 @@ std::vector<const Location*> SemanticMap::children(std::string_view location_id)
   return out;
 }
 
+std::vector<const Location*> ancestors(const SemanticMap& m, const Location& l) {
+  std::vector<const Location*> out;
+  const Location* up = l.parent ? m.find_location(*l.parent) : nullptr;
+  while (up && out.size() < m.locations.size()) {
+    out.push_back(up);
+    up = up->parent ? m.find_location(*up->parent) : nullptr;
+  }
+  return out;
+}
+
 bool within(const SemanticMap& m, std::string_view id, std::string_view place) {
   std::string_view at = id;
   if (const Object* o = m.find_object(id)) {
     if (!o->on) return false;
     at = *o->on;
   }
-  for (std::size_t depth = 0; depth <= m.locations.size(); ++depth) {  // a parent cycle ends
-    if (at == place) return true;
-    const Location* l = m.find_location(at);
-    if (!l || !l->parent) return false;
-    at = *l->parent;
-  }
+  if (at == place) return true;
+  const Location* l = m.find_location(at);
+  if (!l) return false;
+  for (const Location* up : ancestors(m, *l))
+    if (up->id == place) return true;
   return false;
 }
 

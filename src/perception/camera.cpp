@@ -368,9 +368,12 @@ std::vector<CameraPose> Camera::views_for(const SemanticMap& given) const {
   if (scene.robot.kind == map::RobotKind::FixedManipulator)
     return {{add(base, s.fixed_mount.position), add(base, s.fixed_mount.look_at)}};
   const Location* room = nullptr;
-  for (const Location* at = scene.robot.at ? scene.find_location(*scene.robot.at) : nullptr;
-       at && !room; at = at->parent ? scene.find_location(*at->parent) : nullptr)
-    if (at->kind == LocationKind::Room) room = at;
+  if (const Location* at = scene.robot.at ? scene.find_location(*scene.robot.at) : nullptr) {
+    std::vector<const Location*> chain = map::ancestors(scene, *at);
+    chain.insert(chain.begin(), at);
+    for (const Location* l : chain)
+      if (!room && l->kind == LocationKind::Room) room = l;
+  }
 
   // The furniture and containers of the robot's room within look_range, nearest first.
   std::vector<std::pair<double, const Location*>> near;

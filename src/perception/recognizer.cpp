@@ -73,12 +73,11 @@ std::vector<Support> supports_of(const SemanticMap& places, const std::vector<Lo
   for (const Location& l : places.locations) {
     if (l.kind == LocationKind::Room) continue;
     // The footprint: its own, else the nearest ancestor's.
-    const Location* sized = nullptr;
-    int depth = 0;
-    for (const Location* p = &l; p; p = p->parent ? places.find_location(*p->parent) : nullptr) {
+    const std::vector<const Location*> up = map::ancestors(places, l);
+    const Location* sized = l.size ? &l : nullptr;
+    for (const Location* p : up)
       if (!sized && p->size) sized = p;
-      ++depth;
-    }
+    const int depth = static_cast<int>(up.size()) + 1;
     if (!sized) continue;
     const bool top = l.kind == LocationKind::Furniture || l.kind == LocationKind::Container;
     const double free = !top && l.size ? l.size->z : s.max_object_height;

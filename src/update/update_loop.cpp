@@ -686,15 +686,11 @@ class Loop {
       }
     for (const auto& l : map_.locations) {
       if (v.penalty.count(l.id)) continue;
-      const map::Location* up = l.parent ? map_.find_location(*l.parent) : nullptr;
-      // Bounded by the number of locations: a map from another World may hold a cycle.
-      for (std::size_t depth = 0; up && depth < map_.locations.size(); ++depth) {
-        if (v.penalty.count(up->id) && v.penalty[up->id] == 2) {
+      for (const map::Location* up : map::ancestors(map_, l))  // bounded: a World's map may loop
+        if (auto it = v.penalty.find(up->id); it != v.penalty.end() && it->second == 2) {
           v.penalty[l.id] = 1;
           break;
         }
-        up = up->parent ? map_.find_location(*up->parent) : nullptr;
-      }
     }
     return v;
   }

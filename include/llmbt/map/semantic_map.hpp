@@ -126,6 +126,11 @@ class SemanticMap {
 // `[a-z0-9_]+`
 bool is_valid_id(std::string_view id);
 
+// The locations that enclose `l`, innermost first: its parent, the parent's parent, ... The
+// walk ends at a parent the map lacks, and after as many steps as the map has locations, so a
+// map not yet validated (a parent cycle) cannot hold it up.
+std::vector<const Location*> ancestors(const SemanticMap& m, const Location& l);
+
 // Whether `id` is `place` or a part of it (a slot of one of its layers, its top), or an object
 // resting on such a place.
 bool within(const SemanticMap& m, std::string_view id, std::string_view place);
