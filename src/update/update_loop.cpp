@@ -18,8 +18,6 @@ namespace {
 constexpr int kMaxActionFailures = 3;
 // A goal undone this many times by the actions of another goal: the goals conflict.
 constexpr int kMaxUndone = 2;
-// A run that would end without success tries again this many times, each a different way.
-constexpr int kMaxAttempts = 2;
 // An action started this many times while no more goals hold than before: branches that
 // keep preempting each other.
 constexpr int kMaxRestarts = 10;
@@ -603,7 +601,7 @@ class Loop {
   // failures) is forgotten. The first way's choices are what most often led a solvable task
   // into a corner; a task that cannot be done ends the last time with the same kind of verdict.
   bool try_again(std::uint64_t tick, const Stop& stop) {
-    if (attempt_ >= kMaxAttempts) return false;
+    if (attempt_ >= bounds_.max_retries) return false;
     ++attempt_;
     far_first_ = attempt_ == 1;
     order_ = first_order_;

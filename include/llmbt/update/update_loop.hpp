@@ -41,6 +41,8 @@ struct Bounds {
   int max_expansions = 500;
   std::uint64_t max_ticks = 5000;
   double max_seconds = 60;  // a safety net: deterministic runs end by ticks or expansions first
+  // A run that would end without success tries again this many times, each a different way.
+  int max_retries = 2;
   // Looking ahead, in a world that gives a model (World::model()), before a run ends
   // unachievable, conflicting or without progress: at most this many times in a run, each time
   // for up to `stones_in_a_row` stepping stones among at most `lookahead_rollouts` candidates
