@@ -81,6 +81,7 @@ add_library(llmbt SHARED
   src/update/trace.cpp
   src/plan/applicable.cpp
   src/plan/search.cpp
+  src/parser/label.cpp
   src/parser/corpus.cpp
   src/parser/spec.cpp
   src/parser/wordpiece.cpp

@@ -387,19 +387,6 @@ class Generator {
 
 }  // namespace
 
-std::string to_string(Label label) {
-  static const char* const names[] = {"O",          "B-Action",      "B-Target",
-                                      "I-Target",   "B-Destination", "I-Destination",
-                                      "B-Location", "I-Location"};
-  return names[static_cast<int>(label)];
-}
-
-std::optional<Label> label_from_string(std::string_view token) {
-  for (int i = 0; i <= static_cast<int>(Label::ILocation); ++i)
-    if (to_string(static_cast<Label>(i)) == token) return static_cast<Label>(i);
-  return std::nullopt;
-}
-
 CorpusGenerator::CorpusGenerator(const std::string& spec_path, const std::string& data_dir)
     : spec_(std::make_unique<CorpusSpec>(read_corpus_spec(spec_path, data_dir))) {}
 CorpusGenerator::~CorpusGenerator() = default;

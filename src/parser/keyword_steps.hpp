@@ -10,8 +10,8 @@
 
 #include "keyword_spec.hpp"
 #include "llmbt/map/semantic_map.hpp"
-#include "llmbt/parser/corpus.hpp"
 #include "llmbt/parser/keywords.hpp"
+#include "llmbt/parser/label.hpp"
 
 namespace llmbt::parser {
 

@@ -10,14 +10,9 @@
 #include <string_view>
 #include <vector>
 
+#include "llmbt/parser/label.hpp"
+
 namespace llmbt::parser {
-
-enum class Label { O, BAction, BTarget, ITarget, BDestination, IDestination, BLocation, ILocation };
-
-// "O", "B-Action", "I-Target", ...
-std::string to_string(Label label);
-// The inverse; nullopt for an unknown token.
-std::optional<Label> label_from_string(std::string_view token);
 
 // One step as generated: what a keyword parser should recover from it.
 struct Step {

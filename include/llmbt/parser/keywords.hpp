@@ -14,6 +14,7 @@
 //
 // Works on any labels: the tagger's (parser.hpp) or a corpus's gold ones.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -22,7 +23,7 @@
 #include "llmbt/atl/atl.hpp"
 #include "llmbt/map/grounding.hpp"
 #include "llmbt/map/semantic_map.hpp"
-#include "llmbt/parser/corpus.hpp"
+#include "llmbt/parser/label.hpp"
 
 namespace llmbt::parser {
 

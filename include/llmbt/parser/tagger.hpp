@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "llmbt/parser/corpus.hpp"
+#include "llmbt/parser/label.hpp"
 #include "llmbt/parser/model.hpp"
 #include "llmbt/parser/wordpiece.hpp"
 
