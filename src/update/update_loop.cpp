@@ -155,6 +155,21 @@ std::string conflict_reason(const std::vector<atl::Atom>& goals) {
   return "conflicting goals: " + out + " undo each other";
 }
 
+// What every loop of a run shares: the tree it grows, the world, the bounds, where it reports.
+struct Setting {
+  bt::Tree& tree;
+  world::World& world;
+  const Bounds& bounds;
+  Trace* trace;
+  Observer* observer;
+  std::chrono::steady_clock::time_point started;  // the run's start, for the time bound
+
+  void write(std::uint64_t tick, const std::string& event,
+             const std::vector<Trace::Field>& f) const {
+    if (trace) trace->write(tick, event, f);
+  }
+};
+
 // How a run ends when it does not succeed.
 struct Stop {
   Verdict verdict;
@@ -171,24 +186,21 @@ class Loop {
   // and the loop goes on.
   enum class Moment { Start, Disturbance, GivingUp };
   using Ahead = std::function<std::optional<Result>(const Result& so_far, Moment moment)>;
-  Loop(bt::Tree& tree, world::World& world, const Task& task, const Bounds& bounds, Trace* trace,
-       Observer* observer, const Result& so_far, std::chrono::steady_clock::time_point started,
-       Ahead ahead = {})
-      : tree_(tree),
-        world_(world),
+  Loop(const Setting& setting, const Task& task, const Result& so_far, Ahead ahead = {})
+      : setting_(setting),
+        tree_(setting.tree),
+        world_(setting.world),
         task_(task),
-        bounds_(bounds),
-        trace_(trace),
-        observer_(observer),
-        executor_(world, task.library, trace),
+        bounds_(setting.bounds),
+        observer_(setting.observer),
+        executor_(setting.world, task.library, setting.trace),
         result_(so_far),
-        started_(started),
         ahead_(std::move(ahead)) {
     goal_held_.assign(task.goals.size(), false);
     undone_at_.assign(task.goals.size(), 0);
     ever_held_.assign(task.goals.size(), false);
     involved_.assign(task.goals.size(), false);
-    order_goals_as_in(tree);
+    order_goals_as_in(tree_);
   }
 
   Result run() {
@@ -238,7 +250,8 @@ class Loop {
         if (auto other = ahead_(finish(*stop), Moment::GivingUp)) return *other;
       }
       if (stop && !try_again(tick, *stop)) return finish(*stop);
-      const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started_;
+      const std::chrono::duration<double> elapsed =
+          std::chrono::steady_clock::now() - setting_.started;
       if (elapsed.count() > bounds_.max_seconds)
         return finish(Verdict::TimeLimit, "time limit (" + seconds_text(bounds_.max_seconds) +
                                               " s) reached" + last_failure_suffix());
@@ -732,19 +745,18 @@ class Loop {
   }
 
   void write(std::uint64_t tick, const std::string& event, const std::vector<Trace::Field>& f) {
-    if (trace_) trace_->write(tick, event, f);
+    setting_.write(tick, event, f);
   }
 
+  const Setting& setting_;
   bt::Tree& tree_;
   world::World& world_;
   const Task& task_;
   const Bounds& bounds_;
-  Trace* trace_;
   Observer* observer_;
   WorldExecutor executor_;
   map::SemanticMap map_;
   Result result_;
-  std::chrono::steady_clock::time_point started_;
   Ahead ahead_;                          // see the constructor
   bool asked_before_giving_up_ = false;  // ... once
   std::map<bt::NodeId, int> origin_;     // subtree root -> index of the goal it serves
@@ -804,28 +816,23 @@ class Run {
  public:
   Run(bt::Tree& tree, world::World& world, const Task& task, const Bounds& bounds, Trace* trace,
       Observer* observer)
-      : tree_(tree),
-        world_(world),
+      : s_{tree, world, bounds, trace, observer, std::chrono::steady_clock::now()},
         task_(task),
-        bounds_(bounds),
-        trace_(trace),
-        observer_(observer),
-        started_(std::chrono::steady_clock::now()),
         looks_(bounds.max_lookaheads > 0 && world.model()) {}
 
   Result run() {
     Result r = goals_loop(Result{});
-    while (looks_ && looked_ < bounds_.max_lookaheads && looks_ahead_after(r.verdict)) {
+    while (looks_ && looked_ < s_.bounds.max_lookaheads && looks_ahead_after(r.verdict)) {
       const auto other = via_stepping_stones(r, "verdict", r.reason);
       if (!other) break;
       r = *other;
     }
     if (looks_ && r.verdict == Verdict::ConflictingGoals) check_conflict(r);
-    write(r.ticks, "verdict",
-          {Trace::text("status", to_string(r.verdict)), Trace::text("reason", r.reason),
-           Trace::number("ticks", static_cast<long long>(r.ticks)),
-           Trace::number("expansions", r.expansions),
-           Trace::number("max_nodes", static_cast<long long>(r.max_nodes))});
+    s_.write(r.ticks, "verdict",
+             {Trace::text("status", to_string(r.verdict)), Trace::text("reason", r.reason),
+              Trace::number("ticks", static_cast<long long>(r.ticks)),
+              Trace::number("expansions", r.expansions),
+              Trace::number("max_nodes", static_cast<long long>(r.max_nodes))});
     return r;
   }
 
@@ -833,13 +840,13 @@ class Run {
   Result goals_loop(const Result& so_far) {
     Loop::Ahead ahead;
     if (looks_) ahead = [this](const Result& at, Loop::Moment m) { return look_ahead_at(at, m); };
-    return Loop(tree_, world_, task_, bounds_, trace_, observer_, so_far, started_, ahead).run();
+    return Loop(s_, task_, so_far, ahead).run();
   }
 
   std::optional<Result> look_ahead_at(const Result& at, Loop::Moment moment) {
-    if (looked_ >= bounds_.max_lookaheads) return std::nullopt;
+    if (looked_ >= s_.bounds.max_lookaheads) return std::nullopt;
     if (moment == Loop::Moment::GivingUp) return via_stepping_stones(at, "verdict", at.reason);
-    const Result dry = in_model(world_, task_.library, task_.goals, rollout_bounds(bounds_));
+    const Result dry = in_model(s_.world, task_.library, task_.goals, rollout_bounds(s_.bounds));
     // Reached there, or ended by a bound of the short run: nothing to look for.
     if (!looks_ahead_after(dry.verdict)) return std::nullopt;
     return via_stepping_stones(at, moment == Loop::Moment::Start ? "start" : "disturbance",
@@ -850,50 +857,42 @@ class Run {
   // and then the goals again. `when` and `why` say why, for the trace.
   std::optional<Result> via_stepping_stones(Result r, const char* when, const std::string& why) {
     ++looked_;
-    const Lookahead l = look_ahead(world_, task_, bounds_);
-    write(r.ticks, "lookahead",
-          {Trace::text("when", when), Trace::text("reason", why), Trace::number("tried", l.tried),
-           Trace::list("stones", texts_of(l.stones))});
+    const Lookahead l = look_ahead(s_.world, task_, s_.bounds);
+    s_.write(r.ticks, "lookahead",
+             {Trace::text("when", when), Trace::text("reason", why),
+              Trace::number("tried", l.tried), Trace::list("stones", texts_of(l.stones))});
     if (l.stones.empty()) return std::nullopt;
     for (const atl::Atom& stone : l.stones) {
       const Task to_stone{task_.library, {stone}};
-      replace_tree(to_stone.goals);
-      if (observer_) observer_->on_update(r.ticks, tree_, "stepping stone first: " + stone.text());
-      r = Loop(tree_, world_, to_stone, bounds_, trace_, observer_, r, started_).run();
-      write(r.ticks, "stone",
-            {Trace::text("stone", stone.text()), Trace::text("status", to_string(r.verdict)),
-             Trace::text("reason", r.reason)});
+      show(r.ticks, to_stone.goals, "stepping stone first: " + stone.text());
+      r = Loop(s_, to_stone, r).run();
+      s_.write(r.ticks, "stone",
+               {Trace::text("stone", stone.text()), Trace::text("status", to_string(r.verdict)),
+                Trace::text("reason", r.reason)});
     }
-    replace_tree(task_.goals);
-    if (observer_)
-      observer_->on_update(r.ticks, tree_, "the goals again after the stepping stones");
+    show(r.ticks, task_.goals, "the goals again after the stepping stones");
     return goals_loop(r);
   }
 
   void check_conflict(Result& r) {
-    const std::vector<atl::Atom> named = verified_conflict(world_, task_, bounds_, r.conflicting);
-    write(r.ticks, "conflict_check",
-          {Trace::list("named", texts_of(r.conflicting)), Trace::list("names", texts_of(named))});
+    const std::vector<atl::Atom> named =
+        verified_conflict(s_.world, task_, s_.bounds, r.conflicting);
+    s_.write(
+        r.ticks, "conflict_check",
+        {Trace::list("named", texts_of(r.conflicting)), Trace::list("names", texts_of(named))});
     if (named == r.conflicting) return;
     r.conflicting = named;
     r.reason = conflict_reason(named);
   }
 
-  void replace_tree(const std::vector<atl::Atom>& goals) {
-    tree_.replace(tree_.root().id(), goal_sequence(task_.library, goals));
+  // The tree becomes `goals` alone; the observer sees it.
+  void show(std::uint64_t tick, const std::vector<atl::Atom>& goals, const std::string& what) {
+    s_.tree.replace(s_.tree.root().id(), goal_sequence(task_.library, goals));
+    if (s_.observer) s_.observer->on_update(tick, s_.tree, what);
   }
 
-  void write(std::uint64_t tick, const char* event, const std::vector<Trace::Field>& f) {
-    if (trace_) trace_->write(tick, event, f);
-  }
-
-  bt::Tree& tree_;
-  world::World& world_;
+  Setting s_;
   const Task& task_;
-  const Bounds& bounds_;
-  Trace* trace_;
-  Observer* observer_;
-  std::chrono::steady_clock::time_point started_;
   bool looks_;      // the world gives a model and the bounds allow looking ahead
   int looked_ = 0;  // lookaheads so far
 };
