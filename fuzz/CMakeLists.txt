@@ -24,7 +24,8 @@ add_library(llmbt_readers STATIC
   ${root}/src/atl/atom.cpp ${root}/src/atl/atl.cpp ${root}/src/atl/atl_yaml.cpp
   ${root}/src/atl/grounding.cpp
   ${root}/src/bt/node.cpp ${root}/src/bt/tree.cpp ${root}/src/bt/xml.cpp ${root}/src/bt/text.cpp
-  ${root}/src/parser/corpus.cpp ${root}/src/parser/spec.cpp ${root}/src/parser/wordpiece.cpp
+  ${root}/src/parser/label.cpp ${root}/src/parser/corpus.cpp ${root}/src/parser/spec.cpp
+  ${root}/src/parser/wordpiece.cpp
   ${root}/src/parser/keywords.cpp
   ${root}/src/parser/limits.cpp ${root}/src/parser/keyword_spec.cpp
   ${root}/src/parser/keyword_steps.cpp
