@@ -375,7 +375,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--max-lookaheads", args->bounds.max_lookaheads,
                   "times BTs Update may look ahead in a model of the world for stepping stones "
                   "(0: the paper's loop alone)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, 100))
       ->capture_default_str();
   cmd->callback([args] {
     if (args->goals.empty() && args->steps.empty() && args->reasoning.request.empty())
