@@ -255,5 +255,67 @@ TEST(Lookahead, LeavesARunTheLoopCompletesAsItIs) {
   EXPECT_EQ(lines.str().find(R"("event":"lookahead")"), std::string::npos) << lines.str();
 }
 
+// A full table (found by the property soak, seed 3033): the cup is held when an obstacle
+// appears on its goal spot, behind the can; the box to go to s2 stands behind the ball.
+// The paper's loop shuffles objects between the free spots without end, and so does the
+// dry run in the model until its expansion bound. A bound of the short run usually says only
+// that it was short, but here the model got no nearer the goals: that too is a reason to look
+// for stepping stones.
+map::SemanticMap full_table() {
+  return map::read_map_file(std::string(LLMBT_TEST_DATA) + "/maps/full_table.xml");
+}
+constexpr const char* kFullTableGoals = "On(cup, s5); On(box, s2)";
+
+TEST(Lookahead, LooksForStonesWhenTheModelGetsNoNearerTheGoals) {
+  const auto obstacle = world::parse_disturbances("obstacle_on:s5@done:Pick", "test");
+  update::Bounds paper;
+  paper.max_lookaheads = 0;
+  const Outcome alone = run_map(full_table(), kFullTableGoals, obstacle, paper);
+  EXPECT_NE(alone.result.verdict, update::Verdict::Success) << alone.result.reason;
+
+  std::ostringstream lines;
+  update::Trace trace(&lines);
+  const Outcome ahead = run_map(full_table(), kFullTableGoals, obstacle, {}, &trace);
+  EXPECT_EQ(ahead.result.verdict, update::Verdict::Success) << ahead.result.reason;
+  EXPECT_EQ(ahead.result.goals_held, 2U);
+  EXPECT_NE(lines.str().find(R"("event":"lookahead","when":"disturbance","reason":"in the )"
+                             R"(model: expansion limit)"),
+            std::string::npos)
+      << lines.str();
+}
+
+// The same task, with room for the first attempt and not for the ways tried after it: the run
+// ends with the verdict that made it try again, not with the bound, which the trace keeps.
+TEST(Retry, ABoundReachedAfterTryingAgainEndsWithTheVerdictBeforeIt) {
+  const auto obstacle = world::parse_disturbances("obstacle_on:s5@done:Pick", "test");
+  update::Bounds paper;
+  paper.max_lookaheads = 0;
+  std::ostringstream lines;
+  update::Trace trace(&lines);
+  const Outcome first = run_map(full_table(), kFullTableGoals, obstacle, paper, &trace);
+  const std::size_t retry = lines.str().find(R"("event":"retry","verdict":")");
+  ASSERT_NE(retry, std::string::npos) << lines.str();
+  const std::string before = lines.str().substr(0, retry);
+  int expansions = 0;
+  for (std::size_t at = before.find(R"("event":"expansion")"); at != std::string::npos;
+       at = before.find(R"("event":"expansion")", at + 1))
+    ++expansions;
+  const std::string verdict =
+      lines.str().substr(retry + std::string(R"("event":"retry","verdict":")").size(), 40);
+
+  paper.max_expansions = expansions + 3;
+  lines.str("");
+  const Outcome bounded = run_map(full_table(), kFullTableGoals, obstacle, paper, &trace);
+  EXPECT_EQ(verdict.substr(0, update::to_string(bounded.result.verdict).size()),
+            update::to_string(bounded.result.verdict))
+      << verdict << " / " << bounded.result.reason;
+  EXPECT_NE(bounded.result.verdict, update::Verdict::ExpansionLimit);
+  EXPECT_NE(lines.str().find(R"("event":"retries_ended","reason":"expansion limit ()" +
+                             std::to_string(paper.max_expansions) + ") reached"),
+            std::string::npos)
+      << lines.str();
+  EXPECT_NE(first.result.verdict, update::Verdict::Success);
+}
+
 }  // namespace
 }  // namespace llmbt

@@ -44,6 +44,11 @@ std::string conflict_reason(const std::vector<atl::Atom>& goals) {
   return "conflicting goals: " + out + " undo each other";
 }
 
+std::size_t goals_holding(const world::World& world, const std::vector<atl::Atom>& goals) {
+  return static_cast<std::size_t>(std::count_if(
+      goals.begin(), goals.end(), [&](const atl::Atom& g) { return world.holds(g); }));
+}
+
 // What every loop of a run shares: the tree it grows, the world, the bounds, where it reports.
 struct Setting {
   bt::Tree& tree;
@@ -129,9 +134,9 @@ class Loop {
                                              " times without more goals holding"};
       if (!stop && status == bt::Status::Failure) {
         if (result_.expansions >= bounds_.max_expansions)
-          return finish(Verdict::ExpansionLimit, "expansion limit (" +
-                                                     std::to_string(bounds_.max_expansions) +
-                                                     ") reached" + last_failure_suffix());
+          return bounded(Verdict::ExpansionLimit, "expansion limit (" +
+                                                      std::to_string(bounds_.max_expansions) +
+                                                      ") reached" + last_failure_suffix());
         if (stop = update(tick); stop && defer(tick)) stop.reset();
       }
       if (stop && ahead_ && attempt_ == 0 && !asked_before_giving_up_) {
@@ -142,11 +147,11 @@ class Loop {
       const std::chrono::duration<double> elapsed =
           std::chrono::steady_clock::now() - setting_.started;
       if (elapsed.count() > bounds_.max_seconds)
-        return finish(Verdict::TimeLimit, "time limit (" + seconds_text(bounds_.max_seconds) +
-                                              " s) reached" + last_failure_suffix());
+        return bounded(Verdict::TimeLimit, "time limit (" + seconds_text(bounds_.max_seconds) +
+                                               " s) reached" + last_failure_suffix());
     }
-    return finish(Verdict::TickLimit, "tick limit (" + std::to_string(bounds_.max_ticks) +
-                                          ") reached" + last_failure_suffix());
+    return bounded(Verdict::TickLimit, "tick limit (" + std::to_string(bounds_.max_ticks) +
+                                           ") reached" + last_failure_suffix());
   }
 
  private:
@@ -505,6 +510,7 @@ class Loop {
   bool try_again(std::uint64_t tick, const Stop& stop) {
     if (attempt_ >= bounds_.max_retries) return false;
     ++attempt_;
+    tried_again_for_ = stop;
     far_first_ = attempt_ == 1;
     order_ = first_order_;
     if (attempt_ == 2) std::reverse(order_.begin(), order_.end());
@@ -623,8 +629,18 @@ class Loop {
     return result_;
   }
 
+  // A bound reached after the run tried again ends it with what made it try again: that
+  // verdict came from the world, the bound only from the ways tried since. The trace keeps
+  // the bound.
+  Result bounded(Verdict verdict, const std::string& reason) {
+    if (!tried_again_for_) return finish(verdict, reason);
+    write(result_.ticks, "retries_ended", {Trace::text("reason", reason)});
+    return finish(*tried_again_for_);
+  }
+
   Result finish(Verdict verdict, std::string reason) {
     result_.verdict = verdict;
+    result_.goals_held = goals_holding(world_, task_.goals);
     result_.reason = std::move(reason);
     result_.conflicting.clear();
     // A bound can end the run while an action runs: stop it. Otherwise nothing runs, and the
@@ -664,6 +680,7 @@ class Loop {
   std::vector<int> first_order_;         // ... at the start
   bool far_first_ = false;               // tried again: free choices farthest first
   int attempt_ = 0;                      // how often the run has tried again
+  std::optional<Stop> tried_again_for_;  // ... the last time, for this reason
   std::set<bt::NodeId> helpers_;         // subtrees Insert put before a conflict
   std::map<std::string, int> failures_;  // action label -> failures so far
 };
@@ -735,9 +752,12 @@ class Run {
   std::optional<Result> look_ahead_at(const Result& at, Loop::Moment moment) {
     if (looked_ >= s_.bounds.max_lookaheads) return std::nullopt;
     if (moment == Loop::Moment::GivingUp) return via_stepping_stones(at, "verdict", at.reason);
-    const Result dry = in_model(s_.world, task_.library, task_.goals, rollout_bounds(s_.bounds));
-    // Reached there, or ended by a bound of the short run: nothing to look for.
-    if (!looks_ahead_after(dry.verdict)) return std::nullopt;
+    const Bounds rollout = rollout_bounds(s_.bounds);
+    const Result dry = in_model(s_.world, task_.library, task_.goals, rollout);
+    // A bound of the short run says little, unless the run got no nearer the goals in it.
+    const bool stuck =
+        dry.verdict != Verdict::Success && dry.goals_held <= goals_holding(s_.world, task_.goals);
+    if (!looks_ahead_after(dry.verdict) && !stuck) return std::nullopt;
     return via_stepping_stones(at, moment == Loop::Moment::Start ? "start" : "disturbance",
                                "in the model: " + dry.reason);
   }

@@ -15,7 +15,7 @@
 //   tried: the task ends naming it, or the goals undone on the way round;
 // - a branch Insert added is removed once its own goal undid its condition;
 // - a run that would end without success tries again twice from the world as it is, each time
-//   choosing another way;
+//   choosing another way (a bound that ends those tries ends the run with the verdict before);
 // - in a world that gives a model (World::model()), it looks ahead: at the start, after a
 //   disturbance and before it gives up, for stepping stones that lead to every goal in the
 //   model (an object set down out of the way first), and it checks there the goals a conflict
@@ -70,6 +70,7 @@ struct Result {
   std::uint64_t ticks = 0;
   int expansions = 0;
   std::size_t max_nodes = 0;
+  std::size_t goals_held = 0;  // how many of the goals held when the run ended
 };
 
 // Hooks for a live display; every method has a do-nothing default.
