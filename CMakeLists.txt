@@ -51,82 +51,43 @@ enable_language(C)
 find_package(MPI COMPONENTS C QUIET)
 find_package(PCL 1.12 REQUIRED COMPONENTS common filters segmentation sample_consensus search kdtree)
 
-# --- the library: every module; dependencies stay private to it -------------------------------
-add_library(llmbt SHARED
-  src/bt/node.cpp
-  src/bt/tree.cpp
-  src/bt/xml.cpp
-  src/bt/dot.cpp
-  src/bt/graphviz.cpp
-  src/bt/text.cpp
-  src/map/semantic_map.cpp
-  src/map/map_xml.cpp
-  src/map/grounding.cpp
-  src/map/extents.cpp
-  src/map/free_space.cpp
-  src/common/xml_parse_error.cpp
-  src/atl/atom.cpp
-  src/atl/atl.cpp
-  src/atl/atl_yaml.cpp
-  src/atl/grounding.cpp
-  src/world/simulator.cpp
-  src/world/geometry.cpp
-  src/world/disturbance.cpp
-  src/world/spots.cpp
-  src/world/callback_world.cpp
-  src/update/expand.cpp
-  src/update/update_loop.cpp
-  src/update/lookahead.cpp
-  src/update/circles.cpp
-  src/update/trace.cpp
-  src/plan/applicable.cpp
-  src/plan/search.cpp
-  src/parser/label.cpp
-  src/parser/corpus.cpp
-  src/parser/spec.cpp
-  src/parser/wordpiece.cpp
-  src/parser/keywords.cpp
-  src/parser/limits.cpp
-  src/parser/keyword_spec.cpp
-  src/parser/keyword_steps.cpp
-  src/parser/label_mends.cpp
-  src/parser/corrections.cpp
-  src/parser/clauses.cpp
-  src/parser/step_places.cpp
-  src/parser/step_reader.cpp
-  src/parser/step_grounding.cpp
-  src/parser/safetensors.cpp
-  src/parser/model.cpp
-  src/parser/tagger.cpp
-  src/parser/evaluation.cpp
-  src/reasoning/text_filter.cpp
-  src/reasoning/json_answer.cpp
-  src/reasoning/openai_client.cpp
-  src/reasoning/record_replay.cpp
-  src/reasoning/prompts.cpp
-  src/reasoning/reasoner.cpp
-  src/reasoning/offline_writer.cpp
-  src/perception/point_cloud.cpp
-  src/perception/catalog.cpp
-  src/perception/camera.cpp
-  src/perception/recognizer.cpp
-  src/perception/plane_survey.cpp
-  src/perception/scene_sampler.cpp
-  src/perception/evaluation.cpp
-  src/perception/tracker.cpp
-  src/perception/perceiving_world.cpp
-)
-add_library(llmbt::llmbt ALIAS llmbt)
-target_include_directories(llmbt PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(llmbt PRIVATE tinyxml2::tinyxml2 yaml-cpp nlohmann_json::nlohmann_json PkgConfig::GVC
-                      Eigen3::Eigen CURL::libcurl $<BUILD_INTERFACE:llmbt_warnings>
-                      pcl_common pcl_filters pcl_segmentation pcl_sample_consensus pcl_search pcl_kdtree)
+# --- the library, in components; each one's dependencies stay private to it -------------------
+# core: bt, map, atl, world, update, plan (tinyxml2, yaml-cpp). render: Graphviz. parser: Eigen.
+# reasoning: curl. perception: PCL. llmbt::llmbt is all of them.
+include(cmake/sources.cmake)
+function(llmbt_component name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;PUBLIC;PRIVATE")
+  list(TRANSFORM arg_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/")
+  add_library(llmbt_${name} SHARED ${arg_SOURCES})
+  add_library(llmbt::${name} ALIAS llmbt_${name})
+  target_include_directories(llmbt_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(llmbt_${name} PUBLIC ${arg_PUBLIC}
+                        PRIVATE ${arg_PRIVATE} $<BUILD_INTERFACE:llmbt_warnings>)
+  set_target_properties(llmbt_${name} PROPERTIES EXPORT_NAME ${name} VERSION ${PROJECT_VERSION}
+                        SOVERSION ${PROJECT_VERSION_MAJOR})
+endfunction()
+
+llmbt_component(core SOURCES ${LLMBT_CORE_SOURCES}
+                PRIVATE tinyxml2::tinyxml2 yaml-cpp nlohmann_json::nlohmann_json)
+llmbt_component(render SOURCES ${LLMBT_RENDER_SOURCES} PUBLIC llmbt_core PRIVATE PkgConfig::GVC)
+llmbt_component(parser SOURCES ${LLMBT_PARSER_SOURCES} PUBLIC llmbt_core
+                PRIVATE yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen)
+llmbt_component(reasoning SOURCES ${LLMBT_REASONING_SOURCES} PUBLIC llmbt_core
+                PRIVATE yaml-cpp nlohmann_json::nlohmann_json CURL::libcurl)
+llmbt_component(perception SOURCES ${LLMBT_PERCEPTION_SOURCES} PUBLIC llmbt_core
+                PRIVATE yaml-cpp Eigen3::Eigen pcl_common pcl_filters pcl_segmentation
+                        pcl_sample_consensus pcl_search pcl_kdtree)
 # PCL's headers are not warning-clean: read them as system headers.
-target_include_directories(llmbt SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(llmbt PRIVATE ${PCL_DEFINITIONS})
-set_target_properties(llmbt PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(llmbt_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(llmbt_perception PRIVATE ${PCL_DEFINITIONS})
+set(LLMBT_COMPONENTS core render parser reasoning perception)
+
+add_library(llmbt INTERFACE)
+add_library(llmbt::llmbt ALIAS llmbt)
+target_link_libraries(llmbt INTERFACE llmbt_core llmbt_render llmbt_parser llmbt_reasoning
+                      llmbt_perception)
 
 # --- the command line ---------------------------------------------------------------------------
 add_executable(llmbt_cli
@@ -180,13 +141,15 @@ endif()
 
 # --- install: library, headers, package config, executable, data ------------------------------
 include(CMakePackageConfigHelpers)
-install(TARGETS llmbt EXPORT llmbtTargets
+list(TRANSFORM LLMBT_COMPONENTS PREPEND llmbt_ OUTPUT_VARIABLE component_targets)
+install(TARGETS llmbt ${component_targets} EXPORT llmbtTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS llmbt_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/llmbt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/llmbt/data)
 install(EXPORT llmbtTargets NAMESPACE llmbt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/llmbt)
+string(REPLACE ";" " " LLMBT_COMPONENT_LIST "${LLMBT_COMPONENTS}")
 configure_package_config_file(cmake/llmbtConfig.cmake.in
   ${PROJECT_BINARY_DIR}/llmbtConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/llmbt)

@@ -17,24 +17,15 @@ find_package(CURL REQUIRED)
 
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/..)
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-add_library(llmbt_readers STATIC
-  ${root}/src/common/xml_parse_error.cpp
-  ${root}/src/map/semantic_map.cpp ${root}/src/map/map_xml.cpp ${root}/src/map/grounding.cpp
-  ${root}/src/map/extents.cpp ${root}/src/map/free_space.cpp
-  ${root}/src/atl/atom.cpp ${root}/src/atl/atl.cpp ${root}/src/atl/atl_yaml.cpp
-  ${root}/src/atl/grounding.cpp
-  ${root}/src/bt/node.cpp ${root}/src/bt/tree.cpp ${root}/src/bt/xml.cpp ${root}/src/bt/text.cpp
-  ${root}/src/parser/label.cpp ${root}/src/parser/corpus.cpp ${root}/src/parser/spec.cpp
-  ${root}/src/parser/wordpiece.cpp
-  ${root}/src/parser/keywords.cpp
-  ${root}/src/parser/limits.cpp ${root}/src/parser/keyword_spec.cpp
-  ${root}/src/parser/keyword_steps.cpp
-  ${root}/src/parser/label_mends.cpp ${root}/src/parser/corrections.cpp ${root}/src/parser/clauses.cpp ${root}/src/parser/step_places.cpp
-  ${root}/src/parser/step_reader.cpp ${root}/src/parser/step_grounding.cpp ${root}/src/parser/safetensors.cpp
-  ${root}/src/parser/model.cpp ${root}/src/parser/tagger.cpp
-  ${root}/src/perception/point_cloud.cpp
-  ${root}/src/reasoning/text_filter.cpp ${root}/src/reasoning/json_answer.cpp
-  ${root}/src/reasoning/openai_client.cpp)
+# The readers: the main build's component lists (cmake/sources.cmake), less what reads no
+# outside input (the world, BTs Update, the planner; reasoning and perception past their readers).
+include(${root}/cmake/sources.cmake)
+set(readers ${LLMBT_CORE_SOURCES} ${LLMBT_PARSER_SOURCES} ${LLMBT_REASONING_SOURCES}
+    src/perception/point_cloud.cpp)
+list(FILTER readers EXCLUDE REGEX "^src/(world|update|plan)/")
+list(FILTER readers EXCLUDE REGEX "^src/reasoning/(record_replay|prompts|reasoner|offline_writer)")
+list(TRANSFORM readers PREPEND "${root}/")
+add_library(llmbt_readers STATIC ${readers})
 target_include_directories(llmbt_readers PUBLIC ${root}/include)
 target_compile_options(llmbt_readers PUBLIC ${sanitizers} -fsanitize=fuzzer-no-link -O1 -g)
 target_compile_definitions(llmbt_readers PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1

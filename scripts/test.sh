@@ -28,8 +28,14 @@ cmake --install build --prefix "$prefix" >/dev/null
 cmake -S tests/consumer -B build/consumer -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build build/consumer >/dev/null
 build/consumer/consumer >/dev/null
+build/consumer/consumer_core >/dev/null
+# The core component alone pulls in none of the heavy libraries, directly or through llmbt.
+if ldd build/consumer/consumer_core | grep -E 'pcl|vtk|curl|gvc|cgraph|rsvg'; then
+  echo "consumer_core links a library the core component must not need" >&2
+  exit 1
+fi
 "$prefix/bin/llmbt" map check "$prefix/share/llmbt/data/scenes/cargo_sorting.xml" >/dev/null
-echo "installed package: library, headers, find_package(llmbt), llmbt and data/ all work"
+echo "installed package: components, headers, find_package(llmbt COMPONENTS ...), llmbt and data/ all work"
 
 echo "== fuzz targets (libFuzzer, a fixed number of inputs each, seed 1)"
 scripts/fuzz.sh --ci

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "llmbt/bt/render.hpp"
+#include "llmbt/render/graphviz.hpp"
 #include "scripted_executor.hpp"
 
 namespace llmbt::bt {
@@ -61,15 +62,15 @@ TEST(Dot, OptionsChangeLabelsAndHighlight) {
 
 TEST(Graphviz, RendersSvgAndPng) {
   const std::string dot = to_dot(ticked_tree());
-  const std::string svg = render_graphviz(dot, "svg");
+  const std::string svg = render::render_graphviz(dot, "svg");
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("Holding(a)"), std::string::npos);
   EXPECT_NE(svg.find("<ellipse"), std::string::npos);
-  const std::string png = render_graphviz(dot, "png");
+  const std::string png = render::render_graphviz(dot, "png");
   ASSERT_GT(png.size(), 1000u);
   EXPECT_EQ(png.substr(0, 8), "\x89PNG\r\n\x1a\n");
-  EXPECT_THROW(render_graphviz(dot, "gif"), std::invalid_argument);
-  EXPECT_THROW(render_graphviz("digraph {", "svg"), std::runtime_error);
+  EXPECT_THROW(render::render_graphviz(dot, "gif"), std::invalid_argument);
+  EXPECT_THROW(render::render_graphviz("digraph {", "svg"), std::runtime_error);
 }
 
 TEST(Text, ShowsStructureKindsAndStatuses) {

@@ -145,6 +145,23 @@ TEST(Xml, ReadsCommentsAndNamesAndKeepsPortOrder) {
   EXPECT_EQ(loaded.tree.root().children()[1]->kind(), NodeKind::Action);
 }
 
+// BTs Update marks the Fallbacks it builds; the XML keeps the mark, and a hand-written Fallback
+// of the same shape stays a plain one.
+TEST(Xml, KeepsTheMarkOfAnExpansion) {
+  auto expansion = std::make_unique<Fallback>(Fallback::Role::Expansion);
+  expansion->add(condition("Holding", {{"object", "a"}}));
+  expansion->add(action("Pick", {{"object", "a"}}));
+  Tree tree(sequence(std::move(expansion), fallback(condition("Holding", {{"object", "b"}}),
+                                                    action("Pick", {{"object", "b"}}))));
+  const std::string xml = write_xml(tree);
+  EXPECT_NE(xml.find("<ReactiveFallback _expansion=\"true\">"), std::string::npos) << xml;
+  EXPECT_EQ(xml.find("_expansion=\"false\""), std::string::npos) << xml;
+  const LoadedTree loaded = parse_xml(xml, "mem.xml");
+  EXPECT_NE(expanded_condition(*loaded.tree.root().children()[0]), nullptr);
+  EXPECT_EQ(expanded_condition(*loaded.tree.root().children()[1]), nullptr);
+  EXPECT_EQ(write_xml(loaded.tree), xml);
+}
+
 struct Malformed {
   const char* what;
   std::string xml;
@@ -219,6 +236,20 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"control attribute",
                   wrap("<ReactiveFallback id=\"x\"><On object=\"a\"/></ReactiveFallback>", kModel),
                   3, "takes no attribute 'id'"},
+        Malformed{
+            "expansion on a sequence",
+            wrap("<ReactiveSequence _expansion=\"true\"><On object=\"a\"/></ReactiveSequence>",
+                 kModel),
+            3, "takes no attribute '_expansion'"},
+        Malformed{"expansion not a boolean",
+                  wrap("<ReactiveFallback _expansion=\"yes\"><On object=\"a\"/></ReactiveFallback>",
+                       kModel),
+                  3, "true or false, not 'yes'"},
+        Malformed{"expansion of no condition",
+                  wrap("<ReactiveFallback _expansion=\"true\">\n<ReactiveSequence><On "
+                       "object=\"a\"/></ReactiveSequence></ReactiveFallback>",
+                       kModel),
+                  3, "first child is the condition it expands"},
         Malformed{"blackboard value", wrap("<On object=\"{target}\"/>", kModel), 3, "blackboard"},
         Malformed{"reserved port", wrap("<On _skipIf=\"x\"/>", kModel), 3,
                   "port '_skipIf' of On is not declared"},

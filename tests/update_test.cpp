@@ -131,6 +131,33 @@ TEST(Insert, WithoutConflictReplacesTheFailedCondition) {
   EXPECT_EQ(tree.root().children()[0]->children()[0]->id(), on);
 }
 
+// GetFailedNode passes over the condition an expansion expands (it has been expanded already),
+// not over the first child of a Fallback a user wrote in the same shape.
+TEST(FailedLeaves, AHandWrittenFallbackIsNoExpansion) {
+  test::FactWorld w = hard_case_world();
+  Ticker ticker(w);
+  auto children = [] {
+    return std::make_pair(bt::condition("On", {{"object", "a"}, {"place", "p"}}),
+                          bt::condition("Holding", {{"object", "b"}}));
+  };
+  auto [on, holding] = children();
+  bt::Tree plain(bt::sequence(bt::fallback(std::move(on), std::move(holding))));
+  auto expansion = std::make_unique<bt::Fallback>(bt::Fallback::Role::Expansion);
+  auto [on2, holding2] = children();
+  expansion->add(std::move(on2));
+  expansion->add(std::move(holding2));
+  bt::Tree expanded(bt::sequence(std::move(expansion)));
+  ASSERT_EQ(plain.tick(ticker), bt::Status::Failure);
+  ASSERT_EQ(expanded.tick(ticker), bt::Status::Failure);
+  auto labels = [](const bt::Tree& t) {
+    std::string out;
+    for (const bt::Leaf* leaf : failed_leaves(t)) out += leaf->label() + ";";
+    return out;
+  };
+  EXPECT_EQ(labels(plain), "On(a, p);Holding(b);");
+  EXPECT_EQ(labels(expanded), "Holding(b);");
+}
+
 // Figs. 8-9 and DESIGN.md's worked example: Clear(p)'s achiever needs HandEmpty, of type
 // hand like the higher-priority Holding(a) that holds; replacing Clear(p) in place would
 // deadlock, so the expansion goes before Holding(a) and Clear(p) stays where it was.

@@ -9,6 +9,7 @@
 #include "llmbt/bt/render.hpp"
 #include "llmbt/bt/xml.hpp"
 #include "llmbt/error.hpp"
+#include "llmbt/render/graphviz.hpp"
 
 namespace llmbt::app {
 namespace {
@@ -47,7 +48,7 @@ void check(const std::string& path) {
 std::string picture_of(const bt::Tree& tree, const bt::RenderOptions& options,
                        const std::string& format, const std::string& path) {
   try {
-    return bt::render_graphviz(bt::to_dot(tree, options), format);
+    return render::render_graphviz(bt::to_dot(tree, options), format);
   } catch (const std::runtime_error& e) {
     throw InputError(path, 0,
                      "the tree of " + std::to_string(tree.size()) + " nodes cannot be drawn as " +
@@ -70,11 +71,12 @@ void render(const std::string& path, const std::string& out, bool ids) {
     content = bt::write_xml(loaded.tree, loaded.tree_id);
   else if (ext == ".dot")
     content = bt::to_dot(loaded.tree, options);
-  else if ((ext == ".svg" || ext == ".png") && loaded.tree.size() > bt::kMostPictureNodes)
+  else if ((ext == ".svg" || ext == ".png") && loaded.tree.size() > render::kMostPictureNodes)
     throw InputError(path, 0,
                      "the tree has " + std::to_string(loaded.tree.size()) +
                          " nodes; pictures are drawn for at most " +
-                         std::to_string(bt::kMostPictureNodes) + " (render .txt, .dot or .xml)");
+                         std::to_string(render::kMostPictureNodes) +
+                         " (render .txt, .dot or .xml)");
   else if (ext == ".svg" || ext == ".png")
     content = picture_of(loaded.tree, options, ext.substr(1), path);
   else if (ext == ".txt")

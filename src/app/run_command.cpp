@@ -21,6 +21,7 @@
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
 #include "llmbt/perception/perceiving_world.hpp"
+#include "llmbt/render/graphviz.hpp"
 #include "llmbt/update/update_loop.hpp"
 #include "llmbt/world/disturbance.hpp"
 #include "llmbt/world/simulator.hpp"
@@ -58,7 +59,7 @@ class Display : public update::Observer {
   // The picture of a tree for the report: the nodes added since the last picture outlined, and
   // so is `failed`, the condition they expand, where it now stands under a new node.
   std::string picture(const bt::Tree& tree, const std::string& failed = {}) {
-    if (tree.size() > bt::kMostPictureNodes) return too_large_to_draw(tree);
+    if (tree.size() > render::kMostPictureNodes) return too_large_to_draw(tree);
     std::set<bt::NodeId> now;
     tree.visit([&](const bt::Node& n, int) { now.insert(n.id()); });
     bt::RenderOptions options;
@@ -69,7 +70,7 @@ class Display : public update::Observer {
                               static_cast<const bt::Leaf&>(n).label() == failed;
         return added || expanded;
       };
-    std::string svg = bt::render_graphviz(bt::to_dot(tree, options), "svg");
+    std::string svg = render::render_graphviz(bt::to_dot(tree, options), "svg");
     seen_ = std::move(now);
     return svg;
   }
@@ -110,9 +111,9 @@ class Display : public update::Observer {
     const fs::path base = fs::path(out_) / name;
     write_file_atomically(base.string() + ".xml", bt::write_xml(tree));
     write_file_atomically(base.string() + ".svg",
-                          tree.size() > bt::kMostPictureNodes
+                          tree.size() > render::kMostPictureNodes
                               ? too_large_to_draw(tree)
-                              : bt::render_graphviz(bt::to_dot(tree), "svg"));
+                              : render::render_graphviz(bt::to_dot(tree), "svg"));
   }
   // The picture of a tree too large to lay out: a line that says so (its XML is beside it).
   static std::string too_large_to_draw(const bt::Tree& tree) {
@@ -270,7 +271,7 @@ int run(const RunArgs& args) {
     const std::string dot = bt::to_dot(tree);
     for (const char* format : {"svg", "png"})
       write_file_atomically((fs::path(args.out) / "final_tree.").string() + format,
-                            bt::render_graphviz(dot, format));
+                            render::render_graphviz(dot, format));
     write_file_atomically((fs::path(args.out) / "final_map.xml").string(),
                           map::write_map(sim.observe()));
     if (seeing)

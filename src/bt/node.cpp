@@ -196,6 +196,13 @@ void Action::on_halt() {
   if (status() == Status::Running) running_on_->halt(*this);
 }
 
+const Condition* expanded_condition(const Node& node) {
+  if (node.kind() != NodeKind::Fallback || !static_cast<const Fallback&>(node).is_expansion() ||
+      node.children().empty() || node.children().front()->kind() != NodeKind::Condition)
+    return nullptr;
+  return static_cast<const Condition*>(node.children().front().get());
+}
+
 std::unique_ptr<Condition> condition(std::string type, std::vector<Port> ports) {
   return std::make_unique<Condition>(std::move(type), std::move(ports));
 }

@@ -17,6 +17,9 @@ using tinyxml2::XMLElement;
 
 constexpr const char* kSequenceTag = "ReactiveSequence";
 constexpr const char* kFallbackTag = "ReactiveFallback";
+// Marks an expansion (Fallback::Role::Expansion). BehaviorTree.CPP keeps an attribute whose
+// name starts with `_` and that it does not reserve among a node's other attributes.
+constexpr const char* kExpansionAttribute = "_expansion";
 
 const char* tag_of(const Node& node) {
   switch (node.kind()) {
@@ -40,6 +43,7 @@ XMLElement* write_node(tinyxml2::XMLDocument& doc, const Node& node,
                        std::map<std::string, LeafModel>& models) {
   XMLElement* element = doc.NewElement(tag_of(node));
   if (!node.name().empty()) element->SetAttribute("name", node.name().c_str());
+  if (expanded_condition(node)) element->SetAttribute(kExpansionAttribute, "true");
   if (node.is_leaf()) {
     const auto& leaf = static_cast<const Leaf&>(node);
     auto [it, fresh] = models.try_emplace(leaf.type(), LeafModel{leaf.kind(), {}});
@@ -118,20 +122,39 @@ class Reader {
 
   std::unique_ptr<Node> read_control(const XMLElement* element, const Model& model,
                                      bool is_sequence) const {
+    const bool expansion = control_attributes(element);
     std::unique_ptr<Control> control;
     if (is_sequence)
       control = std::make_unique<Sequence>();
     else
-      control = std::make_unique<Fallback>();
-    for (auto* a = element->FirstAttribute(); a; a = a->Next())
-      if (std::string(a->Name()) != "name")
-        fail(element, std::string("<") + element->Name() + "> takes no attribute '" + a->Name() +
-                          "' (only 'name')");
+      control =
+          std::make_unique<Fallback>(expansion ? Fallback::Role::Expansion : Fallback::Role::Plain);
     for (auto* child = element->FirstChildElement(); child; child = child->NextSiblingElement())
       control->add(read_node(child, model));
     if (control->children().empty())
       fail(element, std::string("<") + element->Name() + "> needs at least one child");
+    if (expansion && control->children().front()->kind() != NodeKind::Condition)
+      fail(element, std::string(kExpansionAttribute) +
+                        "=\"true\" marks a Fallback whose first child is the condition it "
+                        "expands; this one's is not a condition");
     return control;
+  }
+
+  // A control node takes `name`, and a Fallback `_expansion` ("true" or "false"): is it one?
+  bool control_attributes(const XMLElement* element) const {
+    bool expansion = false;
+    for (auto* a = element->FirstAttribute(); a; a = a->Next()) {
+      const std::string name = a->Name(), value = a->Value();
+      if (name == "name") continue;
+      if (name != kExpansionAttribute || element->Name() != std::string(kFallbackTag))
+        fail(element, std::string("<") + element->Name() + "> takes no attribute '" + name +
+                          "' (only 'name'" +
+                          (element->Name() == std::string(kFallbackTag) ? ", '_expansion')" : ")"));
+      if (value != "true" && value != "false")
+        fail(element, std::string(kExpansionAttribute) + " is true or false, not '" + value + "'");
+      expansion = value == "true";
+    }
+    return expansion;
   }
 
   std::unique_ptr<Node> read_leaf(const XMLElement* element, const Model& model,

@@ -30,8 +30,8 @@ void collect_failed(const bt::Node& node, std::vector<const bt::Leaf*>& out) {
       if (child->status() == bt::Status::Failure) return collect_failed(*child, out);
     return;
   }
-  // A Fallback that expands a condition: its first child is that condition, already expanded.
-  const bool expands = children.size() > 1 && children[0]->kind() == bt::NodeKind::Condition;
+  // An expansion's first child is the condition it expands, expanded already.
+  const bool expands = bt::expanded_condition(node) && children.size() > 1;
   for (std::size_t i = expands ? 1 : 0; i < children.size(); ++i) collect_failed(*children[i], out);
 }
 
@@ -154,7 +154,7 @@ Insertion insert(bt::Tree& tree, const atl::Library& library, bt::NodeId failed_
   }
 
   if (conflicts.empty()) {
-    auto fallback = std::make_unique<bt::Fallback>();
+    auto fallback = std::make_unique<bt::Fallback>(bt::Fallback::Role::Expansion);
     for (auto& alternative : expansion.alternatives(library)) fallback->add(std::move(alternative));
     const bt::Node& placed = tree.wrap(failed_id, std::move(fallback), 0);
     return {Insertion::Mode::Replaced, placed.id(), {}, 0};
@@ -165,7 +165,7 @@ Insertion insert(bt::Tree& tree, const atl::Library& library, bt::NodeId failed_
   const auto& siblings = sequence->children();
   std::size_t position = 0;
   while (siblings[position].get() != branch) ++position;
-  auto fallback = std::make_unique<bt::Fallback>();
+  auto fallback = std::make_unique<bt::Fallback>(bt::Fallback::Role::Expansion);
   fallback->add(make_condition(library, expansion.condition));
   for (auto& alternative : expansion.alternatives(library)) fallback->add(std::move(alternative));
   const bt::Node& placed = tree.insert(sequence->id(), position, std::move(fallback));

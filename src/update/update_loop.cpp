@@ -242,14 +242,12 @@ class Loop {
                                              std::to_string(kMaxActionFailures) + " times (" +
                                              executor_.last_failure() + ")"};
     const bt::Node* fallback = action.parent();
-    while (fallback && !(fallback->kind() == bt::NodeKind::Fallback &&
-                         fallback->children().front()->kind() == bt::NodeKind::Condition))
-      fallback = fallback->parent();
+    while (fallback && !bt::expanded_condition(*fallback)) fallback = fallback->parent();
     if (!fallback)
       return Stop{Verdict::Unachievable,
                   "action " + label + " failed: " + executor_.last_failure()};
 
-    const auto& served = static_cast<const bt::Leaf&>(*fallback->children().front());
+    const bt::Leaf& served = *bt::expanded_condition(*fallback);
     if (world_.holds(atom_of(served))) return std::nullopt;  // as for a failed condition
     const int origin = origin_of(*fallback);
     const bool helper = helpers_.count(fallback->id()) != 0;
@@ -257,7 +255,7 @@ class Loop {
     if (auto stop =
             expand_here(tick, served, origin, failed ? executor_.last_failure() : "", expansion))
       return stop;
-    auto fresh = std::make_unique<bt::Fallback>();
+    auto fresh = std::make_unique<bt::Fallback>(bt::Fallback::Role::Expansion);
     fresh->add(make_condition(task_.library, expansion.condition));
     for (auto& alternative : expansion.alternatives(task_.library))
       fresh->add(std::move(alternative));
@@ -446,12 +444,12 @@ class Loop {
     return children.size();
   }
 
-  // A child of the root is a goal's condition or a Fallback that expands a condition.
+  // A child of the root is a goal's condition or an expansion of one.
   static std::optional<atl::Atom> guard_of(const bt::Node& child) {
-    const bt::Node* c = &child;
-    if (c->kind() == bt::NodeKind::Fallback && !c->children().empty()) c = c->children()[0].get();
-    if (c->kind() != bt::NodeKind::Condition) return std::nullopt;
-    return atom_of(static_cast<const bt::Leaf&>(*c));
+    if (child.kind() == bt::NodeKind::Condition)
+      return atom_of(static_cast<const bt::Leaf&>(child));
+    if (const bt::Condition* c = bt::expanded_condition(child)) return atom_of(*c);
+    return std::nullopt;
   }
 
   // A goal that no action achieves now may come true on the way to the others (picking the

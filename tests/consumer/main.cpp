@@ -1,8 +1,10 @@
-// Loads the installed example tree, ticks it once with a trivial executor and prints it.
+// Loads the installed example tree, ticks it once with a trivial executor, prints it and draws
+// it (the render component, through llmbt::llmbt).
 #include <iostream>
 
 #include "llmbt/bt/render.hpp"
 #include "llmbt/bt/xml.hpp"
+#include "llmbt/render/graphviz.hpp"
 
 class NothingHolds : public llmbt::bt::LeafExecutor {
  public:
@@ -18,6 +20,10 @@ int main() {
   NothingHolds executor;
   const auto status = loaded.tree.tick(executor);
   std::cout << llmbt::bt::to_text(loaded.tree);
+  const std::string svg = llmbt::render::render_graphviz(llmbt::bt::to_dot(loaded.tree), "svg");
   // Nothing holds, so the first HandEmpty fails the root.
-  return status == llmbt::bt::Status::Failure && loaded.tree.failure_cause() ? 0 : 1;
+  return status == llmbt::bt::Status::Failure && loaded.tree.failure_cause() &&
+                 svg.find("<svg") != std::string::npos
+             ? 0
+             : 1;
 }

@@ -123,13 +123,24 @@ class Sequence final : public Control {
   Status on_tick(TickContext& context) override { return tick_until_not(Status::Success, context); }
 };
 
+// An expansion is the Fallback(c, ways to achieve c) that BTs Update builds for a condition c,
+// its first child. The mark says so, so that a hand-written Fallback of that shape is not taken
+// for one; the XML keeps it as `_expansion="true"`, an attribute BehaviorTree.CPP stores and
+// ignores.
 class Fallback final : public Control {
  public:
-  Fallback() : Control(NodeKind::Fallback) {}
+  enum class Role { Plain, Expansion };
+  explicit Fallback(Role role = Role::Plain) : Control(NodeKind::Fallback), role_(role) {}
+  bool is_expansion() const { return role_ == Role::Expansion; }
 
  private:
   Status on_tick(TickContext& context) override { return tick_until_not(Status::Failure, context); }
+
+  Role role_;
 };
+
+// The condition an expansion expands (its first child), or nullptr for any other node.
+const Condition* expanded_condition(const Node& node);
 
 // A named input of a leaf: `object="object_3"`. Names start with a letter and contain only
 // letters, digits and `_` (BehaviorTree.CPP's rule, minus its reserved names).

@@ -20,16 +20,8 @@ struct RenderOptions {
   bool color = false;     // text only: ANSI colors for statuses
 };
 
-// Graphviz DOT.
+// Graphviz DOT, as text: llmbt/render/graphviz.hpp lays it out (the render component).
 std::string to_dot(const Tree& tree, const RenderOptions& options = {});
-
-// Graphviz's layout time grows fast with the tree (10,000 leaves: 12 s): pictures are drawn for
-// trees of at most this many nodes; text, DOT and XML have no such bound.
-inline constexpr std::size_t kMostPictureNodes = 2000;
-
-// Lays out DOT with Graphviz (libgvc) and returns the file content in `format`: "svg" or "png".
-// Throws std::invalid_argument for another format, std::runtime_error if Graphviz fails.
-std::string render_graphviz(const std::string& dot, const std::string& format);
 
 // A compact rendering for terminals, one node a line:
 //   → ✗

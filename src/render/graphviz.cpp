@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "llmbt/bt/render.hpp"
+#include "llmbt/render/graphviz.hpp"
 
-namespace llmbt::bt {
+namespace llmbt::render {
 std::string render_graphviz(const std::string& dot, const std::string& format) {
   if (format != "svg" && format != "png")
     throw std::invalid_argument("Graphviz output must be svg or png, not " + format);
@@ -46,4 +46,4 @@ std::string render_graphviz(const std::string& dot, const std::string& format) {
   return out;
 }
 
-}  // namespace llmbt::bt
+}  // namespace llmbt::render
