@@ -465,19 +465,49 @@ TEST(CanApply, IgnoresTheTrigger) {
 
 std::vector<atl::Atom> goals(std::string_view text) { return atl::parse_atoms(text, "goals", 0); }
 
-std::set<std::string> drawn(const std::string& scene_name, std::string_view goal_text) {
-  const SemanticMap m = scene(scene_name);
+atl::Library shipped_atl(const SemanticMap& m) {
+  return atl::load_library(kData + "/atl/" + map::to_string(m.robot.kind) + ".yaml");
+}
+
+std::set<std::string> drawn(const SemanticMap& m, const atl::Library& library,
+                            std::string_view goal_text) {
   std::set<std::string> out;
   for (std::uint64_t seed = 0; seed < 200; ++seed)
-    out.insert(to_string(random_disturbance(m, goals(goal_text), seed)));
+    out.insert(to_string(random_disturbance(m, library, goals(goal_text), seed)));
   return out;
+}
+
+std::set<std::string> drawn(const std::string& scene_name, std::string_view goal_text) {
+  const SemanticMap m = scene(scene_name);
+  return drawn(m, shipped_atl(m), goal_text);
 }
 
 TEST(RandomDisturbance, IsDeterministicForASeed) {
   const SemanticMap m = scene("household_service");
+  const atl::Library lib = shipped_atl(m);
   const auto g = goals("On(milk, desk); On(juice, table)");
   for (std::uint64_t seed = 0; seed < 50; ++seed)
-    EXPECT_EQ(random_disturbance(m, g, seed), random_disturbance(m, g, seed)) << seed;
+    EXPECT_EQ(random_disturbance(m, lib, g, seed), random_disturbance(m, lib, g, seed)) << seed;
+}
+
+// The skills come from the ATL, not from names the C++ knows: a user's ATL that calls its
+// actions otherwise, each mapped to the simulator's skill, draws the same disturbances; one
+// with no action to open a door draws no closing.
+TEST(RandomDisturbance, ReadsTheSkillsFromTheAtl) {
+  const SemanticMap m = scene("household_service");
+  const atl::Library shipped = shipped_atl(m);
+  atl::Library renamed = shipped;
+  for (atl::ActionTemplate& a : renamed.actions) a.name = "My" + a.name;
+  const char* goal_text = "On(juice, desk); On(milk, fridge_position_2); Holding(water)";
+  const auto expected = drawn(m, shipped, goal_text);
+  EXPECT_TRUE(expected.count("close:fridge@done:OpenDoor"));
+  EXPECT_EQ(drawn(m, renamed, goal_text), expected);
+
+  atl::Library no_doors = shipped;
+  std::erase_if(no_doors.actions,
+                [](const atl::ActionTemplate& a) { return a.skill == "OpenDoor"; });
+  for (const std::string& spec : drawn(m, no_doors, goal_text))
+    EXPECT_EQ(spec.find("close:"), std::string::npos) << spec;
 }
 
 TEST(RandomDisturbance, CargoOffersTheHardCaseAndNeverRemove) {

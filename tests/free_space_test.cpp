@@ -180,7 +180,7 @@ RunOutcome run_map(const SemanticMap& m, const std::string& goals_text,
   const auto goals = atl::parse_atoms(goals_text, "goals", 0);
   std::vector<world::Disturbance> ds;
   if (disturb == "random")
-    ds.push_back(world::random_disturbance(m, goals, seed));
+    ds.push_back(world::random_disturbance(m, lib, goals, seed));
   else if (!disturb.empty())
     ds = world::parse_disturbances(disturb, "test");
   world::KinematicSimulator sim(m, world::load_simulator_config(data("world/simulator.yaml")), ds,

@@ -405,6 +405,13 @@ std::vector<atl::Atom> random_goals(const map::SemanticMap& m, Rng& rng) {
   return goals;
 }
 
+// The shipped ATL of the map's robot, read once.
+const atl::Library& shipped_atl(map::RobotKind kind) {
+  static const atl::Library fixed = atl::load_library(LLMBT_DATA "/atl/fixed_manipulator.yaml");
+  static const atl::Library mobile = atl::load_library(LLMBT_DATA "/atl/mobile_manipulator.yaml");
+  return kind == map::RobotKind::MobileManipulator ? mobile : fixed;
+}
+
 std::vector<world::Disturbance> random_disturbances(const map::SemanticMap& m,
                                                     const std::vector<atl::Atom>& goals,
                                                     std::uint64_t seed, Rng& rng) {
@@ -412,7 +419,7 @@ std::vector<world::Disturbance> random_disturbances(const map::SemanticMap& m,
     case 0:
       return {};
     case 1:
-      return {world::random_disturbance(m, goals, seed)};
+      return {world::random_disturbance(m, shipped_atl(m.robot.kind), goals, seed)};
     default:
       return {own_disturbance(m, goals, rng)};
   }

@@ -102,8 +102,10 @@ TEST(RandomDisturbances, AreRecoveredFromOverManySeeds) {
        {std::pair{"cargo_sorting", kCargoGoals}, std::pair{"household_service", kHouseGoals}}) {
     const map::SemanticMap m = map::read_map_file(data(std::string("scenes/") + scene + ".xml"));
     const auto goal_atoms = atl::parse_atoms(goals, "goals", 0);
+    const atl::Library lib =
+        atl::load_library(data("atl/" + map::to_string(m.robot.kind) + ".yaml"));
     for (std::uint64_t seed = 1; seed <= 25; ++seed) {
-      const world::Disturbance d = world::random_disturbance(m, goal_atoms, seed);
+      const world::Disturbance d = world::random_disturbance(m, lib, goal_atoms, seed);
       const Outcome out = run_scene(scene, goals, {d});
       EXPECT_EQ(out.result.verdict, update::Verdict::Success)
           << scene << " seed " << seed << " " << world::to_string(d) << ": " << out.result.reason;

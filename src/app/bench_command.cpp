@@ -331,7 +331,8 @@ struct Simulated {
 // BTs Update in simulation on `goals` with one random disturbance of the case's kinds.
 Simulated simulate(const BenchSuite& suite, const BenchCase& c, const std::vector<atl::Atom>& goals,
                    std::uint64_t seed, const BenchContext& ctx) {
-  const world::Disturbance d = world::random_disturbance(suite.map, goals, seed, c.kinds);
+  const world::Disturbance d =
+      world::random_disturbance(suite.map, ctx.library, goals, seed, c.kinds);
   world::KinematicSimulator sim(suite.map, ctx.rules, {d}, seed);
   bt::Tree tree = update::initial_tree(ctx.library, goals);
   Simulated out{world::to_string(d), update::run(tree, sim, update::Task{ctx.library, goals},

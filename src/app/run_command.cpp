@@ -223,7 +223,7 @@ int run(const RunArgs& args) {
 
   std::vector<world::Disturbance> disturbances;
   if (args.disturb == "random")
-    disturbances.push_back(world::random_disturbance(scene_map, goals, args.seed));
+    disturbances.push_back(world::random_disturbance(scene_map, library, goals, args.seed));
   else if (!args.disturb.empty())
     disturbances = world::parse_disturbances(args.disturb, "--disturb");
   const world::SimulatorConfig rules = load_world_rules(args.sim_config);

@@ -4,9 +4,11 @@
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <optional>
 #include <stdexcept>
 
 #include "geometry.hpp"
+#include "llmbt/atl/grounding.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/free_space.hpp"
 #include "llmbt/world/simulator.hpp"
@@ -150,62 +152,122 @@ bool satisfied(const KinematicSimulator& sim, const atl::Atom& goal) {
   }
 }
 
-// The action that sets an object down on `place` in the shipped ATLs: Place on a spot (a slot or
-// a surface), PlaceIn on a spot inside anything else.
-std::string set_down_action(const map::Location& place) {
-  const bool spot =
-      place.kind == map::LocationKind::Slot || place.kind == map::LocationKind::Surface;
-  return spot ? "Place" : "PlaceIn";
+// The first (cheapest) action of the ATL that achieves `condition` in the world as it is.
+std::optional<atl::GroundedAction> first_achiever(const atl::Library& library,
+                                                  const KinematicSimulator& sim,
+                                                  const map::SemanticMap& m,
+                                                  const atl::Atom& condition) {
+  const atl::WorldView view{m, [&](const atl::Atom& a) { return satisfied(sim, a); }, {}, {}, {}};
+  atl::Achievers found = atl::achievers(library, condition, view);
+  if (found.actions.empty()) return std::nullopt;
+  return found.actions.front();
 }
 
-// The disturbances of an object the robot must pick for goal i.
+// A predicate that says what the robot carries: about the robot, over an object, and used up
+// by an action that needs it (Holding: Place needs it and ends it).
+bool is_carried(const atl::Library& library, const atl::Atom& atom, const map::SemanticMap& m) {
+  const atl::Predicate* p = library.find_predicate(atom.name);
+  if (!p || !p->about_robot || atom.args.empty() || !m.find_object(atom.args[0])) return false;
+  return std::any_of(library.actions.begin(), library.actions.end(), [&](const auto& t) {
+    auto named = [&](const atl::Term& term) { return term.name == atom.name; };
+    return std::any_of(t.pre.begin(), t.pre.end(), named) &&
+           std::any_of(t.del.begin(), t.del.end(), named);
+  });
+}
+
+// How the ATL reaches a goal, read from its actions: when the goal needs an object carried, the
+// skill that takes it and the one that sets it down (none when holding it is the goal).
+struct Route {
+  std::string object;            // the object carried; empty: none
+  std::string take;              // Pick, in the shipped ATLs
+  std::string set_down;          // Place or PlaceIn; empty when the goal is holding the object
+  std::vector<atl::Atom> needs;  // the preconditions of the actions on the way
+};
+
+std::optional<Route> route_of(const atl::Library& library, const KinematicSimulator& sim,
+                              const map::SemanticMap& m, const atl::Atom& goal) {
+  const auto reach = first_achiever(library, sim, m, goal);
+  if (!reach) return std::nullopt;
+  if (is_carried(library, goal, m))
+    return Route{goal.args[0], reach->source->skill, "", reach->pre};
+  Route r{"", "", "", reach->pre};
+  for (const atl::Atom& pre : reach->pre) {
+    if (!is_carried(library, pre, m)) continue;
+    const auto take = first_achiever(library, sim, m, pre);
+    if (!take) break;
+    r = {pre.args[0], take->source->skill, reach->source->skill, reach->pre};
+    r.needs.insert(r.needs.end(), take->pre.begin(), take->pre.end());
+    break;
+  }
+  return r;
+}
+
+// The disturbances of the object the robot carries for goal i (none when it carries none).
 std::vector<Disturbance> object_disturbances(const KinematicSimulator& sim,
-                                             const std::vector<atl::Atom>& goals, std::size_t i) {
-  const atl::Atom& goal = goals[i];
+                                             const std::vector<atl::Atom>& goals, std::size_t i,
+                                             const Route& route) {
   const map::SemanticMap m = sim.observe();
   std::vector<Disturbance> out;
-  const std::string& o = goal.args[0];
+  if (route.object.empty()) return out;
   for (DisturbanceKind kind : {DisturbanceKind::Cover, DisturbanceKind::Block}) {
-    Disturbance d = make(kind, o, kFirstTick);
+    Disturbance d = make(kind, route.object, kFirstTick);
     if (sim.can_apply(d)) out.push_back(d);
   }
-  const map::Location* place = goal.name == "On" ? m.find_location(goal.args[1]) : nullptr;
-  if (!place) return out;
-  const std::string set_down = set_down_action(*place);
-  out.push_back(make(DisturbanceKind::Drop, o, {TriggerKind::Start, 0, set_down}));
+  if (route.set_down.empty()) return out;
+  out.push_back(make(DisturbanceKind::Drop, route.object, {TriggerKind::Start, 0, route.set_down}));
   // An obstacle lands where the object is to go: on the slot, or on the free generated slot of
   // a place without slots.
-  if (place->kind == map::LocationKind::Slot || map::is_free_space(m, *place))
-    out.push_back(make(DisturbanceKind::ObstacleOn, place->id, {TriggerKind::Done, 0, "Pick"}));
-  // After the last goal is placed the run is over: a move needs a later goal still to do.
+  for (const std::string& arg : goals[i].args) {
+    const map::Location* place = m.find_location(arg);
+    if (place && (place->kind == map::LocationKind::Slot || map::is_free_space(m, *place)))
+      out.push_back(
+          make(DisturbanceKind::ObstacleOn, place->id, {TriggerKind::Done, 0, route.take}));
+  }
+  // After the last goal is reached the run is over: a move needs a later goal still to do.
   const bool later_work =
       std::any_of(goals.begin() + static_cast<std::ptrdiff_t>(i) + 1, goals.end(),
                   [&](const atl::Atom& g) { return !satisfied(sim, g); });
-  if (later_work) out.push_back(make(DisturbanceKind::Move, o, {TriggerKind::Done, 0, set_down}));
+  if (later_work)
+    out.push_back(
+        make(DisturbanceKind::Move, route.object, {TriggerKind::Done, 0, route.set_down}));
   return out;
 }
 
-// Closing a container that encloses one of the goal's arguments. Only a mobile robot's ATL can
-// open a door again.
-std::vector<Disturbance> door_disturbances(const KinematicSimulator& sim, const atl::Atom& goal) {
+// The skill that opens container `c` again once closed: the achiever of the first of the
+// route's preconditions that closing `c` makes false. None when the ATL has none (a fixed arm's).
+std::optional<std::string> reopening_skill(const atl::Library& library, const map::SemanticMap& m,
+                                           const map::Location& c, const Route& route) {
+  auto with_door = [&](bool open) {
+    map::SemanticMap changed = m;
+    changed.find_location(c.id)->open = open;
+    return KinematicSimulator(changed);
+  };
+  const KinematicSimulator opened = with_door(true), closed = with_door(false);
+  const map::SemanticMap closed_map = closed.observe();
+  for (const atl::Atom& need : route.needs)
+    if (satisfied(opened, need) && !satisfied(closed, need))
+      if (const auto open = first_achiever(library, closed, closed_map, need))
+        return open->source->skill;
+  return std::nullopt;
+}
+
+// Closing a container that encloses something the goal names, when the ATL can open it again.
+std::vector<Disturbance> door_disturbances(const atl::Library& library,
+                                           const KinematicSimulator& sim, const atl::Atom& goal,
+                                           const Route& route) {
   const map::SemanticMap m = sim.observe();
   std::vector<Disturbance> out;
-  if (m.robot.kind != map::RobotKind::MobileManipulator) return out;
   for (const std::string& x : goal.args) {
     for (const map::Location& c : m.locations) {
       if (c.kind != map::LocationKind::Container || !sim.holds({"Within", {x, c.id}})) continue;
+      const auto reopen = reopening_skill(library, m, c, route);
+      if (!reopen) continue;
       const bool closed = c.open == false;
       out.push_back(make(DisturbanceKind::Close, c.id,
-                         closed ? Trigger{TriggerKind::Done, 0, "OpenDoor"} : kFirstTick));
+                         closed ? Trigger{TriggerKind::Done, 0, *reopen} : kFirstTick));
     }
   }
   return out;
-}
-
-bool is_object_goal(const map::SemanticMap& m, const atl::Atom& goal) {
-  return ((goal.name == "On" && goal.args.size() == 2) ||
-          (goal.name == "Holding" && goal.args.size() == 1)) &&
-         m.find_object(goal.args[0]);
 }
 
 }  // namespace
@@ -366,8 +428,9 @@ std::vector<Disturbance> parse_disturbances(std::string_view spec, const std::st
   return out;
 }
 
-Disturbance random_disturbance(const map::SemanticMap& map, const std::vector<atl::Atom>& goals,
-                               std::uint64_t seed, const std::vector<DisturbanceKind>& kinds) {
+Disturbance random_disturbance(const map::SemanticMap& map, const atl::Library& library,
+                               const std::vector<atl::Atom>& goals, std::uint64_t seed,
+                               const std::vector<DisturbanceKind>& kinds) {
   const KinematicSimulator sim(map);
   std::vector<Disturbance> choices;
   auto offer = [&](const std::vector<Disturbance>& ds) {
@@ -376,8 +439,10 @@ Disturbance random_disturbance(const map::SemanticMap& map, const std::vector<at
   };
   for (std::size_t i = 0; i < goals.size(); ++i) {
     if (satisfied(sim, goals[i])) continue;
-    if (is_object_goal(map, goals[i])) offer(object_disturbances(sim, goals, i));
-    offer(door_disturbances(sim, goals[i]));
+    const auto route = route_of(library, sim, map, goals[i]);
+    if (!route) continue;
+    offer(object_disturbances(sim, goals, i, *route));
+    offer(door_disturbances(library, sim, goals[i], *route));
   }
   if (choices.empty()) return make(DisturbanceKind::Drop, "", kFirstTick);
   std::vector<Disturbance> wanted;

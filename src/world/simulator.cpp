@@ -43,11 +43,13 @@ constexpr std::array<std::pair<std::string_view, std::string ObstacleLook::*>, 4
 
 using ConfigReader = llmbt::detail::ConfigReader;
 
+bool drives(std::string_view skill);  // its ticks come from base_speed (see kSkills)
+
 void read_skill_ticks(const ConfigReader& r, const YAML::Node& n, SimulatorConfig& c) {
   const std::vector<std::string> skills = KinematicSimulator::skill_names();
   for (const auto& entry : r.mapping(n, "skill_ticks")) {
     const std::string skill = r.key(entry.first);
-    if (skill == "MoveTo") r.fail(entry.first, "MoveTo's ticks come from base_speed");
+    if (drives(skill)) r.fail(entry.first, skill + "'s ticks come from base_speed");
     if (std::find(skills.begin(), skills.end(), skill) == skills.end())
       r.fail(entry.first, "unknown skill '" + skill + "'");
     c.skill_ticks[skill] = r.positive_int(entry.second, skill);
@@ -256,28 +258,44 @@ std::string why_not_open_door(const Geometry& g, const Atom& a) {
   return first_of({hand_busy(g), out_of_reach(g, c->id)});
 }
 
+// What a skill does: at its last tick, and for Drive at every tick.
+enum class Motion {
+  PickUp,    // the first argument into the hand
+  SetDown,   // the first argument onto a free spot of argument `at`
+  SetAside,  // ... one from which it no longer blocks the second argument
+  Drive,     // the base to argument `at`, base_speed metres a tick
+  Open,      // the container `at`
+};
+
+// The simulator's skills: an ATL action names one with `skill` (atl.md).
 struct Skill {
   std::string_view name;
   std::size_t arity;
   std::string (*why_not)(const Geometry&, const Atom&);
-  std::optional<std::size_t> set_down_at = {};  // the argument naming where the first one goes
+  Motion motion;
+  std::size_t at = 0;  // the argument naming the place the skill acts on
 };
 
 constexpr std::array<Skill, 8> kSkills{{
-    {"Pick", 1, why_not_pick},
-    {"Place", 2, why_not_place, 1},
-    {"PlaceIn", 3, why_not_place_in, 2},
-    {"PutDown", 2, why_not_place, 1},
-    {"MoveAway", 3, why_not_relocate, 2},
-    {"Unblock", 3, why_not_relocate, 2},
-    {"MoveTo", 1, why_not_move_to},
-    {"OpenDoor", 2, why_not_open_door},
+    {"Pick", 1, why_not_pick, Motion::PickUp},
+    {"Place", 2, why_not_place, Motion::SetDown, 1},
+    {"PlaceIn", 3, why_not_place_in, Motion::SetDown, 2},
+    {"PutDown", 2, why_not_place, Motion::SetDown, 1},
+    {"MoveAway", 3, why_not_relocate, Motion::SetDown, 2},
+    {"Unblock", 3, why_not_relocate, Motion::SetAside, 2},
+    {"MoveTo", 1, why_not_move_to, Motion::Drive, 0},
+    {"OpenDoor", 2, why_not_open_door, Motion::Open, 1},
 }};
 
 template <typename Table>
 auto find_named(const Table& table, std::string_view name) {
   auto it = std::find_if(table.begin(), table.end(), [&](auto& e) { return e.name == name; });
   return it == table.end() ? nullptr : &*it;
+}
+
+bool drives(std::string_view skill) {
+  const Skill* s = find_named(kSkills, skill);
+  return s && s->motion == Motion::Drive;
 }
 
 // Where Unblock sets the obstacle down on `to`: a free spot from which it no longer blocks the
@@ -380,9 +398,9 @@ bt::Status KinematicSimulator::start(const Atom& action) {
   failure_.clear();
   if (auto why = why_infeasible(action); !why.empty()) return fail(why);
   Running r{action, 1, 0, {}, {}};
-  if (action.name == "MoveTo") {
+  if (const Skill& s = *find_named(kSkills, action.name); s.motion == Motion::Drive) {
     r.from = state_.robot.position;
-    r.to = geometry().stand_off_point(action.args[0]);
+    r.to = geometry().stand_off_point(action.args[s.at]);
     const double length = std::hypot(r.to.x - r.from.x, r.to.y - r.from.y);
     r.ticks = std::max(1, static_cast<int>(std::ceil(length / config_.base_speed - 1e-9)));
   } else {
@@ -411,7 +429,7 @@ void KinematicSimulator::halt(const Atom& action) {
 bt::Status KinematicSimulator::step() {
   Running& r = *running_;
   ++r.done;
-  if (r.action.name == "MoveTo") {  // base_speed metres a tick, the rest at the last one
+  if (drives(r.action.name)) {  // base_speed metres a tick, the rest at the last one
     const double length = std::hypot(r.to.x - r.from.x, r.to.y - r.from.y);
     const double k = length > 0 ? std::min(1.0, r.done * config_.base_speed / length) : 1.0;
     drive_base({r.from.x + (r.to.x - r.from.x) * k, r.from.y + (r.to.y - r.from.y) * k, r.from.z});
@@ -429,20 +447,29 @@ bt::Status KinematicSimulator::step() {
 void KinematicSimulator::finish(const Atom& action) {
   const auto& args = action.args;
   const Geometry g = geometry();
-  if (const Skill* s = find_named(kSkills, action.name); s->set_down_at) {
-    Object& o = *state_.find_object(args[0]);
-    const Location& to = *g.location(args[*s->set_down_at]);
-    auto spot = action.name == "Unblock" ? clear_of(g, o, args[1], to) : g.free_spot(to);
-    put(o, g.rest_on(detail::size_of(o), *spot));
-  } else if (action.name == "Pick") {
-    Object& o = *state_.find_object(args[0]);
-    o.on.reset();
-    o.holder = state_.robot.id;
-    o.position.z += config_.lift_height;
-  } else if (action.name == "MoveTo") {
-    if (g.location(args[0])) state_.robot.at = args[0];
-  } else if (action.name == "OpenDoor") {
-    state_.find_location(args[1])->open = true;
+  const Skill& s = *find_named(kSkills, action.name);
+  switch (s.motion) {
+    case Motion::SetDown:
+    case Motion::SetAside: {
+      Object& o = *state_.find_object(args[0]);
+      const Location& to = *g.location(args[s.at]);
+      auto spot = s.motion == Motion::SetAside ? clear_of(g, o, args[1], to) : g.free_spot(to);
+      put(o, g.rest_on(detail::size_of(o), *spot));
+      break;
+    }
+    case Motion::PickUp: {
+      Object& o = *state_.find_object(args[0]);
+      o.on.reset();
+      o.holder = state_.robot.id;
+      o.position.z += config_.lift_height;
+      break;
+    }
+    case Motion::Drive:
+      if (g.location(args[s.at])) state_.robot.at = args[s.at];
+      break;
+    case Motion::Open:
+      state_.find_location(args[s.at])->open = true;
+      break;
   }
 }
 

@@ -24,7 +24,7 @@
 #include <string_view>
 #include <vector>
 
-#include "llmbt/atl/atom.hpp"
+#include "llmbt/atl/atl.hpp"
 #include "llmbt/map/semantic_map.hpp"
 
 namespace llmbt::world {
@@ -56,16 +56,19 @@ std::string to_string(const Disturbance& disturbance);
 // "'ITEM': reason") for an unknown kind, a missing or malformed target, or a bad trigger.
 std::vector<Disturbance> parse_disturbances(std::string_view spec, const std::string& source);
 
-// One solvable disturbance that makes sense for the goals, deterministic for a seed: a drop of a
-// goal object when it is set down (at the start of Place, or PlaceIn for a destination that is
-// not a slot or surface, as the shipped ATLs do), an obstacle on the slot a goal object goes to
-// once something is picked (the paper's hard case), a cover or block of a goal object before it
-// is picked, a move of a goal object after it was placed (when a later goal still needs work),
-// or, for a mobile robot, the closing of a container a goal needs. Never `remove`. Only what can
-// apply in this scene (checked against a simulator with the default configuration);
-// `drop@tick:1` when the goals offer nothing. `kinds`, when given, are the kinds to draw from;
-// when none of them can apply, any kind is drawn.
-Disturbance random_disturbance(const map::SemanticMap& map, const std::vector<atl::Atom>& goals,
-                               std::uint64_t seed, const std::vector<DisturbanceKind>& kinds = {});
+// One solvable disturbance that makes sense for the goals, deterministic for a seed. Which
+// skills take, set down and open come from `library`: for a goal whose cheapest achiever needs
+// an object carried (a precondition about the robot and an object that an action needs and
+// uses up, Holding in the shipped ATLs), a drop of that object at the start of the skill that
+// sets it down, an obstacle on the slot it goes to once the skill that takes it is done (the
+// paper's hard case), a cover or block of it, a move of it after it was set down (when a later
+// goal still needs work); and the closing of a container around something the goal names,
+// when the ATL has an action that opens it again. Never `remove`. Only what can apply in this
+// scene (checked against a simulator with the default configuration); `drop@tick:1` when the
+// goals offer nothing. `kinds`, when given, are the kinds to draw from; when none of them can
+// apply, any kind is drawn.
+Disturbance random_disturbance(const map::SemanticMap& map, const atl::Library& library,
+                               const std::vector<atl::Atom>& goals, std::uint64_t seed,
+                               const std::vector<DisturbanceKind>& kinds = {});
 
 }  // namespace llmbt::world
