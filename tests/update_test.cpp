@@ -219,6 +219,34 @@ TEST(Run, HardCaseSetsDownMovesTheObstaclePicksAgainAndPlaces) {
   EXPECT_EQ(r.expansions, 4);
 }
 
+// An observer gets each change of the tree as pieces: for an expansion the failed condition's
+// node (in the tree after the change, still that condition), the expansion and the insertion.
+TEST(Run, TheObserverReceivesEachUpdateAsPieces) {
+  struct Updates : Observer {
+    std::vector<std::string> lines;
+    void on_update(std::uint64_t, const bt::Tree& tree, const TreeUpdate& u) override {
+      lines.push_back(describe(u, tree));
+      if (u.kind != TreeUpdate::Kind::Expanded) return;
+      ASSERT_NE(u.expansion, nullptr);
+      ASSERT_NE(u.insertion, nullptr);
+      const bt::Node* failed = tree.find(u.failed);
+      ASSERT_NE(failed, nullptr);
+      ASSERT_EQ(failed->kind(), bt::NodeKind::Condition);
+      EXPECT_EQ(static_cast<const bt::Leaf*>(failed)->label(), u.expansion->condition.text());
+      EXPECT_NE(tree.find(u.insertion->subtree), nullptr);
+    }
+  } updates;
+  test::FactWorld w = hard_case_world();
+  const std::vector<atl::Atom> goals{atom("On(a, p)")};
+  bt::Tree tree = initial_tree(cargo_atl(), goals);
+  const Result r = run(tree, w, Task{cargo_atl(), goals}, {}, nullptr, &updates);
+  EXPECT_EQ(r.verdict, Verdict::Success) << r.reason;
+  ASSERT_EQ(updates.lines.size(), 4u);
+  EXPECT_EQ(updates.lines[0], "On(a, p) ← Place(a, p), replaced");
+  EXPECT_NE(updates.lines[1].find(", inserted before Holding(a)"), std::string::npos)
+      << updates.lines[1];
+}
+
 TEST(Run, RecoversFromADropWhileCarrying) {
   test::FactWorld w;
   w.slots = {"s", "p", "t"};
@@ -437,7 +465,7 @@ TEST(Run, BranchesThatKeepPreemptingEachOtherEndWithNoProgress) {
 TEST(Run, NoFallbackIsEverEmpty) {
   struct Check : Observer {
     int updates = 0;
-    void on_update(std::uint64_t, const bt::Tree& tree, const std::string&) override {
+    void on_update(std::uint64_t, const bt::Tree& tree, const TreeUpdate&) override {
       ++updates;
       tree.visit([](const bt::Node& n, int) {
         if (n.kind() == bt::NodeKind::Fallback) {

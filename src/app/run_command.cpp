@@ -57,17 +57,16 @@ class Display : public update::Observer {
   }
 
   // The picture of a tree for the report: the nodes added since the last picture outlined, and
-  // so is `failed`, the condition they expand, where it now stands under a new node.
-  std::string picture(const bt::Tree& tree, const std::string& failed = {}) {
+  // so is the node `failed`, the condition they expand, where it now stands under a new node.
+  std::string picture(const bt::Tree& tree, bt::NodeId failed = 0) {
     if (tree.size() > render::kMostPictureNodes) return too_large_to_draw(tree);
     std::set<bt::NodeId> now;
     tree.visit([&](const bt::Node& n, int) { now.insert(n.id()); });
     bt::RenderOptions options;
     if (!seen_.empty())
-      options.highlight = [this, &failed](const bt::Node& n) {
+      options.highlight = [this, failed](const bt::Node& n) {
         const bool added = seen_.count(n.id()) == 0;
-        const bool expanded = n.is_leaf() && n.parent() && seen_.count(n.parent()->id()) == 0 &&
-                              static_cast<const bt::Leaf&>(n).label() == failed;
+        const bool expanded = n.id() == failed && n.parent() && seen_.count(n.parent()->id()) == 0;
         return added || expanded;
       };
     std::string svg = render::render_graphviz(bt::to_dot(tree, options), "svg");
@@ -86,12 +85,12 @@ class Display : public update::Observer {
     if (!quiet_)
       std::cout << "tick " << tick << ": disturbance " << e.kind << ": " << e.text << "\n";
   }
-  void on_update(std::uint64_t tick, const bt::Tree& tree, const std::string& what) override {
+  void on_update(std::uint64_t tick, const bt::Tree& tree,
+                 const update::TreeUpdate& update) override {
     ++updates_;
     save(tree);
-    // `what` reads "FAILED ← EXPANSION, how": the failed condition comes first.
-    if (report_)
-      report_->updates.push_back({tick, what, picture(tree, what.substr(0, what.find(" ←")))});
+    const std::string what = update::describe(update, tree);
+    if (report_) report_->updates.push_back({tick, what, picture(tree, update.failed)});
     if (quiet_) return;
     clear_line();
     bt::RenderOptions options;

@@ -227,7 +227,7 @@ class Loop {
     const Insertion insertion = insert(tree_, task_.library, id, expansion);
     origin_[insertion.subtree] = origin;
     if (insertion.mode == Insertion::Mode::InsertedBefore) helpers_.insert(insertion.subtree);
-    after_insertion(tick, expansion, insertion);
+    after_insertion(tick, expansion, insertion, id);
     return std::nullopt;
   }
 
@@ -262,7 +262,8 @@ class Loop {
     const bt::Node& placed = tree_.replace(fallback->id(), std::move(fresh));
     origin_[placed.id()] = origin;
     if (helper) helpers_.insert(placed.id());
-    after_insertion(tick, expansion, {Insertion::Mode::Replaced, placed.id(), {}, 0});
+    after_insertion(tick, expansion, {Insertion::Mode::Replaced, placed.id(), {}, 0},
+                    placed.children().front()->id());
     return std::nullopt;
   }
 
@@ -312,7 +313,9 @@ class Loop {
            Trace::list("actions", actions), Trace::list("rejected", expansion.rejected)});
   }
 
-  void after_insertion(std::uint64_t tick, const Expansion& expansion, const Insertion& insertion) {
+  // `failed`: the condition node expanded.
+  void after_insertion(std::uint64_t tick, const Expansion& expansion, const Insertion& insertion,
+                       bt::NodeId failed) {
     ++result_.expansions;
     std::vector<std::string> with;
     for (bt::NodeId id : insertion.conflicts)
@@ -327,11 +330,9 @@ class Loop {
            Trace::number("nodes", static_cast<long long>(tree_.size()))});
     result_.max_nodes = std::max(result_.max_nodes, tree_.size());
     if (observer_) {
-      std::vector<std::string> actions;
-      for (const auto& a : expansion.actions) actions.push_back(a.action.text());
-      observer_->on_update(tick, tree_,
-                           expansion.condition.text() + " ← " + join(actions, " | ") +
-                               (before ? ", inserted before " + join(with, ", ") : ", replaced"));
+      TreeUpdate update{TreeUpdate::Kind::Expanded, &expansion, &insertion};
+      update.failed = failed;
+      observer_->on_update(tick, tree_, update);
     }
   }
 
@@ -406,7 +407,11 @@ class Loop {
     write(tick, "retire",
           {Trace::text("condition", guard.text()), Trace::number("subtree", id),
            Trace::number("nodes", static_cast<long long>(tree_.size()))});
-    if (observer_) observer_->on_update(tick, tree_, guard.text() + ": retired");
+    if (observer_) {
+      TreeUpdate update{TreeUpdate::Kind::Retired};
+      update.condition = guard;
+      observer_->on_update(tick, tree_, update);
+    }
     return std::nullopt;
   }
 
@@ -472,22 +477,27 @@ class Loop {
     order_.erase(std::find(order_.begin(), order_.end(), goal));
     order_.insert(before == kLast ? order_.end() : std::find(order_.begin(), order_.end(), before),
                   goal);
-    const std::vector<std::string> texts = build_from_order();
+    const std::vector<atl::Atom> goals = build_from_order();
     write(tick, "reorder",
           {Trace::text("goal", goal_text(goal)),
            before == kLast ? Trace::null("before") : Trace::text("before", goal_text(before)),
-           Trace::list("order", texts),
+           Trace::list("order", texts_of(goals)),
            Trace::number("nodes", static_cast<long long>(tree_.size()))});
-    if (observer_) observer_->on_update(tick, tree_, "goals in a new order: " + join(texts, "; "));
+    if (observer_) {
+      TreeUpdate update{TreeUpdate::Kind::Reordered};
+      update.goals = goals;
+      observer_->on_update(tick, tree_, update);
+    }
   }
 
-  // The tree of the goals alone in `order_`; returns their texts in that order.
-  std::vector<std::string> build_from_order() {
+  // The tree of the goals alone in `order_` (exactly that order: goal_sequence would put the
+  // goals about the robot last); returns them in that order.
+  std::vector<atl::Atom> build_from_order() {
     auto root = std::make_unique<bt::Sequence>();
-    std::vector<std::string> texts;
+    std::vector<atl::Atom> goals;
     for (int g : order_) {
-      root->add(make_condition(task_.library, task_.goals[static_cast<std::size_t>(g)]));
-      texts.push_back(goal_text(g));
+      goals.push_back(task_.goals[static_cast<std::size_t>(g)]);
+      root->add(make_condition(task_.library, goals.back()));
     }
     tree_.replace(tree_.root().id(), std::move(root));
     origin_.clear();
@@ -497,7 +507,7 @@ class Loop {
     guard_held_.clear();
     reordered_ = true;
     executor_.reset_restarts();
-    return texts;
+    return goals;
   }
 
   // Before a run ends without success it tries again, from the world as it is: the goals in
@@ -517,13 +527,17 @@ class Loop {
     undone_.clear();
     deferred_.clear();
     failures_.clear();  // undone_at_ stays: a conflict names the goals undone in every way
-    const std::vector<std::string> texts = build_from_order();
+    const std::vector<atl::Atom> goals = build_from_order();
     reordered_ = false;  // this tick is over: the next one runs the new tree as usual
     write(tick, "retry",
           {Trace::text("verdict", to_string(stop.verdict)), Trace::text("reason", stop.reason),
-           Trace::list("order", texts),
+           Trace::list("order", texts_of(goals)),
            Trace::number("nodes", static_cast<long long>(tree_.size()))});
-    if (observer_) observer_->on_update(tick, tree_, "tried again: " + stop.reason);
+    if (observer_) {
+      TreeUpdate update{TreeUpdate::Kind::TriedAgain};
+      update.reason = stop.reason;
+      observer_->on_update(tick, tree_, update);
+    }
     return true;
   }
 
@@ -685,6 +699,33 @@ class Loop {
 
 }  // namespace
 
+std::string describe(const TreeUpdate& update, const bt::Tree& tree) {
+  std::vector<std::string> goals = texts_of(update.goals);
+  switch (update.kind) {
+    case TreeUpdate::Kind::Expanded: {
+      std::vector<std::string> actions, with;
+      for (const auto& a : update.expansion->actions) actions.push_back(a.action.text());
+      for (bt::NodeId id : update.insertion->conflicts)
+        if (const bt::Node* n = tree.find(id); n && n->is_leaf())
+          with.push_back(static_cast<const bt::Leaf*>(n)->label());
+      const bool before = update.insertion->mode == Insertion::Mode::InsertedBefore;
+      return update.expansion->condition.text() + " ← " + join(actions, " | ") +
+             (before ? ", inserted before " + join(with, ", ") : ", replaced");
+    }
+    case TreeUpdate::Kind::Retired:
+      return update.condition.text() + ": retired";
+    case TreeUpdate::Kind::Reordered:
+      return "goals in a new order: " + join(goals, "; ");
+    case TreeUpdate::Kind::TriedAgain:
+      return "tried again: " + update.reason;
+    case TreeUpdate::Kind::SteppingStone:
+      return "stepping stone first: " + join(goals, "; ");
+    case TreeUpdate::Kind::GoalsAgain:
+      return "the goals again after the stepping stones";
+  }
+  return "?";
+}
+
 std::string to_string(Verdict verdict) {
   switch (verdict) {
     case Verdict::Success:
@@ -771,13 +812,13 @@ class Run {
     if (l.stones.empty()) return std::nullopt;
     for (const atl::Atom& stone : l.stones) {
       const Task to_stone{task_.library, {stone}};
-      show(r.ticks, to_stone.goals, "stepping stone first: " + stone.text());
+      show(r.ticks, to_stone.goals, TreeUpdate::Kind::SteppingStone);
       r = Loop(s_, to_stone, r).run();
       s_.write(r.ticks, "stone",
                {Trace::text("stone", stone.text()), Trace::text("status", to_string(r.verdict)),
                 Trace::text("reason", r.reason)});
     }
-    show(r.ticks, task_.goals, "the goals again after the stepping stones");
+    show(r.ticks, task_.goals, TreeUpdate::Kind::GoalsAgain);
     return goals_loop(r);
   }
 
@@ -793,9 +834,12 @@ class Run {
   }
 
   // The tree becomes `goals` alone; the observer sees it.
-  void show(std::uint64_t tick, const std::vector<atl::Atom>& goals, const std::string& what) {
+  void show(std::uint64_t tick, const std::vector<atl::Atom>& goals, TreeUpdate::Kind kind) {
     s_.tree.replace(s_.tree.root().id(), goal_sequence(task_.library, goals));
-    if (s_.observer) s_.observer->on_update(tick, s_.tree, what);
+    if (!s_.observer) return;
+    TreeUpdate update{kind};
+    update.goals = goals;
+    s_.observer->on_update(tick, s_.tree, update);
   }
 
   Setting s_;

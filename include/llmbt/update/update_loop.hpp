@@ -73,6 +73,32 @@ struct Result {
   std::size_t goals_held = 0;  // how many of the goals held when the run ended
 };
 
+// What changed the tree, as an observer receives it: the pieces, not a line of text.
+struct TreeUpdate {
+  enum class Kind {
+    Expanded,       // Expand + Insert for a failed condition: `expansion`, `insertion`, `failed`
+    Retired,        // a branch Insert put before a conflict was removed: `condition`, its guard
+    Reordered,      // the tree built again from the goals, in the order of `goals`
+    TriedAgain,     // the run tries again from the world as it is: `reason`, why it would end
+    SteppingStone,  // the tree is `goals`, one stepping stone, alone
+    GoalsAgain,     // the tree is the goals again, after the stepping stones
+  };
+  Kind kind;
+  const Expansion* expansion = nullptr;  // Expanded
+  const Insertion* insertion = nullptr;  // Expanded
+  // Expanded: the failed condition's node. It keeps its id: Replaced wraps it in the new
+  // Fallback, InsertedBefore leaves it where it was and the new Fallback holds a copy.
+  bt::NodeId failed = 0;
+  std::vector<atl::Atom> goals = {};  // Reordered, SteppingStone, GoalsAgain
+  atl::Atom condition = {};           // Retired
+  std::string reason = {};            // TriedAgain
+};
+
+// One line for `update` of `tree` (just after it): "Clear(position_12) ← MoveAway(...),
+// inserted before Holding(object_1)", "goals in a new order: On(a, p); On(b, q)",
+// "HandEmpty(): retired", "tried again: ...", "stepping stone first: On(cup, side)".
+std::string describe(const TreeUpdate& update, const bt::Tree& tree);
+
 // Hooks for a live display; every method has a do-nothing default.
 class Observer {
  public:
@@ -80,11 +106,9 @@ class Observer {
   virtual void on_tick(std::uint64_t /*tick*/, const bt::Tree& /*tree*/,
                        const std::string& /*running_action*/) {}
   virtual void on_event(std::uint64_t /*tick*/, const world::WorldEvent& /*event*/) {}
-  // After each change of the tree (Expand + Insert, a new goal order, a branch retired); `what`
-  // is one line: "Clear(position_12) ← MoveAway(...), inserted before Holding(object_1)",
-  // "goals in a new order: On(a, p); On(b, q)", "HandEmpty(): retired".
+  // After each change of the tree, with what changed it (describe() gives it as one line).
   virtual void on_update(std::uint64_t /*tick*/, const bt::Tree& /*tree*/,
-                         const std::string& /*what*/) {}
+                         const TreeUpdate& /*update*/) {}
 };
 
 struct Task {
