@@ -22,6 +22,8 @@ packages=(
   # the fuzz targets (scripts/fuzz.sh): clang with libFuzzer and the sanitizers' runtime; the
   # seed corpus is cut out of the YAML evaluation sets
   clang libclang-rt-14-dev python3-yaml
+  # scripts/test.sh: the format check and clang-tidy (scripts/tidy.sh)
+  clang-format clang-tidy
 )
 
 missing=()

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The whole test suite, as CI runs it:
-#   1. formatting, 2. Release build + tests (warnings are errors), 3. the same tests under
-#   AddressSanitizer and UndefinedBehaviorSanitizer, 4. install, then build and run a tiny
-#   consumer project against the installed package, 5. every fuzz target for a short while.
+#   1. formatting, 2. Release build + tests (warnings are errors), 3. clang-tidy (.clang-tidy),
+#   4. the same tests under AddressSanitizer and UndefinedBehaviorSanitizer, 5. install, then
+#   build and run the consumer project against the installed package, 6. every fuzz target for
+#   a short while.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -13,6 +14,9 @@ git ls-files -- '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror
 echo "== release build and tests"
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j"$jobs"
+
+echo "== clang-tidy"
+scripts/tidy.sh
 
 echo "== sanitizer build and tests"
 # The trainer is left out here: libtorch is not built with the sanitizers.

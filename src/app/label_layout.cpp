@@ -141,7 +141,8 @@ std::vector<Box> column(const Box& anchor, const Box& area, double w, double h, 
   const double x0 = right ? area.x1 + 8 : area.x0 - 8 - w;
   std::vector<Box> out;
   for (int k = 0; k < 80; ++k) {
-    const double dy = (k % 2 ? 1 : -1) * ((k + 1) / 2) * h / 2;  // 0, +h/2, -h/2, +h, ...
+    const int step = (k % 2 ? 1 : -1) * ((k + 1) / 2);  // 0, +1, -1, +2, ...: whole steps
+    const double dy = step * h / 2;                     // 0, +h/2, -h/2, +h, ...
     const double y0 = anchor.cy() - h / 2 + dy;
     out.push_back({x0, y0, x0 + w, y0 + h});
   }

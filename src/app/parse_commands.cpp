@@ -134,6 +134,7 @@ struct EvalArgs {
 
 std::vector<std::string> texts(const std::vector<atl::Atom>& atoms) {
   std::vector<std::string> out;
+  out.reserve(atoms.size());
   for (const auto& a : atoms) out.push_back(a.text());
   return out;
 }

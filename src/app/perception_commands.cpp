@@ -12,6 +12,7 @@
 #include "data_dir.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
+#include "llmbt/percentile.hpp"
 #include "llmbt/perception/evaluation.hpp"
 #include "llmbt/perception/scene_sampler.hpp"
 
@@ -99,12 +100,6 @@ struct EvalArgs {
   bool json = false, misses = false;
 };
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
-}
-
 double mean(const std::vector<double>& v) {
   double sum = 0;
   for (double x : v) sum += x;
@@ -166,10 +161,11 @@ int eval_recognition(const EvalArgs& args) {
     j["right_name"] = score.right_name;
     j["false_objects"] = score.false_objects;
     j["centre_error_m"] = {{"mean", mean(score.centre_errors)},
-                           {"p95", quantile(score.centre_errors, 0.95)},
-                           {"max", quantile(score.centre_errors, 1.0)}};
+                           {"p95", percentile(score.centre_errors, 0.95)},
+                           {"max", percentile(score.centre_errors, 1.0)}};
     for (int k = 0; k < 6; ++k)
-      j["ms"][names[k]] = {{"median", quantile(stage[k], 0.5)}, {"p95", quantile(stage[k], 0.95)}};
+      j["ms"][names[k]] = {{"median", percentile(stage[k], 0.5)},
+                           {"p95", percentile(stage[k], 0.95)}};
     j["misses"] = score.misses;
     std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
@@ -192,12 +188,12 @@ int eval_recognition(const EvalArgs& args) {
             << "  false objects         " << score.false_objects << "\n"
             << std::setprecision(2) << "  centre error          mean "
             << 1000 * mean(score.centre_errors) << " mm, p95 "
-            << 1000 * quantile(score.centre_errors, 0.95) << " mm, max "
-            << 1000 * quantile(score.centre_errors, 1.0) << " mm\n"
+            << 1000 * percentile(score.centre_errors, 0.95) << " mm, max "
+            << 1000 * percentile(score.centre_errors, 1.0) << " mm\n"
             << "  ms per frame          ";
   for (int k = 0; k < 6; ++k)
-    std::cout << names[k] << " " << quantile(stage[k], 0.5) << (k < 5 ? ", " : "");
-  std::cout << " (medians; total p95 " << quantile(stage[5], 0.95) << ")\n";
+    std::cout << names[k] << " " << percentile(stage[k], 0.5) << (k < 5 ? ", " : "");
+  std::cout << " (medians; total p95 " << percentile(stage[5], 0.95) << ")\n";
   if (args.misses)
     for (const auto& m : score.misses) std::cout << "  " << m << "\n";
   return 0;

@@ -20,6 +20,7 @@
 #include "llmbt/bt/xml.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
+#include "llmbt/percentile.hpp"
 #include "llmbt/perception/perceiving_world.hpp"
 #include "llmbt/render/graphviz.hpp"
 #include "llmbt/update/update_loop.hpp"
@@ -147,9 +148,7 @@ void save_reasoning(const std::string& out, const reasoning::Reasoning& r) {
 }
 
 nlohmann::ordered_json perception_json(const perception::LoopStats& stats) {
-  std::vector<double> ms = stats.recognition_ms;
-  std::sort(ms.begin(), ms.end());
-  const double median = ms.empty() ? 0 : ms[ms.size() / 2];
+  const double median = percentile(stats.recognition_ms, 0.5);
   return {{"frames", stats.frames},
           {"median_ms", std::round(median * 100) / 100},
           {"objects_last_frame", stats.last_objects}};

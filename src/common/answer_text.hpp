@@ -162,7 +162,7 @@ inline std::optional<std::string> json_steps(std::string_view answer,
 // `relations`: the words a JSON step's key may be to say where its value stands ("from").
 inline std::string answer_text(std::string_view answer, const std::vector<std::string>& labels,
                                const std::set<std::string>& relations = {}) {
-  const std::string text =
+  std::string text =
       without_reasoning_paragraphs(without_think_blocks(std::string(answer)), labels);
   if (auto steps = json_steps(text, relations)) return *steps;
   return text;

@@ -56,6 +56,7 @@ std::vector<std::string> intended_goals(const Example& example) {
     }
   }
   std::vector<std::string> out;
+  out.reserve(goals.size());
   for (auto& g : goals) out.push_back(std::move(g.second));
   return out;
 }

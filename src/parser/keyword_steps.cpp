@@ -408,7 +408,7 @@ std::string in_place_of(const std::string& phrase, const std::vector<StepPhrase>
     const auto was = map::ground(map, was_phrase.text, spec.words);
     const map::Location* place = was.size() == 1 ? map.find_location(was.front()) : nullptr;
     for (int up = 0; place && up < 2; ++up) {
-      const std::string within = phrase + " of " + place->name;
+      std::string within = phrase + " of " + place->name;
       if (map::ground(map, within, spec.words).size() == 1) return within;
       place = place->parent ? map.find_location(*place->parent) : nullptr;
     }

@@ -343,7 +343,7 @@ std::vector<float> TokenClassifier::logits(const std::vector<int>& ids) const {
   }
   w.embedding_norm(x);
 
-  const int d = c.hidden_size / c.num_heads;
+  const Eigen::Index d = c.hidden_size / c.num_heads;
   const float scale = 1.0f / std::sqrt(static_cast<float>(d));
   Matrix context(n, c.hidden_size);
   for (const Block& b : w.blocks) {

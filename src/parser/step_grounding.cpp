@@ -103,7 +103,7 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
       return spec_.words.relations.count(w) > 0;
     });
     if (relation != words.end()) {
-      const auto where = one_of(map::ground(
+      auto where = one_of(map::ground(
           state_.world, trimmed(phrase.text) + " " + joined({relation, words.end()}), spec_.words));
       if (where.size() == 1) return where;
     }
@@ -254,7 +254,7 @@ std::vector<std::string> StepReader::group_named(const std::string& phrase) cons
         head = plural.substr(0, plural.size() - ending.size()) + singular;
     if (head == plural) return {};
   }
-  const auto ids = map::ground(state_.world, joined(words), spec_.words);
+  auto ids = map::ground(state_.world, joined(words), spec_.words);
   const bool objects =
       std::all_of(ids.begin(), ids.end(), [&](const auto& id) { return map_.find_object(id); });
   const int wanted = group == spec_.group_words.end() ? 0 : group->second;

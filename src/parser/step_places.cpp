@@ -260,7 +260,7 @@ std::vector<std::string> StepReader::head_things(const std::vector<std::string>&
 std::vector<std::string> StepReader::things_at(const std::vector<std::string>& words,
                                                std::size_t relation,
                                                std::vector<std::string> spots) const {
-  const auto head = head_things(words, relation);
+  auto head = head_things(words, relation);
   if (head.empty()) return spots;
   if (head.size() == 1) return head;  // "the flask next to the beaker": the one flask
   std::vector<std::string> things;

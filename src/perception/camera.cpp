@@ -351,7 +351,7 @@ CameraSettings load_camera_settings(const std::string& path) {
 }
 
 Camera::Camera(CameraSettings settings, Catalog catalog, map::ExtentRules extents)
-    : settings_(std::move(settings)), catalog_(std::move(catalog)), extents_(std::move(extents)) {}
+    : settings_(settings), catalog_(std::move(catalog)), extents_(std::move(extents)) {}
 
 SemanticMap Camera::with_extents(const SemanticMap& scene) const {
   SemanticMap m = scene;

@@ -126,7 +126,8 @@ std::array<double, 3> to_hsv(const std::array<std::uint8_t, 3>& rgb) {
 }
 
 std::string Catalog::color_name(const std::array<std::uint8_t, 3>& rgb) const {
-  const auto [h, s, v] = to_hsv(rgb);
+  const auto [hue, s, v] = to_hsv(rgb);
+  const double h = hue;  // clang 14 (clang-tidy) cannot capture a structured binding
   for (const ColorEntry& c : colors) {
     if (s < c.saturation_min || s > c.saturation_max || v < c.value_min || v > c.value_max)
       continue;

@@ -11,6 +11,7 @@
 
 #include "downsample.hpp"
 #include "geometry.hpp"
+#include "llmbt/percentile.hpp"
 
 namespace llmbt::perception::detail {
 
@@ -127,7 +128,8 @@ std::vector<SupportPlane> plane_parts(const Flat& points, double h, const Recogn
     if (static_cast<int>(heights.size()) < s.plane_min_points || x1 - x0 < s.min_plane_side ||
         y1 - y0 < s.min_plane_side)
       continue;
-    out.push_back({{(x0 + x1) / 2, (y0 + y1) / 2, percentile(heights, 0.5)}, x1 - x0, y1 - y0});
+    out.push_back(
+        {{(x0 + x1) / 2, (y0 + y1) / 2, percentile_in_place(heights, 0.5)}, x1 - x0, y1 - y0});
   }
   return out;
 }

@@ -26,6 +26,7 @@
 #include "../common/yaml_file.hpp"
 #include "downsample.hpp"
 #include "geometry.hpp"
+#include "llmbt/percentile.hpp"
 #include "plane_survey.hpp"
 
 namespace llmbt::perception {
@@ -39,8 +40,8 @@ using map::Vec3;
 using Cloud = pcl::PointCloud<pcl::PointXYZRGB>;
 using detail::downsampled;
 using detail::holds;
-using detail::percentile;
 using detail::surveyed_planes;
+using llmbt::percentile_in_place;
 
 // A place an object can rest on: a height and the footprint over it.
 struct Support {
@@ -156,12 +157,12 @@ Blob measure(Cloud::Ptr points) {
     z.push_back(p.z);
   }
   b.mean = detail::scale(b.mean, 1.0 / static_cast<double>(b.points->size()));
-  b.min_z = percentile(z, 0.02);
+  b.min_z = percentile_in_place(z, 0.02);
   // The top face: the median of the points in the highest 8 mm (noise pushes the maximum up).
   std::vector<double> top;
   for (double v : z)
     if (v >= b.high.z - 0.008) top.push_back(v);
-  b.top = percentile(top, 0.5);
+  b.top = percentile_in_place(top, 0.5);
   return b;
 }
 
@@ -200,8 +201,8 @@ Rectangle footprint(const Cloud& points) {
       a.push_back(c * p.x + s * p.y);
       b.push_back(-s * p.x + c * p.y);
     }
-    const double a0 = percentile(a, 0.01), a1 = percentile(a, 0.99);
-    const double b0 = percentile(b, 0.01), b1 = percentile(b, 0.99);
+    const double a0 = percentile_in_place(a, 0.01), a1 = percentile_in_place(a, 0.99);
+    const double b0 = percentile_in_place(b, 0.01), b1 = percentile_in_place(b, 0.99);
     const double area = (a1 - a0) * (b1 - b0);
     if (area < best_area - 1e-12) {
       best_area = area;

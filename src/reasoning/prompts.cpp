@@ -33,7 +33,7 @@ std::string required(const YAML::Node& root, const std::string& key, const std::
 
 }  // namespace
 
-std::string fill(std::string text, const std::map<std::string, std::string>& values) {
+std::string fill(const std::string& text, const std::map<std::string, std::string>& values) {
   std::string out;
   for (std::size_t pos = 0; pos < text.size();) {
     const std::size_t open = text.find('{', pos);

@@ -567,6 +567,7 @@ class Loop {
 
   Stop conflict(const std::vector<int>& goals) const {
     std::vector<atl::Atom> named;
+    named.reserve(goals.size());
     for (int g : goals) named.push_back(task_.goals[static_cast<std::size_t>(g)]);
     return {Verdict::ConflictingGoals, conflict_reason(named), named};
   }

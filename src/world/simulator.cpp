@@ -366,6 +366,7 @@ KinematicSimulator::~KinematicSimulator() = default;
 
 std::vector<std::string> KinematicSimulator::skill_names() {
   std::vector<std::string> names;
+  names.reserve(kSkills.size());
   for (const Skill& s : kSkills) names.emplace_back(s.name);
   return names;
 }

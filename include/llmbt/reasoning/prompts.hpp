@@ -46,6 +46,6 @@ Prompts load_prompts(const std::string& dir);
 
 // "{name} on {on}" with {{"name","milk"},{"on","bar"}} -> "milk on bar". A placeholder without a
 // value is left as written.
-std::string fill(std::string text, const std::map<std::string, std::string>& values);
+std::string fill(const std::string& text, const std::map<std::string, std::string>& values);
 
 }  // namespace llmbt::reasoning
