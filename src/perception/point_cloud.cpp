@@ -155,150 +155,196 @@ std::size_t PointCloud::valid_points() const {
 
 // --- PCD ----------------------------------------------------------------------------------------
 
-PointCloud parse_pcd(const std::string& bytes, const std::string& source) {
-  Lines lines(bytes);
+namespace {
+
+// What a PCD header says: the fields (laid out), the cloud's size and pose, the data form.
+struct PcdHeader {
   std::vector<Field> fields;
-  PointCloud cloud;
+  PointCloud cloud;  // width, height, origin, orientation; no points yet
   std::uint64_t points = 0;
-  bool has_points = false, has_width = false;
-  std::string line, data;
+  std::string data;  // "ascii" or "binary"
   int fields_line = 0;
-  while (data.empty() && lines.next(line)) {
+  std::size_t record = 0;   // binary: bytes a point
+  std::size_t columns = 0;  // ascii: values a point
+};
+
+// SIZE, TYPE or COUNT: one value for each field.
+void read_field_line(const std::string& key, const std::vector<std::string>& w,
+                     std::vector<Field>& fields, const std::string& source, int n) {
+  if (fields.empty()) throw InputError(source, n, key + " before FIELDS");
+  if (w.size() - 1 != fields.size())
+    throw InputError(source, n,
+                     key + " has " + std::to_string(w.size() - 1) + " values, the FIELDS " +
+                         std::to_string(fields.size()));
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (key == "TYPE") {
+      if (w[i + 1] != "F" && w[i + 1] != "U" && w[i + 1] != "I")
+        throw InputError(source, n, "unknown TYPE '" + w[i + 1] + "' (F, U or I)");
+      fields[i].type = w[i + 1][0];
+      continue;
+    }
+    const auto v = static_cast<int>(count(w[i + 1], source, n, key));
+    if (key == "SIZE" && v != 1 && v != 2 && v != 4 && v != 8)
+      throw InputError(source, n, "SIZE must be 1, 2, 4 or 8, not " + w[i + 1]);
+    if (key == "COUNT" && v < 1) throw InputError(source, n, "COUNT must be at least 1");
+    (key == "SIZE" ? fields[i].size : fields[i].count) = v;
+  }
+}
+
+// One header line; returns false for a key no PCD file has.
+bool read_header_line(const std::vector<std::string>& w, PcdHeader& h, bool& has_width,
+                      bool& has_points, const std::string& source, int n) {
+  const std::string& key = w[0];
+  auto one_value = [&] {
+    if (w.size() != 2)
+      throw InputError(source, n,
+                       key + " has " + std::to_string(w.size() - 1) + " values, the FIELDS 1");
+  };
+  if (key == "VERSION") return true;
+  if (key == "FIELDS") {
+    h.fields_line = n;
+    for (std::size_t i = 1; i < w.size(); ++i) h.fields.push_back({w[i]});
+    if (h.fields.empty()) throw InputError(source, n, "FIELDS names no field");
+  } else if (key == "SIZE" || key == "TYPE" || key == "COUNT") {
+    read_field_line(key, w, h.fields, source, n);
+  } else if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
+    one_value();
+    const std::uint64_t v = count(w[1], source, n, key);
+    if (key == "WIDTH") h.cloud.width = static_cast<std::uint32_t>(v), has_width = true;
+    if (key == "HEIGHT") h.cloud.height = static_cast<std::uint32_t>(v);
+    if (key == "POINTS") h.points = v, has_points = true;
+  } else if (key == "VIEWPOINT") {
+    if (w.size() != 8)
+      throw InputError(source, n, "VIEWPOINT needs 7 values: tx ty tz qw qx qy qz");
+    h.cloud.origin = {number(w[1], source, n), number(w[2], source, n), number(w[3], source, n)};
+    for (int i = 0; i < 4; ++i) h.cloud.orientation[i] = number(w[4 + i], source, n);
+  } else if (key == "DATA") {
+    one_value();
+    h.data = w[1];
+    if (h.data != "ascii" && h.data != "binary")
+      throw InputError(
+          source, n,
+          "DATA " + h.data +
+              " is not read (ascii or binary; convert with pcl_convert_pcd_ascii_binary)");
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// The header, up to its DATA line, checked and laid out.
+PcdHeader read_pcd_header(Lines& lines, const std::string& source) {
+  PcdHeader h;
+  bool has_points = false, has_width = false;
+  std::string line;
+  while (h.data.empty() && lines.next(line)) {
     const std::vector<std::string> w = words(line);
     if (w.empty() || w[0][0] == '#') continue;
-    const std::string& key = w[0];
-    const int n = lines.number();
-    auto values = [&](std::size_t want) {
-      if (want && w.size() - 1 != want)
-        throw InputError(source, n,
-                         key + " has " + std::to_string(w.size() - 1) + " values, the FIELDS " +
-                             std::to_string(want));
-    };
-    if (key == "VERSION") {
-      continue;
-    } else if (key == "FIELDS") {
-      fields_line = n;
-      for (std::size_t i = 1; i < w.size(); ++i) fields.push_back({w[i]});
-      if (fields.empty()) throw InputError(source, n, "FIELDS names no field");
-    } else if (key == "SIZE" || key == "TYPE" || key == "COUNT") {
-      if (fields.empty()) throw InputError(source, n, key + " before FIELDS");
-      values(fields.size());
-      for (std::size_t i = 0; i < fields.size(); ++i) {
-        if (key == "TYPE") {
-          if (w[i + 1] != "F" && w[i + 1] != "U" && w[i + 1] != "I")
-            throw InputError(source, n, "unknown TYPE '" + w[i + 1] + "' (F, U or I)");
-          fields[i].type = w[i + 1][0];
-        } else {
-          const auto v = static_cast<int>(count(w[i + 1], source, n, key));
-          if (key == "SIZE" && v != 1 && v != 2 && v != 4 && v != 8)
-            throw InputError(source, n, "SIZE must be 1, 2, 4 or 8, not " + w[i + 1]);
-          if (key == "COUNT" && v < 1) throw InputError(source, n, "COUNT must be at least 1");
-          (key == "SIZE" ? fields[i].size : fields[i].count) = v;
-        }
-      }
-    } else if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
-      values(1);
-      const std::uint64_t v = count(w[1], source, n, key);
-      if (key == "WIDTH") cloud.width = static_cast<std::uint32_t>(v), has_width = true;
-      if (key == "HEIGHT") cloud.height = static_cast<std::uint32_t>(v);
-      if (key == "POINTS") points = v, has_points = true;
-    } else if (key == "VIEWPOINT") {
-      if (w.size() != 8)
-        throw InputError(source, n, "VIEWPOINT needs 7 values: tx ty tz qw qx qy qz");
-      cloud.origin = {number(w[1], source, n), number(w[2], source, n), number(w[3], source, n)};
-      for (int i = 0; i < 4; ++i) cloud.orientation[i] = number(w[4 + i], source, n);
-    } else if (key == "DATA") {
-      values(1);
-      data = w[1];
-      if (data != "ascii" && data != "binary")
-        throw InputError(
-            source, n,
-            "DATA " + data +
-                " is not read (ascii or binary; convert with pcl_convert_pcd_ascii_binary)");
-    } else {
-      throw InputError(source, n, "unknown PCD header line '" + key + "'");
-    }
+    if (!read_header_line(w, h, has_width, has_points, source, lines.number()))
+      throw InputError(source, lines.number(), "unknown PCD header line '" + w[0] + "'");
   }
-  if (data.empty()) throw InputError(source, lines.number(), "not a PCD file: no DATA line");
-  if (fields.empty()) throw InputError(source, lines.number(), "the header has no FIELDS");
+  if (h.data.empty()) throw InputError(source, lines.number(), "not a PCD file: no DATA line");
+  if (h.fields.empty()) throw InputError(source, lines.number(), "the header has no FIELDS");
   if (!has_width) throw InputError(source, lines.number(), "the header has no WIDTH");
-  if (!has_points) points = std::uint64_t{cloud.width} * cloud.height;
-  if (points != std::uint64_t{cloud.width} * cloud.height)
+  const std::uint64_t cells = std::uint64_t{h.cloud.width} * h.cloud.height;
+  if (!has_points) h.points = cells;
+  if (h.points != cells)
     throw InputError(source, lines.number(),
-                     "POINTS " + std::to_string(points) + " is not WIDTH x HEIGHT");
-  require_xyz(fields, source, fields_line);
-  std::size_t record = 0, column = 0;
-  for (Field& f : fields) {
-    f.offset = record;
-    f.column = column;
-    record += static_cast<std::size_t>(f.size) * f.count;
-    column += static_cast<std::size_t>(f.count);
+                     "POINTS " + std::to_string(h.points) + " is not WIDTH x HEIGHT");
+  require_xyz(h.fields, source, h.fields_line);
+  for (Field& f : h.fields) {
+    f.offset = h.record;
+    f.column = h.columns;
+    h.record += static_cast<std::size_t>(f.size) * f.count;
+    h.columns += static_cast<std::size_t>(f.count);
   }
-  const Field* x = find(fields, "x");
-  const Field* y = find(fields, "y");
-  const Field* z = find(fields, "z");
-  const Field* rgb = find(fields, "rgb");
-  if (!rgb) rgb = find(fields, "rgba");
-  if (rgb && (rgb->size != 4 || rgb->count != 1))
-    throw InputError(source, fields_line, "field '" + rgb->name + "' must be 4 bytes");
+  return h;
+}
 
-  if (data == "binary") {
-    const std::size_t begin = lines.offset();
-    check_room(points, record, bytes.size() - begin, source, lines.number(), "points");
-    cloud.points.resize(points);
-    for (std::size_t i = 0; i < points; ++i) {
-      const char* r = bytes.data() + begin + i * record;
-      Point& p = cloud.points[i];
-      p.x = coordinate(read_binary(r + x->offset, *x));
-      p.y = coordinate(read_binary(r + y->offset, *y));
-      p.z = coordinate(read_binary(r + z->offset, *z));
-      if (rgb) {
-        std::uint32_t packed;
-        std::memcpy(&packed, r + rgb->offset, 4);
-        unpack_rgb(packed, p);
-      }
-    }
-    return cloud;
-  }
-  for (std::size_t i = 0; i < points; ++i) {
-    if (!lines.next(line))
-      throw InputError(
-          source, lines.number(),
-          "the data ends after " + std::to_string(i) + " of " + std::to_string(points) + " points");
-    const std::vector<std::string> v = words(line);
-    if (v.size() != column)
-      throw InputError(source, lines.number(),
-                       "a point has " + std::to_string(v.size()) + " values, the FIELDS " +
-                           std::to_string(column));
-    auto value = [&](const Field& f) {
-      const std::string& s = v[f.column];
-      if (s == "nan" || s == "NaN") return std::numeric_limits<double>::quiet_NaN();
-      return number(s, source, lines.number());
-    };
-    Point& p = cloud.points.emplace_back();
-    p.x = coordinate(value(*x));
-    p.y = coordinate(value(*y));
-    p.z = coordinate(value(*z));
-    if (rgb) {
-      // ascii rgb is the float (F) or integer (U) whose bits hold the packed color
-      const double c = value(*rgb);
-      const bool fits = rgb->type == 'F' ? std::isnan(c) || std::isfinite(coordinate(c))
-                                         : c >= 0 && c <= 4294967295.0 && c == std::floor(c);
-      if (!fits)
-        throw InputError(source, lines.number(),
-                         "the " + rgb->name + " value is no packed color (" +
-                             (rgb->type == 'F' ? "a float" : "0 to 4294967295") + ")");
+// The x, y, z and color fields of a point, found once.
+struct PointFields {
+  const Field *x, *y, *z, *rgb;
+};
+
+PointFields point_fields(const PcdHeader& h, const std::string& source) {
+  PointFields f{find(h.fields, "x"), find(h.fields, "y"), find(h.fields, "z"),
+                find(h.fields, "rgb")};
+  if (!f.rgb) f.rgb = find(h.fields, "rgba");
+  if (f.rgb && (f.rgb->size != 4 || f.rgb->count != 1))
+    throw InputError(source, h.fields_line, "field '" + f.rgb->name + "' must be 4 bytes");
+  return f;
+}
+
+void read_binary_points(const std::string& bytes, std::size_t begin, PcdHeader& h,
+                        const PointFields& f, const std::string& source, int line) {
+  check_room(h.points, h.record, bytes.size() - begin, source, line, "points");
+  h.cloud.points.resize(h.points);
+  for (std::size_t i = 0; i < h.points; ++i) {
+    const char* r = bytes.data() + begin + i * h.record;
+    Point& p = h.cloud.points[i];
+    p.x = coordinate(read_binary(r + f.x->offset, *f.x));
+    p.y = coordinate(read_binary(r + f.y->offset, *f.y));
+    p.z = coordinate(read_binary(r + f.z->offset, *f.z));
+    if (f.rgb) {
       std::uint32_t packed;
-      if (rgb->type == 'F') {
-        const auto f = static_cast<float>(c);
-        std::memcpy(&packed, &f, 4);
-      } else {
-        packed = static_cast<std::uint32_t>(c);
-      }
+      std::memcpy(&packed, r + f.rgb->offset, 4);
       unpack_rgb(packed, p);
     }
   }
-  return cloud;
+}
+
+// An ascii rgb value: the float (F) or integer (U) whose bits hold the packed color.
+std::uint32_t packed_color(double c, const Field& rgb, const std::string& source, int line) {
+  const bool fits = rgb.type == 'F' ? std::isnan(c) || std::isfinite(coordinate(c))
+                                    : c >= 0 && c <= 4294967295.0 && c == std::floor(c);
+  if (!fits)
+    throw InputError(source, line,
+                     "the " + rgb.name + " value is no packed color (" +
+                         (rgb.type == 'F' ? "a float" : "0 to 4294967295") + ")");
+  if (rgb.type != 'F') return static_cast<std::uint32_t>(c);
+  std::uint32_t packed;
+  const auto as_float = static_cast<float>(c);
+  std::memcpy(&packed, &as_float, 4);
+  return packed;
+}
+
+void read_ascii_points(Lines& lines, PcdHeader& h, const PointFields& f,
+                       const std::string& source) {
+  std::string line;
+  for (std::size_t i = 0; i < h.points; ++i) {
+    if (!lines.next(line))
+      throw InputError(source, lines.number(),
+                       "the data ends after " + std::to_string(i) + " of " +
+                           std::to_string(h.points) + " points");
+    const std::vector<std::string> v = words(line);
+    if (v.size() != h.columns)
+      throw InputError(source, lines.number(),
+                       "a point has " + std::to_string(v.size()) + " values, the FIELDS " +
+                           std::to_string(h.columns));
+    auto value = [&](const Field& field) {
+      const std::string& s = v[field.column];
+      if (s == "nan" || s == "NaN") return std::numeric_limits<double>::quiet_NaN();
+      return number(s, source, lines.number());
+    };
+    Point& p = h.cloud.points.emplace_back();
+    p.x = coordinate(value(*f.x));
+    p.y = coordinate(value(*f.y));
+    p.z = coordinate(value(*f.z));
+    if (f.rgb) unpack_rgb(packed_color(value(*f.rgb), *f.rgb, source, lines.number()), p);
+  }
+}
+
+}  // namespace
+
+PointCloud parse_pcd(const std::string& bytes, const std::string& source) {
+  Lines lines(bytes);
+  PcdHeader h = read_pcd_header(lines, source);
+  const PointFields f = point_fields(h, source);
+  if (h.data == "binary")
+    read_binary_points(bytes, lines.offset(), h, f, source, lines.number());
+  else
+    read_ascii_points(lines, h, f, source);
+  return std::move(h.cloud);
 }
 
 std::string format_pcd(const PointCloud& cloud) {
@@ -325,110 +371,144 @@ std::string format_pcd(const PointCloud& cloud) {
 
 // --- PLY ----------------------------------------------------------------------------------------
 
+namespace {
+
+// What a PLY header says about its vertices.
+struct PlyHeader {
+  std::string format;         // "ascii" or "binary_little_endian"
+  std::vector<Field> fields;  // the vertex element's properties, laid out
+  std::uint64_t vertices = 0;
+  bool element_before_vertex = false;
+  int end = 0;             // the line of end_header
+  std::size_t record = 0;  // binary: bytes a vertex
+};
+
+// A `property TYPE NAME` line of the vertex element.
+Field property_field(const std::vector<std::string>& w, const std::string& source, int n) {
+  if (w.size() >= 2 && w[1] == "list")
+    throw InputError(source, n, "a list property of the vertex element is not read");
+  if (w.size() != 3) throw InputError(source, n, "property needs a type and a name");
+  static const std::vector<std::pair<std::string, std::pair<char, int>>> types{
+      {"char", {'I', 1}},  {"int8", {'I', 1}},    {"uchar", {'U', 1}},  {"uint8", {'U', 1}},
+      {"short", {'I', 2}}, {"int16", {'I', 2}},   {"ushort", {'U', 2}}, {"uint16", {'U', 2}},
+      {"int", {'I', 4}},   {"int32", {'I', 4}},   {"uint", {'U', 4}},   {"uint32", {'U', 4}},
+      {"float", {'F', 4}}, {"float32", {'F', 4}}, {"double", {'F', 8}}, {"float64", {'F', 8}}};
+  auto t = std::find_if(types.begin(), types.end(), [&](const auto& e) { return e.first == w[1]; });
+  if (t == types.end()) throw InputError(source, n, "unknown property type '" + w[1] + "'");
+  return {w[2], t->second.first, t->second.second};
+}
+
+// The header after its `ply` line, up to end_header, checked and laid out.
+PlyHeader read_ply_header(Lines& lines, const std::string& source) {
+  PlyHeader h;
+  bool in_vertex = false, seen_vertex = false;
+  std::string line;
+  while (!h.end && lines.next(line)) {
+    const std::vector<std::string> w = words(line);
+    const int n = lines.number();
+    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
+    if (w[0] == "end_header") {
+      h.end = n;
+    } else if (w[0] == "format") {
+      if (w.size() < 2) throw InputError(source, n, "format names no encoding");
+      h.format = w[1];
+      if (h.format != "ascii" && h.format != "binary_little_endian")
+        throw InputError(source, n,
+                         "format " + h.format + " is not read (ascii or binary_little_endian)");
+    } else if (w[0] == "element") {
+      if (w.size() != 3) throw InputError(source, n, "element needs a name and a count");
+      in_vertex = w[1] == "vertex";
+      if (in_vertex) h.vertices = count(w[2], source, n, "the vertex count");
+      if (!in_vertex && !seen_vertex) h.element_before_vertex = true;
+      seen_vertex = seen_vertex || in_vertex;
+    } else if (w[0] == "property") {
+      if (in_vertex) h.fields.push_back(property_field(w, source, n));
+    } else {
+      throw InputError(source, n, "unknown PLY header line '" + w[0] + "'");
+    }
+  }
+  if (!h.end) throw InputError(source, lines.number(), "the PLY header has no end_header");
+  if (h.format.empty()) throw InputError(source, h.end, "the PLY header has no format line");
+  if (!seen_vertex) throw InputError(source, h.end, "the PLY file has no vertex element");
+  if (h.element_before_vertex && h.format != "ascii")
+    throw InputError(source, h.end, "the vertex element must come first in a binary PLY");
+  require_xyz(h.fields, source, h.end);
+  std::size_t column = 0;
+  for (Field& f : h.fields) {
+    f.offset = h.record;
+    f.column = column++;
+    h.record += static_cast<std::size_t>(f.size);
+  }
+  return h;
+}
+
+// Sets a point from a vertex whose values `value(field)` gives.
+class VertexReader {
+ public:
+  explicit VertexReader(const std::vector<Field>& fields)
+      : x_(find(fields, "x")),
+        y_(find(fields, "y")),
+        z_(find(fields, "z")),
+        color_{find(fields, "red"), find(fields, "green"), find(fields, "blue")} {}
+
+  template <typename Value>
+  void set(Point& p, Value&& value) const {
+    p.x = coordinate(value(*x_));
+    p.y = coordinate(value(*y_));
+    p.z = coordinate(value(*z_));
+    if (!color_[0] || !color_[1] || !color_[2]) return;
+    std::uint8_t* out[3] = {&p.r, &p.g, &p.b};
+    for (int c = 0; c < 3; ++c) *out[c] = to_byte(value(*color_[c]), color_[c]->type == 'F');
+  }
+
+ private:
+  const Field *x_, *y_, *z_;
+  const Field* color_[3];
+};
+
+void read_ascii_vertices(Lines& lines, const PlyHeader& h, PointCloud& cloud,
+                         const std::string& source) {
+  if (h.element_before_vertex)
+    throw InputError(source, h.end, "the vertex element must come first in this reader");
+  const VertexReader reader(h.fields);
+  std::string line;
+  for (std::size_t i = 0; i < h.vertices; ++i) {
+    if (!lines.next(line))
+      throw InputError(source, lines.number(),
+                       "the data ends after " + std::to_string(i) + " of " +
+                           std::to_string(h.vertices) + " vertices");
+    const std::vector<std::string> v = words(line);
+    if (v.size() != h.fields.size())
+      throw InputError(source, lines.number(),
+                       "a vertex has " + std::to_string(v.size()) + " values, the header " +
+                           std::to_string(h.fields.size()));
+    const int n = lines.number();
+    reader.set(cloud.points.emplace_back(),
+               [&](const Field& f) { return number(v[f.column], source, n); });
+  }
+}
+
+}  // namespace
+
 PointCloud parse_ply(const std::string& bytes, const std::string& source) {
   Lines lines(bytes);
   std::string line;
   if (!lines.next(line) || detail::trim(line) != "ply")
     throw InputError(source, 1, "not a PLY file: it does not begin with 'ply'");
-  std::string format;
-  std::vector<Field> fields;  // the vertex element's properties
-  std::uint64_t vertices = 0;
-  bool in_vertex = false, seen_vertex = false, element_before_vertex = false;
-  int header_end = 0;
-  while (lines.next(line)) {
-    const std::vector<std::string> w = words(line);
-    const int n = lines.number();
-    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
-    if (w[0] == "end_header") {
-      header_end = n;
-      break;
-    }
-    if (w[0] == "format") {
-      if (w.size() < 2) throw InputError(source, n, "format names no encoding");
-      format = w[1];
-      if (format != "ascii" && format != "binary_little_endian")
-        throw InputError(source, n,
-                         "format " + format + " is not read (ascii or binary_little_endian)");
-    } else if (w[0] == "element") {
-      if (w.size() != 3) throw InputError(source, n, "element needs a name and a count");
-      in_vertex = w[1] == "vertex";
-      if (in_vertex) {
-        vertices = count(w[2], source, n, "the vertex count");
-        seen_vertex = true;
-      } else if (!seen_vertex) {
-        element_before_vertex = true;
-      }
-    } else if (w[0] == "property") {
-      if (!in_vertex) continue;
-      if (w.size() >= 2 && w[1] == "list")
-        throw InputError(source, n, "a list property of the vertex element is not read");
-      if (w.size() != 3) throw InputError(source, n, "property needs a type and a name");
-      static const std::vector<std::pair<std::string, std::pair<char, int>>> types{
-          {"char", {'I', 1}},  {"int8", {'I', 1}},    {"uchar", {'U', 1}},  {"uint8", {'U', 1}},
-          {"short", {'I', 2}}, {"int16", {'I', 2}},   {"ushort", {'U', 2}}, {"uint16", {'U', 2}},
-          {"int", {'I', 4}},   {"int32", {'I', 4}},   {"uint", {'U', 4}},   {"uint32", {'U', 4}},
-          {"float", {'F', 4}}, {"float32", {'F', 4}}, {"double", {'F', 8}}, {"float64", {'F', 8}}};
-      auto t =
-          std::find_if(types.begin(), types.end(), [&](const auto& e) { return e.first == w[1]; });
-      if (t == types.end()) throw InputError(source, n, "unknown property type '" + w[1] + "'");
-      fields.push_back({w[2], t->second.first, t->second.second});
-    } else {
-      throw InputError(source, n, "unknown PLY header line '" + w[0] + "'");
-    }
-  }
-  if (!header_end) throw InputError(source, lines.number(), "the PLY header has no end_header");
-  if (format.empty()) throw InputError(source, header_end, "the PLY header has no format line");
-  if (!seen_vertex) throw InputError(source, header_end, "the PLY file has no vertex element");
-  if (element_before_vertex && format != "ascii")
-    throw InputError(source, header_end, "the vertex element must come first in a binary PLY");
-  require_xyz(fields, source, header_end);
-  std::size_t record = 0, column = 0;
-  for (Field& f : fields) {
-    f.offset = record;
-    f.column = column++;
-    record += static_cast<std::size_t>(f.size);
-  }
-  const Field* x = find(fields, "x");
-  const Field* y = find(fields, "y");
-  const Field* z = find(fields, "z");
-  const Field* color[3] = {find(fields, "red"), find(fields, "green"), find(fields, "blue")};
-  const bool has_color = color[0] && color[1] && color[2];
-
+  const PlyHeader h = read_ply_header(lines, source);
   PointCloud cloud;
-  cloud.width = static_cast<std::uint32_t>(vertices);
-  auto set = [&](Point& p, auto&& value) {
-    p.x = coordinate(value(*x));
-    p.y = coordinate(value(*y));
-    p.z = coordinate(value(*z));
-    if (!has_color) return;
-    std::uint8_t* out[3] = {&p.r, &p.g, &p.b};
-    for (int c = 0; c < 3; ++c) *out[c] = to_byte(value(*color[c]), color[c]->type == 'F');
-  };
-  if (format == "binary_little_endian") {
-    const std::size_t begin = lines.offset();
-    check_room(vertices, record, bytes.size() - begin, source, header_end, "vertices");
-    cloud.points.resize(vertices);
-    for (std::size_t i = 0; i < vertices; ++i) {
-      const char* r = bytes.data() + begin + i * record;
-      set(cloud.points[i], [r](const Field& f) { return read_binary(r + f.offset, f); });
-    }
+  cloud.width = static_cast<std::uint32_t>(h.vertices);
+  if (h.format != "binary_little_endian") {
+    read_ascii_vertices(lines, h, cloud, source);
     return cloud;
   }
-  if (element_before_vertex)
-    throw InputError(source, header_end, "the vertex element must come first in this reader");
-  for (std::size_t i = 0; i < vertices; ++i) {
-    if (!lines.next(line))
-      throw InputError(source, lines.number(),
-                       "the data ends after " + std::to_string(i) + " of " +
-                           std::to_string(vertices) + " vertices");
-    const std::vector<std::string> v = words(line);
-    if (v.size() != fields.size())
-      throw InputError(source, lines.number(),
-                       "a vertex has " + std::to_string(v.size()) + " values, the header " +
-                           std::to_string(fields.size()));
-    const int n = lines.number();
-    set(cloud.points.emplace_back(),
-        [&](const Field& f) { return number(v[f.column], source, n); });
+  const std::size_t begin = lines.offset();
+  check_room(h.vertices, h.record, bytes.size() - begin, source, h.end, "vertices");
+  cloud.points.resize(h.vertices);
+  const VertexReader reader(h.fields);
+  for (std::size_t i = 0; i < h.vertices; ++i) {
+    const char* r = bytes.data() + begin + i * h.record;
+    reader.set(cloud.points[i], [r](const Field& f) { return read_binary(r + f.offset, f); });
   }
   return cloud;
 }
