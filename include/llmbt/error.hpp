@@ -9,23 +9,23 @@
 
 namespace llmbt {
 
-// Every message llmbt prints is one line, and no value in it is longer than kLongestValue: a
-// reason may quote an id or a word of the input, and the input may be anything.
+/// Every message llmbt prints is one line, and no value in it is longer than kLongestValue: a
+/// reason may quote an id or a word of the input, and the input may be anything.
 inline constexpr std::size_t kLongestValue = 80;
 
-// `value` cut to `most` characters, "..." marking the cut.
+/// `value` cut to `most` characters, "..." marking the cut.
 inline std::string clipped(const std::string& value, std::size_t most) {
   return value.size() <= most ? value : value.substr(0, most - 3) + "...";
 }
 
-// `reason` on one line, each word or quoted value in it clipped to kLongestValue.
+/// `reason` on one line, each word or quoted value in it clipped to kLongestValue.
 inline std::string one_line(const std::string& reason) {
   std::string out, run;
   auto flush = [&] {
     out += clipped(run, kLongestValue);
     run.clear();
   };
-  char quote = 0;  // inside a '...' or "..." opened at a word's start, a value runs to its end
+  char quote = 0;  ///< inside a '...' or "..." opened at a word's start, a value runs to its end
   for (char c : reason) {
     if (c == '\n' || c == '\r' || c == '\t') c = ' ';
     if (c == ' ' && !quote && !out.empty() && out.back() == ' ' && run.empty()) continue;
@@ -45,8 +45,8 @@ inline std::string one_line(const std::string& reason) {
 
 class InputError : public std::runtime_error {
  public:
-  // `source` is a file path or another name for the input ("<stdin>", "--goals"); `line` is
-  // 1-based, 0 when the input has no lines.
+  /// `source` is a file path or another name for the input ("<stdin>", "--goals"); `line` is
+  /// 1-based, 0 when the input has no lines.
   InputError(std::string source, int line, const std::string& reason)
       : std::runtime_error(format(source, line, reason)),
         source_(std::move(source)),

@@ -9,8 +9,8 @@
 
 namespace llmbt {
 
-// The q-quantile of `values` (q in [0, 1]): the element at rank round(q * (n - 1)), so 0.5 of
-// an even count is the upper middle. Reorders `values` (nth_element); 0 for none.
+/// The q-quantile of `values` (q in [0, 1]): the element at rank round(q * (n - 1)), so 0.5 of
+/// an even count is the upper middle. Reorders `values` (nth_element); 0 for none.
 inline double percentile_in_place(std::vector<double>& values, double q) {
   if (values.empty()) return 0;
   const auto k =
@@ -19,7 +19,7 @@ inline double percentile_in_place(std::vector<double>& values, double q) {
   return values[static_cast<std::size_t>(k)];
 }
 
-// The same, of a copy.
+/// The same, of a copy.
 inline double percentile(std::vector<double> values, double q) {
   return percentile_in_place(values, q);
 }

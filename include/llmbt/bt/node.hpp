@@ -37,8 +37,8 @@ class Leaf;
 class Condition;
 class Action;
 
-// Carries out leaves for a tree. An action's start() is called at the tick where it becomes
-// active, resume() at each later tick while it is Running, halt() when it is preempted.
+/// Carries out leaves for a tree. An action's start() is called at the tick where it becomes
+/// active, resume() at each later tick while it is Running, halt() when it is preempted.
 class LeafExecutor {
  public:
   virtual ~LeafExecutor() = default;
@@ -48,13 +48,13 @@ class LeafExecutor {
   virtual void halt(const Action& action) = 0;
 };
 
-// State shared by one tick of a tree.
+/// State shared by one tick of a tree.
 struct TickContext {
   LeafExecutor& executor;
-  // The leaf that returned Failure most recently in this tick. When the root fails, this is
-  // the leaf whose Failure made it fail: a failing Sequence stops at its failing child and a
-  // failing Fallback has just seen its last child fail, so the cause is always the last leaf
-  // to fail.
+  /// The leaf that returned Failure most recently in this tick. When the root fails, this is
+  /// the leaf whose Failure made it fail: a failing Sequence stops at its failing child and a
+  /// failing Fallback has just seen its last child fail, so the cause is always the last leaf
+  /// to fail.
   const Leaf* last_failure = nullptr;
 };
 
@@ -71,12 +71,12 @@ class Node {
   const std::vector<std::unique_ptr<Node>>& children() const { return children_; }
   bool is_leaf() const { return kind_ == NodeKind::Condition || kind_ == NodeKind::Action; }
 
-  // The optional instance name (BehaviorTree.CPP's `name` attribute), for display only.
+  /// The optional instance name (BehaviorTree.CPP's `name` attribute), for display only.
   const std::string& name() const { return name_; }
   void set_name(std::string name) { name_ = std::move(name); }
 
   Status tick(TickContext& context);
-  // Stops this subtree: every Running action in it is halted, every node in it becomes Idle.
+  /// Stops this subtree: every Running action in it is halted, every node in it becomes Idle.
   void halt();
 
  protected:
@@ -97,15 +97,15 @@ class Node {
   std::string name_;
 };
 
-// Sequence and Fallback. Children are added at construction or through Tree's mutations.
+/// Sequence and Fallback. Children are added at construction or through Tree's mutations.
 class Control : public Node {
  public:
   void add(std::unique_ptr<Node> child);
 
  protected:
   using Node::Node;
-  // Ticks the children in order until one returns something other than `go_on`; halts the
-  // children after that one and returns its status, or `go_on` when every child returned it.
+  /// Ticks the children in order until one returns something other than `go_on`; halts the
+  /// children after that one and returns its status, or `go_on` when every child returned it.
   Status tick_until_not(Status go_on, TickContext& context);
   void halt_children_from(std::size_t first);
 
@@ -123,10 +123,10 @@ class Sequence final : public Control {
   Status on_tick(TickContext& context) override { return tick_until_not(Status::Success, context); }
 };
 
-// An expansion is the Fallback(c, ways to achieve c) that BTs Update builds for a condition c,
-// its first child. The mark says so, so that a hand-written Fallback of that shape is not taken
-// for one; the XML keeps it as `_expansion="true"`, an attribute BehaviorTree.CPP stores and
-// ignores.
+/// An expansion is the Fallback(c, ways to achieve c) that BTs Update builds for a condition c,
+/// its first child. The mark says so, so that a hand-written Fallback of that shape is not taken
+/// for one; the XML keeps it as `_expansion="true"`, an attribute BehaviorTree.CPP stores and
+/// ignores.
 class Fallback final : public Control {
  public:
   enum class Role { Plain, Expansion };
@@ -139,29 +139,29 @@ class Fallback final : public Control {
   Role role_;
 };
 
-// The condition an expansion expands (its first child), or nullptr for any other node.
+/// The condition an expansion expands (its first child), or nullptr for any other node.
 const Condition* expanded_condition(const Node& node);
 
-// A named input of a leaf: `object="object_3"`. Names start with a letter and contain only
-// letters, digits and `_` (BehaviorTree.CPP's rule, minus its reserved names).
+/// A named input of a leaf: `object="object_3"`. Names start with a letter and contain only
+/// letters, digits and `_` (BehaviorTree.CPP's rule, minus its reserved names).
 struct Port {
   std::string name;
   std::string value;
   bool operator==(const Port&) const = default;
 };
 
-// A grounded condition or action: a type (`On`, `Pick`) and its ports, in order.
+/// A grounded condition or action: a type (`On`, `Pick`) and its ports, in order.
 class Leaf : public Node {
  public:
   const std::string& type() const { return type_; }
   const std::vector<Port>& ports() const { return ports_; }
-  // The value of the named port, or nullptr.
+  /// The value of the named port, or nullptr.
   const std::string* port(std::string_view name) const;
-  // `On(object_3, position_12)`: the type and the port values in order.
+  /// `On(object_3, position_12)`: the type and the port values in order.
   std::string label() const;
 
-  // Throws std::invalid_argument unless `type` and every port name is one BehaviorTree.CPP
-  // and Groot2 accept (see node.cpp for the exact rule).
+  /// Throws std::invalid_argument unless `type` and every port name is one BehaviorTree.CPP
+  /// and Groot2 accept (see node.cpp for the exact rule).
   static void validate(const std::string& type, const std::vector<Port>& ports);
 
  protected:
@@ -190,10 +190,10 @@ class Action final : public Leaf {
   Status on_tick(TickContext& context) override;
   void on_halt() override;
 
-  LeafExecutor* running_on_ = nullptr;  // the executor that started the current run
+  LeafExecutor* running_on_ = nullptr;  ///< the executor that started the current run
 };
 
-// Building idioms: sequence(condition("On", {{"object", "a"}, {"place", "p"}}), action(...)).
+/// Building idioms: sequence(condition("On", {{"object", "a"}, {"place", "p"}}), action(...)).
 std::unique_ptr<Condition> condition(std::string type, std::vector<Port> ports = {});
 std::unique_ptr<Action> action(std::string type, std::vector<Port> ports = {});
 

@@ -11,23 +11,23 @@
 namespace llmbt::bt {
 
 struct RenderOptions {
-  // The text of a leaf; by default Leaf::label(), e.g. `Pick(object_3)`. A caller that knows
-  // the semantic map can show names instead of ids.
+  /// The text of a leaf; by default Leaf::label(), e.g. `Pick(object_3)`. A caller that knows
+  /// the semantic map can show names instead of ids.
   std::function<std::string(const Leaf&)> label;
-  // Marked nodes get a thick blue outline (the failed condition, an inserted subtree's root).
+  /// Marked nodes get a thick blue outline (the failed condition, an inserted subtree's root).
   std::function<bool(const Node&)> highlight;
-  bool show_ids = false;  // append `#id` to every node
-  bool color = false;     // text only: ANSI colors for statuses
+  bool show_ids = false;  ///< append `#id` to every node
+  bool color = false;     ///< text only: ANSI colors for statuses
 };
 
-// Graphviz DOT, as text: llmbt/render/graphviz.hpp lays it out (the render component).
+/// Graphviz DOT, as text: llmbt/render/graphviz.hpp lays it out (the render component).
 std::string to_dot(const Tree& tree, const RenderOptions& options = {});
 
-// A compact rendering for terminals, one node a line:
-//   → ✗
-//   ├─ ? ✗
-//   │  ├─ On(object_1, position_12) ✗
-//   │  └─ [Place(object_1, position_12)]
+/// A compact rendering for terminals, one node a line:
+///   → ✗
+///   ├─ ? ✗
+///   │  ├─ On(object_1, position_12) ✗
+///   │  └─ [Place(object_1, position_12)]
 std::string to_text(const Tree& tree, const RenderOptions& options = {});
 
 }  // namespace llmbt::bt

@@ -21,19 +21,19 @@
 
 namespace llmbt::bt {
 
-// tinyxml2, which BehaviorTree.CPP uses too, refuses documents nested deeper than 100
-// elements; with <root> and <BehaviorTree> around it, a tree may have this many levels.
+/// tinyxml2, which BehaviorTree.CPP uses too, refuses documents nested deeper than 100
+/// elements; with `<root>` and `<BehaviorTree>` around it, a tree may have this many levels.
 inline constexpr int kMaxXmlTreeDepth = 97;
 
 struct LoadedTree {
-  std::string tree_id;  // the BehaviorTree ID
+  std::string tree_id;  ///< the BehaviorTree ID
   Tree tree;
 };
 
-// Throws std::length_error for a tree deeper than kMaxXmlTreeDepth: no reader could load it.
+/// Throws std::length_error for a tree deeper than kMaxXmlTreeDepth: no reader could load it.
 std::string write_xml(const Tree& tree, std::string_view tree_id = "MainTree");
 
-// Throws llmbt::InputError(source, line, reason) for anything outside the subset above.
+/// Throws llmbt::InputError(source, line, reason) for anything outside the subset above.
 LoadedTree parse_xml(std::string_view xml, const std::string& source);
 LoadedTree read_xml_file(const std::string& path);
 

@@ -18,13 +18,13 @@
 namespace llmbt::map {
 
 struct GroundingWords {
-  std::set<std::string> ignored;    // "the", "a", "my", ...
-  std::set<std::string> relations;  // "on", "in", "from", ...: "X on Y" narrows X to Y
+  std::set<std::string> ignored;    ///< "the", "a", "my", ...
+  std::set<std::string> relations;  ///< "on", "in", "from", ...: "X on Y" narrows X to Y
 };
 
-// The ids the phrase names, best match first: an exact id, else an exact name, else the
-// entities whose descriptive words contain every word of the phrase. Empty when nothing fits.
-// Matching ignores case and punctuation.
+/// The ids the phrase names, best match first: an exact id, else an exact name, else the
+/// entities whose descriptive words contain every word of the phrase. Empty when nothing fits.
+/// Matching ignores case and punctuation.
 std::vector<std::string> ground(const SemanticMap& map, std::string_view phrase,
                                 const GroundingWords& words);
 

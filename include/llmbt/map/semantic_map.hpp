@@ -22,13 +22,13 @@ namespace llmbt::map {
 enum class RobotKind { FixedManipulator, MobileManipulator };
 enum class LocationKind { Room, Furniture, Surface, Layer, Slot, Container };
 
-// The schema tokens: "fixed_manipulator", "room", "slot", ...
+/// The schema tokens: "fixed_manipulator", "room", "slot", ...
 std::string to_string(RobotKind kind);
 std::string to_string(LocationKind kind);
-// The inverse; nullopt for an unknown token (tokens are case-sensitive).
+/// The inverse; nullopt for an unknown token (tokens are case-sensitive).
 std::optional<RobotKind> robot_kind_from_string(std::string_view token);
 std::optional<LocationKind> location_kind_from_string(std::string_view token);
-// "room, furniture, surface, layer, slot, container" (for messages).
+/// "room, furniture, surface, layer, slot, container" (for messages).
 std::string allowed_location_kinds();
 std::string allowed_robot_kinds();
 
@@ -39,7 +39,7 @@ struct Vec3 {
   friend bool operator==(const Vec3&, const Vec3&) = default;
 };
 
-// The schema attributes of each element, in the order write_map writes them.
+/// The schema attributes of each element, in the order write_map writes them.
 inline constexpr std::array<std::string_view, 4> kRootAttributes{"version", "scene", "frame",
                                                                  "unit"};
 inline constexpr std::array<std::string_view, 6> kRobotAttributes{"id", "kind", "x",
@@ -51,8 +51,8 @@ inline constexpr std::array<std::string_view, 13> kObjectAttributes{
     "id", "name",   "color",  "shape",  "category", "x",     "y",
     "z",  "size_x", "size_y", "size_z", "on",       "holder"};
 
-// Attributes the schema does not define, as name/value pairs in file order; they survive a
-// read/write round trip unchanged.
+/// Attributes the schema does not define, as name/value pairs in file order; they survive a
+/// read/write round trip unchanged.
 using Attributes = std::vector<std::pair<std::string, std::string>>;
 
 // `line` is the 1-based line of the element the entity was read from, 0 when it was built in
@@ -62,7 +62,7 @@ struct Robot {
   std::string id;
   RobotKind kind = RobotKind::FixedManipulator;
   Vec3 position;
-  std::optional<std::string> at;  // location id; required for a mobile manipulator
+  std::optional<std::string> at;  ///< location id; required for a mobile manipulator
   Attributes unknown_attributes;
   int line = 0;
 };
@@ -71,12 +71,12 @@ struct Location {
   std::string id;
   std::string name;
   LocationKind kind = LocationKind::Furniture;
-  std::optional<std::string> parent;  // location id
+  std::optional<std::string> parent;  ///< location id
   Vec3 position;
   std::optional<Vec3> size;
-  std::optional<bool> open;  // containers only
-  // A slot a world made where it set an object down in free space (docs/semantic-map.md); its
-  // parent keeps taking objects anywhere free on its top. Slots only; written when true.
+  std::optional<bool> open;  ///< containers only
+  /// A slot a world made where it set an object down in free space (docs/semantic-map.md); its
+  /// parent keeps taking objects anywhere free on its top. Slots only; written when true.
   bool generated = false;
   Attributes unknown_attributes;
   int line = 0;
@@ -90,65 +90,65 @@ struct Object {
   std::optional<std::string> category;
   Vec3 position;
   std::optional<Vec3> size;
-  std::optional<std::string> on;      // location id it rests on or in
-  std::optional<std::string> holder;  // the robot id while grasped
+  std::optional<std::string> on;      ///< location id it rests on or in
+  std::optional<std::string> holder;  ///< the robot id while grasped
   Attributes unknown_attributes;
   int line = 0;
 };
 
 class SemanticMap {
  public:
-  std::string scene;  // may be empty
+  std::string scene;  ///< may be empty
   std::string frame = "world";
   std::string unit = "m";
-  Attributes unknown_attributes;  // of the root element
+  Attributes unknown_attributes;  ///< of the root element
   Robot robot;
-  std::vector<Location> locations;  // in file order
-  std::vector<Object> objects;      // in file order
-  int line = 0;                     // of the root element
+  std::vector<Location> locations;  ///< in file order
+  std::vector<Object> objects;      ///< in file order
+  int line = 0;                     ///< of the root element
 
-  // nullptr when absent. Pointers stay valid until `locations` / `objects` change size.
+  /// nullptr when absent. Pointers stay valid until `locations` / `objects` change size.
   const Object* find_object(std::string_view id) const;
   Object* find_object(std::string_view id);
   const Location* find_location(std::string_view id) const;
   Location* find_location(std::string_view id);
-  // True when `id` names the robot, a location or an object.
+  /// True when `id` names the robot, a location or an object.
   bool contains_id(std::string_view id) const;
 
-  // Objects whose `on` is `location_id` (only direct support), in file order.
+  /// Objects whose `on` is `location_id` (only direct support), in file order.
   std::vector<const Object*> objects_on(std::string_view location_id) const;
-  // Objects whose `holder` is the robot, in file order.
+  /// Objects whose `holder` is the robot, in file order.
   std::vector<const Object*> held_objects() const;
-  // Locations whose `parent` is `location_id`, in file order.
+  /// Locations whose `parent` is `location_id`, in file order.
   std::vector<const Location*> children(std::string_view location_id) const;
 };
 
-// `[a-z0-9_]+`
+/// `[a-z0-9_]+`
 bool is_valid_id(std::string_view id);
 
-// The locations that enclose `l`, innermost first: its parent, the parent's parent, ... The
-// walk ends at a parent the map lacks, and after as many steps as the map has locations, so a
-// map not yet validated (a parent cycle) cannot hold it up.
+/// The locations that enclose `l`, innermost first: its parent, the parent's parent, ... The
+/// walk ends at a parent the map lacks, and after as many steps as the map has locations, so a
+/// map not yet validated (a parent cycle) cannot hold it up.
 std::vector<const Location*> ancestors(const SemanticMap& m, const Location& l);
 
-// Whether `id` is `place` or a part of it (a slot of one of its layers, its top), or an object
-// resting on such a place.
+/// Whether `id` is `place` or a part of it (a slot of one of its layers, its top), or an object
+/// resting on such a place.
 bool within(const SemanticMap& m, std::string_view id, std::string_view place);
 
-// The height where the bottom of an object resting on l is: a slot, surface, layer or room:
-// its z; furniture and a container with a size: their top (z + size_z).
+/// The height where the bottom of an object resting on l is: a slot, surface, layer or room:
+/// its z; furniture and a container with a size: their top (z + size_z).
 double support_height(const Location& l);
 
-// Checks the rules that concern the model as a whole: id syntax, one id space without
-// duplicates, non-empty names, finite coordinates and positive sizes, references (`parent`,
-// `on`, `at` name locations, `holder` names the robot), no parent cycles, not both `on` and
-// `holder`, `open` only on containers, `at` for a mobile manipulator, unknown attributes that
-// do not shadow schema attributes. Throws InputError(source, line, reason) for the problem on
-// the earliest line. parse_map calls it; call it yourself for a map built in code.
+/// Checks the rules that concern the model as a whole: id syntax, one id space without
+/// duplicates, non-empty names, finite coordinates and positive sizes, references (`parent`,
+/// `on`, `at` name locations, `holder` names the robot), no parent cycles, not both `on` and
+/// `holder`, `open` only on containers, `at` for a mobile manipulator, unknown attributes that
+/// do not shadow schema attributes. Throws InputError(source, line, reason) for the problem on
+/// the earliest line. parse_map calls it; call it yourself for a map built in code.
 void validate(const SemanticMap& map, const std::string& source);
 
-// A few human lines for `llmbt map check`: scene, robot, locations per kind, slots in use,
-// objects and which are held, containers, unknown attributes kept. Ends with a newline.
+/// A few human lines for `llmbt map check`: scene, robot, locations per kind, slots in use,
+/// objects and which are held, containers, unknown attributes kept. Ends with a newline.
 std::string summarize(const SemanticMap& map);
 
 }  // namespace llmbt::map

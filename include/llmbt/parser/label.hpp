@@ -10,9 +10,9 @@ namespace llmbt::parser {
 
 enum class Label { O, BAction, BTarget, ITarget, BDestination, IDestination, BLocation, ILocation };
 
-// "O", "B-Action", "I-Target", ...
+/// "O", "B-Action", "I-Target", ...
 std::string to_string(Label label);
-// The inverse; nullopt for an unknown token.
+/// The inverse; nullopt for an unknown token.
 std::optional<Label> label_from_string(std::string_view token);
 
 }  // namespace llmbt::parser

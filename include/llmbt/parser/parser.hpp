@@ -18,13 +18,13 @@
 
 namespace llmbt::parser {
 
-// What the parser reads at most: an answer of a language model is a few KiB; these bound the
-// time of a parse (the tagger reads every line) whatever a server sends.
+/// What the parser reads at most: an answer of a language model is a few KiB; these bound the
+/// time of a parse (the tagger reads every line) whatever a server sends.
 inline constexpr std::size_t kMostStepBytes = std::size_t{1} << 20;
 inline constexpr std::size_t kMostLineBytes = 20'000;
 inline constexpr int kMostLines = 5'000;
 
-// InputError (`source`:line) when `steps` is larger than the bounds above.
+/// InputError (`source`:line) when `steps` is larger than the bounds above.
 void check_steps(std::string_view steps, const std::string& source);
 
 class Parser {
@@ -32,7 +32,7 @@ class Parser {
   Parser(Tagger tagger, KeywordParser keywords)
       : tagger_(std::move(tagger)), keywords_(std::move(keywords)) {}
 
-  // `source` names the steps in an InputError about their size.
+  /// `source` names the steps in an InputError about their size.
   ParseResult parse(std::string_view steps, const map::SemanticMap& map,
                     const atl::Library& library, const std::string& source = "steps") const {
     check_steps(steps, source);

@@ -14,18 +14,18 @@
 namespace llmbt::parser {
 
 struct TaggedText {
-  std::vector<std::string> words;  // basic tokenization, case kept
-  std::vector<Label> labels;       // one per word
-  std::vector<int> lines;          // the 1-based line of each word
+  std::vector<std::string> words;  ///< basic tokenization, case kept
+  std::vector<Label> labels;       ///< one per word
+  std::vector<int> lines;          ///< the 1-based line of each word
 };
 
 class Tagger {
  public:
-  // A model directory: config.json, model.safetensors, vocab.txt. Throws InputError for a
-  // missing or bad file, or a class name that is not one of the parser's labels.
+  /// A model directory: config.json, model.safetensors, vocab.txt. Throws InputError for a
+  /// missing or bad file, or a class name that is not one of the parser's labels.
   static Tagger load(const std::string& model_dir);
-  // Throws std::invalid_argument when the model's classes are not the parser's labels or its
-  // vocabulary size differs from the tokenizer's.
+  /// Throws std::invalid_argument when the model's classes are not the parser's labels or its
+  /// vocabulary size differs from the tokenizer's.
   Tagger(WordPiece tokenizer, TokenClassifier model);
 
   TaggedText tag(std::string_view text) const;
@@ -38,7 +38,7 @@ class Tagger {
 
   WordPiece tokenizer_;
   TokenClassifier model_;
-  std::vector<Label> classes_;  // class id -> label
+  std::vector<Label> classes_;  ///< class id -> label
 };
 
 }  // namespace llmbt::parser

@@ -31,28 +31,28 @@ namespace llmbt::perception {
 using atl::Atom;
 
 struct LoopSettings {
-  int every_ticks = 5;           // a frame at least this often
-  std::uint64_t seed = 1;        // of the camera's noise; frame k uses seed + k
-  double match_distance = 0.05;  // an action's object: the world's object this near the belief's
+  int every_ticks = 5;           ///< a frame at least this often
+  std::uint64_t seed = 1;        ///< of the camera's noise; frame k uses seed + k
+  double match_distance = 0.05;  ///< an action's object: the world's object this near the belief's
 };
 
-// What the loop did, for the run's report.
+/// What the loop did, for the run's report.
 struct LoopStats {
   int frames = 0;
-  std::vector<double> recognition_ms;  // one per frame
-  std::size_t last_objects = 0;        // objects in the latest frame
+  std::vector<double> recognition_ms;  ///< one per frame
+  std::size_t last_objects = 0;        ///< objects in the latest frame
 };
 
-// The belief after one look at `scene`, starting from `scene` itself as the prior (its missing
-// extents inferred by the recognizer's extent rules): the map a task is parsed against when the
-// robot looks before it acts.
+/// The belief after one look at `scene`, starting from `scene` itself as the prior (its missing
+/// extents inferred by the recognizer's extent rules): the map a task is parsed against when the
+/// robot looks before it acts.
 map::SemanticMap first_look(const Camera& camera, const Recognizer& recognizer,
                             const map::SemanticMap& scene, std::uint64_t seed);
 
 class PerceivingWorld : public world::World {
  public:
-  // `prior` is the belief before the first frame (the scene file); the first frame is taken
-  // here. `world` must outlive this object.
+  /// `prior` is the belief before the first frame (the scene file); the first frame is taken
+  /// here. `world` must outlive this object.
   PerceivingWorld(world::World& world, const Camera& camera, const Recognizer& recognizer,
                   map::SemanticMap prior, world::SimulatorConfig rules, LoopSettings settings);
   ~PerceivingWorld() override;
@@ -64,12 +64,12 @@ class PerceivingWorld : public world::World {
   std::string failure_reason() const override { return world_.failure_reason(); }
   std::vector<world::WorldEvent> advance(std::uint64_t tick) override;
   map::SemanticMap observe() const override { return tracker_.belief(); }
-  // The belief with the world's rules: BTs Update looks ahead in what the robot believes.
+  /// The belief with the world's rules: BTs Update looks ahead in what the robot believes.
   std::unique_ptr<world::World> model() const override;
 
-  // The world's own id of a believed object (the last one an action reached for), or the id.
+  /// The world's own id of a believed object (the last one an action reached for), or the id.
   std::string world_id(const std::string& id) const;
-  // An atom with its object ids turned into the world's.
+  /// An atom with its object ids turned into the world's.
   Atom in_world(const Atom& atom) const;
   const LoopStats& stats() const { return stats_; }
 
@@ -85,9 +85,9 @@ class PerceivingWorld : public world::World {
   world::SimulatorConfig rules_;
   LoopSettings settings_;
   Tracker tracker_;
-  std::unique_ptr<world::KinematicSimulator> belief_;         // the belief with the world's rules
-  std::map<std::string, std::string, std::less<>> world_id_;  // believed id -> world id
-  std::string held_;  // the world id the gripper holds, empty when none
+  std::unique_ptr<world::KinematicSimulator> belief_;         ///< the belief with the world's rules
+  std::map<std::string, std::string, std::less<>> world_id_;  ///< believed id -> world id
+  std::string held_;  ///< the world id the gripper holds, empty when none
   std::uint64_t last_frame_tick_ = 0;
   LoopStats stats_;
 };

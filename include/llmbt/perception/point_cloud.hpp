@@ -28,22 +28,22 @@ struct Point {
 struct PointCloud {
   std::uint32_t width = 0;
   std::uint32_t height = 1;
-  std::vector<Point> points;  // width * height
-  map::Vec3 origin;           // the camera's position
-  // The camera's orientation as a unit quaternion (w, x, y, z), camera frame to world.
+  std::vector<Point> points;  ///< width * height
+  map::Vec3 origin;           ///< the camera's position
+  /// The camera's orientation as a unit quaternion (w, x, y, z), camera frame to world.
   double orientation[4] = {1, 0, 0, 0};
 
   bool organized() const { return height > 1; }
   std::size_t valid_points() const;
 };
 
-// By the file's extension, .pcd or .ply (case-insensitive). Throws InputError.
+/// By the file's extension, .pcd or .ply (case-insensitive). Throws InputError.
 PointCloud read_cloud(const std::string& path);
-// Binary PCD (PCL's x y z rgb layout, VIEWPOINT from origin/orientation) or binary
-// little-endian PLY with red/green/blue, by extension. Throws InputError when it cannot write.
+/// Binary PCD (PCL's x y z rgb layout, VIEWPOINT from origin/orientation) or binary
+/// little-endian PLY with red/green/blue, by extension. Throws InputError when it cannot write.
 void write_cloud(const PointCloud& cloud, const std::string& path);
 
-// The text of one file format; read_cloud / write_cloud use these.
+/// The text of one file format; read_cloud / write_cloud use these.
 PointCloud parse_pcd(const std::string& bytes, const std::string& source);
 PointCloud parse_ply(const std::string& bytes, const std::string& source);
 std::string format_pcd(const PointCloud& cloud);

@@ -17,18 +17,18 @@ namespace llmbt::perception {
 
 struct Sampling {
   struct Kind {
-    std::string shape, name;  // "cube", "block"
+    std::string shape, name;  ///< "cube", "block"
   };
-  std::array<int, 2> objects{6, 12};  // how many, inclusive
+  std::array<int, 2> objects{6, 12};  ///< how many, inclusive
   std::vector<Kind> kinds{{"cube", "block"}, {"cylinder", "cylinder"}, {"sphere", "ball"}};
   std::vector<std::string> colors{"red", "green", "blue", "yellow"};
-  std::array<double, 2> size{0.04, 0.06};  // width and height, metres, uniform
+  std::array<double, 2> size{0.04, 0.06};  ///< width and height, metres, uniform
   std::string category = "cargo";
 };
 
 Sampling load_sampling(const std::string& path);
 
-// Throws InputError when the places have fewer free slots than objects to set down.
+/// Throws InputError when the places have fewer free slots than objects to set down.
 map::SemanticMap sample_scene(const map::SemanticMap& places, const Sampling& s,
                               std::uint64_t seed);
 

@@ -27,21 +27,21 @@ namespace llmbt::perception {
 
 class Tracker {
  public:
-  // `prior`: what the robot believes before the first frame (a scene file, or a former map).
+  /// `prior`: what the robot believes before the first frame (a scene file, or a former map).
   Tracker(map::SemanticMap prior, Catalog catalog, double gate = 0.3);
 
-  // Folds one look into the belief: the frames of the views taken at one moment, as one (an
-  // object seen in any of them is seen; a place seen through in any is seen empty), so the
-  // order of the views does not decide which object keeps its id.
+  /// Folds one look into the belief: the frames of the views taken at one moment, as one (an
+  /// object seen in any of them is seen; a place seen through in any is seen empty), so the
+  /// order of the views does not decide which object keeps its id.
   void update(const std::vector<Recognition>& frames, const std::vector<PointCloud>& clouds);
-  // One frame.
+  /// One frame.
   void update(const Recognition& seen, const PointCloud& cloud);
-  // The gripper holds `id` (a believed object) at `position`, or nothing (nullopt). An object
-  // the hand lets go is at an unknown place until a frame shows it.
+  /// The gripper holds `id` (a believed object) at `position`, or nothing (nullopt). An object
+  /// the hand lets go is at an unknown place until a frame shows it.
   void set_held(const std::optional<std::string>& id, const map::Vec3& position = {});
 
-  // The robot (its base: odometry) and the locations (doors: their sensors) as the world
-  // reports them; the camera tells only where the objects are.
+  /// The robot (its base: odometry) and the locations (doors: their sensors) as the world
+  /// reports them; the camera tells only where the objects are.
   void set_places(const map::SemanticMap& world);
 
   const map::SemanticMap& belief() const { return belief_; }
@@ -53,7 +53,7 @@ class Tracker {
   map::SemanticMap belief_;
   Catalog catalog_;
   double gate_;
-  std::set<std::string> lost_;  // released by the hand, not seen since
+  std::set<std::string> lost_;  ///< released by the hand, not seen since
 };
 
 }  // namespace llmbt::perception

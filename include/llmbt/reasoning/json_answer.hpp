@@ -20,13 +20,13 @@
 
 namespace llmbt::reasoning {
 
-// The schema above, named "descriptive_steps", for Chat::json.
+/// The schema above, named "descriptive_steps", for Chat::json.
 JsonFormat steps_format();
 
-// The question when it is not empty (as a "QUESTION:" line of a text answer wins over its
-// steps), else the steps, each through filter.step(). A ```json fence around the object is
-// stripped; either property may be missing, others are ignored. Nothing when `answer` is not
-// such an object.
+/// The question when it is not empty (as a "QUESTION:" line of a text answer wins over its
+/// steps), else the steps, each through filter.step(). A ```json fence around the object is
+/// stripped; either property may be missing, others are ignored. Nothing when `answer` is not
+/// such an object.
 std::optional<FilteredAnswer> read_json_answer(std::string_view answer, const TextFilter& filter);
 
 }  // namespace llmbt::reasoning

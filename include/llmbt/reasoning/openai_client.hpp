@@ -27,24 +27,24 @@
 namespace llmbt::reasoning {
 
 struct ClientSettings {
-  std::string base_url;  // "http://127.0.0.1:11434/v1": the part before /chat/completions
+  std::string base_url;  ///< "http://127.0.0.1:11434/v1": the part before /chat/completions
   std::string model;
-  std::string key;                // empty: no Authorization header (local servers)
-  double timeout_seconds = 60;    // one request
-  double deadline_seconds = 300;  // all attempts and waits together
-  int attempts = 4;               // tries of one chat, on 429 and 5xx
-  double backoff_seconds = 1;     // the first wait; doubled each retry
-  double max_wait_seconds = 30;   // longest wait between tries, Retry-After included
-  // How the client waits between tries; tests record the waits instead of sleeping.
+  std::string key;                ///< empty: no Authorization header (local servers)
+  double timeout_seconds = 60;    ///< one request
+  double deadline_seconds = 300;  ///< all attempts and waits together
+  int attempts = 4;               ///< tries of one chat, on 429 and 5xx
+  double backoff_seconds = 1;     ///< the first wait; doubled each retry
+  double max_wait_seconds = 30;   ///< longest wait between tries, Retry-After included
+  /// How the client waits between tries; tests record the waits instead of sleeping.
   std::function<void(std::chrono::milliseconds)> sleep;
 };
 
-// The answer in a chat-completion body (`choices[0].message.content`), nullopt when the body
-// is no chat completion: whatever a server sends, this never throws.
+/// The answer in a chat-completion body (`choices[0].message.content`), nullopt when the body
+/// is no chat completion: whatever a server sends, this never throws.
 std::optional<std::string> completion_content(const std::string& body);
 
-// LLMBT_LLM_URL (required), LLMBT_LLM_MODEL (required), OPENAI_API_KEY or LLMBT_LLM_KEY
-// (optional). ModelError naming the missing variable.
+/// LLMBT_LLM_URL (required), LLMBT_LLM_MODEL (required), OPENAI_API_KEY or LLMBT_LLM_KEY
+/// (optional). ModelError naming the missing variable.
 ClientSettings settings_from_environment();
 
 class OpenAIClient : public LanguageModel {

@@ -21,31 +21,31 @@
 
 namespace llmbt::reasoning {
 
-// Where the user is, by scene: scene name -> location id (data/scenes/users.yaml).
+/// Where the user is, by scene: scene name -> location id (data/scenes/users.yaml).
 using UserPlaces = std::map<std::string, std::string>;
 
-// InputError (file:line) for a file that is not a mapping of texts.
+/// InputError (file:line) for a file that is not a mapping of texts.
 UserPlaces load_user_places(const std::string& path);
 
 struct Prompts {
   std::string system;
-  std::string json_answer;  // json.md
+  std::string json_answer;  ///< json.md
   std::vector<Message> examples;
-  std::map<std::string, std::string> map_text;  // the keys of map.yaml (location_open flattened)
-  std::string request, repair, answer;          // turns.yaml
-  UserPlaces user_places;                       // told with the map of their scene; none by default
+  std::map<std::string, std::string> map_text;  ///< the keys of map.yaml (location_open flattened)
+  std::string request, repair, answer;          ///< turns.yaml
+  UserPlaces user_places;  ///< told with the map of their scene; none by default
 
-  // The semantic map as the model reads it.
+  /// The semantic map as the model reads it.
   std::string render_map(const map::SemanticMap& map) const;
-  // System prompt, examples, then the map and the request.
+  /// System prompt, examples, then the map and the request.
   Chat first_chat(const map::SemanticMap& map, const std::string& request) const;
 };
 
-// InputError (file:line) for a missing file, a missing key or a placeholder no template knows.
+/// InputError (file:line) for a missing file, a missing key or a placeholder no template knows.
 Prompts load_prompts(const std::string& dir);
 
-// "{name} on {on}" with {{"name","milk"},{"on","bar"}} -> "milk on bar". A placeholder without a
-// value is left as written.
+/// "{name} on {on}" with {{"name","milk"},{"on","bar"}} -> "milk on bar". A placeholder without a
+/// value is left as written.
 std::string fill(const std::string& text, const std::map<std::string, std::string>& values);
 
 }  // namespace llmbt::reasoning

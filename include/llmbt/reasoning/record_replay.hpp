@@ -18,12 +18,12 @@
 
 namespace llmbt::reasoning {
 
-// 16 hex digits naming the chat: the same chat always gives the same key.
+/// 16 hex digits naming the chat: the same chat always gives the same key.
 std::string chat_key(const Chat& chat);
 
 class RecordingModel : public LanguageModel {
  public:
-  // Appends to `path` (created if missing); ModelError when it cannot be written.
+  /// Appends to `path` (created if missing); ModelError when it cannot be written.
   RecordingModel(LanguageModel& inner, std::string path);
   Reply reply(const Chat& chat) override;
   std::string describe() const override;
@@ -35,14 +35,14 @@ class RecordingModel : public LanguageModel {
 
 class ReplayModel : public LanguageModel {
  public:
-  // InputError (file:line) for a missing file or a line that is no exchange.
+  /// InputError (file:line) for a missing file or a line that is no exchange.
   explicit ReplayModel(const std::string& path);
   Reply reply(const Chat& chat) override;
   std::string describe() const override;
 
  private:
   std::string path_;
-  std::map<std::string, Reply> replies_;  // key -> reply; a later record wins
+  std::map<std::string, Reply> replies_;  ///< key -> reply; a later record wins
 };
 
 }  // namespace llmbt::reasoning

@@ -30,21 +30,21 @@ namespace llmbt::reasoning {
 struct FilterWords;
 
 struct FilteredAnswer {
-  std::vector<std::string> steps;       // one descriptive step each, without its marker
-  std::optional<std::string> question;  // set when the answer asks the user something
+  std::vector<std::string> steps;       ///< one descriptive step each, without its marker
+  std::optional<std::string> question;  ///< set when the answer asks the user something
 };
 
 class TextFilter {
  public:
-  // `is_action_word` says whether a lower-case word is a verb of a step (in prose).
+  /// `is_action_word` says whether a lower-case word is a verb of a step (in prose).
   TextFilter(const std::string& words_path, std::function<bool(const std::string&)> is_action_word);
   ~TextFilter();
   TextFilter(TextFilter&&) noexcept;
   TextFilter& operator=(TextFilter&&) noexcept;
 
   FilteredAnswer filter(std::string_view answer) const;
-  // One step given on its own (an item of a JSON answer) without its list marker ("1.",
-  // "Step 1:", "-") and markdown; "" for a note.
+  /// One step given on its own (an item of a JSON answer) without its list marker ("1.",
+  /// "Step 1:", "-") and markdown; "" for a note.
   std::string step(std::string_view item) const;
 
  private:
@@ -52,7 +52,7 @@ class TextFilter {
   std::function<bool(const std::string&)> is_action_word_;
 };
 
-// "1. first\n2. second\n": the steps as the numbered list the parser reads.
+/// "1. first\n2. second\n": the steps as the numbered list the parser reads.
 std::string numbered(const std::vector<std::string>& steps);
 
 }  // namespace llmbt::reasoning

@@ -19,7 +19,7 @@ class Trace {
  public:
   explicit Trace(std::ostream* out) : out_(out) {}
 
-  // Plain text fields are JSON strings, `nodes`/`node` numbers; `null_action` writes null.
+  /// Plain text fields are JSON strings, `nodes`/`node` numbers; `null_action` writes null.
   struct Field {
     std::string name;
     std::string text;

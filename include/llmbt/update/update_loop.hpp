@@ -40,13 +40,13 @@ namespace llmbt::update {
 struct Bounds {
   int max_expansions = 500;
   std::uint64_t max_ticks = 5000;
-  double max_seconds = 60;  // a safety net: deterministic runs end by ticks or expansions first
-  // A run that would end without success tries again this many times, each a different way.
+  double max_seconds = 60;  ///< a safety net: deterministic runs end by ticks or expansions first
+  /// A run that would end without success tries again this many times, each a different way.
   int max_retries = 2;
-  // Looking ahead, in a world that gives a model (World::model()), before a run ends
-  // unachievable, conflicting or without progress: at most this many times in a run, each time
-  // for up to `stones_in_a_row` stepping stones among at most `lookahead_rollouts` candidates
-  // tried in the model (src/update/README.md). 0 lookaheads: the paper's loop alone.
+  /// Looking ahead, in a world that gives a model (World::model()), before a run ends
+  /// unachievable, conflicting or without progress: at most this many times in a run, each time
+  /// for up to `stones_in_a_row` stepping stones among at most `lookahead_rollouts` candidates
+  /// tried in the model (src/update/README.md). 0 lookaheads: the paper's loop alone.
   int max_lookaheads = 2;
   int stones_in_a_row = 2;
   int lookahead_rollouts = 64;
@@ -65,58 +65,58 @@ std::string to_string(Verdict verdict);
 
 struct Result {
   Verdict verdict = Verdict::TickLimit;
-  std::string reason;  // one line: "all 2 goals hold", "unachievable: Clear(position_12) — ..."
-  std::vector<atl::Atom> conflicting;  // conflicting_goals: the goals named, in the tree's order
+  std::string reason;  ///< one line: "all 2 goals hold", "unachievable: Clear(position_12) — ..."
+  std::vector<atl::Atom> conflicting;  ///< conflicting_goals: the goals named, in the tree's order
   std::uint64_t ticks = 0;
   int expansions = 0;
   std::size_t max_nodes = 0;
-  std::size_t goals_held = 0;  // how many of the goals held when the run ended
+  std::size_t goals_held = 0;  ///< how many of the goals held when the run ended
 };
 
-// What changed the tree, as an observer receives it: the pieces, not a line of text.
+/// What changed the tree, as an observer receives it: the pieces, not a line of text.
 struct TreeUpdate {
   enum class Kind {
-    Expanded,       // Expand + Insert for a failed condition: `expansion`, `insertion`, `failed`
-    Retired,        // a branch Insert put before a conflict was removed: `condition`, its guard
-    Reordered,      // the tree built again from the goals, in the order of `goals`
-    TriedAgain,     // the run tries again from the world as it is: `reason`, why it would end
-    SteppingStone,  // the tree is `goals`, one stepping stone, alone
-    GoalsAgain,     // the tree is the goals again, after the stepping stones
+    Expanded,       ///< Expand + Insert for a failed condition: `expansion`, `insertion`, `failed`
+    Retired,        ///< a branch Insert put before a conflict was removed: `condition`, its guard
+    Reordered,      ///< the tree built again from the goals, in the order of `goals`
+    TriedAgain,     ///< the run tries again from the world as it is: `reason`, why it would end
+    SteppingStone,  ///< the tree is `goals`, one stepping stone, alone
+    GoalsAgain,     ///< the tree is the goals again, after the stepping stones
   };
   Kind kind;
-  const Expansion* expansion = nullptr;  // Expanded
-  const Insertion* insertion = nullptr;  // Expanded
-  // Expanded: the failed condition's node. It keeps its id: Replaced wraps it in the new
-  // Fallback, InsertedBefore leaves it where it was and the new Fallback holds a copy.
+  const Expansion* expansion = nullptr;  ///< Expanded
+  const Insertion* insertion = nullptr;  ///< Expanded
+  /// Expanded: the failed condition's node. It keeps its id: Replaced wraps it in the new
+  /// Fallback, InsertedBefore leaves it where it was and the new Fallback holds a copy.
   bt::NodeId failed = 0;
-  std::vector<atl::Atom> goals = {};  // Reordered, SteppingStone, GoalsAgain
-  atl::Atom condition = {};           // Retired
-  std::string reason = {};            // TriedAgain
+  std::vector<atl::Atom> goals = {};  ///< Reordered, SteppingStone, GoalsAgain
+  atl::Atom condition = {};           ///< Retired
+  std::string reason = {};            ///< TriedAgain
 };
 
-// One line for `update` of `tree` (just after it): "Clear(position_12) ← MoveAway(...),
-// inserted before Holding(object_1)", "goals in a new order: On(a, p); On(b, q)",
-// "HandEmpty(): retired", "tried again: ...", "stepping stone first: On(cup, side)".
+/// One line for `update` of `tree` (just after it): "Clear(position_12) ← MoveAway(...),
+/// inserted before Holding(object_1)", "goals in a new order: On(a, p); On(b, q)",
+/// "HandEmpty(): retired", "tried again: ...", "stepping stone first: On(cup, side)".
 std::string describe(const TreeUpdate& update, const bt::Tree& tree);
 
-// Hooks for a live display; every method has a do-nothing default.
+/// Hooks for a live display; every method has a do-nothing default.
 class Observer {
  public:
   virtual ~Observer() = default;
   virtual void on_tick(std::uint64_t /*tick*/, const bt::Tree& /*tree*/,
                        const std::string& /*running_action*/) {}
   virtual void on_event(std::uint64_t /*tick*/, const world::WorldEvent& /*event*/) {}
-  // After each change of the tree, with what changed it (describe() gives it as one line).
+  /// After each change of the tree, with what changed it (describe() gives it as one line).
   virtual void on_update(std::uint64_t /*tick*/, const bt::Tree& /*tree*/,
                          const TreeUpdate& /*update*/) {}
 };
 
 struct Task {
   const atl::Library& library;
-  std::vector<atl::Atom> goals;  // the conditions of the initial tree, for conflict tracking
+  std::vector<atl::Atom> goals;  ///< the conditions of the initial tree, for conflict tracking
 };
 
-// Runs the loop on `tree` (usually initial_tree(library, goals)) until a verdict.
+/// Runs the loop on `tree` (usually initial_tree(library, goals)) until a verdict.
 Result run(bt::Tree& tree, world::World& world, const Task& task, const Bounds& bounds,
            Trace* trace = nullptr, Observer* observer = nullptr);
 

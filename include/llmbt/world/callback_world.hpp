@@ -25,15 +25,15 @@ class CallbackWorld : public World {
   using HaltFn = std::function<void(const Atom&)>;
   using ObserveFn = std::function<map::SemanticMap()>;
 
-  // Each returns *this, so registrations chain.
+  /// Each returns *this, so registrations chain.
   CallbackWorld& on_condition(const std::string& name, ConditionFn holds);
-  // start() at the first tick, resume() at later ones while Running, halt() when preempted.
+  /// start() at the first tick, resume() at later ones while Running, halt() when preempted.
   CallbackWorld& on_action(const std::string& name, StepFn start, StepFn resume, HaltFn halt = {});
-  // One function for every tick (start and resume alike); halting does nothing.
+  /// One function for every tick (start and resume alike); halting does nothing.
   CallbackWorld& on_action(const std::string& name, const StepFn& every_tick);
   CallbackWorld& on_observe(ObserveFn observe);
 
-  // For an action function: the reason failure_reason() gives when it returns Failure.
+  /// For an action function: the reason failure_reason() gives when it returns Failure.
   void set_failure_reason(std::string reason) { failure_ = std::move(reason); }
 
   bool holds(const Atom& condition) const override;
@@ -41,7 +41,7 @@ class CallbackWorld : public World {
   bt::Status resume(const Atom& action) override;
   void halt(const Atom& action) override;
   std::string failure_reason() const override { return failure_; }
-  // Throws std::logic_error when no observe function is registered.
+  /// Throws std::logic_error when no observe function is registered.
   map::SemanticMap observe() const override;
 
  private:

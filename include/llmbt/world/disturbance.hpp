@@ -34,39 +34,39 @@ enum class TriggerKind { Tick, Start, Done };
 
 struct Trigger {
   TriggerKind kind = TriggerKind::Tick;
-  std::uint64_t tick = 0;  // TriggerKind::Tick
-  std::string action;      // TriggerKind::Start and Done: an action name
+  std::uint64_t tick = 0;  ///< TriggerKind::Tick
+  std::string action;      ///< TriggerKind::Start and Done: an action name
   bool operator==(const Trigger&) const = default;
 };
 
 struct Disturbance {
   DisturbanceKind kind = DisturbanceKind::Drop;
-  std::string target;       // an id; empty only for a drop of whatever is held
-  std::string destination;  // move only; empty: a free place chosen by the simulator's seed
+  std::string target;       ///< an id; empty only for a drop of whatever is held
+  std::string destination;  ///< move only; empty: a free place chosen by the simulator's seed
   Trigger trigger;
   bool operator==(const Disturbance&) const = default;
 };
 
-// The spec token: "drop", "obstacle_on", ...
+/// The spec token: "drop", "obstacle_on", ...
 std::string to_string(DisturbanceKind kind);
-// The spec form: `move:milk>desk@done:Place`.
+/// The spec form: `move:milk>desk@done:Place`.
 std::string to_string(const Disturbance& disturbance);
 
-// Parses a spec (see above); empty entries are not allowed. Throws InputError(source, 0,
-// "'ITEM': reason") for an unknown kind, a missing or malformed target, or a bad trigger.
+/// Parses a spec (see above); empty entries are not allowed. Throws InputError(source, 0,
+/// "'ITEM': reason") for an unknown kind, a missing or malformed target, or a bad trigger.
 std::vector<Disturbance> parse_disturbances(std::string_view spec, const std::string& source);
 
-// One solvable disturbance that makes sense for the goals, deterministic for a seed. Which
-// skills take, set down and open come from `library`: for a goal whose cheapest achiever needs
-// an object carried (a precondition about the robot and an object that an action needs and
-// uses up, Holding in the shipped ATLs), a drop of that object at the start of the skill that
-// sets it down, an obstacle on the slot it goes to once the skill that takes it is done (the
-// paper's hard case), a cover or block of it, a move of it after it was set down (when a later
-// goal still needs work); and the closing of a container around something the goal names,
-// when the ATL has an action that opens it again. Never `remove`. Only what can apply in this
-// scene (checked against a simulator with the default configuration); `drop@tick:1` when the
-// goals offer nothing. `kinds`, when given, are the kinds to draw from; when none of them can
-// apply, any kind is drawn.
+/// One solvable disturbance that makes sense for the goals, deterministic for a seed. Which
+/// skills take, set down and open come from `library`: for a goal whose cheapest achiever needs
+/// an object carried (a precondition about the robot and an object that an action needs and
+/// uses up, Holding in the shipped ATLs), a drop of that object at the start of the skill that
+/// sets it down, an obstacle on the slot it goes to once the skill that takes it is done (the
+/// paper's hard case), a cover or block of it, a move of it after it was set down (when a later
+/// goal still needs work); and the closing of a container around something the goal names,
+/// when the ATL has an action that opens it again. Never `remove`. Only what can apply in this
+/// scene (checked against a simulator with the default configuration); `drop@tick:1` when the
+/// goals offer nothing. `kinds`, when given, are the kinds to draw from; when none of them can
+/// apply, any kind is drawn.
 Disturbance random_disturbance(const map::SemanticMap& map, const atl::Library& library,
                                const std::vector<atl::Atom>& goals, std::uint64_t seed,
                                const std::vector<DisturbanceKind>& kinds = {});

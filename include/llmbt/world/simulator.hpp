@@ -30,83 +30,83 @@ class Layout;
 struct Rest;
 }  // namespace detail
 
-// What obstacle_on, cover and block put into the world.
+/// What obstacle_on, cover and block put into the world.
 struct ObstacleLook {
   std::string name = "obstacle";
   std::string color = "grey";
   std::string shape = "cuboid";
   std::string category = "obstacle";
   map::Vec3 size{0.06, 0.06, 0.06};
-  double gap = 0.02;  // block: how far in front of the object it appears
+  double gap = 0.02;  ///< block: how far in front of the object it appears
   bool operator==(const ObstacleLook&) const = default;
 };
 
-// Every tunable number of the simulator (metres, ticks). The defaults equal the shipped
-// data/world/simulator.yaml.
+/// Every tunable number of the simulator (metres, ticks). The defaults equal the shipped
+/// data/world/simulator.yaml.
 struct SimulatorConfig {
-  // Ticks each skill takes, counting the tick it starts on. MoveTo's come from base_speed.
+  /// Ticks each skill takes, counting the tick it starts on. MoveTo's come from base_speed.
   std::map<std::string, int, std::less<>> skill_ticks{
       {"Pick", 3},     {"Place", 3},   {"PlaceIn", 3}, {"PutDown", 3},
       {"MoveAway", 5}, {"Unblock", 5}, {"OpenDoor", 2}};
-  double base_speed = 0.5;         // m per tick while driving
-  double arm_reach = 0.9;          // Near: horizontal distance from the base to the target
-  double standoff = 0.5;           // MoveTo stops this far from the target
-  double lift_height = 0.05;       // Pick lifts the object this much
-  double height_tolerance = 0.01;  // On: |object bottom - support height|
-  double front_gap = 0.12;         // Reachable: a gap this small in front of an object blocks it
-  // Setting objects down where a place has no slot (placement_margin, placement_grid).
+  double base_speed = 0.5;         ///< m per tick while driving
+  double arm_reach = 0.9;          ///< Near: horizontal distance from the base to the target
+  double standoff = 0.5;           ///< MoveTo stops this far from the target
+  double lift_height = 0.05;       ///< Pick lifts the object this much
+  double height_tolerance = 0.01;  ///< On: |object bottom - support height|
+  double front_gap = 0.12;         ///< Reachable: a gap this small in front of an object blocks it
+  /// Setting objects down where a place has no slot (placement_margin, placement_grid).
   map::PlacementRules placement;
   ObstacleLook obstacle;
-  // Extents of the locations and objects the map gives none (data/map/extents.yaml; not read
-  // from the simulator's file).
+  /// Extents of the locations and objects the map gives none (data/map/extents.yaml; not read
+  /// from the simulator's file).
   map::ExtentRules extents;
-  // Whether the simulator makes the generated slots of free-space placement (its own world
-  // does; a belief built from what a camera saw takes the world's and makes none).
+  /// Whether the simulator makes the generated slots of free-space placement (its own world
+  /// does; a belief built from what a camera saw takes the world's and makes none).
   bool make_spots = true;
   bool operator==(const SimulatorConfig&) const = default;
 };
 
-// Reads and validates a configuration file (YAML). Keys left out keep their defaults; unknown
-// keys, unknown skills and non-positive numbers are errors. Throws InputError(path, line, reason).
+/// Reads and validates a configuration file (YAML). Keys left out keep their defaults; unknown
+/// keys, unknown skills and non-positive numbers are errors. Throws InputError(path, line, reason).
 SimulatorConfig load_simulator_config(const std::string& path);
 
 class KinematicSimulator : public World {
  public:
-  // Throws InputError when `initial` is not a valid map. `seed` chooses the free place of a
-  // `move` disturbance that names none; nothing else is random.
+  /// Throws InputError when `initial` is not a valid map. `seed` chooses the free place of a
+  /// `move` disturbance that names none; nothing else is random.
   explicit KinematicSimulator(map::SemanticMap initial, SimulatorConfig config = {},
                               std::vector<Disturbance> disturbances = {}, std::uint64_t seed = 0);
   ~KinematicSimulator() override;
 
-  // On Clear Holding HandEmpty Reachable Blocks Near Open Within. An unknown name or a wrong
-  // number of arguments throws std::invalid_argument; an id not in the world makes it false.
+  /// On Clear Holding HandEmpty Reachable Blocks Near Open Within. An unknown name or a wrong
+  /// number of arguments throws std::invalid_argument; an id not in the world makes it false.
   bool holds(const Atom& condition) const override;
-  // Pick Place PlaceIn PutDown MoveAway Unblock MoveTo OpenDoor (data/atl/*.yaml).
+  /// Pick Place PlaceIn PutDown MoveAway Unblock MoveTo OpenDoor (data/atl/*.yaml).
   bt::Status start(const Atom& action) override;
   bt::Status resume(const Atom& action) override;
   void halt(const Atom& action) override;
   std::string failure_reason() const override { return failure_; }
-  // Applies the disturbances that are due and can apply, in the order given.
+  /// Applies the disturbances that are due and can apply, in the order given.
   std::vector<WorldEvent> advance(std::uint64_t tick) override;
   map::SemanticMap observe() const override { return state_; }
-  // A copy with no disturbances left to apply.
+  /// A copy with no disturbances left to apply.
   std::unique_ptr<World> model() const override;
 
-  // The disturbances not applied: "SPEC: its trigger did not come" or "SPEC: cannot apply: why".
+  /// The disturbances not applied: "SPEC: its trigger did not come" or "SPEC: cannot apply: why".
   std::vector<std::string> pending_disturbances() const;
-  // Whether `d` could apply to the current state, whatever its trigger.
+  /// Whether `d` could apply to the current state, whatever its trigger.
   bool can_apply(const Disturbance& d) const;
 
   const SimulatorConfig& config() const { return config_; }
-  // The action names the simulator can run.
+  /// The action names the simulator can run.
   static std::vector<std::string> skill_names();
 
  private:
   struct Running {  // the action in progress
     Atom action;
-    int ticks = 1;       // it takes in all
-    int done = 0;        // ticks done so far
-    map::Vec3 from, to;  // MoveTo: the base's path
+    int ticks = 1;       ///< it takes in all
+    int done = 0;        ///< ticks done so far
+    map::Vec3 from, to;  ///< MoveTo: the base's path
   };
   struct Scheduled {
     Disturbance disturbance;
@@ -126,11 +126,11 @@ class KinematicSimulator : public World {
 
   map::SemanticMap state_;
   SimulatorConfig config_;
-  std::shared_ptr<const detail::Layout> layout_;  // how the locations nest; see settle()
+  std::shared_ptr<const detail::Layout> layout_;  ///< how the locations nest; see settle()
   std::vector<Scheduled> disturbances_;
   std::uint64_t seed_;
   std::uint64_t tick_ = 0;
-  std::set<std::string, std::less<>> started_, finished_;  // action names, for the triggers
+  std::set<std::string, std::less<>> started_, finished_;  ///< action names, for the triggers
   std::optional<Running> running_;
   std::string failure_;
 };

@@ -26,34 +26,34 @@ namespace llmbt::world {
 
 using atl::Atom;
 
-// Something that happened in the world on its own: a disturbance.
+/// Something that happened in the world on its own: a disturbance.
 struct WorldEvent {
-  std::string kind;  // "drop", "obstacle_on", ...
-  std::string text;  // one human line: "object_1 dropped onto position_3"
+  std::string kind;  ///< "drop", "obstacle_on", ...
+  std::string text;  ///< one human line: "object_1 dropped onto position_3"
 };
 
 class World {
  public:
   virtual ~World() = default;
 
-  // Throws std::invalid_argument for a predicate the world does not know.
+  /// Throws std::invalid_argument for a predicate the world does not know.
   virtual bool holds(const Atom& condition) const = 0;
 
-  // Running, Success or Failure. A world that cannot carry out the action returns Failure and
-  // says why in failure_reason().
+  /// Running, Success or Failure. A world that cannot carry out the action returns Failure and
+  /// says why in failure_reason().
   virtual bt::Status start(const Atom& action) = 0;
   virtual bt::Status resume(const Atom& action) = 0;
   virtual void halt(const Atom& action) = 0;
-  // Why the latest start/resume failed, for the trace; empty when it did not fail.
+  /// Why the latest start/resume failed, for the trace; empty when it did not fail.
   virtual std::string failure_reason() const { return {}; }
 
   virtual std::vector<WorldEvent> advance(std::uint64_t /*tick*/) { return {}; }
 
   virtual map::SemanticMap observe() const = 0;
 
-  // A world in this one's state that shares nothing with it and has no disturbances to come:
-  // what BTs Update looks ahead in before a run ends without success (src/update/README.md).
-  // nullptr, the default: this world cannot be copied, and BTs Update does not look ahead.
+  /// A world in this one's state that shares nothing with it and has no disturbances to come:
+  /// what BTs Update looks ahead in before a run ends without success (src/update/README.md).
+  /// nullptr, the default: this world cannot be copied, and BTs Update does not look ahead.
   virtual std::unique_ptr<World> model() const { return nullptr; }
 };
 
