@@ -15,7 +15,7 @@ set(LLMBT_RENDER_SOURCES src/render/graphviz.cpp)
 set(LLMBT_PARSER_SOURCES
   src/parser/label.cpp src/parser/corpus.cpp src/parser/spec.cpp src/parser/wordpiece.cpp
   src/parser/keywords.cpp src/parser/limits.cpp src/parser/keyword_spec.cpp
-  src/parser/keyword_steps.cpp src/parser/label_mends.cpp src/parser/corrections.cpp
+  src/parser/keyword_steps.cpp src/parser/label_mends.cpp src/parser/span_mends.cpp src/parser/corrections.cpp
   src/parser/clauses.cpp src/parser/step_places.cpp src/parser/step_reader.cpp
   src/parser/step_grounding.cpp src/parser/safetensors.cpp src/parser/model.cpp
   src/parser/tagger.cpp src/parser/evaluation.cpp)
