@@ -53,7 +53,8 @@ find_package(PCL 1.12 REQUIRED COMPONENTS common filters segmentation sample_con
 
 # --- the library, in components; each one's dependencies stay private to it -------------------
 # core: bt, map, atl, world, update, plan (tinyxml2, yaml-cpp). render: Graphviz. parser: Eigen.
-# reasoning: curl. perception: PCL. llmbt::llmbt is all of them.
+# reasoning: curl. perception: PCL. pipeline: the four stages joined, with the data folder.
+# llmbt::llmbt is all of them.
 include(cmake/sources.cmake)
 function(llmbt_component name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;PUBLIC;PRIVATE")
@@ -71,7 +72,8 @@ endfunction()
 
 llmbt_component(core SOURCES ${LLMBT_CORE_SOURCES}
                 PRIVATE tinyxml2::tinyxml2 yaml-cpp nlohmann_json::nlohmann_json)
-llmbt_component(render SOURCES ${LLMBT_RENDER_SOURCES} PUBLIC llmbt_core PRIVATE PkgConfig::GVC)
+llmbt_component(render SOURCES ${LLMBT_RENDER_SOURCES} PUBLIC llmbt_core
+                PRIVATE PkgConfig::GVC PkgConfig::RSVG)
 llmbt_component(parser SOURCES ${LLMBT_PARSER_SOURCES} PUBLIC llmbt_core
                 PRIVATE yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen)
 llmbt_component(reasoning SOURCES ${LLMBT_REASONING_SOURCES} PUBLIC llmbt_core
@@ -82,12 +84,16 @@ llmbt_component(perception SOURCES ${LLMBT_PERCEPTION_SOURCES} PUBLIC llmbt_core
 # PCL's headers are not warning-clean: read them as system headers.
 target_include_directories(llmbt_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(llmbt_perception PRIVATE ${PCL_DEFINITIONS})
-set(LLMBT_COMPONENTS core render parser reasoning perception)
+llmbt_component(pipeline SOURCES ${LLMBT_PIPELINE_SOURCES}
+                PUBLIC llmbt_core llmbt_parser llmbt_reasoning llmbt_perception PRIVATE yaml-cpp)
+llmbt_component(eval SOURCES ${LLMBT_EVAL_SOURCES} PUBLIC llmbt_pipeline llmbt_render
+                PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+set(LLMBT_COMPONENTS core render parser reasoning perception pipeline eval)
 
 add_library(llmbt INTERFACE)
 add_library(llmbt::llmbt ALIAS llmbt)
 target_link_libraries(llmbt INTERFACE llmbt_core llmbt_render llmbt_parser llmbt_reasoning
-                      llmbt_perception)
+                      llmbt_perception llmbt_pipeline llmbt_eval)
 
 # --- the command line ---------------------------------------------------------------------------
 add_executable(llmbt_cli
@@ -95,24 +101,23 @@ add_executable(llmbt_cli
   src/app/bt_commands.cpp
   src/app/map_commands.cpp
   src/app/files.cpp
-  src/app/data_dir.cpp
   src/app/atl_commands.cpp
   src/app/run_command.cpp
+  src/app/run_display.cpp
+  src/app/run_outputs.cpp
   src/app/plan_command.cpp
   src/app/parse_commands.cpp
+  src/app/parser_eval_command.cpp
+  src/app/train_parser_command.cpp
   src/app/reason_command.cpp
   src/app/perception_commands.cpp
+  src/app/recognition_eval_command.cpp
   src/app/bench_command.cpp
   src/app/report.cpp
-  src/app/map_picture.cpp
-  src/app/map_views.cpp
-  src/app/label_layout.cpp
-  src/app/svg_text.cpp
-  src/app/png_raster.cpp
 )
 set_target_properties(llmbt_cli PROPERTIES OUTPUT_NAME llmbt)
 target_compile_definitions(llmbt_cli PRIVATE LLMBT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(llmbt_cli PRIVATE llmbt CLI11::CLI11 yaml-cpp PkgConfig::RSVG llmbt_warnings)
+target_link_libraries(llmbt_cli PRIVATE llmbt CLI11::CLI11 yaml-cpp llmbt_warnings)
 target_include_directories(llmbt_cli PRIVATE src/app)
 
 # --- the parser's trainer: the only part that uses libtorch -----------------------------------

@@ -24,3 +24,9 @@ add_executable(llmbt_property_soak property_soak.cpp ${PROJECT_SOURCE_DIR}/tests
 target_include_directories(llmbt_property_soak PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(llmbt_property_soak PRIVATE llmbt llmbt_warnings)
 target_compile_definitions(llmbt_property_soak PRIVATE LLMBT_DATA="${PROJECT_SOURCE_DIR}/data")
+
+# The speed suite: every target above, medians of 3, as one table (README, "Speed").
+add_executable(llmbt_speed speed.cpp)
+target_link_libraries(llmbt_speed PRIVATE nlohmann_json::nlohmann_json llmbt_warnings)
+add_dependencies(llmbt_speed llmbt_bench_tick llmbt_bench_update llmbt_bench_parser
+                 llmbt_bench_perception)

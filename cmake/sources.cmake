@@ -11,7 +11,9 @@ set(LLMBT_CORE_SOURCES
   src/update/expand.cpp src/update/update_loop.cpp src/update/lookahead.cpp
   src/update/circles.cpp src/update/trace.cpp
   src/plan/applicable.cpp src/plan/search.cpp)
-set(LLMBT_RENDER_SOURCES src/render/graphviz.cpp)
+set(LLMBT_RENDER_SOURCES
+  src/render/graphviz.cpp src/render/html.cpp src/render/map_picture.cpp src/render/map_views.cpp
+  src/render/label_layout.cpp src/render/svg_text.cpp src/render/png_raster.cpp)
 set(LLMBT_PARSER_SOURCES
   src/parser/label.cpp src/parser/corpus.cpp src/parser/spec.cpp src/parser/wordpiece.cpp
   src/parser/keywords.cpp src/parser/limits.cpp src/parser/keyword_spec.cpp
@@ -27,3 +29,8 @@ set(LLMBT_PERCEPTION_SOURCES
   src/perception/point_cloud.cpp src/perception/catalog.cpp src/perception/camera.cpp
   src/perception/recognizer.cpp src/perception/plane_survey.cpp src/perception/scene_sampler.cpp
   src/perception/evaluation.cpp src/perception/tracker.cpp src/perception/perceiving_world.cpp)
+set(LLMBT_PIPELINE_SOURCES
+  src/pipeline/resources.cpp src/pipeline/step_writers.cpp src/pipeline/pipeline.cpp)
+set(LLMBT_EVAL_SOURCES
+  src/eval/suite.cpp src/eval/judge.cpp src/eval/results.cpp src/eval/runner.cpp
+  src/eval/text_renderers.cpp src/eval/html_renderer.cpp)

@@ -32,6 +32,8 @@ add_executable(llmbt_tests
   perception_cli_test.cpp
   perception_extents_test.cpp
   bench_cli_test.cpp
+  eval_test.cpp
+  pipeline_test.cpp
   report_browser_test.cpp
   map_render_test.cpp
 )
@@ -44,6 +46,10 @@ target_compile_definitions(llmbt_tests PRIVATE
   LLMBT_EXE="$<TARGET_FILE:llmbt_cli>"
   LLMBT_HAVE_BENCHMARKS=$<BOOL:${LLMBT_BUILD_BENCHMARKS}>)
 add_dependencies(llmbt_tests llmbt_cli)
+if(LLMBT_BUILD_BENCHMARKS)
+  target_compile_definitions(llmbt_tests PRIVATE LLMBT_SPEED_EXE="$<TARGET_FILE:llmbt_speed>")
+  add_dependencies(llmbt_tests llmbt_speed)
+endif()
 include(GoogleTest)
 if(LLMBT_SANITIZE)
   set(sanitizer_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")

@@ -166,20 +166,19 @@ TEST_F(BenchJudge, ASlotOfTheExpectedPlaceAndANeededOpeningAreRightAnythingElseI
   EXPECT_NE(runs[3]["cause"].get<std::string>().find("Open(fridge)"), std::string::npos);
 }
 
-// The speed suite runs the Google Benchmark targets built beside llmbt (times are not asserted);
-// a build without them says so in one line.
+// The speed suite (bench/speed.cpp) runs the Google Benchmark targets built beside it (times are
+// not asserted).
 TEST_F(BenchCli, TheSpeedSuiteReportsMedians) {
-  const auto r = run("bench --speed --filter 'AllConditionsTrue/10$|ExpandInsert/1/10$'");
 #if !LLMBT_HAVE_BENCHMARKS
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("not built: configure with -DLLMBT_BUILD_BENCHMARKS=ON"), std::string::npos)
-      << r.err;
-  return;
-#endif
+  GTEST_SKIP() << "configured without -DLLMBT_BUILD_BENCHMARKS=ON";
+#else
+  const auto r =
+      run_program(LLMBT_SPEED_EXE " --filter 'AllConditionsTrue/10$|ExpandInsert/1/10$'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("AllConditionsTrue/10 "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("per_node="), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("ExpandInsert/1/10 "), std::string::npos) << r.out;
+#endif
 }
 
 TEST_F(BenchCli, RunReportShowsTheTaskTheUpdatesAndTheDisturbance) {

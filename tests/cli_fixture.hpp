@@ -44,10 +44,13 @@ class CliTest : public ::testing::Test {
 
   // `stdin_text` is what the command reads on standard input (nothing by default).
   Outcome run(const std::string& args, const std::string& stdin_text = "") {
+    return run_program(std::string(LLMBT_EXE) + " " + args, stdin_text);
+  }
+  // Another program of the build: `command_line` is its path and arguments.
+  Outcome run_program(const std::string& command_line, const std::string& stdin_text = "") {
     const std::string in = file("stdin", stdin_text);
     const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
-    const std::string command =
-        std::string(LLMBT_EXE) + " " + args + " >" + out + " 2>" + err + " <" + in;
+    const std::string command = command_line + " >" + out + " 2>" + err + " <" + in;
     const int status = std::system(command.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
   }

@@ -9,8 +9,9 @@
 #include "llmbt/atl/atl.hpp"
 #include "llmbt/map/semantic_map.hpp"
 #include "llmbt/parser/parser.hpp"
-#include "llmbt/perception/camera.hpp"
-#include "llmbt/perception/recognizer.hpp"
+#include "llmbt/pipeline/pipeline.hpp"
+#include "llmbt/pipeline/resources.hpp"
+#include "llmbt/pipeline/step_writers.hpp"
 #include "llmbt/reasoning/reasoner.hpp"
 
 namespace llmbt::app {
@@ -27,15 +28,14 @@ void add_map_commands(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_plan_command(CLI::App& app);
 void add_parse_commands(CLI::App& app);
+void add_parser_eval_command(CLI::App& app);
+void add_train_parser_command(CLI::App& app);
 void add_reason_command(CLI::App& app);
 void add_perception_commands(CLI::App& app);
+void add_recognition_eval_command(CLI::App& app);
 
-// The simulated camera and the recognizer with the settings and catalog in data/perception/.
-struct Perception {
-  perception::Camera camera;
-  perception::Recognizer recognizer;
-};
-Perception load_perception();
+// The data folder every command reads (pipeline::Resources::find(), found once).
+const pipeline::Resources& resources();
 
 // The Reasoning options of `reason` and `run --request`.
 struct ReasoningArgs {
@@ -48,25 +48,22 @@ struct ReasoningArgs {
   bool quiet = false;
 };
 void add_reasoning_options(CLI::App* cmd, ReasoningArgs& args);
+pipeline::WriterSettings writer_settings(const ReasoningArgs& args);
 // "offline step writer (...)", or the model and where its answers come from.
-std::string describe_writer(const ReasoningArgs& args, const parser::Parser& parser);
+std::string describe_writer(const ReasoningArgs& args, const pipeline::Pipeline& pipeline);
 void add_bench_command(CLI::App& app);
-// The steps for args.request, checked with the parser against the map and the ATL. A model
-// fault ends the command (one line, TaskFailed{1}); an unclear request or steps that stay bad
-// come back as `failure`.
-reasoning::Reasoning reason_steps(const ReasoningArgs& args, const map::SemanticMap& map,
-                                  const atl::Library& library, const parser::Parser& parser);
+// The steps for args.request through `pipeline`. A model fault ends the command (one line,
+// TaskFailed{1}) unless args.quiet; an unclear request or steps that stay bad come back as
+// `failure`.
+reasoning::Reasoning reason_steps(const ReasoningArgs& args, const pipeline::Pipeline& pipeline);
 
 // The goals of `--goals "On(a, b); Holding(c)"`, each checked against the ATL and the map:
 // InputError naming --goals when one is malformed, unknown, of the wrong type, or none is given.
 std::vector<atl::Atom> read_goals(const std::string& text, const atl::Library& library,
                                   const map::SemanticMap& map);
 
-// The Parser with the model in `model_dir` and data/parser/keywords.yaml.
-parser::Parser load_parser(const std::string& model_dir);
 // A steps file, or standard input for "-"; InputError when unreadable, empty or over 1 MiB.
 std::string read_steps(const std::string& file);
-std::vector<atl::Atom> goal_atoms(const parser::ParseResult& result);
 // Keywords, goals and errors, for a person.
 std::string describe_parse(const parser::ParseResult& result);
 

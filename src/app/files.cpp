@@ -7,6 +7,11 @@
 
 namespace llmbt::app {
 
+const pipeline::Resources& resources() {
+  static const pipeline::Resources found = pipeline::Resources::find();
+  return found;
+}
+
 void write_file_atomically(const std::string& path, const std::string& content) {
   const std::string temporary = path + ".partial";
   {

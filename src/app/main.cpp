@@ -16,8 +16,11 @@ int main(int argc, char** argv) {
   llmbt::app::add_run_command(app);
   llmbt::app::add_plan_command(app);
   llmbt::app::add_parse_commands(app);
+  llmbt::app::add_parser_eval_command(app);
+  llmbt::app::add_train_parser_command(app);
   llmbt::app::add_reason_command(app);
   llmbt::app::add_perception_commands(app);
+  llmbt::app::add_recognition_eval_command(app);
   llmbt::app::add_bench_command(app);
   llmbt::app::add_atl_commands(app);
   llmbt::app::add_bt_commands(app);

@@ -4,11 +4,10 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "data_dir.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/extents.hpp"
 #include "llmbt/map/map_xml.hpp"
-#include "map_picture.hpp"
+#include "llmbt/render/map_picture.hpp"
 
 namespace llmbt::app {
 namespace {
@@ -29,7 +28,7 @@ void render(const RenderArgs& args) {
     throw InputError("--width", 0, "expected 100 to 10000 pixels");
   const map::SemanticMap m = map::read_map_file(args.path);
   const std::string title = m.scene.empty() ? std::filesystem::path(args.path).stem().string() : "";
-  const std::string svg = map_svg(m, default_extent_rules(), title);
+  const std::string svg = render::map_svg(m, resources().extent_rules(), title);
   if (args.out.empty()) {
     std::cout << svg;
     return;
@@ -37,7 +36,7 @@ void render(const RenderArgs& args) {
   std::string content = svg;
   if (ext == ".png") {
     try {
-      content = svg_to_png(svg, args.width);
+      content = render::svg_to_png(svg, args.width);
     } catch (const std::exception& e) {  // too tall a bitmap, or librsvg refusing to draw it
       throw InputError(args.path, 0, std::string("cannot draw the map as a PNG: ") + e.what());
     }
@@ -60,7 +59,7 @@ void add_map_commands(CLI::App& app) {
     map::SemanticMap m = map::read_map_file(*path);
     std::cout << *path << ": valid semantic map v1\n" << map::summarize(m);
     // Notes, not errors: what a world or camera will assume where the map says nothing.
-    for (const map::Inference& i : map::complete_extents(m, default_extent_rules()))
+    for (const map::Inference& i : map::complete_extents(m, resources().extent_rules()))
       std::cout << "note: " << i.text << "\n";
   });
 

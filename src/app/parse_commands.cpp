@@ -1,5 +1,5 @@
-// `llmbt parse`, `llmbt eval-parser` and `llmbt train-parser`: the Parser module on the
-// command line.
+// `llmbt parse`: the Parser module on the command line (eval-parser and train-parser are in
+// parser_eval_command.cpp).
 #include <unistd.h>
 
 #include <cstdio>
@@ -12,7 +12,6 @@
 #include <set>
 
 #include "commands.hpp"
-#include "data_dir.hpp"
 #include "llmbt/bt/render.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
@@ -40,18 +39,6 @@ std::string read_steps(const std::string& file) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError(source, 1, "no steps (the input is empty)");
   return text;
-}
-
-parser::Parser load_parser(const std::string& model_dir) {
-  return parser::Parser(
-      parser::Tagger::load(model_dir),
-      parser::KeywordParser((fs::path(data_dir()) / "parser" / "keywords.yaml").string()));
-}
-
-std::vector<atl::Atom> goal_atoms(const parser::ParseResult& result) {
-  std::vector<atl::Atom> atoms;
-  for (const auto& g : result.goals) atoms.push_back(g.condition);
-  return atoms;
 }
 
 std::string parse_json(const parser::ParseResult& result) {
@@ -100,18 +87,17 @@ struct ParseArgs {
 };
 
 int parse(const ParseArgs& args) {
-  const map::SemanticMap map = map::read_map_file(args.map);
-  const atl::Library library =
-      atl::load_library(args.atl.empty() ? default_atl_path(map) : args.atl);
-  const parser::Parser parser = load_parser(args.model.empty() ? default_model_dir() : args.model);
-  const parser::ParseResult result = parser.parse(read_steps(args.steps), map, library);
+  const pipeline::Pipeline pipeline(resources(), map::read_map_file(args.map),
+                                    {args.atl, args.model});
+  const atl::Library& library = pipeline.library();
+  const parser::ParseResult result = pipeline.parse(read_steps(args.steps));
   if (args.json) {
     std::cout << parse_json(result) << "\n";
   } else {
     std::cout << describe_parse(result);
     if (!result.goals.empty())
       std::cout << "initial tree:\n"
-                << bt::to_text(update::initial_tree(library, goal_atoms(result)));
+                << bt::to_text(update::initial_tree(library, parser::goal_atoms(result)));
   }
   if (!result.errors.empty()) {
     std::cerr << one_line("llmbt: parse: " + std::to_string(result.errors.size()) +
@@ -125,232 +111,6 @@ int parse(const ParseArgs& args) {
     return 1;
   }
   return 0;
-}
-
-struct EvalArgs {
-  std::string model, eval_dir;
-  bool json = false, verbose = false;
-};
-
-std::vector<std::string> texts(const std::vector<atl::Atom>& atoms) {
-  std::vector<std::string> out;
-  out.reserve(atoms.size());
-  for (const auto& a : atoms) out.push_back(a.text());
-  return out;
-}
-
-std::string percent(int right, int all) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.1f%%", all == 0 ? 0.0 : 100.0 * right / all);
-  return buffer;
-}
-
-using Json = nlohmann::ordered_json;
-
-// Maps and their robot's ATL, each read once.
-class Scenes {
- public:
-  const std::pair<map::SemanticMap, atl::Library>& operator()(const std::string& path) {
-    auto it = scenes_.find(path);
-    if (it == scenes_.end()) {
-      map::SemanticMap m = map::read_map_file(path);
-      atl::Library lib = atl::load_library(default_atl_path(m));
-      it = scenes_.emplace(path, std::make_pair(std::move(m), std::move(lib))).first;
-    }
-    return it->second;
-  }
-
- private:
-  std::map<std::string, std::pair<map::SemanticMap, atl::Library>> scenes_;
-};
-
-// The corpus the model was trained on, from its training.json (the defaults without one), so
-// that its test split is the one the model never saw.
-parser::CorpusOptions training_corpus(const std::string& model_dir) {
-  parser::CorpusOptions options;
-  const std::string path = (fs::path(model_dir) / "training.json").string();
-  std::ifstream record(path);
-  if (!record) return options;
-  const Json j = Json::parse(record, nullptr, false);
-  try {
-    if (j.is_object() && j.contains("corpus") && j.contains("seed"))
-      options = {j["seed"].get<std::uint64_t>(), j["corpus"]["train"].get<int>(),
-                 j["corpus"]["dev"].get<int>(), j["corpus"]["test"].get<int>()};
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(path, 0, "seed and corpus.train/dev/test must be whole numbers");
-  }
-  return options;
-}
-
-struct SplitScore {
-  int answers = 0, exact = 0;
-  std::map<std::string, parser::LabelScore> labels;
-  std::vector<std::string> failures;  // the first few, as tagged words
-};
-
-SplitScore score_test_split(const parser::Parser& parser, const parser::Corpus& corpus,
-                            const std::string& data, Scenes& scenes) {
-  std::map<std::string, std::string> scene_files;  // scene attribute -> file
-  for (const auto& entry : fs::directory_iterator(fs::path(data) / "scenes"))
-    if (entry.path().extension() == ".xml")
-      scene_files[map::read_map_file(entry.path().string()).scene] = entry.path().string();
-  SplitScore score;
-  std::vector<std::vector<parser::Label>> gold, predicted;
-  for (const parser::Example& e : corpus.test) {
-    const parser::TaggedText tagged = parser.tagger().tag(e.text);
-    if (tagged.words != e.words)
-      throw std::logic_error("eval-parser: the tagger split a generated answer differently");
-    gold.push_back(e.labels);
-    predicted.push_back(tagged.labels);
-    const auto& [map, library] = scenes(scene_files.at(e.scene));
-    const parser::ParseResult r = parser.parse(e.text, map, library);
-    const bool right = parser::goals_right(parser::intended_goals(e), parser::has_unknown_step(e),
-                                           texts(goal_atoms(r)), !r.errors.empty());
-    ++score.answers;
-    score.exact += right;
-    if (!right && score.failures.size() < 10) {
-      std::string shown;
-      for (std::size_t i = 0; i < tagged.words.size(); ++i)
-        shown +=
-            (i > 0 && tagged.lines[i] != tagged.lines[i - 1] ? "\n    " : " ") + tagged.words[i] +
-            (tagged.labels[i] == parser::Label::O ? "" : "/" + parser::to_string(tagged.labels[i]));
-      score.failures.push_back(shown);
-    }
-  }
-  score.labels = parser::label_scores(gold, predicted);
-  return score;
-}
-
-// One JSON entry per file: lists, exact, and what came out wrong; `failures` gets the same
-// for a person.
-Json score_hand_written(const parser::Parser& parser, const std::vector<std::string>& files,
-                        const std::string& data, Scenes& scenes, std::string& failures) {
-  auto joined = [](const std::vector<std::string>& goals) {
-    std::string out;
-    for (const auto& g : goals) out += (out.empty() ? "" : "; ") + g;
-    return out;
-  };
-  Json sets = Json::array();
-  for (const auto& file : files) {
-    const parser::EvalSet set = parser::read_eval_set(file);
-    const auto& [map, library] = scenes((fs::path(data) / set.scene).string());
-    int right = 0;
-    Json wrong = Json::array();
-    for (const parser::EvalList& list : set.lists) {
-      const parser::ParseResult r = parser.parse(list.steps, map, library);
-      const auto want = texts(list.goals), got = texts(goal_atoms(r));
-      if (parser::goals_right(want, list.expect_errors, got, !r.errors.empty())) {
-        ++right;
-        continue;
-      }
-      failures += "  " + list.id + " (" + file + ":" + std::to_string(list.line) +
-                  ")\n    want: " + joined(want) + (list.expect_errors ? " + errors" : "") +
-                  "\n    got:  " + joined(got) + "\n";
-      for (const auto& e : r.errors) failures += "    error: " + e + "\n";
-      wrong.push_back({{"id", list.id}, {"want", want}, {"got", got}, {"errors", r.errors}});
-    }
-    sets.push_back({{"file", file},
-                    {"scene", set.scene},
-                    {"lists", set.lists.size()},
-                    {"exact", right},
-                    {"wrong", wrong}});
-  }
-  return sets;
-}
-
-// The parser_*.yaml files of a folder, in name order.
-std::vector<std::string> eval_files(const std::string& dir) {
-  std::vector<std::string> files;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec))
-    if (entry.path().extension() == ".yaml" &&
-        entry.path().stem().string().rfind("parser_", 0) == 0)
-      files.push_back(entry.path().string());
-  if (ec || files.empty()) throw InputError(dir, 0, "no parser_*.yaml evaluation files");
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-int eval_parser(const EvalArgs& args) {
-  const std::string data = data_dir();
-  const std::string model_dir = args.model.empty() ? default_model_dir() : args.model;
-  const parser::Parser parser = load_parser(model_dir);
-  const std::vector<std::string> files =
-      eval_files(args.eval_dir.empty() ? (fs::path(data) / "eval").string() : args.eval_dir);
-  const parser::CorpusOptions corpus_options = training_corpus(model_dir);
-  const parser::Corpus corpus =
-      parser::CorpusGenerator((fs::path(data) / "parser" / "corpus.yaml").string(), data)
-          .generate(corpus_options);
-
-  Scenes scenes;
-  const SplitScore split = score_test_split(parser, corpus, data, scenes);
-  std::string failures;
-  const Json hand_written = score_hand_written(parser, files, data, scenes, failures);
-
-  if (args.json) {
-    Json report;
-    report["model"] = model_dir;
-    report["test_split"] = {
-        {"answers", split.answers}, {"seed", corpus_options.seed}, {"exact", split.exact}};
-    for (const auto& [label, s] : split.labels)
-      report["test_split"]["labels"][label] = {
-          {"precision", s.precision()}, {"recall", s.recall()}, {"f1", s.f1()}};
-    report["hand_written"] = hand_written;
-    std::cout << report.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
-    return 0;
-  }
-  std::printf("generated test split: %d answers (corpus seed %llu)\n", split.answers,
-              static_cast<unsigned long long>(corpus_options.seed));
-  std::printf("  %-14s %9s %7s %7s\n", "label", "precision", "recall", "F1");
-  for (const auto& [label, s] : split.labels)
-    if (label != "all")
-      std::printf("  %-14s %9.4f %7.4f %7.4f\n", label.c_str(), s.precision(), s.recall(), s.f1());
-  const auto& all = split.labels.at("all");
-  std::printf("  %-14s %9.4f %7.4f %7.4f\n", "all (micro)", all.precision(), all.recall(),
-              all.f1());
-  std::printf("  exact goal sets: %d/%d (%s)\n", split.exact, split.answers,
-              percent(split.exact, split.answers).c_str());
-  std::printf("hand-written step lists (never trained on):\n");
-  int hand_right = 0, hand_all = 0;
-  for (const auto& set : hand_written) {
-    const int right = set["exact"].get<int>(), lists = set["lists"].get<int>();
-    hand_right += right;
-    hand_all += lists;
-    std::printf("  %-40s %d/%d exact (%s)\n", set["file"].get<std::string>().c_str(), right, lists,
-                percent(right, lists).c_str());
-  }
-  std::printf("  total: %d/%d exact (%s)\n", hand_right, hand_all,
-              percent(hand_right, hand_all).c_str());
-  if (args.verbose) {
-    for (const auto& f : split.failures) std::cout << "wrong in the test split:\n   " << f << "\n";
-    if (!failures.empty()) std::cout << "wrong:\n" << failures;
-  }
-  return 0;
-}
-
-// Runs llmbt-train-parser (built beside llmbt when libtorch is installed) with the arguments
-// given, defaulting --data and --out to the data directory and its shipped model.
-[[noreturn]] void train_parser(std::vector<std::string> args) {
-  std::error_code ec;
-  const fs::path trainer =
-      fs::read_symlink("/proc/self/exe", ec).parent_path() / "llmbt-train-parser";
-  if (ec || !fs::is_regular_file(trainer, ec))
-    throw InputError(
-        "train-parser", 0,
-        "llmbt-train-parser is not built: it needs libtorch (apt-get install libtorch-dev "
-        "libopenblas0-openmp, then rebuild)");
-  auto given = [&](const std::string& flag) {
-    return std::any_of(args.begin(), args.end(),
-                       [&](const auto& a) { return a == flag || a.rfind(flag + "=", 0) == 0; });
-  };
-  if (!given("--data")) args.insert(args.begin(), {"--data", data_dir()});
-  if (!given("--out")) args.insert(args.begin(), {"--out", default_model_dir()});
-  std::vector<char*> argv{const_cast<char*>(trainer.c_str())};
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  std::fflush(stdout);
-  execv(trainer.c_str(), argv.data());
-  throw InputError(trainer.string(), 0, "cannot run it");
 }
 
 }  // namespace
@@ -367,24 +127,6 @@ void add_parse_commands(CLI::App& app) {
   cmd->callback([args] {
     if (const int code = parse(*args); code != 0) throw TaskFailed{code};
   });
-
-  auto eval = std::make_shared<EvalArgs>();
-  CLI::App* eval_cmd = app.add_subcommand(
-      "eval-parser",
-      "Label F1 on the generated test split, exact goal sets there and on data/eval/");
-  eval_cmd->add_option("--model", eval->model, "model directory (default: data/models/parser)");
-  eval_cmd->add_option("--eval-dir", eval->eval_dir,
-                       "folder of parser_*.yaml lists (default: data/eval)");
-  eval_cmd->add_flag("--json", eval->json, "print the scores as JSON");
-  eval_cmd->add_flag("--verbose,-v", eval->verbose, "list every step list that came out wrong");
-  eval_cmd->callback([eval] { eval_parser(*eval); });
-
-  CLI::App* train = app.add_subcommand(
-      "train-parser",
-      "Train the keyword tagger with libtorch (runs llmbt-train-parser; --help for its options)");
-  train->set_help_flag();
-  train->prefix_command();
-  train->callback([train] { train_parser(train->remaining()); });
 }
 
 }  // namespace llmbt::app

@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "data_dir.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
 #include "llmbt/plan/plan.hpp"
@@ -64,11 +63,11 @@ int plan_task(PlanArgs args) {
   if (args.bounds.max_states < 1) throw InputError("--max-states", 0, "expected at least 1");
   if (!(args.bounds.max_seconds > 0)) throw InputError("--max-seconds", 0, "expected > 0");
   if (args.max_depth > 0) args.bounds.max_depth = args.max_depth;
-  const map::SemanticMap scene = map::read_map_file(scene_path(args.scene));
+  const map::SemanticMap scene = map::read_map_file(resources().scene_path(args.scene));
   const atl::Library library =
-      atl::load_library(!args.atl.empty() ? args.atl : default_atl_path(scene));
+      atl::load_library(!args.atl.empty() ? args.atl : resources().defaults(scene.robot.kind).atl);
   const std::vector<atl::Atom> goals = read_goals(args.goals, library, scene);
-  const world::KinematicSimulator sim(scene, load_world_rules(args.sim_config));
+  const world::KinematicSimulator sim(scene, resources().simulator_config(args.sim_config));
 
   const plan::Result r = plan::search(library, sim, goals, args.bounds);
   if (args.json) {

@@ -2,20 +2,15 @@
 // the steps a language model (or the offline step writer) gives, filtered and checked.
 #include <unistd.h>
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
-#include "data_dir.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
-#include "llmbt/reasoning/offline_writer.hpp"
-#include "llmbt/reasoning/openai_client.hpp"
-#include "llmbt/reasoning/record_replay.hpp"
+#include "llmbt/reasoning/language_model.hpp"
 
 namespace llmbt::app {
-namespace fs = std::filesystem;
 using namespace reasoning;
 
 void add_reasoning_options(CLI::App* cmd, ReasoningArgs& args) {
@@ -55,65 +50,25 @@ std::optional<std::string> ask_user(const std::string& question, bool no_ask) {
   return answer.substr(0, 2000);
 }
 
-// The writer the options ask for: the offline step writer, or a model (a server or a replay
-// file, recorded when asked) behind the prompts. `keep` owns the models the writer uses.
-std::unique_ptr<StepWriter> make_writer(const ReasoningArgs& args, const parser::Parser& parser,
-                                        std::vector<std::unique_ptr<LanguageModel>>& keep) {
-  const std::string data = data_dir();
-  const bool offline =
-      args.replay.empty() &&
-      (args.llm == "offline" || (args.llm == "auto" && !std::getenv("LLMBT_LLM_URL")));
-  if (offline && !args.record.empty())
-    throw InputError("--record", 0, "the offline step writer uses no language model to record");
-  if (offline && args.format == "json")
-    throw InputError("--llm-format", 0, "the offline step writer answers in text only");
-  UserPlaces users = load_user_places((fs::path(data) / "scenes" / "users.yaml").string());
-  if (offline)
-    return std::make_unique<OfflineStepWriter>(
-        (fs::path(data) / "reasoning" / "offline.yaml").string(),
-        parser.keywords().grounding_words(), std::move(users));
-  if (!args.replay.empty()) {
-    keep.push_back(std::make_unique<ReplayModel>(args.replay));
-  } else {
-    ClientSettings settings = settings_from_environment();
-    settings.timeout_seconds = args.timeout_seconds;
-    settings.deadline_seconds = std::max(settings.deadline_seconds, 3 * args.timeout_seconds);
-    keep.push_back(std::make_unique<OpenAIClient>(std::move(settings)));
-  }
-  if (!args.record.empty())
-    keep.push_back(std::make_unique<RecordingModel>(*keep.back(), args.record));
-  Prompts prompts = load_prompts((fs::path(data) / "prompts").string());
-  prompts.user_places = std::move(users);
-  return std::make_unique<ModelStepWriter>(
-      *keep.back(), std::move(prompts),
-      args.format == "json" ? AnswerFormat::Json : AnswerFormat::Text);
-}
-
 }  // namespace
 
-Reasoning reason_steps(const ReasoningArgs& args, const map::SemanticMap& map,
-                       const atl::Library& library, const parser::Parser& parser) {
-  const TextFilter filter(
-      (fs::path(data_dir()) / "reasoning" / "filter.yaml").string(),
-      [&](const std::string& w) { return parser.keywords().means_an_action(w); });
-  ReasonHooks hooks;
-  hooks.check = [&](const std::string& steps) -> std::optional<std::string> {
-    parser::ParseResult parsed;
-    try {
-      parsed = parser.parse(steps, map, library, "the model's steps");
-    } catch (const InputError& e) {  // a reply too large to read is the model's fault, not input
-      return e.what();
-    }
-    if (!parsed.errors.empty()) return parsed.errors.front();
-    if (parsed.goals.empty()) return "the steps name no action the robot can do";
-    return std::nullopt;
-  };
-  hooks.ask = [&](const std::string& q) { return ask_user(q, args.no_ask); };
+pipeline::WriterSettings writer_settings(const ReasoningArgs& args) {
+  pipeline::WriterSettings s;
+  s.llm = args.llm;
+  s.record = args.record;
+  s.replay = args.replay;
+  s.json_format = args.format == "json";
+  s.timeout_seconds = args.timeout_seconds;
+  return s;
+}
+
+Reasoning reason_steps(const ReasoningArgs& args, const pipeline::Pipeline& pipeline) {
   try {
-    std::vector<std::unique_ptr<LanguageModel>> models;
-    const std::unique_ptr<StepWriter> writer = make_writer(args, parser, models);
+    const pipeline::OwnedStepWriter writer = pipeline::make_step_writer(
+        resources(), pipeline.map().robot.kind, writer_settings(args), pipeline.parser());
     if (!args.quiet) std::cerr << "steps by " << writer->describe() << "\n";
-    Reasoning r = reason(*writer, filter, args.request, map, hooks);
+    Reasoning r = pipeline.reason(args.request, *writer,
+                                  [&](const std::string& q) { return ask_user(q, args.no_ask); });
     if (!args.quiet)
       for (const auto& note : r.notes) std::cerr << "reasoning: " << note << "\n";
     return r;
@@ -128,9 +83,10 @@ Reasoning reason_steps(const ReasoningArgs& args, const map::SemanticMap& map,
   }
 }
 
-std::string describe_writer(const ReasoningArgs& args, const parser::Parser& parser) {
-  std::vector<std::unique_ptr<LanguageModel>> models;
-  return make_writer(args, parser, models)->describe();
+std::string describe_writer(const ReasoningArgs& args, const pipeline::Pipeline& pipeline) {
+  return pipeline::make_step_writer(resources(), pipeline.map().robot.kind, writer_settings(args),
+                                    pipeline.parser())
+      ->describe();
 }
 
 void add_reason_command(CLI::App& app) {
@@ -148,12 +104,10 @@ void add_reason_command(CLI::App& app) {
   cmd->add_option("--model", args->model, "parser model directory the steps are checked with");
   add_reasoning_options(cmd, args->reasoning);
   cmd->callback([args] {
-    const map::SemanticMap map = map::read_map_file(scene_path(args->map));
-    const atl::Library library =
-        atl::load_library(args->atl.empty() ? default_atl_path(map) : args->atl);
-    const parser::Parser parser =
-        load_parser(args->model.empty() ? default_model_dir() : args->model);
-    const Reasoning r = reason_steps(args->reasoning, map, library, parser);
+    const pipeline::Pipeline pipeline(resources(),
+                                      map::read_map_file(resources().scene_path(args->map)),
+                                      {args->atl, args->model});
+    const Reasoning r = reason_steps(args->reasoning, pipeline);
     if (r.failure) {
       std::cerr << one_line("llmbt: " + *r.failure) << "\n";
       throw TaskFailed{1};

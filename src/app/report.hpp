@@ -34,17 +34,4 @@ struct RunReport {
 };
 std::string run_report_html(const RunReport& report);
 
-std::string escape_html(const std::string& text);
-// A whole page: the title, the shared style sheet, `body`.
-std::string html_page(const std::string& title, const std::string& body);
-// Graphviz's SVG without its XML prolog, to stand inside HTML.
-std::string inline_svg(const std::string& svg);
-// The scene before and after a task, side by side (one above the other in a narrow window);
-// the pictures are map_svg's.
-std::string scene_change_html(const std::string& before_svg, const std::string& after_svg);
-// Grouped bars: one group per label, one bar per series, shares 0..1.
-std::string bar_chart(const std::vector<std::string>& labels,
-                      const std::vector<std::vector<double>>& shares,
-                      const std::vector<std::string>& series);
-
 }  // namespace llmbt::app

@@ -523,24 +523,30 @@ WorldEvent KinematicSimulator::apply(const Disturbance& d) {
   switch (d.kind) {
     case DisturbanceKind::Drop:
       put(*state_.find_object(p.object), p.rest);
-      return {kind, p.object + " dropped onto " + *p.rest.on};
+      return {kind, p.object + " dropped onto " + *p.rest.on, p.object, *p.rest.on};
     case DisturbanceKind::Move:
       put(*state_.find_object(p.object), p.rest);
-      return {kind, "a person moved " + p.object + " to " + *p.rest.on};
-    case DisturbanceKind::ObstacleOn:
-      return {kind, spawn_obstacle(p.rest, p.size) + " appeared on " + d.target};
-    case DisturbanceKind::Cover:
-      return {kind, spawn_obstacle(p.rest, p.size) + " appeared on top of " + d.target};
-    case DisturbanceKind::Block:
-      return {kind, spawn_obstacle(p.rest, p.size) + " appeared in front of " + d.target};
+      return {kind, "a person moved " + p.object + " to " + *p.rest.on, p.object, *p.rest.on};
+    case DisturbanceKind::ObstacleOn: {
+      const std::string obstacle = spawn_obstacle(p.rest, p.size);
+      return {kind, obstacle + " appeared on " + d.target, obstacle, d.target};
+    }
+    case DisturbanceKind::Cover: {
+      const std::string obstacle = spawn_obstacle(p.rest, p.size);
+      return {kind, obstacle + " appeared on top of " + d.target, obstacle, d.target};
+    }
+    case DisturbanceKind::Block: {
+      const std::string obstacle = spawn_obstacle(p.rest, p.size);
+      return {kind, obstacle + " appeared in front of " + d.target, obstacle, d.target};
+    }
     case DisturbanceKind::Close:
       state_.find_location(d.target)->open = false;
-      return {kind, "the door of " + d.target + " closed"};
+      return {kind, "the door of " + d.target + " closed", "", d.target};
     case DisturbanceKind::Remove:
       std::erase_if(state_.objects, [&](const Object& o) { return o.id == d.target; });
-      return {kind, d.target + " vanished from the world"};
+      return {kind, d.target + " vanished from the world", d.target, ""};
   }
-  return {kind, ""};
+  return {kind, "", "", ""};
 }
 
 std::string KinematicSimulator::spawn_obstacle(const detail::Rest& rest, const Vec3& size) {

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "llmbt/atl/atl.hpp"
 #include "llmbt/map/semantic_map.hpp"
@@ -26,6 +27,13 @@ inline constexpr int kMostLines = 5'000;
 
 /// InputError (`source`:line) when `steps` is larger than the bounds above.
 void check_steps(std::string_view steps, const std::string& source);
+
+/// The goal conditions of a parse, in the order of the steps.
+inline std::vector<atl::Atom> goal_atoms(const ParseResult& result) {
+  std::vector<atl::Atom> atoms;
+  for (const auto& g : result.goals) atoms.push_back(g.condition);
+  return atoms;
+}
 
 class Parser {
  public:

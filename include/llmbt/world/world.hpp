@@ -28,8 +28,10 @@ using atl::Atom;
 
 /// Something that happened in the world on its own: a disturbance.
 struct WorldEvent {
-  std::string kind;  ///< "drop", "obstacle_on", ...
-  std::string text;  ///< one human line: "object_1 dropped onto position_3"
+  std::string kind;         ///< the disturbance's kind: "drop", "obstacle_on", ...
+  std::string text;         ///< one human line: "object_1 dropped onto position_3"
+  std::string object = {};  ///< what it moved, made appear or removed ("" for a door that closed)
+  std::string place = {};   ///< where: the place it landed on, the place covered, the door closed
 };
 
 class World {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace llmbt::app::picture {
+namespace llmbt::render::picture {
 
 std::string num(double v) {
   const double tenths = std::round(v * 10);
@@ -105,4 +105,4 @@ void Svg::label(const Label& l) {
   out_ << "</text>";
 }
 
-}  // namespace llmbt::app::picture
+}  // namespace llmbt::render::picture

@@ -1,6 +1,6 @@
 // map_svg (map_picture.hpp): which views a map needs, where they go on the page, the title,
 // the legend and the notes on inferred extents. The views draw themselves (map_views.cpp).
-#include "map_picture.hpp"
+#include "llmbt/render/map_picture.hpp"
 
 #include <algorithm>
 #include <map>
@@ -9,7 +9,7 @@
 #include "map_views.hpp"
 #include "svg_text.hpp"
 
-namespace llmbt::app {
+namespace llmbt::render {
 namespace {
 
 using map::Location;
@@ -209,4 +209,4 @@ std::string map_svg(const SemanticMap& m, const map::ExtentRules& rules, const s
          " fill=\"#ffffff\"/>\n" + body.str() + "</svg>\n";
 }
 
-}  // namespace llmbt::app
+}  // namespace llmbt::render

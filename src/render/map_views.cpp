@@ -10,7 +10,7 @@
 #include "label_layout.hpp"
 #include "svg_text.hpp"
 
-namespace llmbt::app::picture {
+namespace llmbt::render::picture {
 namespace {
 
 using map::Location;
@@ -586,4 +586,4 @@ Section draw_legend(double max_width) {
   return {svg.str(), max_width, y + 20};
 }
 
-}  // namespace llmbt::app::picture
+}  // namespace llmbt::render::picture

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace llmbt::app::picture {
+namespace llmbt::render::picture {
 
 // A rectangle in picture coordinates (pixels, y down).
 struct Box {
@@ -76,4 +76,4 @@ class LabelPlacer {
   std::vector<Box> labels_, things_;
 };
 
-}  // namespace llmbt::app::picture
+}  // namespace llmbt::render::picture

@@ -5,9 +5,9 @@
 #include <memory>
 #include <stdexcept>
 
-#include "map_picture.hpp"
+#include "llmbt/render/map_picture.hpp"
 
-namespace llmbt::app {
+namespace llmbt::render {
 namespace {
 
 struct GObjectFree {
@@ -63,4 +63,4 @@ std::string svg_to_png(const std::string& svg, int width) {
   return png;
 }
 
-}  // namespace llmbt::app
+}  // namespace llmbt::render

@@ -8,7 +8,7 @@
 
 #include "label_layout.hpp"
 
-namespace llmbt::app::picture {
+namespace llmbt::render::picture {
 
 std::string num(double v);
 std::string xml_escape(const std::string& text);
@@ -43,4 +43,4 @@ class Svg {
   std::ostringstream out_;
 };
 
-}  // namespace llmbt::app::picture
+}  // namespace llmbt::render::picture

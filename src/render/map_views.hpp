@@ -9,7 +9,7 @@
 
 #include "llmbt/map/semantic_map.hpp"
 
-namespace llmbt::app::picture {
+namespace llmbt::render::picture {
 
 // The map as drawn: every extent completed, and the ids whose extent was inferred.
 struct Scene {
@@ -37,4 +37,4 @@ Section draw_view(const Scene& scene, const ViewContent& content, double max_wid
 // What the outlines, fills and shapes of the views mean, in rows `max_width` px wide.
 Section draw_legend(double max_width);
 
-}  // namespace llmbt::app::picture
+}  // namespace llmbt::render::picture

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-namespace llmbt::app::picture {
+namespace llmbt::render::picture {
 
 Box grow(const Box& b, double by) { return {b.x0 - by, b.y0 - by, b.x1 + by, b.y1 + by}; }
 
@@ -176,4 +176,4 @@ void LabelPlacer::place(Label& label, const std::vector<Box>& candidates, std::s
   label.leader = chosen >= own && distance(label.box, label.anchor) > 4;
 }
 
-}  // namespace llmbt::app::picture
+}  // namespace llmbt::render::picture
