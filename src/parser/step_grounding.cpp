@@ -71,69 +71,75 @@ std::vector<std::string> StepReader::named_as_often(const std::vector<std::strin
   return out;
 }
 
-std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
-                                              const StepPhrase& phrase, const StepKeywords& step,
-                                              const atl::Atom& condition) const {
-  auto one_of = [&](const std::vector<std::string>& fits) {
-    std::vector<std::string> out;
-    for (const auto& id : ids)
-      if (contains(fits, id)) out.push_back(id);
-    return out;
+namespace {
+
+// The ids of `ids` that are also in `fits`, in the order of `ids`.
+std::vector<std::string> only(const std::vector<std::string>& ids,
+                              const std::vector<std::string>& fits) {
+  std::vector<std::string> out;
+  for (const auto& id : ids)
+    if (contains(fits, id)) out.push_back(id);
+  return out;
+}
+
+}  // namespace
+
+// "the block (object 4)", "the vial (the blue one)", "the red block (the one on layer 1)".
+std::vector<std::string> StepReader::by_apposition(const std::vector<std::string>& ids,
+                                                   const StepPhrase& phrase) const {
+  // The id or name in brackets.
+  if (auto said = only(ids, map::ground(state_.world, phrase.apposition, spec_.words));
+      said.size() == 1)
+    return said;
+  // The words in brackets that tell the candidates apart, up to a relation ("the one on layer
+  // 1" says where, not which by name; a number is no color).
+  std::vector<std::string> fit = ids;
+  for (const auto& w : basic_tokenize(phrase.apposition)) {
+    if (spec_.words.relations.count(w) || spec_.sources.count(w)) break;
+    if (is_number(w)) continue;
+    std::vector<std::string> with;
+    for (const auto& id : fit)
+      if (describes(id, w)) with.push_back(id);
+    if (!with.empty()) fit = std::move(with);
+  }
+  if (fit.size() == 1) return fit;
+  // Where the bracket says it stands.
+  const auto words = basic_tokenize(phrase.apposition);
+  const auto relation = std::find_if(words.begin(), words.end(), [&](const auto& w) {
+    return spec_.words.relations.count(w) > 0;
+  });
+  if (relation == words.end()) return {};
+  return only(
+      ids, map::ground(state_.world, trimmed(phrase.text) + " " + joined({relation, words.end()}),
+                       spec_.words));
+}
+
+// "Open the case": the display case, not "position 1 of the display case" — a phrase names the
+// things whose head word (the last before "of") is its last word.
+std::vector<std::string> StepReader::by_head_word(const std::vector<std::string>& ids,
+                                                  const StepPhrase& phrase) const {
+  const auto words = basic_tokenize(trimmed(phrase.text));
+  if (words.empty()) return {};
+  auto head = [](std::vector<std::string> name) {
+    name.erase(std::find(name.begin(), name.end(), "of"), name.end());
+    while (!name.empty() && is_number(name.back())) name.pop_back();
+    return name.empty() ? std::string() : name.back();
   };
-  // "the block (object 4)": the id or name in brackets.
-  if (!phrase.apposition.empty()) {
-    if (auto said = one_of(map::ground(state_.world, phrase.apposition, spec_.words));
-        said.size() == 1)
-      return said;
-    // "the vial (the blue one)": the words in brackets that tell the candidates apart, up to
-    // a relation ("the one on layer 1" says where, not which by name; a number is no color).
-    std::vector<std::string> fit = ids;
-    for (const auto& w : basic_tokenize(phrase.apposition)) {
-      if (spec_.words.relations.count(w) || spec_.sources.count(w)) break;
-      if (is_number(w)) continue;
-      std::vector<std::string> with;
-      for (const auto& id : fit)
-        if (describes(id, w)) with.push_back(id);
-      if (!with.empty()) fit = std::move(with);
-    }
-    if (fit.size() == 1) return fit;
-    // "the red block (the one on layer 1)": where the bracket says it stands.
-    const auto words = basic_tokenize(phrase.apposition);
-    const auto relation = std::find_if(words.begin(), words.end(), [&](const auto& w) {
-      return spec_.words.relations.count(w) > 0;
-    });
-    if (relation != words.end()) {
-      auto where = one_of(map::ground(
-          state_.world, trimmed(phrase.text) + " " + joined({relation, words.end()}), spec_.words));
-      if (where.size() == 1) return where;
-    }
+  std::vector<std::string> headed;
+  for (const auto& id : ids) {
+    const map::Location* l = state_.world.find_location(id);
+    const map::Object* o = state_.world.find_object(id);
+    if (head(basic_tokenize(l ? l->name : o ? o->name : id)) == words.back()) headed.push_back(id);
   }
-  // "Place the blue cube on position 14" after picking one: the one in hand.
-  if (state_.held && condition.name != spec_.in_hand && contains(ids, *state_.held))
-    return {*state_.held};
-  // "layer 2 position 2": the one whose name holds each word as often as the phrase does
-  // (position 2 of layer 2, not position 1 of layer 2).
-  if (auto counted = named_as_often(ids, trimmed(phrase.text)); counted.size() == 1) return counted;
-  // "Open the case": the display case, not "position 1 of the display case" — a phrase names
-  // the things whose head word (the last before "of") is its last word.
-  if (const auto words = basic_tokenize(trimmed(phrase.text)); !words.empty()) {
-    auto head = [](std::vector<std::string> name) {
-      name.erase(std::find(name.begin(), name.end(), "of"), name.end());
-      while (!name.empty() && is_number(name.back())) name.pop_back();
-      return name.empty() ? std::string() : name.back();
-    };
-    std::vector<std::string> headed;
-    for (const auto& id : ids) {
-      const map::Location* l = state_.world.find_location(id);
-      const map::Object* o = state_.world.find_object(id);
-      if (head(basic_tokenize(l ? l->name : o ? o->name : id)) == words.back())
-        headed.push_back(id);
-    }
-    if (headed.size() == 1) return headed;
-  }
-  // "the blue cube from position 2", "at position 31", "on layer 3": where it stands now,
-  // unless those words say where it goes.
-  // "the block sitting on position 1", "the cup that is on the table": past how it stands.
+  return headed;
+}
+
+// "the blue cube from position 2", "at position 31", "on layer 3": where it stands now, unless
+// those words say where it goes; "the block sitting on position 1", "the cup that is on the
+// table": past how it stands.
+std::vector<std::string> StepReader::by_where_it_stands(const std::vector<std::string>& ids,
+                                                        const StepPhrase& phrase,
+                                                        const atl::Atom& condition) const {
   std::size_t at = phrase.end;
   constexpr std::size_t kShortestParticiple = 5;  // "lying"
   while (at + 1 < text_.words.size() && text_.sentences[at] == text_.sentences[phrase.first] &&
@@ -163,10 +169,16 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
       }
     }
   }
-  // A place the condition does not use: "grasp the blue block on layer 3" tagged as target
-  // "blue block" and location (or destination) "layer 3".
-  // For a thing, not a place after "to": that is where it goes ("move the flower from the
-  // bucket to the sales counter" with the counter tagged as a location).
+  return {};
+}
+
+// A place the condition does not use: "grasp the blue block on layer 3" tagged as target "blue
+// block" and location (or destination) "layer 3". For a thing, not a place after "to": that is
+// where it goes ("move the flower from the bucket to the sales counter" with the counter tagged
+// as a location).
+std::vector<std::string> StepReader::by_other_place(const StepPhrase& phrase,
+                                                    const StepKeywords& step,
+                                                    const atl::Atom& condition) const {
   const auto targets = step.spans.find("target");
   const bool of_target = targets != step.spans.end() &&
                          std::any_of(targets->second.begin(), targets->second.end(),
@@ -179,9 +191,16 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
                             spec_.words);
       if (on.size() == 1) return on;
     }
-  // "the cube" after a step named "the blue cube": the one the steps named, when the phrase
-  // ends in a word of its name or shape ("the blue one" shortens no name) and the step does
-  // not say it means another ("grab the block as well").
+  return {};
+}
+
+// "the cube" after a step named "the blue cube": the one the steps named, when the phrase ends
+// in a word of its name or shape ("the blue one" shortens no name) and the step does not say it
+// means another ("grab the block as well").
+std::vector<std::string> StepReader::by_earlier_mention(const std::vector<std::string>& ids,
+                                                        const StepPhrase& phrase,
+                                                        const StepKeywords& step,
+                                                        const atl::Atom& condition) const {
   auto says_another = [&] {
     for (std::size_t i = step.word;
          i < text_.words.size() && text_.sentences[i] == text_.sentences[step.word]; ++i)
@@ -201,13 +220,32 @@ std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
              return g.target == id && g.condition.name != spec_.in_hand;
            });
   };
-  if (auto named = one_of(state_.mentioned);
+  if (auto named = only(ids, state_.mentioned);
       named.size() == 1 && !says_another() && !put_down(named.front())) {
     const auto words = basic_tokenize(trimmed(phrase.text));
     const map::Object* o = state_.world.find_object(named.front());
     const auto name = basic_tokenize(o ? o->name + " " + o->shape : named.front());
     if (!words.empty() && contains(name, words.back())) return named;
   }
+  return {};
+}
+
+// The rules below, in order; the first that leaves one id decides.
+std::vector<std::string> StepReader::narrowed(std::vector<std::string> ids,
+                                              const StepPhrase& phrase, const StepKeywords& step,
+                                              const atl::Atom& condition) const {
+  if (!phrase.apposition.empty())
+    if (auto one = by_apposition(ids, phrase); one.size() == 1) return one;
+  // "Place the blue cube on position 14" after picking one: the one in hand.
+  if (state_.held && condition.name != spec_.in_hand && contains(ids, *state_.held))
+    return {*state_.held};
+  // "layer 2 position 2": the one whose name holds each word as often as the phrase does
+  // (position 2 of layer 2, not position 1 of layer 2).
+  if (auto one = named_as_often(ids, trimmed(phrase.text)); one.size() == 1) return one;
+  if (auto one = by_head_word(ids, phrase); one.size() == 1) return one;
+  if (auto one = by_where_it_stands(ids, phrase, condition); one.size() == 1) return one;
+  if (auto one = by_other_place(phrase, step, condition); one.size() == 1) return one;
+  if (auto one = by_earlier_mention(ids, phrase, step, condition); one.size() == 1) return one;
   return ids;
 }
 

@@ -95,8 +95,22 @@ class StepReader {
                                      std::vector<std::string> spots) const;
   std::vector<std::string> named_as_often(const std::vector<std::string>& ids,
                                           const std::string& phrase) const;
+  // Which of `ids` the phrase means, by the rules of step_grounding.cpp; `ids` when none decides.
   std::vector<std::string> narrowed(std::vector<std::string> ids, const StepPhrase& phrase,
                                     const StepKeywords& step, const atl::Atom& condition) const;
+  // narrowed()'s rules: each gives one id when it decides, anything else when it does not.
+  std::vector<std::string> by_apposition(const std::vector<std::string>& ids,
+                                         const StepPhrase& phrase) const;
+  std::vector<std::string> by_head_word(const std::vector<std::string>& ids,
+                                        const StepPhrase& phrase) const;
+  std::vector<std::string> by_where_it_stands(const std::vector<std::string>& ids,
+                                              const StepPhrase& phrase,
+                                              const atl::Atom& condition) const;
+  std::vector<std::string> by_other_place(const StepPhrase& phrase, const StepKeywords& step,
+                                          const atl::Atom& condition) const;
+  std::vector<std::string> by_earlier_mention(const std::vector<std::string>& ids,
+                                              const StepPhrase& phrase, const StepKeywords& step,
+                                              const atl::Atom& condition) const;
   std::vector<std::string> ground(const StepPhrase& phrase, bool target, const StepKeywords& step,
                                   const atl::Atom& condition, const std::string& where);
   bool ground_targets(const StepKeywords& step, const atl::Atom& condition,

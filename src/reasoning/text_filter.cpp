@@ -212,15 +212,13 @@ bool is_note(const std::string& text, const FilterWords& w) {
 }
 
 struct Unit {
-  bool item;
+  bool item;  // a list item or table row, not prose
   std::string text;
 };
 
-}  // namespace
-
-FilteredAnswer TextFilter::filter(std::string_view raw_answer) const {
-  const FilterWords& w = *words_;
-  // <think> blocks and "Reasoning:" paragraphs go; a JSON list becomes numbered lines.
+// The answer's lines, markdown stripped and code fences dropped, after <think> blocks and
+// "Reasoning:" paragraphs went and a JSON list became numbered lines.
+std::vector<std::string> answer_lines(std::string_view raw_answer, const FilterWords& w) {
   const std::string text = detail::answer_text(raw_answer, w.reasoning_labels);
   const std::string_view answer = text;
   std::vector<std::string> lines;
@@ -231,14 +229,21 @@ FilteredAnswer TextFilter::filter(std::string_view raw_answer) const {
     if (!trim(raw).starts_with("```")) lines.push_back(strip_markdown(raw));
     start = end + 1;
   }
-  FilteredAnswer out;
+  return lines;
+}
+
+// The question of a line that opens with a question marker ("QUESTION:").
+std::optional<std::string> marked_question(const std::vector<std::string>& lines,
+                                           const FilterWords& w) {
   for (const auto& line : lines)
     for (const auto& marker : w.question_markers)
-      if (opens_with(line, marker)) {
-        out.question = trim(std::string_view(line).substr(marker.size()));
-        return out;
-      }
+      if (opens_with(line, marker)) return trim(std::string_view(line).substr(marker.size()));
+  return std::nullopt;
+}
 
+// The lines as list items, table rows and prose; a table's header row and a list marker alone
+// on its line ("1." over its step) are folded away.
+std::vector<Unit> units_of(const std::vector<std::string>& lines, const FilterWords& w) {
   std::vector<Unit> units;
   bool in_table = false;
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -260,50 +265,70 @@ FilteredAnswer TextFilter::filter(std::string_view raw_answer) const {
       i = next;
       item = lines[i];
     }
-    if (item)
-      units.push_back({true, *item});
-    else
-      units.push_back({false, line});
+    units.push_back(item ? Unit{true, *item} : Unit{false, line});
   }
+  return units;
+}
 
-  auto has_action = [&](const std::string& text) {
-    std::string word;
-    for (std::size_t i = 0; i <= text.size(); ++i) {
-      if (i < text.size() && (is_letter(text[i]) || text[i] == '\'')) {
-        word += static_cast<char>(std::tolower(static_cast<unsigned char>(text[i])));
-      } else if (!word.empty()) {
-        if (is_action_word_(word)) return true;
-        word.clear();
-      }
+bool has_action(const std::string& text, const std::function<bool(const std::string&)>& is_action) {
+  std::string word;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    if (i < text.size() && (is_letter(text[i]) || text[i] == '\'')) {
+      word += static_cast<char>(std::tolower(static_cast<unsigned char>(text[i])));
+    } else if (!word.empty()) {
+      if (is_action(word)) return true;
+      word.clear();
     }
-    return false;
-  };
-  auto prose_steps = [&](const std::string& text) {
-    std::vector<std::string> steps;
-    for (auto& s : sentences(text))
-      if (s.back() != '?' && !opens_with_any(s, w.chatter) && !is_note(s, w) && has_action(s))
-        steps.push_back(std::move(s));
-    return steps;
-  };
-  // A correction takes back what came before it, if steps follow it (from the end, so each
-  // unit is looked at once).
+  }
+  return false;
+}
+
+// The sentences of prose that read as steps: no question, chatter or note, and an action word.
+std::vector<std::string> prose_steps(const std::string& text, const FilterWords& w,
+                                     const std::function<bool(const std::string&)>& is_action) {
+  std::vector<std::string> steps;
+  for (auto& s : sentences(text))
+    if (s.back() != '?' && !opens_with_any(s, w.chatter) && !is_note(s, w) &&
+        has_action(s, is_action))
+      steps.push_back(std::move(s));
+  return steps;
+}
+
+// A correction takes back what came before it, if steps follow it (from the end, so each unit
+// is looked at once).
+void drop_before_correction(std::vector<Unit>& units, const FilterWords& w,
+                            const std::function<bool(const std::string&)>& is_action) {
   bool steps_after = false;
   for (std::size_t k = units.size(); k-- > 0;) {
-    steps_after = steps_after || units[k].item || !prose_steps(units[k].text).empty();
+    steps_after = steps_after || units[k].item || !prose_steps(units[k].text, w, is_action).empty();
     if (units[k].item || !steps_after || !opens_with_any(units[k].text, w.corrections)) continue;
     units.erase(units.begin(), units.begin() + static_cast<long>(k));
     // "Wait - instead, put it on layer 2.": the words after the correction may be a step.
     const std::size_t cut = units[0].text.find_first_of(",:—-");
     units[0].text = cut == std::string::npos ? "" : trim(units[0].text.substr(cut + 1));
-    break;
+    return;
   }
+}
 
+}  // namespace
+
+FilteredAnswer TextFilter::filter(std::string_view raw_answer) const {
+  const FilterWords& w = *words_;
+  const std::vector<std::string> lines = answer_lines(raw_answer, w);
+  FilteredAnswer out;
+  if (auto question = marked_question(lines, w)) {
+    out.question = *question;
+    return out;
+  }
+  std::vector<Unit> units = units_of(lines, w);
+  drop_before_correction(units, w, is_action_word_);
+  // A list, when there is one, holds the steps; prose around it is talk.
   const bool listed = std::any_of(units.begin(), units.end(), [](const Unit& u) { return u.item; });
   for (const Unit& u : units) {
     if (listed) {
       if (u.item && !is_note(u.text, w)) out.steps.push_back(u.text);
     } else {
-      for (auto& s : prose_steps(u.text)) out.steps.push_back(std::move(s));
+      for (auto& s : prose_steps(u.text, w, is_action_word_)) out.steps.push_back(std::move(s));
     }
   }
   if (out.steps.empty())
