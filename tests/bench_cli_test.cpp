@@ -181,6 +181,18 @@ TEST_F(BenchCli, TheSpeedSuiteReportsMedians) {
 #endif
 }
 
+// Away from the targets it runs, the speed suite says which one is missing, in one line.
+TEST_F(BenchCli, TheSpeedSuiteNamesATargetThatIsNotBuilt) {
+#if !LLMBT_HAVE_BENCHMARKS
+  GTEST_SKIP() << "configured without -DLLMBT_BUILD_BENCHMARKS=ON";
+#else
+  const fs::path alone = dir_ / "llmbt_speed";
+  fs::copy_file(LLMBT_SPEED_EXE, alone);
+  const auto r = run_program(alone.string());
+  expect_bad_input(r, "llmbt_bench_tick: not built beside llmbt_speed");
+#endif
+}
+
 TEST_F(BenchCli, RunReportShowsTheTaskTheUpdatesAndTheDisturbance) {
   const std::string html = (dir_ / "run.html").string();
   const auto r =
