@@ -16,7 +16,7 @@ namespace llmbt::app {
 namespace {
 
 struct BenchArgs {
-  std::string suite = "all", out_json, csv, report, model;
+  std::string suite = "all", csv, report, model;
   ReasoningArgs reasoning;
   std::uint64_t seed = 1;
   int runs = 1;

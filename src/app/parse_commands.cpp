@@ -1,21 +1,15 @@
-// `llmbt parse`: the Parser module on the command line (eval-parser and train-parser are in
-// parser_eval_command.cpp).
-#include <unistd.h>
-
-#include <cstdio>
+// `llmbt parse`: the Parser module on the command line (eval-parser is in
+// parser_eval_command.cpp, train-parser in train_parser_command.cpp).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <set>
 
 #include "commands.hpp"
 #include "llmbt/bt/render.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
-#include "llmbt/parser/evaluation.hpp"
 #include "llmbt/update/expand.hpp"
 
 namespace llmbt::app {

@@ -1,6 +1,5 @@
 // `llmbt camera` and `llmbt recognize`: the simulated camera, and the recognizer on a cloud file
 // (eval-recognition is in recognition_eval_command.cpp).
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -11,9 +10,6 @@
 #include "commands.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
-#include "llmbt/percentile.hpp"
-#include "llmbt/perception/evaluation.hpp"
-#include "llmbt/perception/scene_sampler.hpp"
 
 namespace llmbt::app {
 namespace {
