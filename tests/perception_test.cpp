@@ -185,6 +185,9 @@ TEST(CloudFiles, MalformedFilesNameTheLine) {
           {head + "DATA ascii\n1 2 3\n1 2\n", 10, "a point has 2 values"},
           {head + "DATA ascii\n1 2 3\n1 x 3\n", 10, "not a number: 'x'"},
           {head + "DATA binary\n0123456789", 8, "holds 0 of 2 points"},
+          // found by fuzz_cloud: a 1-byte float read 4 bytes past the last record
+          {"VERSION 0.7\nFIELDS x y z rgb\nSIZE 1 1 1 1\nWIDTH 2\nDATA binary\n12345678", 2,
+           "field 'x' is TYPE F of SIZE 1"},
       },
       [](const std::string& text) { parse_pcd(text, "bad.pcd"); });
   expect_refused(

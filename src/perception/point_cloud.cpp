@@ -99,11 +99,13 @@ double read_binary(const char* p, const Field& f) {
     case 'U':
       return f.size == 1   ? get(std::uint8_t{})
              : f.size == 2 ? get(std::uint16_t{})
-                           : get(std::uint32_t{});
+             : f.size == 4 ? get(std::uint32_t{})
+                           : get(std::uint64_t{});
     default:
       return f.size == 1   ? get(std::int8_t{})
              : f.size == 2 ? get(std::int16_t{})
-                           : get(std::int32_t{});
+             : f.size == 4 ? get(std::int32_t{})
+                           : get(std::int64_t{});
   }
 }
 
@@ -253,6 +255,11 @@ PcdHeader read_pcd_header(Lines& lines, const std::string& source) {
                      "POINTS " + std::to_string(h.points) + " is not WIDTH x HEIGHT");
   require_xyz(h.fields, source, h.fields_line);
   for (Field& f : h.fields) {
+    // Read as a float, a 1- or 2-byte F field would run past its record.
+    if (f.type == 'F' && f.size != 4 && f.size != 8)
+      throw InputError(source, h.fields_line,
+                       "field '" + f.name + "' is TYPE F of SIZE " + std::to_string(f.size) +
+                           " (a float is 4 or 8 bytes)");
     f.offset = h.record;
     f.column = h.columns;
     h.record += static_cast<std::size_t>(f.size) * f.count;
