@@ -24,7 +24,8 @@ int speed(const std::string& filter) {
       {"llmbt_bench_tick", "ticking a tree (ns per tick; per node: divide by the size)"},
       {"llmbt_bench_update", "BTs Update: a whole run, and one Expand+Insert, by goals/objects"},
       {"llmbt_bench_parser", "Parser per sentence, model load, steps to the first action"},
-      {"llmbt_bench_perception", "recognition and the simulated camera per 320x240 frame"}};
+      {"llmbt_bench_perception",
+       "recognition per frame (320x240, 640x480, 100k unorganized points) and the camera"}};
   std::cout << std::left << std::setw(44) << "benchmark" << std::right << std::setw(14) << "median"
             << "  counters\n";
   for (const auto& [name, what] : suites) {

@@ -396,6 +396,98 @@ TEST(Tracker, AnObjectOutOfSightIsKeptAndAReleasedOneIsFoundAgain) {
   EXPECT_EQ(b.objects.size(), scene.objects.size());
 }
 
+// Re-identification: cargo with a second green block (object_11) on position_12, unless `twin`
+// is false; the camera's frame of `world` folded into `tracker`.
+map::SemanticMap cargo_with_twin(bool twin = true) {
+  map::SemanticMap scene = cargo();
+  if (twin)
+    scene.objects.push_back(cube("object_11", "green", {0.6, -0.1, 0.325}, 0.05, "position_12"));
+  return scene;
+}
+
+void see(Tracker& tracker, const map::SemanticMap& world, const map::SemanticMap& places,
+         std::uint64_t seed) {
+  const PointCloud cloud = camera().capture(world, camera().pose_for(world), seed);
+  tracker.update(recognizer().recognize(cloud, places), cloud);
+}
+
+map::SemanticMap without(map::SemanticMap m, const std::vector<std::string>& ids) {
+  std::erase_if(m.objects, [&](const map::Object& o) {
+    return std::find(ids.begin(), ids.end(), o.id) != ids.end();
+  });
+  return m;
+}
+
+map::Object green_block_on_15() {
+  return cube("moved", "green", {0.6, 0.2, 0.325}, 0.05, "position_15");
+}
+
+TEST(Tracker, AnObjectSeenGoneIsFoundAgainElsewhereUnderItsId) {
+  const map::SemanticMap scene = cargo();
+  Tracker tracker(scene, catalog());
+  map::SemanticMap world = without(scene, {"object_1"});  // taken away out of view
+  see(tracker, world, scene, 5);
+  EXPECT_EQ(tracker.belief().find_object("object_1"), nullptr);
+  EXPECT_EQ(tracker.report().missing, std::vector<std::string>{"object_1"});
+  ASSERT_EQ(tracker.missing().size(), 1u);
+  world.objects.push_back(green_block_on_15());  // and set down where the camera sees it
+  see(tracker, world, scene, 6);
+  const map::Object* found = tracker.belief().find_object("object_1");
+  ASSERT_NE(found, nullptr);
+  EXPECT_EQ(*found->on, "position_15");
+  EXPECT_EQ(tracker.report().found_again, std::vector<std::string>{"object_1"});
+  EXPECT_TRUE(tracker.missing().empty());
+  EXPECT_EQ(tracker.belief().objects.size(), scene.objects.size());
+}
+
+TEST(Tracker, ADetectionTwoMissingObjectsFitEquallyIsKeptApartAndReported) {
+  const map::SemanticMap scene = cargo_with_twin();
+  Tracker tracker(scene, catalog());
+  map::SemanticMap world = without(scene, {"object_1", "object_11"});
+  see(tracker, world, scene, 7);
+  EXPECT_EQ(tracker.missing().size(), 2u);
+  world.objects.push_back(green_block_on_15());  // one of the two comes back: which?
+  see(tracker, world, scene, 8);
+  const TrackerReport& r = tracker.report();
+  ASSERT_EQ(r.ambiguous.size(), 1u);
+  EXPECT_EQ(r.ambiguous[0].id, "object_12");  // fresh: past every id in use or missing
+  EXPECT_EQ(r.ambiguous[0].candidates, (std::vector<std::string>{"object_1", "object_11"}));
+  EXPECT_TRUE(r.found_again.empty());
+  EXPECT_EQ(tracker.missing().size(), 2u);
+  ASSERT_NE(tracker.belief().find_object("object_12"), nullptr);
+  EXPECT_EQ(*tracker.belief().find_object("object_12")->on, "position_15");
+}
+
+TEST(Tracker, OfTwoIdenticalObjectsTheOneMovedInViewKeepsItsId) {
+  const map::SemanticMap scene = cargo_with_twin();
+  Tracker tracker(scene, catalog());
+  map::SemanticMap world = without(scene, {"object_1"});
+  world.objects.push_back(green_block_on_15());
+  see(tracker, world, scene, 9);
+  const map::SemanticMap& b = tracker.belief();
+  ASSERT_NE(b.find_object("object_1"), nullptr);
+  EXPECT_EQ(*b.find_object("object_1")->on, "position_15");
+  ASSERT_NE(b.find_object("object_11"), nullptr);
+  EXPECT_EQ(*b.find_object("object_11")->on, "position_12");
+  EXPECT_TRUE(tracker.report().missing.empty());
+  EXPECT_TRUE(tracker.report().ambiguous.empty());
+}
+
+TEST(Tracker, AMissingObjectOfAnotherSizeIsNotTheOneSeen) {
+  const map::SemanticMap scene = cargo();
+  Tracker tracker(scene, catalog());
+  map::SemanticMap world = without(scene, {"object_1"});
+  see(tracker, world, scene, 10);
+  map::Object bigger = green_block_on_15();
+  bigger.size = map::Vec3{0.08, 0.08, 0.08};
+  bigger.position.z = 0.34;
+  world.objects.push_back(bigger);
+  see(tracker, world, scene, 11);
+  EXPECT_EQ(tracker.belief().find_object("object_1"), nullptr);
+  EXPECT_TRUE(tracker.report().found_again.empty());
+  EXPECT_EQ(tracker.missing().size(), 1u);
+}
+
 // --- a mobile robot's look: several views at one moment -------------------------------------
 
 map::SemanticMap household_at(double x, double y, const std::string& room) {

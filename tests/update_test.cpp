@@ -503,5 +503,24 @@ TEST(Trace, EveryLineIsJsonAndTheRunIsThere) {
   EXPECT_EQ(last["expansions"], 4);
 }
 
+// A perceiving world's note of what it came to believe is traced as `perception`, not as a
+// disturbance of the world.
+TEST(Trace, APerceptionNoteIsNotADisturbance) {
+  test::FactWorld w = hard_case_world();
+  w.disturb = [](std::uint64_t tick) -> std::vector<world::WorldEvent> {
+    if (tick != 2) return {};
+    world::WorldEvent note{"missing", "c is not where the robot believed it", "c"};
+    note.disturbance = false;
+    return {note};
+  };
+  std::ostringstream out;
+  const Result r = run_task(w, {"On(a, p)"}, {}, &out);
+  EXPECT_EQ(r.verdict, Verdict::Success) << r.reason;
+  EXPECT_NE(out.str().find(R"({"tick":2,"event":"perception","kind":"missing","text":"c is not)"),
+            std::string::npos)
+      << out.str();
+  EXPECT_EQ(out.str().find(R"("event":"disturbance")"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace llmbt::update

@@ -25,6 +25,7 @@ struct RunReport {
   struct Event {
     std::uint64_t tick;
     std::string kind, text;
+    bool disturbance = true;  ///< false: a perception note
   };
   std::vector<Event> events;
   std::string verdict, reason, perception;

@@ -8,6 +8,8 @@
 namespace llmbt::perception {
 namespace {
 
+constexpr std::size_t kMostNotes = 64;  // between two ticks; a look notes a few at most
+
 // The frames of one look at `world`, one per view, seeds counting up from `seed`; recognized
 // against `places` (the robot and the locations).
 struct Look {
@@ -71,7 +73,27 @@ void PerceivingWorld::perceive() {
     stats_.last_objects = frame.objects.size();
   }
   tracker_.update(l.frames, l.clouds);
+  note(tracker_.report());
   belief_ = std::make_unique<world::KinematicSimulator>(tracker_.belief(), rules_);
+}
+
+void PerceivingWorld::note(const TrackerReport& r) {
+  auto add = [this](std::string kind, std::string text, const std::string& object) {
+    if (notes_.size() < kMostNotes)
+      notes_.push_back({std::move(kind), std::move(text), object, {}, false});
+  };
+  for (const std::string& id : r.missing)
+    add("missing", id + " is not where the robot believed it", id);
+  for (const std::string& id : r.found_again) {
+    const map::Object* o = tracker_.belief().find_object(id);
+    add("found_again", id + " seen again" + (o && o->on ? " on " + *o->on : ""), id);
+  }
+  for (const TrackerReport::Ambiguity& a : r.ambiguous) {
+    std::string text = a.id + " could be ";
+    for (std::size_t i = 0; i < a.candidates.size(); ++i)
+      text += (i == 0 ? "" : i + 1 == a.candidates.size() ? " or " : ", ") + a.candidates[i];
+    add("ambiguous", text + ": kept apart", a.id);
+  }
 }
 
 // Which object the hand holds, from the gripper; the belief follows. Returns nothing: a change
@@ -159,6 +181,8 @@ std::vector<world::WorldEvent> PerceivingWorld::advance(std::uint64_t tick) {
     last_frame_tick_ = tick;
     perceive();
   }
+  events.insert(events.end(), notes_.begin(), notes_.end());
+  notes_.clear();
   return events;
 }
 

@@ -25,6 +25,29 @@ bool overlap(const map::Object& o, const Detection& d) {
   return v > std::min(a.x * a.y * a.z, b.x * b.y * b.z) / 3;
 }
 
+constexpr double kSizeShare = 0.3;        // a missing object fits a detection this much larger
+constexpr double kSizeSlack = 0.01;       // ... or smaller on a side, or this many metres
+constexpr std::size_t kMostMissing = 64;  // missing objects kept aside, oldest forgotten first
+
+bool same_size(const std::optional<map::Vec3>& believed, const map::Vec3& seen) {
+  if (!believed) return true;
+  auto close = [](double a, double b) {
+    return std::abs(a - b) <= std::max(kSizeShare * std::max(a, b), kSizeSlack);
+  };
+  return close(believed->x, seen.x) && close(believed->y, seen.y) && close(believed->z, seen.z);
+}
+
+bool named(const std::string& name) { return !name.empty() && name != "unknown"; }
+
+// o where d saw it. A rigid thing keeps its size: a view of part of it (half hidden) would
+// shrink it.
+map::Object seen_at(map::Object o, const Detection& d) {
+  o.position = d.centre;
+  if (!o.size) o.size = d.size;
+  o.on = d.support;
+  return o;
+}
+
 }  // namespace
 
 Tracker::Tracker(map::SemanticMap prior, Catalog catalog, double gate)
@@ -87,6 +110,7 @@ Recognition merged(const std::vector<Recognition>& frames) {
 
 void Tracker::update(const std::vector<Recognition>& frames,
                      const std::vector<PointCloud>& clouds) {
+  report_ = {};
   const Recognition seen = merged(frames);
   std::vector<std::size_t> free;  // believed objects a detection may match
   for (std::size_t i = 0; i < belief_.objects.size(); ++i)
@@ -141,7 +165,10 @@ void Tracker::update(const std::vector<Recognition>& frames,
     // standing where a seen object stands (two things cannot share a place).
     const bool crowded = std::any_of(seen.objects.begin(), seen.objects.end(),
                                      [&](const Detection& d) { return overlap(o, d); });
-    if (o.holder || lost_.count(o.id) || (!through[i] && !crowded)) next.objects.push_back(o);
+    if (o.holder || lost_.count(o.id) || (!through[i] && !crowded))
+      next.objects.push_back(o);
+    else
+      set_missing(o);
   }
   std::vector<const Detection*> fresh;
   for (std::size_t s = 0; s < seen.objects.size(); ++s) {
@@ -150,21 +177,51 @@ void Tracker::update(const std::vector<Recognition>& frames,
       fresh.push_back(&d);
       continue;
     }
-    map::Object o = belief_.objects[*match_of[s]];
-    o.position = d.centre;
-    // A rigid thing keeps its size: a view of part of it (half hidden) would shrink it.
-    if (!o.size) o.size = d.size;
-    o.on = d.support;
-    lost_.erase(o.id);
-    next.objects.push_back(std::move(o));
+    lost_.erase(belief_.objects[*match_of[s]].id);
+    next.objects.push_back(seen_at(belief_.objects[*match_of[s]], d));
   }
-  // New ids last, past every id in use now or a moment ago.
-  for (const Detection* d : fresh) {
-    map::SemanticMap both = next;
-    both.objects.insert(both.objects.end(), belief_.objects.begin(), belief_.objects.end());
-    next.objects.push_back(to_object(*d, fresh_id(both, *d)));
-  }
+  for (const Detection* d : fresh) next.objects.push_back(identified(*d, fresh, next));
   belief_ = std::move(next);
+}
+
+bool Tracker::fits(const map::Object& o, const Detection& d) const {
+  const std::optional<ShapeClass> shape = catalog_.shape_class(o.shape);
+  return o.color == d.color && (!shape || *shape == d.shape_class) && same_size(o.size, d.size) &&
+         (!named(o.name) || !named(d.name) || o.name == d.name);
+}
+
+// A detection no believed object matched: the missing object it is, when exactly one fits it
+// and it fits no other such detection; else a new object, past every id in use now, a moment
+// ago or missing.
+map::Object Tracker::identified(const Detection& d, const std::vector<const Detection*>& fresh,
+                                const map::SemanticMap& next) {
+  std::vector<std::string> could_be;
+  for (const map::Object& o : missing_)
+    if (fits(o, d)) could_be.push_back(o.id);
+  const auto one = std::find_if(missing_.begin(), missing_.end(), [&](const map::Object& o) {
+    return could_be.size() == 1 && o.id == could_be.front() &&
+           std::count_if(fresh.begin(), fresh.end(),
+                         [&](const Detection* other) { return fits(o, *other); }) == 1;
+  });
+  if (one != missing_.end()) {
+    map::Object o = seen_at(*one, d);
+    missing_.erase(one);
+    report_.found_again.push_back(o.id);
+    return o;
+  }
+  map::SemanticMap every = next;
+  every.objects.insert(every.objects.end(), belief_.objects.begin(), belief_.objects.end());
+  every.objects.insert(every.objects.end(), missing_.begin(), missing_.end());
+  map::Object o = to_object(d, fresh_id(every, d));
+  if (!could_be.empty()) report_.ambiguous.push_back({o.id, could_be});
+  return o;
+}
+
+void Tracker::set_missing(const map::Object& o) {
+  std::erase_if(missing_, [&](const map::Object& m) { return m.id == o.id; });
+  missing_.push_back(o);
+  if (missing_.size() > kMostMissing) missing_.erase(missing_.begin());
+  report_.missing.push_back(o.id);
 }
 
 void Tracker::set_held(const std::optional<std::string>& id, const map::Vec3& position) {

@@ -28,6 +28,7 @@ th:first-child, td:first-child { text-align: left; } th { background: #f3f3f3; }
 .mark span { position: absolute; top: 14px; left: -4px; white-space: nowrap; font-size: .8em; }
 .mark.low span { top: 30px; } .m-disturbance span { top: -22px; color: #c62828; }
 .m-update { background: #1565c0; } .m-disturbance { background: #c62828; } .m-end { background: #1a7f37; }
+.m-perception { background: #757575; } .m-perception span { top: -22px; color: #616161; }
 .scenes { display: flex; flex-wrap: wrap; gap: 1em; margin: .4em 0 1.2em; }
 .scenes figure { flex: 1 1 480px; min-width: 0; margin: 0; border: 1px solid #eee; padding: .4em; }
 .scenes figcaption { font-weight: 600; margin-bottom: .3em; }

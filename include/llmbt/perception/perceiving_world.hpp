@@ -4,7 +4,10 @@
 // recognizer, not from the simulator's ground truth:
 //
 //   advance(tick)   the world's own disturbances, then a new frame every `every_ticks` ticks
-//                   and whenever the gripper's state changed unasked
+//                   and whenever the gripper's state changed unasked; then what the frames
+//                   since the last advance changed in the belief (an object missing, found
+//                   again, a detection two missing objects fit), as events that are not
+//                   disturbances
 //   holds(c)        c evaluated on the belief (the simulator's geometry rules on the perceived
 //                   map), so a dropped object is known dropped only once the camera shows it
 //   start/resume    the action with each object id turned into the world's object at the place
@@ -75,6 +78,7 @@ class PerceivingWorld : public world::World {
 
  private:
   void perceive();
+  void note(const TrackerReport& r);
   void feel_gripper();
   bt::Status after(bt::Status status);
   Atom reach(const Atom& action);
@@ -90,6 +94,7 @@ class PerceivingWorld : public world::World {
   std::string held_;  ///< the world id the gripper holds, empty when none
   std::uint64_t last_frame_tick_ = 0;
   LoopStats stats_;
+  std::vector<world::WorldEvent> notes_;  ///< of the looks since the last advance
 };
 
 }  // namespace llmbt::perception

@@ -10,6 +10,13 @@
 // (out of view, or something nearer stands in the line of sight), and is dropped when the
 // camera saw past the place it should be.
 //
+// Re-identification: a dropped object is kept aside as missing. A detection no believed object
+// matched is first compared with the missing ones: the one that fits it (same color, shape
+// class, size within 30% or 1 cm on each side, and name when both have one) comes back under its
+// id, wherever it is now. When two or more fit it equally (two milk cartons, one gone), none is
+// taken to be it: it gets a fresh id, the candidates stay missing, and the update says so
+// (`report().ambiguous`), so nothing is asked and the trace shows the choice not made.
+//
 // Held objects are not seen (the camera leaves the hand out): the gripper says which object is
 // held (set_held), and where the hand is.
 
@@ -24,6 +31,17 @@
 #include "llmbt/perception/recognizer.hpp"
 
 namespace llmbt::perception {
+
+/// What one update changed in whom the belief holds, for the run's trace.
+struct TrackerReport {
+  std::vector<std::string> missing;      ///< dropped from the belief in this update
+  std::vector<std::string> found_again;  ///< missing ones seen again, under their ids
+  struct Ambiguity {
+    std::string id;                       ///< the fresh id the detection was given
+    std::vector<std::string> candidates;  ///< the missing objects that fit it equally
+  };
+  std::vector<Ambiguity> ambiguous;
+};
 
 class Tracker {
  public:
@@ -45,15 +63,25 @@ class Tracker {
   void set_places(const map::SemanticMap& world);
 
   const map::SemanticMap& belief() const { return belief_; }
+  /// Believed objects dropped and not seen since (at their last known place), oldest first.
+  const std::vector<map::Object>& missing() const { return missing_; }
+  /// The latest update's changes.
+  const TrackerReport& report() const { return report_; }
 
  private:
   bool seen_through(const map::Object& o, const PointCloud& cloud) const;
   bool seen_through(const map::Object& o, const std::vector<PointCloud>& clouds) const;
+  bool fits(const map::Object& o, const Detection& d) const;
+  map::Object identified(const Detection& d, const std::vector<const Detection*>& fresh,
+                         const map::SemanticMap& next);
+  void set_missing(const map::Object& o);
 
   map::SemanticMap belief_;
   Catalog catalog_;
   double gate_;
   std::set<std::string> lost_;  ///< released by the hand, not seen since
+  std::vector<map::Object> missing_;
+  TrackerReport report_;
 };
 
 }  // namespace llmbt::perception

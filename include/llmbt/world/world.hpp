@@ -32,6 +32,10 @@ struct WorldEvent {
   std::string text;         ///< one human line: "object_1 dropped onto position_3"
   std::string object = {};  ///< what it moved, made appear or removed ("" for a door that closed)
   std::string place = {};   ///< where: the place it landed on, the place covered, the door closed
+  /// false: not a change to the world but what the robot came to believe of it (a perceiving
+  /// world's "missing", "found_again", "ambiguous"); traced as "perception", otherwise taken as
+  /// a disturbance is (the belief changed, not by the loop's own action).
+  bool disturbance = true;
 };
 
 class World {
