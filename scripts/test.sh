@@ -19,9 +19,11 @@ echo "== clang-tidy"
 scripts/tidy.sh
 
 echo "== sanitizer build and tests"
-# The trainer is left out here: libtorch is not built with the sanitizers.
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DLLMBT_SANITIZE=ON -DLLMBT_WERROR=ON \
-  -DLLMBT_BUILD_BENCHMARKS=OFF -DLLMBT_BUILD_TRAINER=OFF >/dev/null
+# The trainer is left out here: libtorch is not built with the sanitizers. Line tables only
+# (-g1): the reports name file and line, and the build takes minutes less than with -g.
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 \
+  -DLLMBT_SANITIZE=ON -DLLMBT_WERROR=ON -DLLMBT_BUILD_BENCHMARKS=OFF -DLLMBT_BUILD_TRAINER=OFF \
+  >/dev/null
 cmake --build build-sanitize -j"$jobs"
 ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
 

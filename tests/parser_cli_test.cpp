@@ -110,6 +110,11 @@ TEST_F(ParserCli, RunRefusesStepsWithProblems) {
 // A guard on the parser's figures (eval-parser): the generated test split nearly all right, and
 // the hand-written development sets (A-D, 210 lists) not below where the parser stands (96.7%).
 TEST_F(ParserCli, EvalParserFiguresDoNotFallBelowTheShippedModel) {
+#if defined(__SANITIZE_ADDRESS__)
+  // A figure, the same in every build; over 3 minutes of CI under the sanitizers, whose memory
+  // checks of these code paths the parser's other tests give.
+  GTEST_SKIP() << "figures are checked in the release build";
+#endif
   const auto r = run("eval-parser --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

@@ -24,9 +24,10 @@
 namespace llmbt_test {
 namespace {
 
-// The sanitizer build is some ten times slower: it runs a tenth of the cases.
+// The sanitizer build is some ten times slower: it runs a twenty-fifth of the cases (the
+// release build all of them), which keeps CI under 40 minutes.
 #if defined(__SANITIZE_ADDRESS__)
-constexpr std::uint64_t kShare = 10;
+constexpr std::uint64_t kShare = 25;
 #else
 constexpr std::uint64_t kShare = 1;
 #endif
