@@ -74,12 +74,13 @@ PointCloud unorganized(const PointCloud& frame, std::size_t n, std::uint64_t see
   return out;
 }
 
-void recognize(benchmark::State& state, const std::vector<PointCloud>& clouds, const Setup& s) {
+void recognize(benchmark::State& state, const std::vector<PointCloud>& clouds, const Setup& s,
+               const Recognizer& recognizer) {
   std::size_t i = 0;
   double objects = 0, input = 0, kept = 0;
   StageTimes sum;
   for (auto _ : state) {
-    const Recognition r = s.recognizer.recognize(clouds[i++ % clouds.size()], s.places);
+    const Recognition r = recognizer.recognize(clouds[i++ % clouds.size()], s.places);
     objects += static_cast<double>(r.objects.size());
     input += static_cast<double>(r.input_points);
     kept += static_cast<double>(r.kept_points);
@@ -102,16 +103,21 @@ void recognize(benchmark::State& state, const std::vector<PointCloud>& clouds, c
   state.counters["fitting_ms"] = per_frame(sum.fitting);
 }
 
-// Args: width, height (0, 0: as shipped).
+// Args: width, height (0, 0: as shipped), voxel leaf in mm (0: as shipped). 640x480 with the
+// former 3 mm leaf is the baseline the shipped leaf is measured against.
 void BM_RecognizeFrame(benchmark::State& state) {
   const Setup& s = setup(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  recognize(state, s.clouds, s);
+  if (state.range(2) == 0) return recognize(state, s.clouds, s, s.recognizer);
+  RecognizerSettings leaf = load_recognizer_settings(data("perception/recognizer.yaml"));
+  leaf.voxel_leaf = static_cast<double>(state.range(2)) / 1000;
+  recognize(state, s.clouds, s, Recognizer(leaf, s.catalog));
 }
 BENCHMARK(BM_RecognizeFrame)
-    ->ArgNames({"width", "height"})
-    ->Args({0, 0})
-    ->Args({320, 240})
-    ->Args({640, 480})
+    ->ArgNames({"width", "height", "leaf_mm"})
+    ->Args({0, 0, 0})
+    ->Args({320, 240, 0})
+    ->Args({640, 480, 0})
+    ->Args({640, 480, 3})
     ->Unit(benchmark::kMillisecond);
 
 void BM_RecognizeUnorganized100k(benchmark::State& state) {
@@ -122,7 +128,7 @@ void BM_RecognizeUnorganized100k(benchmark::State& state) {
       c.push_back(unorganized(s.clouds[i], kUnorganizedPoints, i + 1));
     return c;
   }();
-  recognize(state, clouds, s);
+  recognize(state, clouds, s, s.recognizer);
 }
 BENCHMARK(BM_RecognizeUnorganized100k)->Unit(benchmark::kMillisecond);
 

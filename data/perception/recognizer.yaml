@@ -1,7 +1,7 @@
 # The recognizer: point cloud + static map of the place -> objects (src/perception/README.md).
 # Lengths in metres. Keys left out keep their built-in defaults (these values).
 
-voxel_leaf: 0.003          # VoxelGrid leaf
+voxel_leaf: 0.005          # VoxelGrid leaf
 support_band: 0.025        # points this far under a support height are its board or table edge
 wall_margin: 0.025         # shelves and open containers: their walls are this far inside the sides
 max_object_height: 0.4     # free height over a furniture top or a layer without a size

@@ -39,7 +39,7 @@ namespace llmbt::perception {
 /// Every number of the recognizer (metres unless named); the defaults equal
 /// data/perception/recognizer.yaml.
 struct RecognizerSettings {
-  double voxel_leaf = 0.003;
+  double voxel_leaf = 0.005;
   double support_band = 0.025;     ///< points this far under a support height belong to it
   double wall_margin = 0.025;      ///< shelf and container walls: this far inside their sides
   double max_object_height = 0.4;  ///< free height over a furniture top or a layer without size
