@@ -430,15 +430,20 @@ PointCloud Camera::capture(const SemanticMap& scene, const CameraPose& pose, std
   const double focal = s.height / 2.0 / std::tan(s.fov_y_deg * std::numbers::pi / 360);
 
   const std::size_t n = static_cast<std::size_t>(s.width) * s.height;
-  std::vector<Vec3> rays(n);
+  // Kept from frame to frame (per thread): a 640x480 frame's 20 MB of them, handed back to the
+  // kernel and faulted in afresh each time, took more than half of its time.
+  thread_local std::vector<Vec3> rays;
+  thread_local std::vector<Hit> hits;
+  thread_local std::vector<const Primitive*> seen;
+  rays.resize(n);
   for (int v = 0; v < s.height; ++v)
     for (int u = 0; u < s.width; ++u) {
       const double x = (u + 0.5 - s.width / 2.0) / focal, y = (v + 0.5 - s.height / 2.0) / focal;
       rays[v * s.width + u] =
           detail::normalized(add(add(scale(f.right, x), scale(f.down, y)), f.forward));
     }
-  std::vector<Hit> hits(n);
-  std::vector<const Primitive*> seen(n, nullptr);
+  hits.assign(n, Hit{});
+  seen.assign(n, nullptr);
   for (const Primitive& p : things) {
     const auto [u0, v0, u1, v1] = screen_rect(p, pose, f, focal, s);
     for (int v = v0; v < v1; ++v)
