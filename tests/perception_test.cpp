@@ -396,12 +396,11 @@ TEST(Tracker, AnObjectOutOfSightIsKeptAndAReleasedOneIsFoundAgain) {
   EXPECT_EQ(b.objects.size(), scene.objects.size());
 }
 
-// Re-identification: cargo with a second green block (object_11) on position_12, unless `twin`
-// is false; the camera's frame of `world` folded into `tracker`.
-map::SemanticMap cargo_with_twin(bool twin = true) {
+// Re-identification: cargo with a second green block (object_11) on position_12; the camera's
+// frame of `world` folded into `tracker`.
+map::SemanticMap cargo_with_twin() {
   map::SemanticMap scene = cargo();
-  if (twin)
-    scene.objects.push_back(cube("object_11", "green", {0.6, -0.1, 0.325}, 0.05, "position_12"));
+  scene.objects.push_back(cube("object_11", "green", {0.6, -0.1, 0.325}, 0.05, "position_12"));
   return scene;
 }
 

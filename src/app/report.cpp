@@ -38,7 +38,7 @@ std::string timeline(const RunReport& r) {
         << escape_html("tick " + std::to_string(tick) + ": " + label) << "\"><span>"
         << escape_html(label.substr(0, 22)) << "</span></div>";
   };
-  for (const auto& e : r.events) mark(e.tick, e.disturbance ? "disturbance" : "perception", e.kind);
+  for (const auto& e : r.events) mark(e.tick, e.type.c_str(), e.kind);
   for (std::size_t i = 0; i < r.updates.size(); ++i)
     mark(r.updates[i].tick, "update", "update " + std::to_string(i + 1));
   mark(r.ticks, "end", r.verdict);
@@ -80,8 +80,8 @@ std::string happenings_html(const RunReport& r) {
        "grey: what the camera made of it; green: the end.</p>"
     << timeline(r) << "<ul>";
   for (const auto& e : r.events)
-    b << "<li>tick " << e.tick << ": <span class=\"" << (e.disturbance ? "fail" : "sub") << "\">"
-      << escape_html(e.kind) << "</span> " << escape_html(e.text) << "</li>";
+    b << "<li>tick " << e.tick << ": <span class=\"" << (e.type == "disturbance" ? "fail" : "sub")
+      << "\">" << escape_html(e.kind) << "</span> " << escape_html(e.text) << "</li>";
   b << "</ul>";
   if (!r.scene_before_svg.empty())
     b << "<h2>The scene</h2><p class=\"sub\">The map as the task began and the world at the "

@@ -25,7 +25,7 @@ struct RunReport {
   struct Event {
     std::uint64_t tick;
     std::string kind, text;
-    bool disturbance = true;  ///< false: a perception note
+    std::string type;  ///< world::WorldEvent::type(): "disturbance" or "perception"
   };
   std::vector<Event> events;
   std::string verdict, reason, perception;

@@ -48,11 +48,10 @@ void Display::on_tick(std::uint64_t tick, const bt::Tree& tree, const std::strin
 }
 
 void Display::on_event(std::uint64_t tick, const world::WorldEvent& e) {
-  if (report_) report_->events.push_back({tick, e.kind, e.text, e.disturbance});
+  if (report_) report_->events.push_back({tick, e.kind, e.text, e.type()});
   clear_line();
   if (!quiet_)
-    std::cout << "tick " << tick << (e.disturbance ? ": disturbance " : ": perception ") << e.kind
-              << ": " << e.text << "\n";
+    std::cout << "tick " << tick << ": " << e.type() << " " << e.kind << ": " << e.text << "\n";
 }
 
 void Display::on_update(std::uint64_t tick, const bt::Tree& tree,

@@ -196,14 +196,13 @@ bool Tracker::fits(const map::Object& o, const Detection& d) const {
 map::Object Tracker::identified(const Detection& d, const std::vector<const Detection*>& fresh,
                                 const map::SemanticMap& next) {
   std::vector<std::string> could_be;
-  for (const map::Object& o : missing_)
-    if (fits(o, d)) could_be.push_back(o.id);
-  const auto one = std::find_if(missing_.begin(), missing_.end(), [&](const map::Object& o) {
-    return could_be.size() == 1 && o.id == could_be.front() &&
-           std::count_if(fresh.begin(), fresh.end(),
-                         [&](const Detection* other) { return fits(o, *other); }) == 1;
-  });
-  if (one != missing_.end()) {
+  auto one = missing_.end();
+  for (auto it = missing_.begin(); it != missing_.end(); ++it)
+    if (fits(*it, d)) could_be.push_back(it->id), one = it;
+  auto fits_one = [&](const Detection* e) { return fits(*one, *e); };
+  const bool sure =
+      could_be.size() == 1 && std::count_if(fresh.begin(), fresh.end(), fits_one) == 1;
+  if (sure) {
     map::Object o = seen_at(*one, d);
     missing_.erase(one);
     report_.found_again.push_back(o.id);

@@ -178,8 +178,7 @@ class Loop {
     // A perception note counts too: the belief changed, not by the loop's own action.
     const auto events = world_.advance(tick);
     for (const auto& e : events) {
-      write(tick, e.disturbance ? "disturbance" : "perception",
-            {Trace::text("kind", e.kind), Trace::text("text", e.text)});
+      write(tick, e.type(), {Trace::text("kind", e.kind), Trace::text("text", e.text)});
       if (observer_) observer_->on_event(tick, e);
     }
     return !events.empty();

@@ -36,6 +36,9 @@ struct WorldEvent {
   /// world's "missing", "found_again", "ambiguous"); traced as "perception", otherwise taken as
   /// a disturbance is (the belief changed, not by the loop's own action).
   bool disturbance = true;
+
+  /// The trace's name for it: "disturbance" or "perception".
+  const char* type() const { return disturbance ? "disturbance" : "perception"; }
 };
 
 class World {
