@@ -139,6 +139,77 @@ void check_term(const Library& lib, const ActionTemplate& action, const Term& te
   }
 }
 
+Predicate read_predicate(const Reader& r, const YAML::const_iterator::value_type& entry,
+                         const Library& lib) {
+  const std::string name = entry.first.as<std::string>();
+  r.expect_keys(entry.second, {"params", "type", "robot", "stepping_stone"}, "predicate " + name);
+  if (!entry.second["type"])
+    r.fail(entry.first, "predicate " + name + " needs a type (type: <conflict type>)");
+  if (lib.find_predicate(name)) r.fail(entry.first, "predicate " + name + " is declared twice");
+  return {name,
+          r.read_params(entry.second["params"], lib, name),
+          r.scalar(entry.second["type"], "the type of " + name),
+          r.flag(entry.second["robot"], "robot of " + name),
+          r.flag(entry.second["stepping_stone"], "stepping_stone of " + name),
+          Reader::line(entry.first)};
+}
+
+double read_cost(const Reader& r, const YAML::Node& node, const std::string& action) {
+  double cost = 0;
+  try {
+    cost = node.as<double>();
+  } catch (const YAML::Exception&) {
+    r.fail(node, "the cost of " + action + " must be a number");
+  }
+  if (!(cost > 0)) r.fail(node, "the cost of " + action + " must be positive");
+  return cost;
+}
+
+// Every term's predicate and arguments fit, and every parameter is bound: by the condition
+// being expanded (post) or chosen by `where`.
+void check_action(const Reader& r, const Library& lib, const ActionTemplate& a,
+                  const YAML::Node& at, const std::string& source) {
+  for (const auto& [list, terms] : {std::pair{"where", &a.where},
+                                    {"prefer", &a.prefer},
+                                    {"pre", &a.pre},
+                                    {"post", &a.post},
+                                    {"del", &a.del}})
+    for (const Term& t : *terms) check_term(lib, a, t, list, source);
+  for (const Parameter& p : a.params) {
+    auto uses = [&](const std::vector<Term>& terms) {
+      return std::any_of(terms.begin(), terms.end(), [&](const Term& t) {
+        return std::find(t.args.begin(), t.args.end(), p.name) != t.args.end();
+      });
+    };
+    if (!uses(a.post) && !uses(a.where))
+      r.fail(at, "parameter " + p.name + " of " + a.name +
+                     " appears in neither post nor where, so nothing can bind it");
+  }
+}
+
+ActionTemplate read_action(const Reader& r, const YAML::const_iterator::value_type& entry,
+                           const Library& lib, const std::string& source) {
+  const std::string name = entry.first.as<std::string>();
+  const YAML::Node& node = entry.second;
+  r.expect_keys(node, {"skill", "params", "where", "prefer", "pre", "post", "del", "cost"},
+                "action " + name);
+  if (lib.find_action(name)) r.fail(entry.first, "action " + name + " is declared twice");
+  ActionTemplate a;
+  a.name = name;
+  a.skill = node["skill"] ? r.scalar(node["skill"], "the skill of " + name) : name;
+  a.line = Reader::line(entry.first);
+  a.params = r.read_params(node["params"], lib, name);
+  a.where = r.read_terms(node["where"], "where of " + name);
+  a.prefer = r.read_terms(node["prefer"], "prefer of " + name);
+  a.pre = r.read_terms(node["pre"], "pre of " + name);
+  a.post = r.read_terms(node["post"], "post of " + name);
+  a.del = r.read_terms(node["del"], "del of " + name);
+  if (a.post.empty()) r.fail(entry.first, "action " + name + " has no post condition");
+  if (node["cost"]) a.cost = read_cost(r, node["cost"], name);
+  check_action(r, lib, a, entry.first, source);
+  return a;
+}
+
 Library read_library(std::string_view yaml, const std::string& source) {
   YAML::Node root;
   try {
@@ -158,67 +229,12 @@ Library read_library(std::string_view yaml, const std::string& source) {
       r.fail(root, std::string("the library needs a mapping '") + key + "'");
     return root[key];
   };
-
   for (const auto& entry : section("types"))
     lib.types.push_back(r.read_type(entry.first.as<std::string>(), entry.second));
-
-  for (const auto& entry : section("predicates")) {
-    const std::string name = entry.first.as<std::string>();
-    r.expect_keys(entry.second, {"params", "type", "robot", "stepping_stone"}, "predicate " + name);
-    if (!entry.second["type"])
-      r.fail(entry.first, "predicate " + name + " needs a type (type: <conflict type>)");
-    if (lib.find_predicate(name)) r.fail(entry.first, "predicate " + name + " is declared twice");
-    lib.predicates.push_back({name, r.read_params(entry.second["params"], lib, name),
-                              r.scalar(entry.second["type"], "the type of " + name),
-                              r.flag(entry.second["robot"], "robot of " + name),
-                              r.flag(entry.second["stepping_stone"], "stepping_stone of " + name),
-                              Reader::line(entry.first)});
-  }
-
-  for (const auto& entry : section("actions")) {
-    const std::string name = entry.first.as<std::string>();
-    const YAML::Node& node = entry.second;
-    r.expect_keys(node, {"skill", "params", "where", "prefer", "pre", "post", "del", "cost"},
-                  "action " + name);
-    if (lib.find_action(name)) r.fail(entry.first, "action " + name + " is declared twice");
-    ActionTemplate a;
-    a.name = name;
-    a.skill = node["skill"] ? r.scalar(node["skill"], "the skill of " + name) : name;
-    a.line = Reader::line(entry.first);
-    a.params = r.read_params(node["params"], lib, name);
-    a.where = r.read_terms(node["where"], "where of " + name);
-    a.prefer = r.read_terms(node["prefer"], "prefer of " + name);
-    a.pre = r.read_terms(node["pre"], "pre of " + name);
-    a.post = r.read_terms(node["post"], "post of " + name);
-    a.del = r.read_terms(node["del"], "del of " + name);
-    if (a.post.empty()) r.fail(entry.first, "action " + name + " has no post condition");
-    if (node["cost"]) {
-      try {
-        a.cost = node["cost"].as<double>();
-      } catch (const YAML::Exception&) {
-        r.fail(node["cost"], "the cost of " + name + " must be a number");
-      }
-      if (!(a.cost > 0)) r.fail(node["cost"], "the cost of " + name + " must be positive");
-    }
-    for (const auto& [list, terms] : {std::pair{"where", &a.where},
-                                      {"prefer", &a.prefer},
-                                      {"pre", &a.pre},
-                                      {"post", &a.post},
-                                      {"del", &a.del}})
-      for (const Term& t : *terms) check_term(lib, a, t, list, source);
-    // A parameter is bound by the condition being expanded (post) or chosen by `where`.
-    for (const Parameter& p : a.params) {
-      auto uses = [&](const std::vector<Term>& terms) {
-        return std::any_of(terms.begin(), terms.end(), [&](const Term& t) {
-          return std::find(t.args.begin(), t.args.end(), p.name) != t.args.end();
-        });
-      };
-      if (!uses(a.post) && !uses(a.where))
-        r.fail(entry.first, "parameter " + p.name + " of " + name +
-                                " appears in neither post nor where, so nothing can bind it");
-    }
-    lib.actions.push_back(std::move(a));
-  }
+  for (const auto& entry : section("predicates"))
+    lib.predicates.push_back(read_predicate(r, entry, lib));
+  for (const auto& entry : section("actions"))
+    lib.actions.push_back(read_action(r, entry, lib, source));
   return lib;
 }
 
