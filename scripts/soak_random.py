@@ -23,7 +23,7 @@ args = cli.parse_args(argv[:argv.index('--')] if '--' in argv else argv)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = os.path.join(ROOT, 'data')
-LLMBT = os.path.join(ROOT, 'build', 'llmbt')
+LLMBT = os.environ.get('LLMBT_BIN', os.path.join(ROOT, 'build', 'llmbt'))  # another build's binary
 random.seed(args.seed)
 scenes = {}
 for sc in args.scene or ['cargo_sorting','household_service']:
