@@ -28,7 +28,8 @@ set(LLMBT_REASONING_SOURCES
 set(LLMBT_PERCEPTION_SOURCES
   src/perception/point_cloud.cpp src/perception/catalog.cpp src/perception/camera.cpp
   src/perception/recognizer.cpp src/perception/plane_survey.cpp src/perception/scene_sampler.cpp
-  src/perception/evaluation.cpp src/perception/tracker.cpp src/perception/perceiving_world.cpp)
+  src/perception/evaluation.cpp src/perception/tracker.cpp src/perception/perceiving_world.cpp
+  src/perception/perceiving_search.cpp)
 set(LLMBT_PIPELINE_SOURCES
   src/pipeline/resources.cpp src/pipeline/step_writers.cpp src/pipeline/pipeline.cpp)
 set(LLMBT_EVAL_SOURCES

@@ -282,6 +282,24 @@ TEST(Write, CanonicalFormOfACodeBuiltMap) {
   EXPECT_EQ(write_map(back), write_map(m));
 }
 
+TEST(Write, AMissingObjectIsWrittenAfterTheOthersAndReadBackAsMissing) {
+  SemanticMap m = read_map_file(kScenes + "household_service.xml");
+  m.missing.push_back(*m.find_object("tea"));
+  std::erase_if(m.objects, [](const Object& o) { return o.id == "tea"; });
+  const std::string text = write_map(m);
+  EXPECT_NE(text.find("on=\"bar_position_3\" missing=\"true\"/>\n</semantic_map>"),
+            std::string::npos);
+  const SemanticMap back = parse_map(text, "written");
+  EXPECT_EQ(back.find_object("tea"), nullptr);
+  ASSERT_NE(back.find_missing("tea"), nullptr);
+  EXPECT_TRUE(back.contains_id("tea"));
+  EXPECT_EQ(write_map(back), text);
+  EXPECT_THROW(
+      parse_map(std::string(text).replace(text.find("missing=\"true\""), 14, "missing=\"yes\""),
+                "bad"),
+      InputError);
+}
+
 TEST(Write, RoundTripIsByteExactAndKeepsUnknownAttributes) {
   std::string text = slurp(kMaps + "round_trip.xml");
   SemanticMap m = parse_map(text, "round_trip.xml");

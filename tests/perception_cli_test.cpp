@@ -2,6 +2,7 @@
 // camera`: files written and read back, bad clouds as one line with exit 2, the bar on
 // random cargo scenes, and cargo tasks with disturbances done from what the camera sees.
 #include <algorithm>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
@@ -173,6 +174,28 @@ TEST_F(PerceptionCli, RandomDisturbancesAreRecoveredFromThroughTheCamera) {
             std::to_string(seed));
     EXPECT_EQ(r.exit_code, 0) << "seed " << seed << ": " << r.out << r.err;
   }
+}
+
+TEST_F(PerceptionCli, AnObjectMovedOutOfViewIsSearchedForAndTheTaskDone) {
+  // The tea leaves the bar for the counter while the robot drives to the bar: there it sees the
+  // bar without it, and the tree's Located(tea) fails until the search has seen it again.
+  const std::string out = (dir_ / "run").string();
+  const auto r =
+      run("run --scene household_service --goals \"On(tea, table_position_13)\" --disturb "
+          "\"move:tea>counter_top@start:MoveTo\" --perception camera --json --out " +
+          out);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "success") << r.out;
+  std::ifstream trace(dir_ / "run" / "trace.jsonl");
+  bool searched = false, found = false;
+  for (std::string line; std::getline(trace, line);) {
+    const auto e = nlohmann::json::parse(line);
+    searched = searched || (e["event"] == "start" && e["action"] == "Search(tea)");
+    found = found || (e["event"] == "perception" && e["kind"] == "found_again" &&
+                      e["text"].get<std::string>().rfind("tea seen again on counter_top", 0) == 0);
+  }
+  EXPECT_TRUE(searched);
+  EXPECT_TRUE(found);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The perception module: cloud files, the simulated camera, the recognizer on clouds of known
-// scenes (touching objects, a half-hidden object, a stack, an empty table), the tracker.
+// scenes (touching objects, a half-hidden object, a stack, an empty table), the tracker, and
+// PerceivingWorld's search for an object seen gone.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,8 +13,11 @@
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
 #include "llmbt/perception/camera.hpp"
+#include "llmbt/perception/perceiving_world.hpp"
 #include "llmbt/perception/recognizer.hpp"
 #include "llmbt/perception/tracker.hpp"
+#include "llmbt/world/disturbance.hpp"
+#include "llmbt/world/simulator.hpp"
 
 namespace {
 
@@ -563,6 +567,117 @@ TEST(MobileCamera, AHalfHiddenObjectKeepsItsSize) {
   EXPECT_LT(widest, water.size->x - 0.01) << "the view was not partial; the test shows nothing";
   tracker.update(l.frames, l.clouds);
   EXPECT_EQ(tracker.belief().find_object("water")->size->x, water.size->x);
+}
+
+TEST(MobileCamera, APlaceOnTheFarEdgeWithNothingBehindItIsSeenEmpty) {
+  // At the bar the tea's slot is seen from above; past it the rays leave the counter and
+  // return nothing, so only the bare top tells that the tea is gone.
+  const map::SemanticMap before = household_at(3.105, -1.07, "kitchen");
+  Tracker tracker(before, catalog());
+  const Look l = look_around(without(before, {"tea"}), before);
+  tracker.update(l.frames, l.clouds);
+  EXPECT_EQ(tracker.belief().find_object("tea"), nullptr);
+  EXPECT_EQ(tracker.report().missing, std::vector<std::string>{"tea"});
+  ASSERT_NE(tracker.belief().find_missing("tea"), nullptr);
+}
+
+TEST(MobileCamera, ANamedObjectSeenElsewhereWhileItsPlaceIsOutOfViewWasMovedThere) {
+  // The robot at the desk sees the milk on it; the bar, where the belief has the milk, is in
+  // the kitchen, out of view. One milk, moved, not a second one.
+  const map::SemanticMap before = household_at(-1.6, 0.7, "living_room");
+  map::SemanticMap world = before;
+  map::Object& milk = *world.find_object("milk");
+  milk.position = {-1.8, 1.4, 0.85};
+  milk.on = "desk_top";
+  Tracker tracker(before, catalog());
+  const Look l = look_around(world, before);
+  tracker.update(l.frames, l.clouds);
+  const map::Object* seen = tracker.belief().find_object("milk");
+  ASSERT_NE(seen, nullptr);
+  EXPECT_EQ(*seen->on, "desk_top");
+  const auto milks = std::count_if(tracker.belief().objects.begin(), tracker.belief().objects.end(),
+                                   [](const map::Object& o) { return o.name == "milk"; });
+  EXPECT_EQ(milks, 1) << "a second milk was made";
+}
+
+// --- PerceivingWorld's Search --------------------------------------------------------------------
+
+const world::SimulatorConfig& rules() {
+  static const world::SimulatorConfig r =
+      world::load_simulator_config(data("world/simulator.yaml"));
+  return r;
+}
+
+// The robot at the bar, where the belief (the scene) has the tea; in the world a person has
+// moved it by `disturbance` (or taken it away: "") before the first look.
+struct AtTheBar {
+  explicit AtTheBar(const std::string& disturbance, const std::string& away = "")
+      : scene(household_at(3.105, -1.07, "kitchen")),
+        sim(away.empty() ? scene : without(scene, {away}), rules(),
+            disturbance.empty() ? std::vector<world::Disturbance>{}
+                                : world::parse_disturbances(disturbance, "test"),
+            1) {
+    sim.advance(1);
+    eyes = std::make_unique<PerceivingWorld>(sim, camera(), recognizer(), scene, rules(),
+                                             LoopSettings{});
+  }
+  // Search(object) from start to its end, at most 500 ticks.
+  bt::Status search(const std::string& object) {
+    const atl::Atom action{"Search", {object}};
+    bt::Status status = eyes->start(action);
+    for (int tick = 0; tick < 500 && status == bt::Status::Running; ++tick)
+      status = eyes->resume(action);
+    return status;
+  }
+  map::SemanticMap scene;
+  world::KinematicSimulator sim;
+  std::unique_ptr<PerceivingWorld> eyes;
+};
+
+TEST(PerceivingSearch, AnObjectMovedOntoOtherFurnitureOutOfViewIsFound) {
+  AtTheBar at("move:tea>counter_top@tick:1");
+  ASSERT_FALSE(at.eyes->holds({"Located", {"tea"}})) << "the bar was not seen without the tea";
+  EXPECT_EQ(at.search("tea"), bt::Status::Success) << at.eyes->failure_reason();
+  EXPECT_TRUE(at.eyes->holds({"Located", {"tea"}}));
+  EXPECT_TRUE(at.eyes->holds({"On", {"tea", "counter"}}));
+  EXPECT_TRUE(at.eyes->holds({"Near", {"tea"}})) << "the search ends where it saw the tea";
+}
+
+TEST(PerceivingSearch, ASearchOpensAClosedContainerToLookInside) {
+  // The fridge is closed in the scene: the tea goes into it while it is open for a moment.
+  map::SemanticMap scene = household_at(3.105, -1.07, "kitchen");
+  scene.find_location("fridge")->open = true;
+  world::KinematicSimulator sim(
+      scene, rules(),
+      world::parse_disturbances("move:tea>fridge_position_2@tick:1,close:fridge@tick:2", "t"), 1);
+  sim.advance(1);
+  sim.advance(2);
+  ASSERT_EQ(sim.observe().find_location("fridge")->open, false);
+  PerceivingWorld eyes(sim, camera(), recognizer(), scene, rules(), LoopSettings{});
+  const atl::Atom action{"Search", {"tea"}};
+  bt::Status status = eyes.start(action);
+  for (int tick = 0; tick < 500 && status == bt::Status::Running; ++tick)
+    status = eyes.resume(action);
+  EXPECT_EQ(status, bt::Status::Success) << eyes.failure_reason();
+  EXPECT_EQ(sim.observe().find_location("fridge")->open, true);
+  EXPECT_TRUE(eyes.holds({"On", {"tea", "fridge"}}));
+}
+
+TEST(PerceivingSearch, AnObjectNowhereIsNotFoundAfterLookingAtEveryPlaceInOrder) {
+  AtTheBar at("", "tea");  // gone from the world altogether
+  EXPECT_EQ(at.search("tea"), bt::Status::Failure);
+  // Where it was last seen first, then the nearest to it first.
+  EXPECT_EQ(at.eyes->failure_reason(),
+            "Search(tea): tea not found after looking at bar, counter, fridge, table, shelf and "
+            "desk");
+  EXPECT_FALSE(at.eyes->holds({"Located", {"tea"}}));
+}
+
+TEST(PerceivingSearch, AnObjectWhereTheBeliefHasItNeedsNoSearchAndAnUnknownOneFails) {
+  AtTheBar at("");
+  EXPECT_EQ(at.search("water"), bt::Status::Success);
+  EXPECT_EQ(at.search("teapot"), bt::Status::Failure);
+  EXPECT_EQ(at.eyes->failure_reason(), "Search(teapot): teapot is not in the world");
 }
 
 }  // namespace

@@ -773,10 +773,27 @@ TEST(Simulator, RejectsAnInvalidMap) {
   EXPECT_THROW(KinematicSimulator{m}, InputError);
 }
 
+TEST(Simulator, LocatesWhatItHasAndSearchesForNothingElse) {
+  // A belief's missing object keeps its name but has no place: not Located, nothing to find.
+  SemanticMap m = scene("household_service");
+  m.missing.push_back(*m.find_object("tea"));
+  std::erase_if(m.objects, [](const map::Object& o) { return o.id == "tea"; });
+  KinematicSimulator sim(m, load_simulator_config(kData + "/world/simulator.yaml"));
+  EXPECT_TRUE(holds(sim, "Located(milk)"));
+  EXPECT_FALSE(holds(sim, "Located(tea)"));
+  EXPECT_FALSE(holds(sim, "Near(tea)"));
+  EXPECT_FALSE(holds(sim, "On(tea, bar)"));
+  EXPECT_TRUE(holds(sim, "Clear(bar_position_3)")) << "a missing object takes no spot";
+  expect_success(sim, "Search(milk)");
+  const Outcome o = run(sim, "Search(tea)");
+  EXPECT_EQ(o.status, Status::Failure);
+  EXPECT_EQ(o.reason, "Search(tea): tea is not in the world");
+}
+
 TEST(Simulator, NamesItsSkills) {
   EXPECT_EQ(KinematicSimulator::skill_names(),
             (std::vector<std::string>{"Pick", "Place", "PlaceIn", "PutDown", "MoveAway", "Unblock",
-                                      "MoveTo", "OpenDoor"}));
+                                      "MoveTo", "OpenDoor", "Search"}));
 }
 
 // --- CallbackWorld ---------------------------------------------------------------------------

@@ -26,12 +26,15 @@ predicates:
   # Set down on a spot of `to`, taken or not, the obstacle would no longer block the object.
   OutOfWay: {params: [{obstacle: object}, {object: object}, {to: spot}], type: access}
   Within: {params: [{target: entity}, {location: place}], type: placement}
+  # The robot knows where the object is: false for one the camera saw gone from its place.
+  Located: {params: [{object: object}], type: knowledge}
 
 actions:
   Pick:
     params: [{object: object}]
     pre:
       - HandEmpty()
+      - Located(object)
       - Near(object)
       - Open(object)
       - Reachable(object)
@@ -166,6 +169,11 @@ actions:
     params: [{target: entity}]
     post:
       - Near(target)
+    cost: 2
+  Search:  # look for an object where it was last seen first, then further away
+    params: [{object: object}]
+    post:
+      - Located(object)
     cost: 2
   OpenDoor:  # open the container a target is in (or the container itself)
     params: [{target: entity}, {container: container}]

@@ -47,7 +47,7 @@ Atom ActionTemplate::ground(const Term& term, const Atom& action) const {
 
 bool Library::is_of_type(const std::string& id, const TypeSpec& type,
                          const map::SemanticMap& map) const {
-  if (type.objects && map.find_object(id)) return true;
+  if (type.objects && (map.find_object(id) || map.find_missing(id))) return true;
   const map::Location* location = map.find_location(id);
   return location && std::find(type.locations.begin(), type.locations.end(), location->kind) !=
                          type.locations.end();

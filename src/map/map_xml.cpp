@@ -210,7 +210,8 @@ Location read_location(const XMLElement& e, const std::string& source) {
   return l;
 }
 
-Object read_object(const XMLElement& e, const std::string& source) {
+// `missing`: the object is one a belief did not see where it believed it (missing="true").
+Object read_object(const XMLElement& e, const std::string& source, bool& missing) {
   ElementReader r(e, source, kObjectAttributes);
   r.expect_empty();
   Object o;
@@ -224,6 +225,7 @@ Object read_object(const XMLElement& e, const std::string& source) {
   o.size = r.size();
   o.on = r.optional_text("on");
   o.holder = r.optional_text("holder");
+  missing = read_flag(r, "missing").value_or(false);
   o.unknown_attributes = r.unknown();
   return o;
 }
@@ -262,7 +264,9 @@ void read_root(const XMLElement& root, const std::string& source, SemanticMap& m
     } else if (name == "location") {
       map.locations.push_back(read_location(*e, source));
     } else if (name == "object") {
-      map.objects.push_back(read_object(*e, source));
+      bool missing = false;
+      Object o = read_object(*e, source, missing);
+      (missing ? map.missing : map.objects).push_back(std::move(o));
     } else {
       throw InputError(source, e->GetLineNum(),
                        "unknown element <" + std::string(name) +
@@ -409,7 +413,7 @@ std::string write_map(const SemanticMap& map) {
     out += "/>\n";
   }
 
-  for (const Object& o : map.objects) {
+  auto write_object = [&out](const Object& o, bool missing) {
     out += "  <object";
     put(out, "id", o.id);
     put(out, "name", o.name);
@@ -420,9 +424,12 @@ std::string write_map(const SemanticMap& map) {
     if (o.size) put_vec(out, *o.size, "size_");
     put_optional(out, "on", o.on);
     put_optional(out, "holder", o.holder);
+    if (missing) put(out, "missing", std::string_view("true"));
     put_unknown(out, o.unknown_attributes);
     out += "/>\n";
-  }
+  };
+  for (const Object& o : map.objects) write_object(o, false);
+  for (const Object& o : map.missing) write_object(o, true);
 
   out += "</semantic_map>\n";
   return out;

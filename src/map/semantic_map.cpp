@@ -395,6 +395,12 @@ const Object* SemanticMap::find_object(std::string_view id) const {
   return nullptr;
 }
 
+const Object* SemanticMap::find_missing(std::string_view id) const {
+  for (const auto& o : missing)
+    if (o.id == id) return &o;
+  return nullptr;
+}
+
 Object* SemanticMap::find_object(std::string_view id) {
   return const_cast<Object*>(std::as_const(*this).find_object(id));
 }
@@ -410,7 +416,8 @@ Location* SemanticMap::find_location(std::string_view id) {
 }
 
 bool SemanticMap::contains_id(std::string_view id) const {
-  return (!robot.id.empty() && robot.id == id) || find_location(id) || find_object(id);
+  return (!robot.id.empty() && robot.id == id) || find_location(id) || find_object(id) ||
+         find_missing(id);
 }
 
 std::vector<const Object*> SemanticMap::objects_on(std::string_view location_id) const {

@@ -158,16 +158,32 @@ bt::Status PerceivingWorld::after(bt::Status status) {
   return status;
 }
 
-bt::Status PerceivingWorld::start(const Atom& action) { return after(world_.start(reach(action))); }
+bt::Status PerceivingWorld::start(const Atom& action) {
+  failure_.clear();
+  search_.reset();
+  if (searching(action)) return start_search(action.args.front());
+  return after(world_.start(reach(action)));
+}
 
 bt::Status PerceivingWorld::resume(const Atom& action) {
+  failure_.clear();
+  if (searching(action)) return resume_search();
   return after(world_.resume(in_world(action)));
 }
 
 void PerceivingWorld::halt(const Atom& action) {
-  world_.halt(in_world(action));
+  if (searching(action)) {
+    if (search_ && search_->step) world_.halt(*search_->step);
+    search_.reset();
+  } else {
+    world_.halt(in_world(action));
+  }
   feel_gripper();
   perceive();
+}
+
+std::string PerceivingWorld::failure_reason() const {
+  return failure_.empty() ? world_.failure_reason() : failure_;
 }
 
 bool PerceivingWorld::holds(const Atom& condition) const { return belief_->holds(condition); }

@@ -60,7 +60,32 @@ bool Tracker::seen_through(const map::Object& o, const std::vector<PointCloud>& 
                      [&](const PointCloud& c) { return seen_through(o, c); });
 }
 
+namespace {
+
+// The support under o seen bare: returns at the height of o's bottom, inside its footprint
+// (shrunk, for the noise at its edges). Were o there, it would hide that part of the support
+// from every camera above it (from below, the underside of the board it stands on would pass
+// for it). This sees a place empty where nothing stands behind it to return a ray (the far edge
+// of a counter, with the room beyond out of range).
+bool bare_footprint(const map::Object& o, const PointCloud& cloud) {
+  constexpr double kShrink = 0.6, kBand = 0.008;
+  constexpr int kEnough = 5;
+  const map::Vec3 size = o.size.value_or(map::Vec3{0.02, 0.02, 0.02});
+  const double bottom = o.position.z - size.z / 2;
+  if (cloud.origin.z < bottom + size.z) return false;
+  int bare = 0;
+  for (const Point& p : cloud.points)
+    if (p.valid() && std::abs(p.x - o.position.x) < size.x / 2 * kShrink &&
+        std::abs(p.y - o.position.y) < size.y / 2 * kShrink && std::abs(p.z - bottom) < kBand &&
+        ++bare >= kEnough)
+      return true;
+  return false;
+}
+
+}  // namespace
+
 bool Tracker::seen_through(const map::Object& o, const PointCloud& cloud) const {
+  if (bare_footprint(o, cloud)) return true;
   const map::Vec3 to = detail::sub(o.position, cloud.origin);
   const double range = detail::norm(to);
   if (range < 1e-6) return false;
@@ -140,13 +165,14 @@ void Tracker::update(const std::vector<Recognition>& frames,
   };
   // First the objects that stayed put (by color alone: a half-hidden object may fit another
   // shape for a frame); then the one the hand let go (near where the hand was, or where it
-  // fell), wherever it is; then objects that moved a little; last the objects whose place was
+  // fell), wherever it is, or of its color alone near the hand; then objects that moved a little; last the objects whose place was
   // seen empty (moved away), wherever they are.
   const double anywhere = std::numeric_limits<double>::infinity();
   std::vector<std::size_t> settled, lost, gone;
   for (std::size_t b : free) (lost_.count(belief_.objects[b].id) ? lost : settled).push_back(b);
   match(settled, kStill, true);
   match(lost, anywhere, false);
+  match(lost, gate_, true);  // set down where the camera sees it from one side only (a fridge)
   match(settled, gate_, false);
   std::vector<bool> through(belief_.objects.size());  // unmatched, and its place seen empty
   for (std::size_t b : settled) {
@@ -155,6 +181,16 @@ void Tracker::update(const std::vector<Recognition>& frames,
     if (through[b]) gone.push_back(b);
   }
   match(gone, anywhere, false);
+  std::vector<bool> unseen(belief_.objects.size());  // believed where the camera could not see
+  for (std::size_t b : settled) unseen[b] = !belief_used[b] && !through[b];
+  for (std::size_t s = 0; s < seen.objects.size(); ++s) {
+    if (seen_used[s]) continue;
+    if (const auto b = moved_out_of_view(seen.objects, s, seen_used, unseen)) {
+      belief_used[*b] = seen_used[s] = true;
+      unseen[*b] = false;
+      match_of[s] = *b;
+    }
+  }
 
   map::SemanticMap next = belief_;
   next.objects.clear();
@@ -181,7 +217,33 @@ void Tracker::update(const std::vector<Recognition>& frames,
     next.objects.push_back(seen_at(belief_.objects[*match_of[s]], d));
   }
   for (const Detection* d : fresh) next.objects.push_back(identified(*d, fresh, next));
+  next.missing = std::move(belief_.missing);  // identified() and set_missing() changed them
   belief_ = std::move(next);
+}
+
+// A named detection that no believed object matched, where the one believed object of its name
+// that fits it stands out of view: that object, moved (a person took it to other furniture),
+// not a second one. Not when a missing object fits the detection too, or another unmatched
+// detection fits the object: then identified() decides, or it stays a new object.
+std::optional<std::size_t> Tracker::moved_out_of_view(const std::vector<Detection>& seen,
+                                                      std::size_t s,
+                                                      const std::vector<bool>& seen_used,
+                                                      const std::vector<bool>& unseen) const {
+  const Detection& d = seen[s];
+  if (!named(d.name)) return std::nullopt;
+  std::optional<std::size_t> only;
+  for (std::size_t b = 0; b < belief_.objects.size(); ++b) {
+    const map::Object& o = belief_.objects[b];
+    if (!unseen[b] || !named(o.name) || !fits(o, d)) continue;
+    if (only) return std::nullopt;
+    only = b;
+  }
+  auto fits_d = [&](const map::Object& m) { return fits(m, d); };
+  if (!only || std::any_of(belief_.missing.begin(), belief_.missing.end(), fits_d))
+    return std::nullopt;
+  for (std::size_t e = 0; e < seen.size(); ++e)
+    if (e != s && !seen_used[e] && fits(belief_.objects[*only], seen[e])) return std::nullopt;
+  return only;
 }
 
 bool Tracker::fits(const map::Object& o, const Detection& d) const {
@@ -196,30 +258,30 @@ bool Tracker::fits(const map::Object& o, const Detection& d) const {
 map::Object Tracker::identified(const Detection& d, const std::vector<const Detection*>& fresh,
                                 const map::SemanticMap& next) {
   std::vector<std::string> could_be;
-  auto one = missing_.end();
-  for (auto it = missing_.begin(); it != missing_.end(); ++it)
+  auto one = belief_.missing.end();
+  for (auto it = belief_.missing.begin(); it != belief_.missing.end(); ++it)
     if (fits(*it, d)) could_be.push_back(it->id), one = it;
   auto fits_one = [&](const Detection* e) { return fits(*one, *e); };
   const bool sure =
       could_be.size() == 1 && std::count_if(fresh.begin(), fresh.end(), fits_one) == 1;
   if (sure) {
     map::Object o = seen_at(*one, d);
-    missing_.erase(one);
+    belief_.missing.erase(one);
     report_.found_again.push_back(o.id);
     return o;
   }
   map::SemanticMap every = next;
   every.objects.insert(every.objects.end(), belief_.objects.begin(), belief_.objects.end());
-  every.objects.insert(every.objects.end(), missing_.begin(), missing_.end());
+  every.objects.insert(every.objects.end(), belief_.missing.begin(), belief_.missing.end());
   map::Object o = to_object(d, fresh_id(every, d));
   if (!could_be.empty()) report_.ambiguous.push_back({o.id, could_be});
   return o;
 }
 
 void Tracker::set_missing(const map::Object& o) {
-  std::erase_if(missing_, [&](const map::Object& m) { return m.id == o.id; });
-  missing_.push_back(o);
-  if (missing_.size() > kMostMissing) missing_.erase(missing_.begin());
+  std::erase_if(belief_.missing, [&](const map::Object& m) { return m.id == o.id; });
+  belief_.missing.push_back(o);
+  if (belief_.missing.size() > kMostMissing) belief_.missing.erase(belief_.missing.begin());
   report_.missing.push_back(o.id);
 }
 

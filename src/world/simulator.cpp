@@ -108,6 +108,9 @@ bool holds_blocks(const Geometry& g, const Atom& a) {
 
 bool holds_near(const Geometry& g, const Atom& a) { return g.near(a.args[0]); }
 
+// The world knows where an object is when it has it (a belief's missing objects it has not).
+bool holds_located(const Geometry& g, const Atom& a) { return g.object(a.args[0]) != nullptr; }
+
 bool holds_open(const Geometry& g, const Atom& a) {
   return exists(g, a.args[0]) && g.open(a.args[0]);
 }
@@ -151,7 +154,7 @@ struct Predicate {
   bool (*holds)(const Geometry&, const Atom&);
 };
 
-constexpr std::array<Predicate, 11> kPredicates{{
+constexpr std::array<Predicate, 12> kPredicates{{
     {"On", 2, holds_on},
     {"Clear", 1, holds_clear},
     {"Holding", 1, holds_holding},
@@ -163,6 +166,7 @@ constexpr std::array<Predicate, 11> kPredicates{{
     {"Within", 2, holds_within},
     {"Aside", 2, holds_aside},
     {"OutOfWay", 3, holds_out_of_way},
+    {"Located", 1, holds_located},
 }};
 
 std::string arity_text(std::string_view name, std::size_t arity) {
@@ -251,6 +255,11 @@ std::string why_not_move_to(const Geometry& g, const Atom& a) {
   return exists(g, a.args[0]) ? "" : missing(a.args[0]);
 }
 
+// The simulator knows where its objects are: a search finds one it has where it is.
+std::string why_not_search(const Geometry& g, const Atom& a) {
+  return g.object(a.args[0]) ? "" : missing(a.args[0]);
+}
+
 std::string why_not_open_door(const Geometry& g, const Atom& a) {
   const Location* c = g.location(a.args[1]);
   if (!c || c->kind != map::LocationKind::Container)
@@ -265,6 +274,7 @@ enum class Motion {
   SetAside,  // ... one from which it no longer blocks the second argument
   Drive,     // the base to argument `at`, base_speed metres a tick
   Open,      // the container `at`
+  Look,      // nothing moves
 };
 
 // The simulator's skills: an ATL action names one with `skill` (atl.md).
@@ -276,7 +286,7 @@ struct Skill {
   std::size_t at = 0;  // the argument naming the place the skill acts on
 };
 
-constexpr std::array<Skill, 8> kSkills{{
+constexpr std::array<Skill, 9> kSkills{{
     {"Pick", 1, why_not_pick, Motion::PickUp},
     {"Place", 2, why_not_place, Motion::SetDown, 1},
     {"PlaceIn", 3, why_not_place_in, Motion::SetDown, 2},
@@ -285,6 +295,7 @@ constexpr std::array<Skill, 8> kSkills{{
     {"Unblock", 3, why_not_relocate, Motion::SetAside, 2},
     {"MoveTo", 1, why_not_move_to, Motion::Drive, 0},
     {"OpenDoor", 2, why_not_open_door, Motion::Open, 1},
+    {"Search", 1, why_not_search, Motion::Look},
 }};
 
 template <typename Table>
@@ -470,6 +481,8 @@ void KinematicSimulator::finish(const Atom& action) {
       break;
     case Motion::Open:
       state_.find_location(args[s.at])->open = true;
+      break;
+    case Motion::Look:
       break;
   }
 }

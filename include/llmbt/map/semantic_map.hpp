@@ -47,9 +47,9 @@ inline constexpr std::array<std::string_view, 6> kRobotAttributes{"id", "kind", 
 inline constexpr std::array<std::string_view, 12> kLocationAttributes{
     "id", "name",   "kind",   "parent", "x",    "y",
     "z",  "size_x", "size_y", "size_z", "open", "generated"};
-inline constexpr std::array<std::string_view, 13> kObjectAttributes{
-    "id", "name",   "color",  "shape",  "category", "x",     "y",
-    "z",  "size_x", "size_y", "size_z", "on",       "holder"};
+inline constexpr std::array<std::string_view, 14> kObjectAttributes{
+    "id", "name",   "color",  "shape",  "category", "x",      "y",
+    "z",  "size_x", "size_y", "size_z", "on",       "holder", "missing"};
 
 /// Attributes the schema does not define, as name/value pairs in file order; they survive a
 /// read/write round trip unchanged.
@@ -105,14 +105,20 @@ class SemanticMap {
   Robot robot;
   std::vector<Location> locations;  ///< in file order
   std::vector<Object> objects;      ///< in file order
-  int line = 0;                     ///< of the root element
+  /// Objects a belief knows of but did not see where it believed them (perception): they keep
+  /// their names for the tree and their last known place, and take part in no geometry, so no
+  /// condition about where they are holds until they are seen again. Written `missing="true"`.
+  std::vector<Object> missing;
+  int line = 0;  ///< of the root element
 
   /// nullptr when absent. Pointers stay valid until `locations` / `objects` change size.
   const Object* find_object(std::string_view id) const;
   Object* find_object(std::string_view id);
   const Location* find_location(std::string_view id) const;
   Location* find_location(std::string_view id);
-  /// True when `id` names the robot, a location or an object.
+  /// nullptr when `id` is not a missing object.
+  const Object* find_missing(std::string_view id) const;
+  /// True when `id` names the robot, a location or an object (missing ones too).
   bool contains_id(std::string_view id) const;
 
   /// Objects whose `on` is `location_id` (only direct support), in file order.

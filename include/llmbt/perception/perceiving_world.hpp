@@ -14,12 +14,18 @@
 //                   the belief gives (what a robot reaching there would grasp); a frame follows
 //                   every action that ends
 //   observe()       the belief
+//   Search(x)       carried out here, not by the world: for an object the belief has missing,
+//                   drive to each piece of furniture and container in turn (the one it was
+//                   last seen on, then the others nearest its last place first), open a
+//                   closed container when the hand is free, look, until the camera sees it
+//                   again; else fail with "x not found after looking at ..."
 //
 //   PerceivingWorld eyes(sim, camera, recognizer, scene_file_map, {5, seed});
 
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +43,12 @@ struct LoopSettings {
   int every_ticks = 5;           ///< a frame at least this often
   std::uint64_t seed = 1;        ///< of the camera's noise; frame k uses seed + k
   double match_distance = 0.05;  ///< an action's object: the world's object this near the belief's
+  /// The skill carried out here (one argument: the object), and the world's skills it uses:
+  /// driving next to a target, and opening a container (target, container). The defaults are
+  /// the simulator's names (src/world/README.md).
+  std::string search_skill = "Search";
+  std::string drive_skill = "MoveTo";
+  std::string open_skill = "OpenDoor";
 };
 
 /// What the loop did, for the run's report.
@@ -64,7 +76,7 @@ class PerceivingWorld : public world::World {
   bt::Status start(const Atom& action) override;
   bt::Status resume(const Atom& action) override;
   void halt(const Atom& action) override;
-  std::string failure_reason() const override { return world_.failure_reason(); }
+  std::string failure_reason() const override;
   std::vector<world::WorldEvent> advance(std::uint64_t tick) override;
   map::SemanticMap observe() const override { return tracker_.belief(); }
   /// The belief with the world's rules: BTs Update looks ahead in what the robot believes.
@@ -82,6 +94,21 @@ class PerceivingWorld : public world::World {
   void feel_gripper();
   bt::Status after(bt::Status status);
   Atom reach(const Atom& action);
+  // Search (perceiving_search.cpp).
+  bt::Status start_search(const std::string& object);
+  bt::Status resume_search();
+  bt::Status search_from(bt::Status step);
+  bt::Status not_found();
+  bool searching(const Atom& action) const;
+
+  struct Search {
+    std::string object;
+    std::vector<std::string> places;  ///< to look at, in order
+    std::size_t next = 0;             ///< the next of them
+    std::vector<std::string> looked;  ///< looked at so far
+    std::optional<Atom> step;         ///< the world's skill running for it (a drive, an open)
+    bool opened = false;              ///< the current place's door was asked open
+  };
 
   world::World& world_;
   const Camera& camera_;
@@ -95,6 +122,8 @@ class PerceivingWorld : public world::World {
   std::uint64_t last_frame_tick_ = 0;
   LoopStats stats_;
   std::vector<world::WorldEvent> notes_;  ///< of the looks since the last advance
+  std::optional<Search> search_;
+  std::string failure_;  ///< why the last search failed, empty otherwise
 };
 
 }  // namespace llmbt::perception

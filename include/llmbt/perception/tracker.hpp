@@ -17,6 +17,9 @@
 // taken to be it: it gets a fresh id, the candidates stay missing, and the update says so
 // (`report().ambiguous`), so nothing is asked and the trace shows the choice not made.
 //
+// A named detection no one matched, when the one believed object of that name that fits it
+// stands out of view (its place not seen), is that object moved there, not a second one.
+//
 // Held objects are not seen (the camera leaves the hand out): the gripper says which object is
 // held (set_held), and where the hand is.
 
@@ -63,8 +66,9 @@ class Tracker {
   void set_places(const map::SemanticMap& world);
 
   const map::SemanticMap& belief() const { return belief_; }
-  /// Believed objects dropped and not seen since (at their last known place), oldest first.
-  const std::vector<map::Object>& missing() const { return missing_; }
+  /// Believed objects dropped and not seen since (at their last known place), oldest first;
+  /// the belief's `missing`.
+  const std::vector<map::Object>& missing() const { return belief_.missing; }
   /// The latest update's changes.
   const TrackerReport& report() const { return report_; }
 
@@ -72,6 +76,9 @@ class Tracker {
   bool seen_through(const map::Object& o, const PointCloud& cloud) const;
   bool seen_through(const map::Object& o, const std::vector<PointCloud>& clouds) const;
   bool fits(const map::Object& o, const Detection& d) const;
+  std::optional<std::size_t> moved_out_of_view(const std::vector<Detection>& seen, std::size_t s,
+                                               const std::vector<bool>& seen_used,
+                                               const std::vector<bool>& unseen) const;
   map::Object identified(const Detection& d, const std::vector<const Detection*>& fresh,
                          const map::SemanticMap& next);
   void set_missing(const map::Object& o);
@@ -80,7 +87,6 @@ class Tracker {
   Catalog catalog_;
   double gate_;
   std::set<std::string> lost_;  ///< released by the hand, not seen since
-  std::vector<map::Object> missing_;
   TrackerReport report_;
 };
 
