@@ -165,8 +165,8 @@ void Tracker::update(const std::vector<Recognition>& frames,
   };
   // First the objects that stayed put (by color alone: a half-hidden object may fit another
   // shape for a frame); then the one the hand let go (near where the hand was, or where it
-  // fell), wherever it is, or of its color alone near the hand; then objects that moved a little; last the objects whose place was
-  // seen empty (moved away), wherever they are.
+  // fell), wherever it is, or of its color alone near the hand; then objects that moved a little;
+  // last the objects whose place was seen empty (moved away), wherever they are.
   const double anywhere = std::numeric_limits<double>::infinity();
   std::vector<std::size_t> settled, lost, gone;
   for (std::size_t b : free) (lost_.count(belief_.objects[b].id) ? lost : settled).push_back(b);
