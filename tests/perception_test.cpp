@@ -600,13 +600,38 @@ TEST(MobileCamera, ANamedObjectSeenElsewhereWhileItsPlaceIsOutOfViewWasMovedTher
   EXPECT_EQ(milks, 1) << "a second milk was made";
 }
 
-// --- PerceivingWorld's Search --------------------------------------------------------------------
-
 const world::SimulatorConfig& rules() {
   static const world::SimulatorConfig r =
       world::load_simulator_config(data("world/simulator.yaml"));
   return r;
 }
+
+TEST(MobileCamera, ABoxSetOnAFlatBarStandsOnItInTheBelief) {
+  // The box hides most of the chocolate under it; its points reach down to the table. The
+  // belief has it on top of the chocolate, as the world has it, so Pick knows it is blocked.
+  const map::SemanticMap before = household_at(-0.3, 0.7, "living_room");
+  map::SemanticMap world = before;
+  map::Object lid = cube("obstacle_1", "grey", {0.5, 0.7, 0.80}, 0.06, "table_position_1");
+  lid.name = "obstacle";
+  lid.shape = "cuboid";
+  world.objects.push_back(lid);
+  Tracker tracker(before, catalog());
+  const Look l = look_around(world, before);
+  tracker.update(l.frames, l.clouds);
+  const map::SemanticMap& b = tracker.belief();
+  const auto grey = std::find_if(b.objects.begin(), b.objects.end(),
+                                 [](const map::Object& o) { return o.color == "grey"; });
+  ASSERT_NE(grey, b.objects.end());
+  const map::Object* chocolate = b.find_object("chocolate");
+  ASSERT_NE(chocolate, nullptr);
+  EXPECT_NEAR(grey->position.z - grey->size->z / 2, chocolate->position.z + chocolate->size->z / 2,
+              1e-9);
+  const world::KinematicSimulator model(b, rules());
+  EXPECT_TRUE(model.holds({"Blocks", {grey->id, "chocolate"}}));
+  EXPECT_FALSE(model.holds({"Reachable", {"chocolate"}}));
+}
+
+// --- PerceivingWorld's Search --------------------------------------------------------------------
 
 // The robot at the bar, where the belief (the scene) has the tea; in the world a person has
 // moved it by `disturbance` (or taken it away: "") before the first look.

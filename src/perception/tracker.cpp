@@ -13,12 +13,14 @@ namespace {
 
 constexpr double kStill = 0.05;  // an object that did not move is seen this near its place
 
+// How much two intervals, each given by its centre and length, share.
+double shared(double ca, double la, double cb, double lb) {
+  return std::max(0.0, std::min(ca + la / 2, cb + lb / 2) - std::max(ca - la / 2, cb - lb / 2));
+}
+
 // The boxes of a believed object and a detection share more than a third of the smaller.
 bool overlap(const map::Object& o, const Detection& d) {
   const map::Vec3 a = o.size.value_or(map::Vec3{}), b = d.size;
-  auto shared = [](double ca, double sa, double cb, double sb) {
-    return std::max(0.0, std::min(ca + sa / 2, cb + sb / 2) - std::max(ca - sa / 2, cb - sb / 2));
-  };
   const double v = shared(o.position.x, a.x, d.centre.x, b.x) *
                    shared(o.position.y, a.y, d.centre.y, b.y) *
                    shared(o.position.z, a.z, d.centre.z, b.z);
@@ -80,6 +82,30 @@ bool bare_footprint(const map::Object& o, const PointCloud& cloud) {
         ++bare >= kEnough)
       return true;
   return false;
+}
+
+// b's box reaches down into o's (b's bottom under o's top) over most of o or b's footprint:
+// b stands on o, which the camera saw only in part (a flat bar of chocolate under a box: the
+// box's sides hide it, and its points reach down to the table). Raised to stand on o's top, b is
+// on top of o in the belief as it is in the world.
+void stand_on_what_is_under(map::SemanticMap& m) {
+  constexpr double kLeastShared = 1.0 / 3, kEps = 1e-3;
+  auto box = [](const map::Object& o) { return o.size.value_or(map::Vec3{}); };
+  for (map::Object& b : m.objects) {
+    for (const map::Object& o : m.objects) {
+      if (&b == &o || b.holder || o.holder) continue;
+      const map::Vec3 sb = box(b), so = box(o);
+      const double b_bottom = b.position.z - sb.z / 2, b_top = b.position.z + sb.z / 2;
+      const double o_bottom = o.position.z - so.z / 2, o_top = o.position.z + so.z / 2;
+      if (!(b_top > o_top + kEps && b_bottom < o_top - kEps && b_bottom > o_bottom - kEps))
+        continue;
+      const double area = shared(b.position.x, sb.x, o.position.x, so.x) *
+                          shared(b.position.y, sb.y, o.position.y, so.y);
+      if (area < kLeastShared * std::min(sb.x * sb.y, so.x * so.y)) continue;
+      b.size = map::Vec3{sb.x, sb.y, b_top - o_top};
+      b.position.z = (o_top + b_top) / 2;
+    }
+  }
 }
 
 }  // namespace
@@ -218,6 +244,7 @@ void Tracker::update(const std::vector<Recognition>& frames,
   }
   for (const Detection* d : fresh) next.objects.push_back(identified(*d, fresh, next));
   next.missing = std::move(belief_.missing);  // identified() and set_missing() changed them
+  stand_on_what_is_under(next);
   belief_ = std::move(next);
 }
 
