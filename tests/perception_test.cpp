@@ -491,6 +491,89 @@ TEST(Tracker, AMissingObjectOfAnotherSizeIsNotTheOneSeen) {
   EXPECT_EQ(tracker.missing().size(), 1u);
 }
 
+// A detection as the recognizer gives it, for looks made up by hand (an empty cloud: no place is
+// seen through).
+Detection detection(std::string name, std::string color, ShapeClass shape, map::Vec3 centre,
+                    map::Vec3 size, std::string support) {
+  Detection d;
+  d.name = std::move(name);
+  d.color = std::move(color);
+  d.shape_class = shape;
+  d.shape = shape == ShapeClass::Cylinder ? "cylinder" : "box";
+  d.centre = centre;
+  d.size = size;
+  d.support = std::move(support);
+  return d;
+}
+
+void see_only(Tracker& tracker, std::vector<Detection> seen) {
+  Recognition r;
+  r.objects = std::move(seen);
+  tracker.update(r, PointCloud{});
+}
+
+TEST(Tracker, AFreshIdThatTurnsOutToBeAMissingObjectGivesWayToIt) {
+  // A bottle seen in part far from where the belief has it gets an id of its own; then its place
+  // is taken by something else (it is missing), and the part-seen one, seen whole now, fits it.
+  map::SemanticMap scene = cargo();
+  scene.objects.clear();
+  map::Object water = cube("water", "blue", {0.6, 0.2, 0.45}, 0.07, "position_15");
+  water.name = "water";
+  water.shape = "cylinder";
+  water.size = map::Vec3{0.07, 0.07, 0.25};
+  scene.objects.push_back(water);
+  Tracker tracker(scene, catalog());
+  const map::Vec3 far{0.3, -0.3, 0.45};
+  see_only(tracker,
+           {detection("unknown", "blue", ShapeClass::Box, far, {0.07, 0.07, 0.07}, "position_1")});
+  ASSERT_EQ(tracker.belief().objects.size(), 2u);
+  const std::string made = tracker.belief().objects.back().id;
+  EXPECT_NE(made, "water");
+  see_only(
+      tracker,
+      {detection("box", "red", ShapeClass::Box, water.position, {0.1, 0.1, 0.25}, "position_15"),
+       detection("water", "blue", ShapeClass::Cylinder, far, {0.07, 0.07, 0.25}, "position_1")});
+  const map::Object* back = tracker.belief().find_object("water");
+  ASSERT_NE(back, nullptr) << "the made id kept the bottle";
+  EXPECT_EQ(back->position, far);
+  EXPECT_EQ(tracker.belief().find_object(made), nullptr);
+  EXPECT_TRUE(tracker.missing().empty());
+  EXPECT_EQ(tracker.report().found_again, std::vector<std::string>{"water"});
+}
+
+TEST(Tracker, AnUnnamedDetectionOfAnotherShapeClassMayStillBeTheMissingOne) {
+  // A carton seen edge-on reads as a cylinder, and so as nothing the catalog names.
+  map::SemanticMap scene = cargo();
+  scene.objects.clear();
+  map::Object milk = cube("milk", "white", {0.6, 0.2, 0.425}, 0.07, "position_15");
+  milk.name = "milk";
+  milk.shape = "cuboid";
+  milk.size = map::Vec3{0.07, 0.07, 0.2};
+  scene.objects.push_back(milk);
+  Tracker tracker(scene, catalog());
+  see_only(tracker, {detection("box", "red", ShapeClass::Box, milk.position, {0.1, 0.1, 0.2},
+                               "position_15")});
+  ASSERT_EQ(tracker.missing().size(), 1u);
+  const map::Vec3 elsewhere{0.3, -0.3, 0.425};
+  see_only(tracker, {detection("unknown", "white", ShapeClass::Cylinder, elsewhere,
+                               {0.08, 0.08, 0.2}, "position_1")});
+  EXPECT_EQ(tracker.report().found_again, std::vector<std::string>{"milk"});
+  ASSERT_NE(tracker.belief().find_object("milk"), nullptr);
+  EXPECT_EQ(tracker.belief().find_object("milk")->position, elsewhere);
+}
+
+TEST(Tracker, ASliverIsNoObjectAndTakesNoOnesPlace) {
+  // The edge of a bottle seen past a panel: 2 mm across. It neither becomes an object nor
+  // crowds the bottle out of its place.
+  map::SemanticMap scene = cargo();
+  Tracker tracker(scene, catalog());
+  const map::Object& o = scene.objects.front();
+  see_only(tracker,
+           {detection("unknown", "grey", ShapeClass::Box, o.position, {0.002, 0.02, 0.04}, *o.on)});
+  EXPECT_EQ(tracker.belief().objects.size(), scene.objects.size());
+  EXPECT_TRUE(tracker.missing().empty());
+}
+
 // --- a mobile robot's look: several views at one moment -------------------------------------
 
 map::SemanticMap household_at(double x, double y, const std::string& room) {
@@ -658,6 +741,24 @@ struct AtTheBar {
   world::KinematicSimulator sim;
   std::unique_ptr<PerceivingWorld> eyes;
 };
+
+TEST(PerceivingSearch, ADriveToAnObjectGoesWhereTheBeliefHasIt) {
+  // In the living room: the tea went from the bar to the counter unseen. MoveTo(tea) takes the
+  // robot to the bar, where it believes the tea is, and there it sees the tea gone.
+  const map::SemanticMap scene = household_at(-0.8, 0.6, "living_room");
+  world::KinematicSimulator sim(scene, rules(),
+                                world::parse_disturbances("move:tea>counter_top@tick:1", "t"), 1);
+  sim.advance(1);
+  PerceivingWorld eyes(sim, camera(), recognizer(), scene, rules(), LoopSettings{});
+  const atl::Atom drive{"MoveTo", {"tea"}};
+  bt::Status status = eyes.start(drive);
+  for (int tick = 0; tick < 100 && status == bt::Status::Running; ++tick)
+    status = eyes.resume(drive);
+  ASSERT_EQ(status, bt::Status::Success) << eyes.failure_reason();
+  EXPECT_TRUE(sim.holds({"Near", {"bar_position_3"}}));
+  EXPECT_FALSE(sim.holds({"Near", {"tea"}})) << "it drove to the tea the world has";
+  EXPECT_FALSE(eyes.holds({"Located", {"tea"}}));
+}
 
 TEST(PerceivingSearch, AnObjectMovedOntoOtherFurnitureOutOfViewIsFound) {
   AtTheBar at("move:tea>counter_top@tick:1");

@@ -134,11 +134,14 @@ Atom PerceivingWorld::in_world(const Atom& atom) const {
   return out;
 }
 
-// The action's objects are the world's objects where the belief puts them.
+// The action's objects are the world's objects where the belief puts them. A drive to an object
+// the world has nowhere near there goes to where the belief has it (its support): the robot goes
+// where it thinks the thing is, and looks.
 Atom PerceivingWorld::reach(const Atom& action) {
   const map::SemanticMap truth = world_.observe();
-  for (const std::string& arg : action.args) {
-    const map::Object* believed = tracker_.belief().find_object(arg);
+  Atom out = in_world(action);
+  for (std::size_t i = 0; i < action.args.size(); ++i) {
+    const map::Object* believed = tracker_.belief().find_object(action.args[i]);
     if (!believed) continue;
     const map::Object* nearest = nullptr;
     double best = settings_.match_distance;
@@ -147,12 +150,16 @@ Atom PerceivingWorld::reach(const Atom& action) {
       const double d = detail::distance(o.position, believed->position);
       if (d <= best) best = d, nearest = &o;
     }
-    if (nearest) world_id_[arg] = nearest->id;
+    if (nearest)
+      out.args[i] = world_id_[action.args[i]] = nearest->id;
+    else if (action.name == settings_.drive_skill && believed->on)
+      out.args[i] = *believed->on;
   }
-  return in_world(action);
+  return out;
 }
 
 bt::Status PerceivingWorld::after(bt::Status status) {
+  if (status != bt::Status::Running) sent_.reset();
   feel_gripper();
   if (status != bt::Status::Running) perceive();
   return status;
@@ -162,13 +169,18 @@ bt::Status PerceivingWorld::start(const Atom& action) {
   failure_.clear();
   search_.reset();
   if (searching(action)) return start_search(action.args.front());
-  return after(world_.start(reach(action)));
+  sent_ = {action, reach(action)};
+  return after(world_.start(sent_->second));
 }
 
 bt::Status PerceivingWorld::resume(const Atom& action) {
   failure_.clear();
   if (searching(action)) return resume_search();
-  return after(world_.resume(in_world(action)));
+  return after(world_.resume(sent(action)));
+}
+
+Atom PerceivingWorld::sent(const Atom& action) const {
+  return sent_ && sent_->first == action ? sent_->second : in_world(action);
 }
 
 void PerceivingWorld::halt(const Atom& action) {
@@ -176,8 +188,9 @@ void PerceivingWorld::halt(const Atom& action) {
     if (search_ && search_->step) world_.halt(*search_->step);
     search_.reset();
   } else {
-    world_.halt(in_world(action));
+    world_.halt(sent(action));
   }
+  sent_.reset();
   feel_gripper();
   perceive();
 }

@@ -11,7 +11,12 @@ namespace llmbt::perception {
 
 namespace {
 
-constexpr double kStill = 0.05;  // an object that did not move is seen this near its place
+constexpr double kStill = 0.05;    // an object that did not move is seen this near its place
+constexpr double kSliver = 0.005;  // a detection this narrow across is an edge seen past something
+
+// Too narrow to say which object it is, or that another is not there: the edge of a bottle seen
+// past a fridge's panel or a box in front of it. The tracker leaves such detections out.
+bool sliver(const Detection& d) { return std::min(d.size.x, d.size.y) < kSliver; }
 
 // How much two intervals, each given by its centre and length, share.
 double shared(double ca, double la, double cb, double lb) {
@@ -142,8 +147,12 @@ Recognition merged(const std::vector<Recognition>& frames) {
   Recognition all;
   for (const Recognition& frame : frames) {
     const std::size_t first_new = all.objects.size();
-    std::vector<std::size_t> index;  // frame's detection -> its place in `all`
+    std::vector<std::optional<std::size_t>> index;  // frame's detection -> its place in `all`
     for (const Detection& d : frame.objects) {
+      if (sliver(d)) {
+        index.emplace_back();
+        continue;
+      }
       const auto same =
           std::find_if(all.objects.begin(), all.objects.end(), [&](const Detection& k) {
             return k.color == d.color && detail::distance(k.centre, d.centre) <= kStill;
@@ -159,17 +168,18 @@ Recognition merged(const std::vector<Recognition>& frames) {
 
 }  // namespace
 
-void Tracker::update(const std::vector<Recognition>& frames,
-                     const std::vector<PointCloud>& clouds) {
-  report_ = {};
-  const Recognition seen = merged(frames);
-  std::vector<std::size_t> free;  // believed objects a detection may match
-  for (std::size_t i = 0; i < belief_.objects.size(); ++i)
-    if (!belief_.objects[i].holder) free.push_back(i);
-  std::vector<bool> belief_used(belief_.objects.size()), seen_used(seen.objects.size());
-  std::vector<std::optional<std::size_t>> match_of(seen.objects.size());
+// Which believed object each detection is. First the objects that stayed put (by color alone:
+// a half-hidden object may fit another shape for a frame); then the one the hand let go (near
+// where the hand was, or where it fell), wherever it is, or of its color alone near the hand;
+// then objects that moved a little; then the objects whose place was seen empty (moved away),
+// wherever they are; last a named object out of view, seen elsewhere.
+Tracker::Matches Tracker::match(const Recognition& seen,
+                                const std::vector<PointCloud>& clouds) const {
+  Matches m{std::vector<std::optional<std::size_t>>(seen.objects.size()),
+            std::vector<bool>(belief_.objects.size()), std::vector<bool>(belief_.objects.size())};
+  std::vector<bool> seen_used(seen.objects.size());
   // Pairs within `gate`, closest first; `any_shape`: the shape class need not agree.
-  auto match = [&](const std::vector<std::size_t>& candidates, double gate, bool any_shape) {
+  auto pair_up = [&](const std::vector<std::size_t>& candidates, double gate, bool any_shape) {
     std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;  // distance, belief, seen
     for (std::size_t b : candidates) {
       const map::Object& o = belief_.objects[b];
@@ -184,50 +194,54 @@ void Tracker::update(const std::vector<Recognition>& frames,
     }
     std::sort(pairs.begin(), pairs.end());
     for (const auto& [distance, b, s] : pairs) {
-      if (belief_used[b] || seen_used[s]) continue;
-      belief_used[b] = seen_used[s] = true;
-      match_of[s] = b;
+      if (m.used[b] || seen_used[s]) continue;
+      m.used[b] = seen_used[s] = true;
+      m.of[s] = b;
     }
   };
-  // First the objects that stayed put (by color alone: a half-hidden object may fit another
-  // shape for a frame); then the one the hand let go (near where the hand was, or where it
-  // fell), wherever it is, or of its color alone near the hand; then objects that moved a little;
-  // last the objects whose place was seen empty (moved away), wherever they are.
   const double anywhere = std::numeric_limits<double>::infinity();
   std::vector<std::size_t> settled, lost, gone;
-  for (std::size_t b : free) (lost_.count(belief_.objects[b].id) ? lost : settled).push_back(b);
-  match(settled, kStill, true);
-  match(lost, anywhere, false);
-  match(lost, gate_, true);  // set down where the camera sees it from one side only (a fridge)
-  match(settled, gate_, false);
-  std::vector<bool> through(belief_.objects.size());  // unmatched, and its place seen empty
+  for (std::size_t b = 0; b < belief_.objects.size(); ++b)
+    if (!belief_.objects[b].holder)
+      (lost_.count(belief_.objects[b].id) ? lost : settled).push_back(b);
+  pair_up(settled, kStill, true);
+  pair_up(lost, anywhere, false);
+  pair_up(lost, gate_, true);  // set down where the camera sees it from one side only (a fridge)
+  pair_up(settled, gate_, false);
   for (std::size_t b : settled) {
-    if (belief_used[b]) continue;
-    through[b] = seen_through(belief_.objects[b], clouds);
-    if (through[b]) gone.push_back(b);
+    if (m.used[b]) continue;
+    m.through[b] = seen_through(belief_.objects[b], clouds);
+    if (m.through[b]) gone.push_back(b);
   }
-  match(gone, anywhere, false);
+  pair_up(gone, anywhere, false);
   std::vector<bool> unseen(belief_.objects.size());  // believed where the camera could not see
-  for (std::size_t b : settled) unseen[b] = !belief_used[b] && !through[b];
+  for (std::size_t b : settled) unseen[b] = !m.used[b] && !m.through[b];
   for (std::size_t s = 0; s < seen.objects.size(); ++s) {
     if (seen_used[s]) continue;
     if (const auto b = moved_out_of_view(seen.objects, s, seen_used, unseen)) {
-      belief_used[*b] = seen_used[s] = true;
+      m.used[*b] = seen_used[s] = true;
       unseen[*b] = false;
-      match_of[s] = *b;
+      m.of[s] = *b;
     }
   }
+  return m;
+}
 
+void Tracker::update(const std::vector<Recognition>& frames,
+                     const std::vector<PointCloud>& clouds) {
+  report_ = {};
+  const Recognition seen = merged(frames);
+  const Matches m = match(seen, clouds);
   map::SemanticMap next = belief_;
   next.objects.clear();
   for (std::size_t i = 0; i < belief_.objects.size(); ++i) {
     const map::Object& o = belief_.objects[i];
-    if (belief_used[i]) continue;  // comes with its detection below
+    if (m.used[i]) continue;  // comes with its detection below
     // Held, or lost and still not seen: as believed. Otherwise kept unless seen to be gone or
     // standing where a seen object stands (two things cannot share a place).
     const bool crowded = std::any_of(seen.objects.begin(), seen.objects.end(),
                                      [&](const Detection& d) { return overlap(o, d); });
-    if (o.holder || lost_.count(o.id) || (!through[i] && !crowded))
+    if (o.holder || lost_.count(o.id) || (!m.through[i] && !crowded))
       next.objects.push_back(o);
     else
       set_missing(o);
@@ -235,17 +249,41 @@ void Tracker::update(const std::vector<Recognition>& frames,
   std::vector<const Detection*> fresh;
   for (std::size_t s = 0; s < seen.objects.size(); ++s) {
     const Detection& d = seen.objects[s];
-    if (!match_of[s]) {
+    if (!m.of[s]) {
       fresh.push_back(&d);
       continue;
     }
-    lost_.erase(belief_.objects[*match_of[s]].id);
-    next.objects.push_back(seen_at(belief_.objects[*match_of[s]], d));
+    const map::Object& o = belief_.objects[*m.of[s]];
+    lost_.erase(o.id);
+    const std::optional<map::Object> back = taken_back(o, d, seen.objects);
+    next.objects.push_back(seen_at(back ? *back : o, d));
   }
   for (const Detection* d : fresh) next.objects.push_back(identified(*d, fresh, next));
   next.missing = std::move(belief_.missing);  // identified() and set_missing() changed them
   stand_on_what_is_under(next);
   belief_ = std::move(next);
+}
+
+// `made`, an id of the tracker's own, was matched to d; when d fits exactly one missing object
+// that is not (one the scene or an earlier id named), and no other detection fits that one, d is
+// that object: the fresh id came from an earlier look that saw it in part (a bottle set in a
+// fridge, seen over the door's edge), and the tree speaks of the older one.
+std::optional<map::Object> Tracker::taken_back(const map::Object& made, const Detection& d,
+                                               const std::vector<Detection>& seen) {
+  if (!made_.count(made.id)) return std::nullopt;
+  auto one = belief_.missing.end();
+  for (auto it = belief_.missing.begin(); it != belief_.missing.end(); ++it) {
+    if (made_.count(it->id) || !fits(*it, d)) continue;
+    if (one != belief_.missing.end()) return std::nullopt;
+    one = it;
+  }
+  if (one == belief_.missing.end()) return std::nullopt;
+  const auto fits_one = [&](const Detection& e) { return fits(*one, e); };
+  if (std::count_if(seen.begin(), seen.end(), fits_one) != 1) return std::nullopt;
+  map::Object o = *one;
+  belief_.missing.erase(one);
+  report_.found_again.push_back(o.id);
+  return o;
 }
 
 // A named detection that no believed object matched, where the one believed object of its name
@@ -275,8 +313,10 @@ std::optional<std::size_t> Tracker::moved_out_of_view(const std::vector<Detectio
 
 bool Tracker::fits(const map::Object& o, const Detection& d) const {
   const std::optional<ShapeClass> shape = catalog_.shape_class(o.shape);
-  return o.color == d.color && (!shape || *shape == d.shape_class) && same_size(o.size, d.size) &&
-         (!named(o.name) || !named(d.name) || o.name == d.name);
+  // An unnamed detection's shape class is the recognizer's least sure guess (a carton seen
+  // edge-on reads as a cylinder): color, size and being the only one that fits decide then.
+  return o.color == d.color && (!shape || *shape == d.shape_class || !named(d.name)) &&
+         same_size(o.size, d.size) && (!named(o.name) || !named(d.name) || o.name == d.name);
 }
 
 // A detection no believed object matched: the missing object it is, when exactly one fits it
@@ -301,6 +341,7 @@ map::Object Tracker::identified(const Detection& d, const std::vector<const Dete
   every.objects.insert(every.objects.end(), belief_.objects.begin(), belief_.objects.end());
   every.objects.insert(every.objects.end(), belief_.missing.begin(), belief_.missing.end());
   map::Object o = to_object(d, fresh_id(every, d));
+  made_.insert(o.id);
   if (!could_be.empty()) report_.ambiguous.push_back({o.id, could_be});
   return o;
 }

@@ -27,6 +27,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "llmbt/perception/camera.hpp"
@@ -94,6 +95,7 @@ class PerceivingWorld : public world::World {
   void feel_gripper();
   bt::Status after(bt::Status status);
   Atom reach(const Atom& action);
+  Atom sent(const Atom& action) const;
   // Search (perceiving_search.cpp).
   bt::Status start_search(const std::string& object);
   bt::Status resume_search();
@@ -121,7 +123,8 @@ class PerceivingWorld : public world::World {
   std::string held_;  ///< the world id the gripper holds, empty when none
   std::uint64_t last_frame_tick_ = 0;
   LoopStats stats_;
-  std::vector<world::WorldEvent> notes_;  ///< of the looks since the last advance
+  std::vector<world::WorldEvent> notes_;       ///< of the looks since the last advance
+  std::optional<std::pair<Atom, Atom>> sent_;  ///< the running action, and what the world got
   std::optional<Search> search_;
   std::string failure_;  ///< why the last search failed, empty otherwise
 };

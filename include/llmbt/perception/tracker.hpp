@@ -17,6 +17,9 @@
 // taken to be it: it gets a fresh id, the candidates stay missing, and the update says so
 // (`report().ambiguous`), so nothing is asked and the trace shows the choice not made.
 //
+// A detection matched to an id the tracker gave out, that fits one missing object of the scene's
+// (or of an older id), is that one: the fresh id came from a look that saw it in part.
+//
 // A named detection no one matched, when the one believed object of that name that fits it
 // stands out of view (its place not seen), is that object moved there, not a second one.
 //
@@ -73,6 +76,14 @@ class Tracker {
   const TrackerReport& report() const { return report_; }
 
  private:
+  struct Matches {
+    std::vector<std::optional<std::size_t>> of;  ///< detection -> the believed object it is
+    std::vector<bool> used;                      ///< believed object -> matched
+    std::vector<bool> through;                   ///< believed, unmatched, its place seen empty
+  };
+  Matches match(const Recognition& seen, const std::vector<PointCloud>& clouds) const;
+  std::optional<map::Object> taken_back(const map::Object& made, const Detection& d,
+                                        const std::vector<Detection>& seen);
   bool seen_through(const map::Object& o, const PointCloud& cloud) const;
   bool seen_through(const map::Object& o, const std::vector<PointCloud>& clouds) const;
   bool fits(const map::Object& o, const Detection& d) const;
@@ -87,6 +98,7 @@ class Tracker {
   Catalog catalog_;
   double gate_;
   std::set<std::string> lost_;  ///< released by the hand, not seen since
+  std::set<std::string> made_;  ///< the fresh ids given out (one a detection no one was)
   TrackerReport report_;
 };
 
