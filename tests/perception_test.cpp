@@ -562,6 +562,32 @@ TEST(Tracker, AnUnnamedDetectionOfAnotherShapeClassMayStillBeTheMissingOne) {
   EXPECT_EQ(tracker.belief().find_object("milk")->position, elsewhere);
 }
 
+TEST(Tracker, OfAMissingObjectAndAnIdOfTheTrackersOwnThatFitTheOlderIsTaken) {
+  map::SemanticMap scene = cargo();
+  scene.objects.clear();
+  map::Object water = cube("water", "blue", {0.6, 0.2, 0.45}, 0.07, "position_15");
+  water.name = "water";
+  water.shape = "cylinder";
+  water.size = map::Vec3{0.07, 0.07, 0.25};
+  scene.objects.push_back(water);
+  Tracker tracker(scene, catalog());
+  const map::Vec3 far{0.3, -0.3, 0.45}, elsewhere{0.3, 0.3, 0.45};
+  const map::Vec3 bottle{0.07, 0.07, 0.25};
+  see_only(tracker,
+           {detection("unknown", "blue", ShapeClass::Cylinder, far, bottle, "position_1")});
+  const std::string made = tracker.belief().objects.back().id;
+  see_only(tracker,
+           {detection("box", "red", ShapeClass::Box, water.position, bottle, "position_15"),
+            detection("box", "red", ShapeClass::Box, far, bottle, "position_1")});
+  ASSERT_EQ(tracker.missing().size(), 2u);
+  see_only(tracker,
+           {detection("unknown", "blue", ShapeClass::Cylinder, elsewhere, bottle, "position_2")});
+  EXPECT_EQ(tracker.report().found_again, std::vector<std::string>{"water"});
+  EXPECT_TRUE(tracker.report().ambiguous.empty());
+  ASSERT_EQ(tracker.missing().size(), 1u);
+  EXPECT_EQ(tracker.missing().front().id, made);
+}
+
 TEST(Tracker, ASliverIsNoObjectAndTakesNoOnesPlace) {
   // The edge of a bottle seen past a panel: 2 mm across. It neither becomes an object nor
   // crowds the bottle out of its place.

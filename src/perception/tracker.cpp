@@ -324,13 +324,20 @@ bool Tracker::fits(const map::Object& o, const Detection& d) const {
 // ago or missing.
 map::Object Tracker::identified(const Detection& d, const std::vector<const Detection*>& fresh,
                                 const map::SemanticMap& next) {
+  // Of several that fit, the one id not of the tracker's own making, if only one is: the others
+  // were given to this thing, or to parts of it, by earlier looks.
   std::vector<std::string> could_be;
-  auto one = belief_.missing.end();
-  for (auto it = belief_.missing.begin(); it != belief_.missing.end(); ++it)
-    if (fits(*it, d)) could_be.push_back(it->id), one = it;
+  auto one = belief_.missing.end(), older = belief_.missing.end();
+  int olders = 0;
+  for (auto it = belief_.missing.begin(); it != belief_.missing.end(); ++it) {
+    if (!fits(*it, d)) continue;
+    could_be.push_back(it->id), one = it;
+    if (!made_.count(it->id)) older = it, ++olders;
+  }
+  if (olders == 1) one = older;
   auto fits_one = [&](const Detection* e) { return fits(*one, *e); };
-  const bool sure =
-      could_be.size() == 1 && std::count_if(fresh.begin(), fresh.end(), fits_one) == 1;
+  const bool sure = (could_be.size() == 1 || olders == 1) &&
+                    std::count_if(fresh.begin(), fresh.end(), fits_one) == 1;
   if (sure) {
     map::Object o = seen_at(*one, d);
     belief_.missing.erase(one);
