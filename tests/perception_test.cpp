@@ -588,6 +588,26 @@ TEST(Tracker, OfAMissingObjectAndAnIdOfTheTrackersOwnThatFitTheOlderIsTaken) {
   EXPECT_EQ(tracker.missing().front().id, made);
 }
 
+TEST(Tracker, AThingSeenTwiceOverItselfIsNotStoodOnItself) {
+  // A loaf and a second, narrower detection of the same loaf beside it: one does not stand on
+  // the other (only something flat of another color is taken to be under a box).
+  map::SemanticMap scene = cargo();
+  scene.objects.clear();
+  map::Object bread = cube("bread", "yellow", {0.6, 0.2, 0.4}, 0.1, "position_15");
+  bread.name = "bread";
+  bread.shape = "cuboid";
+  bread.size = map::Vec3{0.18, 0.1, 0.1};
+  scene.objects.push_back(bread);
+  Tracker tracker(scene, catalog());
+  see_only(tracker, {detection("bread", "yellow", ShapeClass::Box, bread.position, *bread.size,
+                               "position_15"),
+                     detection("unknown", "yellow", ShapeClass::Cylinder, {0.55, 0.22, 0.399},
+                               {0.084, 0.084, 0.098}, "position_15")});
+  ASSERT_NE(tracker.belief().find_object("bread"), nullptr);
+  EXPECT_DOUBLE_EQ(tracker.belief().find_object("bread")->size->z, 0.1);
+  EXPECT_DOUBLE_EQ(tracker.belief().find_object("bread")->position.z, 0.4);
+}
+
 TEST(Tracker, ASliverIsNoObjectAndTakesNoOnesPlace) {
   // The edge of a bottle seen past a panel: 2 mm across. It neither becomes an object nor
   // crowds the bottle out of its place.

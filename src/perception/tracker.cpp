@@ -94,7 +94,7 @@ bool bare_footprint(const map::Object& o, const PointCloud& cloud) {
 // box's sides hide it, and its points reach down to the table). Raised to stand on o's top, b is
 // on top of o in the belief as it is in the world.
 void stand_on_what_is_under(map::SemanticMap& m) {
-  constexpr double kLeastShared = 1.0 / 3, kEps = 1e-3;
+  constexpr double kLeastShared = 1.0 / 3, kLeastHeight = 0.01, kEps = 1e-3;
   auto box = [](const map::Object& o) { return o.size.value_or(map::Vec3{}); };
   for (map::Object& b : m.objects) {
     for (const map::Object& o : m.objects) {
@@ -102,8 +102,11 @@ void stand_on_what_is_under(map::SemanticMap& m) {
       const map::Vec3 sb = box(b), so = box(o);
       const double b_bottom = b.position.z - sb.z / 2, b_top = b.position.z + sb.z / 2;
       const double o_bottom = o.position.z - so.z / 2, o_top = o.position.z + so.z / 2;
-      if (!(b_top > o_top + kEps && b_bottom < o_top - kEps && b_bottom > o_bottom - kEps))
-        continue;
+      // o is flat beside b and of another color (what has b's color is b seen twice).
+      const bool under = b.color != o.color && o_top - o_bottom <= (b_top - b_bottom) / 2 &&
+                         b_top > o_top + kLeastHeight && b_bottom < o_top - kEps &&
+                         b_bottom > o_bottom - kEps;
+      if (!under) continue;
       const double area = shared(b.position.x, sb.x, o.position.x, so.x) *
                           shared(b.position.y, sb.y, o.position.y, so.y);
       if (area < kLeastShared * std::min(sb.x * sb.y, so.x * so.y)) continue;
