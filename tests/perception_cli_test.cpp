@@ -198,4 +198,14 @@ TEST_F(PerceptionCli, AnObjectMovedOutOfViewIsSearchedForAndTheTaskDone) {
   EXPECT_TRUE(found);
 }
 
+TEST_F(PerceptionCli, ALidTheArmSetAsideIsNotBelievedStillOnTheBottle) {
+  // The lid on the water is level with the camera at the bar: no ray past the water's top tells
+  // that it left. The skill that moved it does; before, Unblock ran until the expansion limit.
+  const auto r =
+      run("run --scene household_service --goals \"On(water, layer_1)\" --disturb "
+          "\"cover:water@tick:1\" --perception camera --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "success") << r.out;
+}
+
 }  // namespace

@@ -159,6 +159,7 @@ Atom PerceivingWorld::reach(const Atom& action) {
 }
 
 bt::Status PerceivingWorld::after(bt::Status status) {
+  if (status == bt::Status::Success) note_handled();
   if (status != bt::Status::Running) sent_.reset();
   feel_gripper();
   if (status != bt::Status::Running) perceive();
@@ -170,6 +171,10 @@ bt::Status PerceivingWorld::start(const Atom& action) {
   search_.reset();
   if (searching(action)) return start_search(action.args.front());
   sent_ = {action, reach(action)};
+  handled_from_.clear();
+  const map::SemanticMap truth = world_.observe();
+  for (const std::string& id : sent_->second.args)
+    if (const map::Object* o = truth.find_object(id)) handled_from_[id] = o->position;
   return after(world_.start(sent_->second));
 }
 
@@ -177,6 +182,22 @@ bt::Status PerceivingWorld::resume(const Atom& action) {
   failure_.clear();
   if (searching(action)) return resume_search();
   return after(world_.resume(sent(action)));
+}
+
+// The objects the action named that its arm moved (a compound skill picks an obstacle and sets
+// it down without the gripper being felt in between) are let go, like a released one: where
+// they came to rest is for the next look to tell, wherever that is.
+void PerceivingWorld::note_handled() {
+  if (!sent_) return;
+  const map::SemanticMap truth = world_.observe();
+  const auto& [asked, in_world] = *sent_;
+  for (std::size_t i = 0; i < asked.args.size() && i < in_world.args.size(); ++i) {
+    const map::Object* now = truth.find_object(in_world.args[i]);
+    const auto before = handled_from_.find(in_world.args[i]);
+    if (now && before != handled_from_.end() &&
+        detail::distance(now->position, before->second) > settings_.match_distance)
+      tracker_.set_released(asked.args[i]);
+  }
 }
 
 Atom PerceivingWorld::sent(const Atom& action) const {

@@ -382,6 +382,11 @@ void Tracker::set_held(const std::optional<std::string>& id, const map::Vec3& po
 
 namespace llmbt::perception {
 
+void Tracker::set_released(const std::string& id) {
+  const map::Object* o = belief_.find_object(id);
+  if (o && !o->holder) lost_.insert(id);
+}
+
 void Tracker::set_places(const map::SemanticMap& world) {
   belief_.robot = world.robot;
   belief_.locations = world.locations;

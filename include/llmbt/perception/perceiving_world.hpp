@@ -96,6 +96,7 @@ class PerceivingWorld : public world::World {
   bt::Status after(bt::Status status);
   Atom reach(const Atom& action);
   Atom sent(const Atom& action) const;
+  void note_handled();
   // Search (perceiving_search.cpp).
   bt::Status start_search(const std::string& object);
   bt::Status resume_search();
@@ -125,6 +126,7 @@ class PerceivingWorld : public world::World {
   LoopStats stats_;
   std::vector<world::WorldEvent> notes_;       ///< of the looks since the last advance
   std::optional<std::pair<Atom, Atom>> sent_;  ///< the running action, and what the world got
+  std::map<std::string, map::Vec3, std::less<>> handled_from_;  ///< its objects when it started
   std::optional<Search> search_;
   std::string failure_;  ///< why the last search failed, empty otherwise
 };

@@ -63,6 +63,9 @@ class Tracker {
   /// The gripper holds `id` (a believed object) at `position`, or nothing (nullopt). An object
   /// the hand lets go is at an unknown place until a frame shows it.
   void set_held(const std::optional<std::string>& id, const map::Vec3& position = {});
+  /// The arm moved `id` within one skill (picked and set down): like an object the hand let
+  /// go, it is where the next frame shows it, matched anywhere.
+  void set_released(const std::string& id);
 
   /// The robot (its base: odometry) and the locations (doors: their sensors) as the world
   /// reports them; the camera tells only where the objects are.
