@@ -535,7 +535,8 @@ TEST(Tracker, AFreshIdThatTurnsOutToBeAMissingObjectGivesWayToIt) {
        detection("water", "blue", ShapeClass::Cylinder, far, {0.07, 0.07, 0.25}, "position_1")});
   const map::Object* back = tracker.belief().find_object("water");
   ASSERT_NE(back, nullptr) << "the made id kept the bottle";
-  EXPECT_EQ(back->position, far);
+  EXPECT_NEAR(back->position.x, far.x, 1e-9);
+  EXPECT_NEAR(back->position.y, far.y, 1e-9);
   EXPECT_EQ(tracker.belief().find_object(made), nullptr);
   EXPECT_TRUE(tracker.missing().empty());
   EXPECT_EQ(tracker.report().found_again, std::vector<std::string>{"water"});
@@ -559,7 +560,8 @@ TEST(Tracker, AnUnnamedDetectionOfAnotherShapeClassMayStillBeTheMissingOne) {
                                {0.08, 0.08, 0.2}, "position_1")});
   EXPECT_EQ(tracker.report().found_again, std::vector<std::string>{"milk"});
   ASSERT_NE(tracker.belief().find_object("milk"), nullptr);
-  EXPECT_EQ(tracker.belief().find_object("milk")->position, elsewhere);
+  EXPECT_NEAR(tracker.belief().find_object("milk")->position.x, elsewhere.x, 1e-9);
+  EXPECT_NEAR(tracker.belief().find_object("milk")->position.y, elsewhere.y, 1e-9);
 }
 
 TEST(Tracker, OfAMissingObjectAndAnIdOfTheTrackersOwnThatFitTheOlderIsTaken) {
@@ -604,8 +606,29 @@ TEST(Tracker, AThingSeenTwiceOverItselfIsNotStoodOnItself) {
                      detection("unknown", "yellow", ShapeClass::Cylinder, {0.55, 0.22, 0.399},
                                {0.084, 0.084, 0.098}, "position_15")});
   ASSERT_NE(tracker.belief().find_object("bread"), nullptr);
-  EXPECT_DOUBLE_EQ(tracker.belief().find_object("bread")->size->z, 0.1);
-  EXPECT_DOUBLE_EQ(tracker.belief().find_object("bread")->position.z, 0.4);
+  const map::Object& seen = *tracker.belief().find_object("bread");
+  EXPECT_DOUBLE_EQ(seen.size->z, 0.1);
+  EXPECT_NEAR(seen.position.z - seen.size->z / 2,
+              map::support_height(*scene.find_location("position_15")), 1e-9)
+      << "it rests on its slot";
+}
+
+TEST(Tracker, AnObjectSeenInPartStillRestsOnItsSupport) {
+  // Only the lower half of a carton shows (over a fridge's door edge, say): it keeps its size
+  // and stands on its slot, not sunk half into what is under the slot.
+  map::SemanticMap scene = cargo();
+  scene.objects.clear();
+  const double top = map::support_height(*scene.find_location("position_15"));
+  map::Object milk = cube("milk", "white", {0.6, 0.2, top + 0.1}, 0.07, "position_15");
+  milk.size = map::Vec3{0.07, 0.07, 0.2};
+  scene.objects.push_back(milk);
+  Tracker tracker(scene, catalog());
+  see_only(tracker, {detection("unknown", "white", ShapeClass::Box, {0.61, 0.2, top + 0.05},
+                               {0.07, 0.07, 0.1}, "position_15")});
+  const map::Object& seen = *tracker.belief().find_object("milk");
+  EXPECT_DOUBLE_EQ(seen.size->z, 0.2);
+  EXPECT_NEAR(seen.position.z, top + 0.1, 1e-9);
+  EXPECT_NEAR(seen.position.x, 0.61, 1e-9);
 }
 
 TEST(Tracker, ASliverIsNoObjectAndTakesNoOnesPlace) {

@@ -186,9 +186,10 @@ bt::Status PerceivingWorld::resume(const Atom& action) {
 
 // The objects the action named that its arm moved (a compound skill picks an obstacle and sets
 // it down without the gripper being felt in between) are let go, like a released one: where
-// they came to rest is for the next look to tell, wherever that is.
+// they came to rest is for the next look to tell, wherever that is. Not a drive's target: what
+// moved while the base drove to it, a person moved.
 void PerceivingWorld::note_handled() {
-  if (!sent_) return;
+  if (!sent_ || sent_->second.name == settings_.drive_skill) return;
   const map::SemanticMap truth = world_.observe();
   const auto& [asked, in_world] = *sent_;
   for (std::size_t i = 0; i < asked.args.size() && i < in_world.args.size(); ++i) {

@@ -47,9 +47,12 @@ bool same_size(const std::optional<map::Vec3>& believed, const map::Vec3& seen) 
 bool named(const std::string& name) { return !name.empty() && name != "unknown"; }
 
 // o where d saw it. A rigid thing keeps its size: a view of part of it (half hidden) would
-// shrink it.
-map::Object seen_at(map::Object o, const Detection& d) {
+// shrink it. Standing on a location, it rests on its top, so a view of its lower part does not
+// sink it into what is under it (nor one of its upper part lift it off).
+map::Object seen_at(map::Object o, const Detection& d, const map::SemanticMap& places) {
   o.position = d.centre;
+  const map::Location* support = d.on ? nullptr : places.find_location(d.support);
+  if (o.size && support) o.position.z = map::support_height(*support) + o.size->z / 2;
   if (!o.size) o.size = d.size;
   o.on = d.support;
   return o;
@@ -259,7 +262,7 @@ void Tracker::update(const std::vector<Recognition>& frames,
     const map::Object& o = belief_.objects[*m.of[s]];
     lost_.erase(o.id);
     const std::optional<map::Object> back = taken_back(o, d, seen.objects);
-    next.objects.push_back(seen_at(back ? *back : o, d));
+    next.objects.push_back(seen_at(back ? *back : o, d, belief_));
   }
   for (const Detection* d : fresh) next.objects.push_back(identified(*d, fresh, next));
   next.missing = std::move(belief_.missing);  // identified() and set_missing() changed them
@@ -342,7 +345,7 @@ map::Object Tracker::identified(const Detection& d, const std::vector<const Dete
   const bool sure = (could_be.size() == 1 || olders == 1) &&
                     std::count_if(fresh.begin(), fresh.end(), fits_one) == 1;
   if (sure) {
-    map::Object o = seen_at(*one, d);
+    map::Object o = seen_at(*one, d, belief_);
     belief_.missing.erase(one);
     report_.found_again.push_back(o.id);
     return o;
