@@ -208,4 +208,14 @@ TEST_F(PerceptionCli, ALidTheArmSetAsideIsNotBelievedStillOnTheBottle) {
   EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "success") << r.out;
 }
 
+TEST_F(PerceptionCli, ALidOnAFlatBarStaysOnItLookAfterLook) {
+  // The lid hides most of the chocolate under it. Look after look it must stay on top of it in
+  // the belief, so that Unblock takes it away before Pick.
+  const auto r =
+      run("run --scene household_service --goals \"On(chocolate, position_32)\" --disturb "
+          "\"cover:chocolate@tick:1\" --perception camera --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "success") << r.out;
+}
+
 }  // namespace

@@ -595,7 +595,8 @@ TEST(Tracker, AThingSeenTwiceOverItselfIsNotStoodOnItself) {
   // the other (only something flat of another color is taken to be under a box).
   map::SemanticMap scene = cargo();
   scene.objects.clear();
-  map::Object bread = cube("bread", "yellow", {0.6, 0.2, 0.4}, 0.1, "position_15");
+  const double top = map::support_height(*scene.find_location("position_15"));
+  map::Object bread = cube("bread", "yellow", {0.6, 0.2, top + 0.05}, 0.1, "position_15");
   bread.name = "bread";
   bread.shape = "cuboid";
   bread.size = map::Vec3{0.18, 0.1, 0.1};
@@ -603,14 +604,12 @@ TEST(Tracker, AThingSeenTwiceOverItselfIsNotStoodOnItself) {
   Tracker tracker(scene, catalog());
   see_only(tracker, {detection("bread", "yellow", ShapeClass::Box, bread.position, *bread.size,
                                "position_15"),
-                     detection("unknown", "yellow", ShapeClass::Cylinder, {0.55, 0.22, 0.399},
-                               {0.084, 0.084, 0.098}, "position_15")});
+                     detection("unknown", "yellow", ShapeClass::Cylinder, {0.55, 0.22, top + 0.04},
+                               {0.084, 0.084, 0.08}, "position_15")});
   ASSERT_NE(tracker.belief().find_object("bread"), nullptr);
   const map::Object& seen = *tracker.belief().find_object("bread");
   EXPECT_DOUBLE_EQ(seen.size->z, 0.1);
-  EXPECT_NEAR(seen.position.z - seen.size->z / 2,
-              map::support_height(*scene.find_location("position_15")), 1e-9)
-      << "it rests on its slot";
+  EXPECT_NEAR(seen.position.z - seen.size->z / 2, top, 1e-9) << "it rests on its slot";
 }
 
 TEST(Tracker, AnObjectSeenInPartStillRestsOnItsSupport) {
@@ -629,6 +628,25 @@ TEST(Tracker, AnObjectSeenInPartStillRestsOnItsSupport) {
   EXPECT_DOUBLE_EQ(seen.size->z, 0.2);
   EXPECT_NEAR(seen.position.z, top + 0.1, 1e-9);
   EXPECT_NEAR(seen.position.x, 0.61, 1e-9);
+}
+
+TEST(Tracker, ABoxSeenFaceOnMayLookShallowerButNotLarger) {
+  // The recognizer gives a box seen from its front the depth of its width.
+  map::SemanticMap scene = cargo();
+  scene.objects.clear();
+  const double top = map::support_height(*scene.find_location("position_15"));
+  map::Object box = cube("cookie_box", "blue", {0.6, 0.2, top + 0.03}, 0.06, "position_15");
+  box.size = map::Vec3{0.12, 0.08, 0.06};
+  scene.objects.push_back(box);
+  for (const double depth : {0.08, 0.2}) {
+    Tracker tracker(scene, catalog());
+    see_only(tracker,
+             {detection("box", "red", ShapeClass::Box, box.position, *box.size, "position_15")});
+    ASSERT_EQ(tracker.missing().size(), 1u);
+    see_only(tracker, {detection("unknown", "blue", ShapeClass::Box, {0.3, -0.3, top + 0.03},
+                                 {depth, 0.08, 0.06}, "position_1")});
+    EXPECT_EQ(tracker.report().found_again.size(), depth < 0.12 ? 1u : 0u) << depth;
+  }
 }
 
 TEST(Tracker, ASliverIsNoObjectAndTakesNoOnesPlace) {

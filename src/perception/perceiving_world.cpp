@@ -48,7 +48,7 @@ PerceivingWorld::PerceivingWorld(world::World& world, const Camera& camera,
       camera_(camera),
       recognizer_(recognizer),
       rules_(std::move(rules)),
-      settings_(settings),
+      settings_(std::move(settings)),
       tracker_(std::move(prior), recognizer.catalog()) {
   rules_.make_spots = false;  // the belief takes the world's generated slots
   for (const map::Object& o : tracker_.belief().objects) world_id_[o.id] = o.id;

@@ -36,23 +36,31 @@ constexpr double kSizeShare = 0.3;        // a missing object fits a detection t
 constexpr double kSizeSlack = 0.01;       // ... or smaller on a side, or this many metres
 constexpr std::size_t kMostMissing = 64;  // missing objects kept aside, oldest forgotten first
 
+// Height and the shorter side agree; the longer side may look shorter, never longer: seen from
+// one side, a box's depth is a guess (the recognizer gives it the width it sees).
 bool same_size(const std::optional<map::Vec3>& believed, const map::Vec3& seen) {
   if (!believed) return true;
   auto close = [](double a, double b) {
     return std::abs(a - b) <= std::max(kSizeShare * std::max(a, b), kSizeSlack);
   };
-  return close(believed->x, seen.x) && close(believed->y, seen.y) && close(believed->z, seen.z);
+  const auto [short_believed, long_believed] = std::minmax(believed->x, believed->y);
+  const auto [short_seen, long_seen] = std::minmax(seen.x, seen.y);
+  return close(believed->z, seen.z) && close(short_believed, short_seen) &&
+         (close(long_believed, long_seen) || long_seen < long_believed);
 }
 
 bool named(const std::string& name) { return !name.empty() && name != "unknown"; }
 
 // o where d saw it. A rigid thing keeps its size: a view of part of it (half hidden) would
 // shrink it. Standing on a location, it rests on its top, so a view of its lower part does not
-// sink it into what is under it (nor one of its upper part lift it off).
+// sink it into what is under it; unless its top was seen higher than that, when something
+// under it lifts it (a lid on a bar of chocolate).
 map::Object seen_at(map::Object o, const Detection& d, const map::SemanticMap& places) {
   o.position = d.centre;
   const map::Location* support = d.on ? nullptr : places.find_location(d.support);
-  if (o.size && support) o.position.z = map::support_height(*support) + o.size->z / 2;
+  if (o.size && support)
+    o.position.z = std::max(map::support_height(*support), d.centre.z + d.size.z / 2 - o.size->z) +
+                   o.size->z / 2;
   if (!o.size) o.size = d.size;
   o.on = d.support;
   return o;

@@ -12,9 +12,10 @@
 //
 // Re-identification: a dropped object is kept aside as missing. A detection no believed object
 // matched is first compared with the missing ones: the one that fits it (same color, shape
-// class, size within 30% or 1 cm on each side, and name when both have one) comes back under its
-// id, wherever it is now. When two or more fit it equally (two milk cartons, one gone), none is
-// taken to be it: it gets a fresh id, the candidates stay missing, and the update says so
+// class, height and shorter side within 30% or 1 cm and the longer side no longer, and name when
+// both have one) comes back under its id, wherever it is now. When two or more fit it equally (two
+// milk cartons, one gone), none is taken to be it: it gets a fresh id, the candidates stay missing,
+// and the update says so
 // (`report().ambiguous`), so nothing is asked and the trace shows the choice not made.
 //
 // A detection matched to an id the tracker gave out, that fits one missing object of the scene's
