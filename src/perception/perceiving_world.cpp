@@ -185,9 +185,8 @@ bt::Status PerceivingWorld::resume(const Atom& action) {
 }
 
 // The objects the action named that its arm moved (a compound skill picks an obstacle and sets
-// it down without the gripper being felt in between) are looked for anywhere at the next look,
-// and dropped from where they were if that place is seen empty. Not a drive's target: what
-// moved while the base drove to it, a person moved.
+// it down without the gripper being felt in between) are where the arm let go of them. Not a
+// drive's target: what moved while the base drove to it, a person moved.
 void PerceivingWorld::note_handled() {
   if (!sent_ || sent_->second.name == settings_.drive_skill) return;
   const map::SemanticMap truth = world_.observe();
@@ -197,7 +196,7 @@ void PerceivingWorld::note_handled() {
     const auto before = handled_from_.find(in_world.args[i]);
     if (now && before != handled_from_.end() &&
         detail::distance(now->position, before->second) > settings_.match_distance)
-      tracker_.set_moved(asked.args[i]);
+      tracker_.set_down(asked.args[i], now->position, now->on);
   }
 }
 

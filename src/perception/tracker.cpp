@@ -214,13 +214,10 @@ Tracker::Matches Tracker::match(const Recognition& seen,
     }
   };
   const double anywhere = std::numeric_limits<double>::infinity();
-  std::vector<std::size_t> settled, lost, gone, moved;
-  for (std::size_t b = 0; b < belief_.objects.size(); ++b) {
-    if (belief_.objects[b].holder) continue;
-    (lost_.count(belief_.objects[b].id) ? lost : settled).push_back(b);
-    if (moved_.count(belief_.objects[b].id)) moved.push_back(b);
-  }
-  pair_up(moved, anywhere, false);  // set elsewhere by the arm: wherever it is seen now
+  std::vector<std::size_t> settled, lost, gone;
+  for (std::size_t b = 0; b < belief_.objects.size(); ++b)
+    if (!belief_.objects[b].holder)
+      (lost_.count(belief_.objects[b].id) ? lost : settled).push_back(b);
   pair_up(settled, kStill, true);
   pair_up(lost, anywhere, false);
   pair_up(lost, gate_, true);  // set down where the camera sees it from one side only (a fridge)
@@ -279,7 +276,6 @@ void Tracker::update(const std::vector<Recognition>& frames,
   next.missing = std::move(belief_.missing);  // identified() and set_missing() changed them
   stand_on_what_is_under(next);
   belief_ = std::move(next);
-  moved_.clear();
 }
 
 // `made`, an id of the tracker's own, was matched to d; when d fits exactly one missing object
@@ -397,7 +393,14 @@ void Tracker::set_held(const std::optional<std::string>& id, const map::Vec3& po
 
 namespace llmbt::perception {
 
-void Tracker::set_moved(const std::string& id) { moved_.insert(id); }
+void Tracker::set_down(const std::string& id, const map::Vec3& position,
+                       const std::optional<std::string>& on) {
+  map::Object* o = belief_.find_object(id);
+  if (!o || o->holder) return;
+  o->position = position;
+  o->on = on;
+  lost_.erase(id);
+}
 
 void Tracker::set_places(const map::SemanticMap& world) {
   belief_.robot = world.robot;

@@ -64,9 +64,10 @@ class Tracker {
   /// The gripper holds `id` (a believed object) at `position`, or nothing (nullopt). An object
   /// the hand lets go is at an unknown place until a frame shows it.
   void set_held(const std::optional<std::string>& id, const map::Vec3& position = {});
-  /// The arm moved `id` within one skill (picked and set down): the next look matches it
-  /// anywhere first, and drops it from its old place if it sees that place empty.
-  void set_moved(const std::string& id);
+  /// The arm set `id` down at `position` on `on` within one skill (picked and set down, the
+  /// gripper never felt in between): the arm knows where it let go.
+  void set_down(const std::string& id, const map::Vec3& position,
+                const std::optional<std::string>& on);
 
   /// The robot (its base: odometry) and the locations (doors: their sensors) as the world
   /// reports them; the camera tells only where the objects are.
@@ -101,9 +102,8 @@ class Tracker {
   map::SemanticMap belief_;
   Catalog catalog_;
   double gate_;
-  std::set<std::string> lost_;   ///< released by the hand, not seen since
-  std::set<std::string> moved_;  ///< set elsewhere by the arm since the last look
-  std::set<std::string> made_;   ///< the fresh ids given out (one a detection no one was)
+  std::set<std::string> lost_;  ///< released by the hand, not seen since
+  std::set<std::string> made_;  ///< the fresh ids given out (one a detection no one was)
   TrackerReport report_;
 };
 
