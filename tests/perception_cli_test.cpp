@@ -198,24 +198,23 @@ TEST_F(PerceptionCli, AnObjectMovedOutOfViewIsSearchedForAndTheTaskDone) {
   EXPECT_TRUE(found);
 }
 
-TEST_F(PerceptionCli, ALidTheArmSetAsideIsNotBelievedStillOnTheBottle) {
-  // The lid on the water is level with the camera at the bar: no ray past the water's top tells
-  // that it left. The skill that moved it does; before, Unblock ran until the expansion limit.
-  const auto r =
-      run("run --scene household_service --goals \"On(water, layer_1)\" --disturb "
-          "\"cover:water@tick:1\" --perception camera --json");
-  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "success") << r.out;
-}
-
-TEST_F(PerceptionCli, ALidOnAFlatBarStaysOnItLookAfterLook) {
-  // The lid hides most of the chocolate under it. Look after look it must stay on top of it in
-  // the belief, so that Unblock takes it away before Pick.
-  const auto r =
-      run("run --scene household_service --goals \"On(chocolate, position_32)\" --disturb "
-          "\"cover:chocolate@tick:1\" --perception camera --json");
-  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "success") << r.out;
+TEST_F(PerceptionCli, ALidIsTakenOffWhatItCoversThroughTheCamera) {
+  const struct {
+    std::string goals, disturb, why;
+  } cases[] = {
+      // Level with the camera at the bar: no ray past the water's top tells that the lid left.
+      // The skill that moved it does (before: Unblock until the expansion limit).
+      {"On(water, layer_1)", "cover:water@tick:1", "the lid set aside"},
+      // Hiding most of the chocolate, look after look the lid must stay on top of it in the
+      // belief, so that Unblock takes it away before Pick.
+      {"On(chocolate, position_32)", "cover:chocolate@tick:1", "the lid on a flat bar"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run("run --scene household_service --goals \"" + c.goals + "\" --disturb \"" +
+                       c.disturb + "\" --perception camera --json");
+    ASSERT_EQ(r.exit_code, 0) << c.why << ": " << r.out << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "success") << c.why << ": " << r.out;
+  }
 }
 
 }  // namespace

@@ -512,16 +512,29 @@ void see_only(Tracker& tracker, std::vector<Detection> seen) {
   tracker.update(r, PointCloud{});
 }
 
+// The top of the cargo slot the one-object scenes below stand their object on.
+double slot_top() {
+  static const double top = map::support_height(*cargo().find_location("position_15"));
+  return top;
+}
+
+// A scene of the cargo places with one object, named as its id, resting on position_15.
+map::SemanticMap with_only(const std::string& id, const std::string& color,
+                           const std::string& shape, map::Vec3 size) {
+  map::SemanticMap scene = cargo();
+  map::Object o = cube(id, color, {0.6, 0.2, slot_top() + size.z / 2}, size.x, "position_15");
+  o.name = id;
+  o.shape = shape;
+  o.size = size;
+  scene.objects = {o};
+  return scene;
+}
+
 TEST(Tracker, AFreshIdThatTurnsOutToBeAMissingObjectGivesWayToIt) {
   // A bottle seen in part far from where the belief has it gets an id of its own; then its place
   // is taken by something else (it is missing), and the part-seen one, seen whole now, fits it.
-  map::SemanticMap scene = cargo();
-  scene.objects.clear();
-  map::Object water = cube("water", "blue", {0.6, 0.2, 0.45}, 0.07, "position_15");
-  water.name = "water";
-  water.shape = "cylinder";
-  water.size = map::Vec3{0.07, 0.07, 0.25};
-  scene.objects.push_back(water);
+  const map::SemanticMap scene = with_only("water", "blue", "cylinder", {0.07, 0.07, 0.25});
+  const map::Object& water = scene.objects.front();
   Tracker tracker(scene, catalog());
   const map::Vec3 far{0.3, -0.3, 0.45};
   see_only(tracker,
@@ -544,13 +557,8 @@ TEST(Tracker, AFreshIdThatTurnsOutToBeAMissingObjectGivesWayToIt) {
 
 TEST(Tracker, AnUnnamedDetectionOfAnotherShapeClassMayStillBeTheMissingOne) {
   // A carton seen edge-on reads as a cylinder, and so as nothing the catalog names.
-  map::SemanticMap scene = cargo();
-  scene.objects.clear();
-  map::Object milk = cube("milk", "white", {0.6, 0.2, 0.425}, 0.07, "position_15");
-  milk.name = "milk";
-  milk.shape = "cuboid";
-  milk.size = map::Vec3{0.07, 0.07, 0.2};
-  scene.objects.push_back(milk);
+  const map::SemanticMap scene = with_only("milk", "white", "cuboid", {0.07, 0.07, 0.2});
+  const map::Object& milk = scene.objects.front();
   Tracker tracker(scene, catalog());
   see_only(tracker, {detection("box", "red", ShapeClass::Box, milk.position, {0.1, 0.1, 0.2},
                                "position_15")});
@@ -565,13 +573,8 @@ TEST(Tracker, AnUnnamedDetectionOfAnotherShapeClassMayStillBeTheMissingOne) {
 }
 
 TEST(Tracker, OfAMissingObjectAndAnIdOfTheTrackersOwnThatFitTheOlderIsTaken) {
-  map::SemanticMap scene = cargo();
-  scene.objects.clear();
-  map::Object water = cube("water", "blue", {0.6, 0.2, 0.45}, 0.07, "position_15");
-  water.name = "water";
-  water.shape = "cylinder";
-  water.size = map::Vec3{0.07, 0.07, 0.25};
-  scene.objects.push_back(water);
+  const map::SemanticMap scene = with_only("water", "blue", "cylinder", {0.07, 0.07, 0.25});
+  const map::Object& water = scene.objects.front();
   Tracker tracker(scene, catalog());
   const map::Vec3 far{0.3, -0.3, 0.45}, elsewhere{0.3, 0.3, 0.45};
   const map::Vec3 bottle{0.07, 0.07, 0.25};
@@ -593,14 +596,9 @@ TEST(Tracker, OfAMissingObjectAndAnIdOfTheTrackersOwnThatFitTheOlderIsTaken) {
 TEST(Tracker, AThingSeenTwiceOverItselfIsNotStoodOnItself) {
   // A loaf and a second, narrower detection of the same loaf beside it: one does not stand on
   // the other (only something flat of another color is taken to be under a box).
-  map::SemanticMap scene = cargo();
-  scene.objects.clear();
-  const double top = map::support_height(*scene.find_location("position_15"));
-  map::Object bread = cube("bread", "yellow", {0.6, 0.2, top + 0.05}, 0.1, "position_15");
-  bread.name = "bread";
-  bread.shape = "cuboid";
-  bread.size = map::Vec3{0.18, 0.1, 0.1};
-  scene.objects.push_back(bread);
+  const map::SemanticMap scene = with_only("bread", "yellow", "cuboid", {0.18, 0.1, 0.1});
+  const map::Object& bread = scene.objects.front();
+  const double top = slot_top();
   Tracker tracker(scene, catalog());
   see_only(tracker, {detection("bread", "yellow", ShapeClass::Box, bread.position, *bread.size,
                                "position_15"),
@@ -615,12 +613,8 @@ TEST(Tracker, AThingSeenTwiceOverItselfIsNotStoodOnItself) {
 TEST(Tracker, AnObjectSeenInPartStillRestsOnItsSupport) {
   // Only the lower half of a carton shows (over a fridge's door edge, say): it keeps its size
   // and stands on its slot, not sunk half into what is under the slot.
-  map::SemanticMap scene = cargo();
-  scene.objects.clear();
-  const double top = map::support_height(*scene.find_location("position_15"));
-  map::Object milk = cube("milk", "white", {0.6, 0.2, top + 0.1}, 0.07, "position_15");
-  milk.size = map::Vec3{0.07, 0.07, 0.2};
-  scene.objects.push_back(milk);
+  const map::SemanticMap scene = with_only("milk", "white", "cuboid", {0.07, 0.07, 0.2});
+  const double top = slot_top();
   Tracker tracker(scene, catalog());
   see_only(tracker, {detection("unknown", "white", ShapeClass::Box, {0.61, 0.2, top + 0.05},
                                {0.07, 0.07, 0.1}, "position_15")});
@@ -632,12 +626,9 @@ TEST(Tracker, AnObjectSeenInPartStillRestsOnItsSupport) {
 
 TEST(Tracker, ABoxSeenFaceOnMayLookShallowerButNotLarger) {
   // The recognizer gives a box seen from its front the depth of its width.
-  map::SemanticMap scene = cargo();
-  scene.objects.clear();
-  const double top = map::support_height(*scene.find_location("position_15"));
-  map::Object box = cube("cookie_box", "blue", {0.6, 0.2, top + 0.03}, 0.06, "position_15");
-  box.size = map::Vec3{0.12, 0.08, 0.06};
-  scene.objects.push_back(box);
+  const map::SemanticMap scene = with_only("cookie_box", "blue", "cuboid", {0.12, 0.08, 0.06});
+  const map::Object& box = scene.objects.front();
+  const double top = slot_top();
   for (const double depth : {0.08, 0.2}) {
     Tracker tracker(scene, catalog());
     see_only(tracker,
@@ -668,6 +659,15 @@ map::SemanticMap household_at(double x, double y, const std::string& room) {
   scene.robot.position = {x, y, 0};
   scene.robot.at = room;
   return scene;
+}
+
+// `m` with object `id` set down at `centre` on `on`.
+map::SemanticMap moved(map::SemanticMap m, const std::string& id, map::Vec3 centre,
+                       const std::string& on) {
+  map::Object& o = *m.find_object(id);
+  o.position = centre;
+  o.on = on;
+  return m;
 }
 
 struct Look {
@@ -708,12 +708,8 @@ TEST(MobileCamera, AnObjectMovedBetweenTwoViewsOfOneLookKeepsItsId) {
   // layer 1 comes first; folded one frame at a time it would be a new object there and then
   // gone from layer 2.
   const map::SemanticMap before = household_at(-1.6, -1.2, "living_room");
-  map::SemanticMap world = before;
-  map::Object& block = *world.find_object("object_3");
-  block.position = {-2.2, -1.2, 0.425};
-  block.on = "position_13";
   Tracker tracker(before, catalog());
-  const Look l = look_around(world, before);
+  const Look l = look_around(moved(before, "object_3", {-2.2, -1.2, 0.425}, "position_13"), before);
   tracker.update(l.frames, l.clouds);
   const map::Object* seen = tracker.belief().find_object("object_3");
   ASSERT_NE(seen, nullptr);
@@ -755,12 +751,8 @@ TEST(MobileCamera, ANamedObjectSeenElsewhereWhileItsPlaceIsOutOfViewWasMovedTher
   // The robot at the desk sees the milk on it; the bar, where the belief has the milk, is in
   // the kitchen, out of view. One milk, moved, not a second one.
   const map::SemanticMap before = household_at(-1.6, 0.7, "living_room");
-  map::SemanticMap world = before;
-  map::Object& milk = *world.find_object("milk");
-  milk.position = {-1.8, 1.4, 0.85};
-  milk.on = "desk_top";
   Tracker tracker(before, catalog());
-  const Look l = look_around(world, before);
+  const Look l = look_around(moved(before, "milk", {-1.8, 1.4, 0.85}, "desk_top"), before);
   tracker.update(l.frames, l.clouds);
   const map::Object* seen = tracker.belief().find_object("milk");
   ASSERT_NE(seen, nullptr);
@@ -803,6 +795,14 @@ TEST(MobileCamera, ABoxSetOnAFlatBarStandsOnItInTheBelief) {
 
 // --- PerceivingWorld's Search --------------------------------------------------------------------
 
+// `action` from its start to its end, at most `most` ticks.
+bt::Status carry_out(world::World& w, const atl::Atom& action, int most = 500) {
+  bt::Status status = w.start(action);
+  for (int tick = 0; tick < most && status == bt::Status::Running; ++tick)
+    status = w.resume(action);
+  return status;
+}
+
 // The robot at the bar, where the belief (the scene) has the tea; in the world a person has
 // moved it by `disturbance` (or taken it away: "") before the first look.
 struct AtTheBar {
@@ -817,13 +817,7 @@ struct AtTheBar {
                                              LoopSettings{});
   }
   // Search(object) from start to its end, at most 500 ticks.
-  bt::Status search(const std::string& object) {
-    const atl::Atom action{"Search", {object}};
-    bt::Status status = eyes->start(action);
-    for (int tick = 0; tick < 500 && status == bt::Status::Running; ++tick)
-      status = eyes->resume(action);
-    return status;
-  }
+  bt::Status search(const std::string& object) { return carry_out(*eyes, {"Search", {object}}); }
   map::SemanticMap scene;
   world::KinematicSimulator sim;
   std::unique_ptr<PerceivingWorld> eyes;
@@ -837,11 +831,7 @@ TEST(PerceivingSearch, ADriveToAnObjectGoesWhereTheBeliefHasIt) {
                                 world::parse_disturbances("move:tea>counter_top@tick:1", "t"), 1);
   sim.advance(1);
   PerceivingWorld eyes(sim, camera(), recognizer(), scene, rules(), LoopSettings{});
-  const atl::Atom drive{"MoveTo", {"tea"}};
-  bt::Status status = eyes.start(drive);
-  for (int tick = 0; tick < 100 && status == bt::Status::Running; ++tick)
-    status = eyes.resume(drive);
-  ASSERT_EQ(status, bt::Status::Success) << eyes.failure_reason();
+  ASSERT_EQ(carry_out(eyes, {"MoveTo", {"tea"}}), bt::Status::Success) << eyes.failure_reason();
   EXPECT_TRUE(sim.holds({"Near", {"bar_position_3"}}));
   EXPECT_FALSE(sim.holds({"Near", {"tea"}})) << "it drove to the tea the world has";
   EXPECT_FALSE(eyes.holds({"Located", {"tea"}}));
@@ -867,11 +857,7 @@ TEST(PerceivingSearch, ASearchOpensAClosedContainerToLookInside) {
   sim.advance(2);
   ASSERT_EQ(sim.observe().find_location("fridge")->open, false);
   PerceivingWorld eyes(sim, camera(), recognizer(), scene, rules(), LoopSettings{});
-  const atl::Atom action{"Search", {"tea"}};
-  bt::Status status = eyes.start(action);
-  for (int tick = 0; tick < 500 && status == bt::Status::Running; ++tick)
-    status = eyes.resume(action);
-  EXPECT_EQ(status, bt::Status::Success) << eyes.failure_reason();
+  EXPECT_EQ(carry_out(eyes, {"Search", {"tea"}}), bt::Status::Success) << eyes.failure_reason();
   EXPECT_EQ(sim.observe().find_location("fridge")->open, true);
   EXPECT_TRUE(eyes.holds({"On", {"tea", "fridge"}}));
 }
