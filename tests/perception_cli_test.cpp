@@ -217,4 +217,15 @@ TEST_F(PerceptionCli, ALidIsTakenOffWhatItCoversThroughTheCamera) {
   }
 }
 
+TEST_F(PerceptionCli, WhatTheArmSetDownOutOfViewIsBelievedWhereItLetGo) {
+  // The cookie set down at the far end of the table is out of the next look's frames: the belief
+  // has it where the hand opened, not where it was held (Pick was tried three times there).
+  const auto r =
+      run("run --scene household_service --goals \"On(object_1, position_32); On(object_2, bar); "
+          "On(cookie, table_position_12)\" --disturb \"cover:object_2@tick:1\" --seed 816328 "
+          "--perception camera --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "success") << r.out;
+}
+
 }  // namespace

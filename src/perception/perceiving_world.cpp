@@ -159,9 +159,9 @@ Atom PerceivingWorld::reach(const Atom& action) {
 }
 
 bt::Status PerceivingWorld::after(bt::Status status) {
+  feel_gripper();  // first: what the hand set down is let go before note_handled places it
   if (status == bt::Status::Success) note_handled();
   if (status != bt::Status::Running) sent_.reset();
-  feel_gripper();
   if (status != bt::Status::Running) perceive();
   return status;
 }
@@ -184,8 +184,9 @@ bt::Status PerceivingWorld::resume(const Atom& action) {
   return after(world_.resume(sent(action)));
 }
 
-// The objects the action named that its arm moved (a compound skill picks an obstacle and sets
-// it down without the gripper being felt in between) are where the arm let go of them. Not a
+// The objects the action named that its arm moved and let go (Place sets the held object down;
+// a compound skill picks an obstacle and sets it down without the gripper being felt in
+// between) are where the arm let go of them. Not a
 // drive's target: what moved while the base drove to it, a person moved.
 void PerceivingWorld::note_handled() {
   if (!sent_ || sent_->second.name == settings_.drive_skill) return;
