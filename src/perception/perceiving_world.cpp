@@ -186,8 +186,8 @@ bt::Status PerceivingWorld::resume(const Atom& action) {
 
 // The objects the action named that its arm moved and let go (Place sets the held object down;
 // a compound skill picks an obstacle and sets it down without the gripper being felt in
-// between) are where the arm let go of them. Not a
-// drive's target: what moved while the base drove to it, a person moved.
+// between) are where the arm let go of them. Not a drive's target: what moved while the base
+// drove to it, a person moved.
 void PerceivingWorld::note_handled() {
   if (!sent_ || sent_->second.name == settings_.drive_skill) return;
   const map::SemanticMap truth = world_.observe();

@@ -11,8 +11,10 @@
 //   holds(c)        c evaluated on the belief (the simulator's geometry rules on the perceived
 //                   map), so a dropped object is known dropped only once the camera shows it
 //   start/resume    the action with each object id turned into the world's object at the place
-//                   the belief gives (what a robot reaching there would grasp); a frame follows
-//                   every action that ends
+//                   the belief gives (what a robot reaching there would grasp; a drive to an
+//                   object the world has nowhere near there goes to the believed support); what
+//                   the arm set down by the end of a skill is believed where the hand opened; a
+//                   frame follows every action that ends
 //   observe()       the belief
 //   Search(x)       carried out here, not by the world: for an object the belief has missing,
 //                   drive to each piece of furniture and container in turn (the one it was
