@@ -137,8 +137,7 @@ Atom PerceivingWorld::in_world(const Atom& atom) const {
 // The action's objects are the world's objects where the belief puts them. A drive to an object
 // the world has nowhere near there goes to where the belief has it (its support): the robot goes
 // where it thinks the thing is, and looks.
-Atom PerceivingWorld::reach(const Atom& action) {
-  const map::SemanticMap truth = world_.observe();
+Atom PerceivingWorld::reach(const Atom& action, const map::SemanticMap& truth) {
   Atom out = in_world(action);
   for (std::size_t i = 0; i < action.args.size(); ++i) {
     const map::Object* believed = tracker_.belief().find_object(action.args[i]);
@@ -170,9 +169,9 @@ bt::Status PerceivingWorld::start(const Atom& action) {
   failure_.clear();
   search_.reset();
   if (searching(action)) return start_search(action.args.front());
-  sent_ = {action, reach(action)};
-  handled_from_.clear();
   const map::SemanticMap truth = world_.observe();
+  sent_ = {action, reach(action, truth)};
+  handled_from_.clear();
   for (const std::string& id : sent_->second.args)
     if (const map::Object* o = truth.find_object(id)) handled_from_[id] = o->position;
   return after(world_.start(sent_->second));

@@ -285,12 +285,7 @@ void Tracker::update(const std::vector<Recognition>& frames,
 std::optional<map::Object> Tracker::taken_back(const map::Object& made, const Detection& d,
                                                const std::vector<Detection>& seen) {
   if (!made_.count(made.id)) return std::nullopt;
-  auto one = belief_.missing.end();
-  for (auto it = belief_.missing.begin(); it != belief_.missing.end(); ++it) {
-    if (made_.count(it->id) || !fits(*it, d)) continue;
-    if (one != belief_.missing.end()) return std::nullopt;
-    one = it;
-  }
+  const auto one = missing_one(d, true);
   if (one == belief_.missing.end()) return std::nullopt;
   const auto fits_one = [&](const Detection& e) { return fits(*one, e); };
   if (std::count_if(seen.begin(), seen.end(), fits_one) != 1) return std::nullopt;
@@ -338,21 +333,9 @@ bool Tracker::fits(const map::Object& o, const Detection& d) const {
 // ago or missing.
 map::Object Tracker::identified(const Detection& d, const std::vector<const Detection*>& fresh,
                                 const map::SemanticMap& next) {
-  // Of several that fit, the one id not of the tracker's own making, if only one is: the others
-  // were given to this thing, or to parts of it, by earlier looks.
-  std::vector<std::string> could_be;
-  auto one = belief_.missing.end(), older = belief_.missing.end();
-  int olders = 0;
-  for (auto it = belief_.missing.begin(); it != belief_.missing.end(); ++it) {
-    if (!fits(*it, d)) continue;
-    could_be.push_back(it->id), one = it;
-    if (!made_.count(it->id)) older = it, ++olders;
-  }
-  if (olders == 1) one = older;
+  const auto one = missing_one(d, false);
   auto fits_one = [&](const Detection* e) { return fits(*one, *e); };
-  const bool sure = (could_be.size() == 1 || olders == 1) &&
-                    std::count_if(fresh.begin(), fresh.end(), fits_one) == 1;
-  if (sure) {
+  if (one != belief_.missing.end() && std::count_if(fresh.begin(), fresh.end(), fits_one) == 1) {
     map::Object o = seen_at(*one, d, belief_);
     belief_.missing.erase(one);
     report_.found_again.push_back(o.id);
@@ -363,8 +346,31 @@ map::Object Tracker::identified(const Detection& d, const std::vector<const Dete
   every.objects.insert(every.objects.end(), belief_.missing.begin(), belief_.missing.end());
   map::Object o = to_object(d, fresh_id(every, d));
   made_.insert(o.id);
+  std::vector<std::string> could_be;
+  for (const map::Object& m : belief_.missing)
+    if (fits(m, d)) could_be.push_back(m.id);
   if (!could_be.empty()) report_.ambiguous.push_back({o.id, could_be});
   return o;
+}
+
+// The missing object d is: the one that fits it, or of several that fit, the one id not of the
+// tracker's own making, if only one is (the others were given to this thing, or to parts of
+// it, by earlier looks). `older_only`: only such ids count. end() when there is not one.
+std::vector<map::Object>::iterator Tracker::missing_one(const Detection& d, bool older_only) {
+  const auto none = belief_.missing.end();
+  auto one = none, older = none;
+  int fitting = 0, olders = 0;
+  for (auto it = belief_.missing.begin(); it != belief_.missing.end(); ++it) {
+    if (!fits(*it, d)) continue;
+    ++fitting;
+    one = it;
+    if (!made_.count(it->id)) {
+      ++olders;
+      older = it;
+    }
+  }
+  if (olders == 1) return older;
+  return !older_only && fitting == 1 ? one : none;
 }
 
 void Tracker::set_missing(const map::Object& o) {

@@ -96,7 +96,7 @@ class PerceivingWorld : public world::World {
   void note(const TrackerReport& r);
   void feel_gripper();
   bt::Status after(bt::Status status);
-  Atom reach(const Atom& action);
+  Atom reach(const Atom& action, const map::SemanticMap& truth);
   Atom sent(const Atom& action) const;
   void note_handled();
   // Search (perceiving_search.cpp).

@@ -87,6 +87,7 @@ class Tracker {
     std::vector<bool> through;                   ///< believed, unmatched, its place seen empty
   };
   Matches match(const Recognition& seen, const std::vector<PointCloud>& clouds) const;
+  std::vector<map::Object>::iterator missing_one(const Detection& d, bool older_only);
   std::optional<map::Object> taken_back(const map::Object& made, const Detection& d,
                                         const std::vector<Detection>& seen);
   bool seen_through(const map::Object& o, const PointCloud& cloud) const;
