@@ -50,10 +50,13 @@ find_package(CURL REQUIRED)
 enable_language(C)
 find_package(MPI COMPONENTS C QUIET)
 find_package(PCL 1.12 REQUIRED COMPONENTS common filters segmentation sample_consensus search kdtree)
+# The physics world: MuJoCo 2.2 (libmujoco-dev), its pictures drawn off screen through OSMesa.
+find_package(mujoco 2.2 REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 # --- the library, in components; each one's dependencies stay private to it -------------------
 # core: bt, map, atl, world, update, plan (tinyxml2, yaml-cpp). render: Graphviz. parser: Eigen.
-# reasoning: curl. perception: PCL. pipeline: the four stages joined, with the data folder.
+# reasoning: curl. perception: PCL. physics: MuJoCo and OSMesa. pipeline: the four stages joined, with the data folder.
 # llmbt::llmbt is all of them.
 include(cmake/sources.cmake)
 function(llmbt_component name)
@@ -84,16 +87,19 @@ llmbt_component(perception SOURCES ${LLMBT_PERCEPTION_SOURCES} PUBLIC llmbt_core
 # PCL's headers are not warning-clean: read them as system headers.
 target_include_directories(llmbt_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(llmbt_perception PRIVATE ${PCL_DEFINITIONS})
+llmbt_component(physics SOURCES ${LLMBT_PHYSICS_SOURCES} PUBLIC llmbt_core
+                PRIVATE tinyxml2::tinyxml2 yaml-cpp Eigen3::Eigen mujoco::mujoco PkgConfig::OSMESA)
 llmbt_component(pipeline SOURCES ${LLMBT_PIPELINE_SOURCES}
-                PUBLIC llmbt_core llmbt_parser llmbt_reasoning llmbt_perception PRIVATE yaml-cpp)
+                PUBLIC llmbt_core llmbt_parser llmbt_reasoning llmbt_perception llmbt_physics
+                PRIVATE yaml-cpp)
 llmbt_component(eval SOURCES ${LLMBT_EVAL_SOURCES} PUBLIC llmbt_pipeline llmbt_render
                 PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
-set(LLMBT_COMPONENTS core render parser reasoning perception pipeline eval)
+set(LLMBT_COMPONENTS core render parser reasoning perception physics pipeline eval)
 
 add_library(llmbt INTERFACE)
 add_library(llmbt::llmbt ALIAS llmbt)
 target_link_libraries(llmbt INTERFACE llmbt_core llmbt_render llmbt_parser llmbt_reasoning
-                      llmbt_perception llmbt_pipeline llmbt_eval)
+                      llmbt_perception llmbt_physics llmbt_pipeline llmbt_eval)
 
 # --- the command line ---------------------------------------------------------------------------
 add_executable(llmbt_cli
@@ -103,6 +109,7 @@ add_executable(llmbt_cli
   src/app/files.cpp
   src/app/atl_commands.cpp
   src/app/run_command.cpp
+  src/app/filmed_world.cpp
   src/app/run_display.cpp
   src/app/run_outputs.cpp
   src/app/plan_command.cpp

@@ -17,6 +17,8 @@ packages=(
   libpcl-dev
   # the tests that open the HTML reports in a headless browser
   chromium
+  # the physics world (src/physics): MuJoCo 2.2, its frames drawn off screen through OSMesa
+  libmujoco-dev libosmesa6-dev
   # the parser's trainer only (llmbt-train-parser); OpenBLAS, else torch runs ~20x slower
   libtorch-dev libopenblas0-openmp
   # the fuzz targets (scripts/fuzz.sh): clang with libFuzzer and the sanitizers' runtime; the

@@ -30,6 +30,9 @@ set(LLMBT_PERCEPTION_SOURCES
   src/perception/recognizer.cpp src/perception/plane_survey.cpp src/perception/scene_sampler.cpp
   src/perception/evaluation.cpp src/perception/tracker.cpp src/perception/perceiving_world.cpp
   src/perception/perceiving_search.cpp)
+set(LLMBT_PHYSICS_SOURCES
+  src/physics/scene_model.cpp src/physics/arm.cpp src/physics/mujoco_world.cpp
+  src/physics/motions.cpp src/physics/physics_config.cpp src/physics/path_search.cpp src/physics/base_route.cpp src/physics/frame_renderer.cpp)
 set(LLMBT_PIPELINE_SOURCES
   src/pipeline/resources.cpp src/pipeline/step_writers.cpp src/pipeline/pipeline.cpp)
 set(LLMBT_EVAL_SOURCES

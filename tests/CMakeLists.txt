@@ -36,10 +36,16 @@ add_executable(llmbt_tests
   pipeline_test.cpp
   report_browser_test.cpp
   map_render_test.cpp
+  frame_renderer_test.cpp
+  run_report_test.cpp
+  physics_test.cpp
+  physics_cli_test.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/report.cpp
 )
 target_link_libraries(llmbt_tests PRIVATE llmbt tinyxml2::tinyxml2 nlohmann_json::nlohmann_json yaml-cpp
                       PkgConfig::HTTPLIB GTest::gtest_main
                       llmbt_warnings)
+target_link_libraries(llmbt_tests PRIVATE mujoco::mujoco)
 target_compile_definitions(llmbt_tests PRIVATE
   LLMBT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LLMBT_DATA="${PROJECT_SOURCE_DIR}/data"

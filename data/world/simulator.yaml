@@ -14,6 +14,7 @@ skill_ticks:
 base_speed: 0.5        # m the mobile base drives per tick (MoveTo: ceil(distance / speed) ticks)
 arm_reach: 0.9         # Near: horizontal distance from the base to the target's footprint
 standoff: 0.5          # MoveTo stops this far from the target's footprint; less than arm_reach
+base_clearance: 0.25   # and at least this far outside any furniture's footprint (the base's half width)
 lift_height: 0.05      # Pick lifts the object this much above where it stood
 height_tolerance: 0.01 # On: how far an object's bottom may be from the support height
 front_gap: 0.12        # Reachable: something standing this close in front of an object blocks it

@@ -5,6 +5,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "llmbt/error.hpp"
@@ -17,6 +18,7 @@ namespace {
 
 struct BenchArgs {
   std::string suite = "all", csv, report, model;
+  std::string world = "kinematic";  // or "mujoco"
   ReasoningArgs reasoning;
   std::uint64_t seed = 1;
   int runs = 1;
@@ -52,6 +54,8 @@ std::vector<eval::SuiteResult> run_suites(const BenchArgs& args,
       total += static_cast<int>(c.requests.size()) * args.runs;
   Progress progress(total);
   const world::SimulatorConfig rules = resources().simulator_config();
+  std::optional<physics::PhysicsConfig> physics;
+  if (args.world == "mujoco") physics = resources().physics_config();
   const pipeline::WriterSettings writing = writer_settings(args.reasoning);
   std::vector<eval::SuiteResult> results;
   for (const eval::Suite& suite : suites) {
@@ -62,7 +66,8 @@ std::vector<eval::SuiteResult> run_suites(const BenchArgs& args,
     };
     eval::BenchSettings settings{args.seed, args.runs,
                                  [&](const std::string& what) { progress.step(what); }};
-    results.push_back(eval::run_suite(suite, {pipeline, new_writer, rules}, settings));
+    results.push_back(eval::run_suite(
+        suite, {pipeline, new_writer, rules, physics ? &*physics : nullptr}, settings));
   }
   progress.finish();
   return results;
@@ -70,6 +75,8 @@ std::vector<eval::SuiteResult> run_suites(const BenchArgs& args,
 
 void bench(const BenchArgs& args) {
   if (args.runs < 1 || args.runs > 100) throw InputError("--runs", 0, "expected 1 to 100");
+  if (args.world != "kinematic" && args.world != "mujoco")
+    throw InputError("--world", 0, "'" + args.world + "' is not a world (kinematic or mujoco)");
   std::vector<eval::Suite> suites;
   for (const std::string& path : eval::suite_paths(args.suite, resources()))
     suites.push_back(eval::load_suite(path, resources()));
@@ -98,6 +105,9 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--runs", args->runs, "runs per request, each with its own disturbance")
       ->capture_default_str();
   cmd->add_option("--model", args->model, "parser model directory (default: data/models/parser)");
+  cmd->add_option("--world", args->world,
+                  "what BTs Update acts in: kinematic (fast) or mujoco (the physics world)")
+      ->capture_default_str();
   cmd->add_flag("--json", args->json, "print every run and the tables as JSON");
   cmd->add_option("--csv", args->csv, "also write one row per run to this CSV file");
   cmd->add_option("--report", args->report, "also write a self-contained HTML report");

@@ -73,7 +73,27 @@ std::string task_html(const RunReport& r) {
   return b.str();
 }
 
-// The timeline of updates and disturbances, and the scene before and after.
+// A physics world's pictures in tick order (the same tick: as given), each captioned with its
+// tick; nothing when there are none.
+std::string frames_html(const RunReport& r) {
+  if (r.frames.empty()) return "";
+  std::vector<const RunReport::Frame*> order;
+  for (const auto& f : r.frames) order.push_back(&f);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto* a, const auto* b) { return a->tick < b->tick; });
+  std::ostringstream b;
+  b << "<p>The physics world as it was drawn during the run:</p><div class=\"frames\">";
+  for (const auto* f : order) {
+    const std::string caption = escape_html("tick " + std::to_string(f->tick) + ": " + f->caption);
+    b << "<figure><img src=\"" << png_data_uri(f->png) << "\" alt=\"" << caption
+      << "\"><figcaption>" << caption << "</figcaption></figure>";
+  }
+  b << "</div>";
+  return b.str();
+}
+
+// The timeline of updates and disturbances, the physics world's pictures, and the scene before
+// and after.
 std::string happenings_html(const RunReport& r) {
   std::ostringstream b;
   b << "<h2>What happened</h2><p class=\"sub\">Blue: the tree was updated; red: a disturbance; "
@@ -82,7 +102,7 @@ std::string happenings_html(const RunReport& r) {
   for (const auto& e : r.events)
     b << "<li>tick " << e.tick << ": <span class=\"" << (e.type == "disturbance" ? "fail" : "sub")
       << "\">" << escape_html(e.kind) << "</span> " << escape_html(e.text) << "</li>";
-  b << "</ul>";
+  b << "</ul>" << frames_html(r);
   if (!r.scene_before_svg.empty())
     b << "<h2>The scene</h2><p class=\"sub\">The map as the task began and the world at the "
          "end. Dashed outlines are extents llmbt inferred; dotted slots are spots the world made "

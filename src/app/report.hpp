@@ -10,7 +10,8 @@
 namespace llmbt::app {
 
 // What `llmbt run --report` shows: how the task was given, every update of the tree as a
-// picture (the nodes it added marked), what the world did, and the verdict.
+// picture (the nodes it added marked), what the world did (in a physics world, as rendered
+// pictures too), and the verdict.
 struct RunReport {
   std::string scene, request, writer;
   std::vector<std::string> answers, steps, goals;
@@ -28,6 +29,14 @@ struct RunReport {
     std::string type;  ///< world::WorldEvent::type(): "disturbance" or "perception"
   };
   std::vector<Event> events;
+  struct Frame {
+    std::uint64_t tick;
+    std::string caption;
+    std::string png;  ///< PNG bytes
+  };
+  /// A physics world's rendered pictures: at each action's start and finish and each
+  /// disturbance. Shown in tick order; none in the other worlds.
+  std::vector<Frame> frames;
   std::string verdict, reason, perception;
   std::uint64_t ticks = 0;
   int expansions = 0;

@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "filmed_world.hpp"
 #include "llmbt/perception/perceiving_world.hpp"
+#include "llmbt/physics/mujoco_world.hpp"
 #include "llmbt/pipeline/pipeline.hpp"
 #include "llmbt/world/disturbance.hpp"
 #include "llmbt/world/simulator.hpp"
@@ -20,6 +22,8 @@ struct RunArgs {
   std::string scene, goals, steps, model, atl, disturb, out, sim_config;
   std::string report;                       // an HTML file
   std::string perception = "ground-truth";  // or "camera"
+  std::string world = "kinematic";          // or "mujoco"
+  std::string physics_config;               // --physics-config
   int perceive_every = 5;
   ReasoningArgs reasoning;  // --request and how its steps are written
   std::uint64_t seed = 1;
@@ -27,13 +31,28 @@ struct RunArgs {
   update::Bounds bounds;
 };
 
-// The simulated world of the run, and the camera's view of it with --perception camera.
+// The simulated world of the run (kinematic, or physics with --world mujoco, then filmed for
+// the report), and the camera's view of it with --perception camera.
 struct Worlds {
   std::vector<world::Disturbance> disturbances;
   world::SimulatorConfig rules;
-  std::unique_ptr<world::KinematicSimulator> sim;
+  std::unique_ptr<world::KinematicSimulator> kinematic;
+  std::unique_ptr<physics::MujocoWorld> physical;
+  std::unique_ptr<FilmedWorld> filmed;
   std::unique_ptr<perception::PerceivingWorld> seeing;
-  world::World& acting() const { return seeing ? static_cast<world::World&>(*seeing) : *sim; }
+
+  // The world itself: what the goals must hold in.
+  world::World& truth() const {
+    return physical ? static_cast<world::World&>(*physical) : *kinematic;
+  }
+  // What BTs Update acts on.
+  world::World& acting() const {
+    if (seeing) return *seeing;
+    return filmed ? static_cast<world::World&>(*filmed) : truth();
+  }
+  std::vector<std::string> pending_disturbances() const {
+    return physical ? physical->pending_disturbances() : kinematic->pending_disturbances();
+  }
 };
 
 // reasoning.json in --out: who wrote the steps, every answer, what was asked.

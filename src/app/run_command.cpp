@@ -9,6 +9,7 @@
 
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
+#include "llmbt/render/png.hpp"
 #include "run.hpp"
 
 namespace llmbt::app {
@@ -63,9 +64,30 @@ std::optional<std::vector<atl::Atom>> task_goals(const RunArgs& args,
   return parser::goal_atoms(parsed);
 }
 
+// A picture of the physics world for the report and --out/frames, at most kMostFrames a run.
+FilmedWorld::Shoot photographer(const RunArgs& args, const physics::MujocoWorld& world,
+                                RunReport& report) {
+  constexpr std::size_t kMostFrames = 150;
+  constexpr int kWidth = 400, kHeight = 300;
+  if (!args.out.empty()) fs::create_directories(fs::path(args.out) / "frames");
+  auto taken = std::make_shared<std::size_t>(0);
+  return [&args, &world, &report, taken](std::uint64_t tick, const std::string& caption) {
+    if (*taken >= kMostFrames) return;
+    ++*taken;
+    const physics::Picture p = world.picture(kWidth, kHeight);
+    std::string png = render::rgb_to_png(p.rgb, p.width, p.height);
+    if (!args.out.empty()) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%03zu.png", *taken);
+      write_file_atomically((fs::path(args.out) / "frames" / name).string(), png);
+    }
+    if (!args.report.empty()) report.frames.push_back({tick, caption, std::move(png)});
+  };
+}
+
 Worlds make_worlds(const RunArgs& args, const map::SemanticMap& scene,
                    const pipeline::Pipeline& pipeline, const std::vector<atl::Atom>& goals,
-                   const std::optional<pipeline::Perception>& eyes) {
+                   const std::optional<pipeline::Perception>& eyes, RunReport& report) {
   Worlds w;
   if (args.disturb == "random")
     w.disturbances.push_back(
@@ -73,10 +95,20 @@ Worlds make_worlds(const RunArgs& args, const map::SemanticMap& scene,
   else if (!args.disturb.empty())
     w.disturbances = world::parse_disturbances(args.disturb, "--disturb");
   w.rules = resources().simulator_config(args.sim_config);
-  w.sim = std::make_unique<world::KinematicSimulator>(scene, w.rules, w.disturbances, args.seed);
+  if (args.world == "mujoco") {
+    w.physical = std::make_unique<physics::MujocoWorld>(
+        scene, resources().physics_config(args.physics_config), w.rules, w.disturbances, args.seed);
+    if (!args.report.empty() || !args.out.empty())
+      w.filmed =
+          std::make_unique<FilmedWorld>(*w.physical, photographer(args, *w.physical, report));
+  } else {
+    w.kinematic =
+        std::make_unique<world::KinematicSimulator>(scene, w.rules, w.disturbances, args.seed);
+  }
   if (eyes)
     w.seeing = std::make_unique<perception::PerceivingWorld>(
-        *w.sim, eyes->camera, eyes->recognizer, pipeline.map(), w.rules,
+        w.filmed ? static_cast<world::World&>(*w.filmed) : w.truth(), eyes->camera,
+        eyes->recognizer, pipeline.map(), w.rules,
         perception::LoopSettings{args.perceive_every, args.seed});
   return w;
 }
@@ -98,6 +130,8 @@ void check_perception_args(const RunArgs& args) {
                      "'" + args.perception + "' is not a perception (ground-truth or camera)");
   if (args.perceive_every < 1 || args.perceive_every > 1000)
     throw InputError("--perceive-every", 0, "expected 1 to 1000 ticks");
+  if (args.world != "kinematic" && args.world != "mujoco")
+    throw InputError("--world", 0, "'" + args.world + "' is not a world (kinematic or mujoco)");
 }
 
 int run(const RunArgs& args) {
@@ -117,7 +151,7 @@ int run(const RunArgs& args) {
   report.request = args.reasoning.request;
   const std::optional<std::vector<atl::Atom>> goals = task_goals(args, pipeline, report);
   if (!goals) return 1;
-  const Worlds worlds = make_worlds(args, scene_map, pipeline, *goals, eyes);
+  const Worlds worlds = make_worlds(args, scene_map, pipeline, *goals, eyes, report);
   std::ofstream trace_file = open_trace(args.out);
   update::Trace trace(trace_file.is_open() ? &trace_file : nullptr);
   Display display(args.json, args.out, args.report.empty() ? nullptr : &report);
@@ -126,7 +160,8 @@ int run(const RunArgs& args) {
       pipeline.run(*goals, worlds.acting(), {args.bounds, &trace, &display});
   display.clear_line();
   if (worlds.seeing && record.succeeded())
-    if (std::string unmet = unmet_in_world(*worlds.seeing, *worlds.sim, *goals); !unmet.empty()) {
+    if (std::string unmet = unmet_in_world(*worlds.seeing, worlds.truth(), *goals);
+        !unmet.empty()) {
       record.result.verdict = update::Verdict::Unachievable;
       record.result.reason = "the camera misled the robot: " + unmet;
     }
@@ -183,6 +218,12 @@ void add_run_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--sim-config", args->sim_config,
                   "simulator settings (default: data/world/simulator.yaml)");
+  cmd->add_option("--world", args->world,
+                  "what the robot acts in: kinematic (the rules alone, fast) or mujoco (physics: "
+                  "the arm moves, objects fall; pictures in --report and --out)")
+      ->capture_default_str();
+  cmd->add_option("--physics-config", args->physics_config,
+                  "with --world mujoco: physics settings (default: data/world/mujoco.yaml)");
   cmd->add_option("--max-ticks", args->bounds.max_ticks, "tick bound")->capture_default_str();
   cmd->add_option("--max-expansions", args->bounds.max_expansions, "expansion bound")
       ->capture_default_str();

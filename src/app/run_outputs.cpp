@@ -34,7 +34,7 @@ void print_json(const RunArgs& args, const update::Result& result, const Worlds&
                    : nlohmann::ordered_json((fs::path(args.out) / "trace.jsonl").string());
   j["disturbances"] = nlohmann::ordered_json::array();
   for (const auto& d : worlds.disturbances) j["disturbances"].push_back(world::to_string(d));
-  j["not_applied"] = worlds.sim->pending_disturbances();
+  j["not_applied"] = worlds.pending_disturbances();
   if (worlds.seeing) j["perception"] = perception_json(worlds.seeing->stats());
   std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
 }
@@ -77,7 +77,7 @@ void save_outputs(const RunArgs& args, const pipeline::RunRecord& record, const 
     write_file_atomically((fs::path(args.out) / "final_tree.").string() + format,
                           render::render_graphviz(dot, format));
   write_file_atomically((fs::path(args.out) / "final_map.xml").string(),
-                        map::write_map(worlds.sim->observe()));
+                        map::write_map(worlds.truth().observe()));
   if (worlds.seeing)
     write_file_atomically((fs::path(args.out) / "perceived_map.xml").string(),
                           map::write_map(worlds.seeing->observe()));
@@ -92,7 +92,7 @@ void write_report(const std::string& path, const pipeline::RunRecord& record, co
   report.expansions = result.expansions;
   report.max_nodes = result.max_nodes;
   report.final_svg = display.picture(record.tree);
-  report.scene_after_svg = render::map_svg(worlds.sim->observe(), worlds.rules.extents);
+  report.scene_after_svg = render::map_svg(worlds.truth().observe(), worlds.rules.extents);
   if (worlds.seeing)
     report.perception = "conditions judged on the camera's view, " +
                         std::to_string(worlds.seeing->stats().frames) + " frames";
@@ -105,7 +105,7 @@ void print_verdict(const RunArgs& args, const pipeline::RunRecord& record, const
   std::cout << "verdict: " << update::to_string(result.verdict) << ": " << result.reason << " ("
             << result.ticks << " ticks, " << result.expansions << " expansions, max "
             << result.max_nodes << " nodes)\n";
-  for (const auto& p : worlds.sim->pending_disturbances())
+  for (const auto& p : worlds.pending_disturbances())
     std::cout << "not applied: " << p << "\n";
   if (worlds.seeing) {
     const nlohmann::ordered_json j = perception_json(worlds.seeing->stats());

@@ -24,11 +24,18 @@ Simulated simulate(const Bench& bench, const Case& c, const std::vector<atl::Ato
   const pipeline::Pipeline& p = bench.pipeline;
   const world::Disturbance d =
       world::random_disturbance(p.map(), p.library(), goals, seed, c.kinds);
-  world::KinematicSimulator sim(p.map(), bench.rules, {d}, seed);
-  Simulated out{world::to_string(d), p.run(goals, sim).result};
-  out.disturbed = sim.pending_disturbances().empty();
-  out.final_map = sim.observe();
-  return out;
+  auto run_in = [&](auto& world) {
+    Simulated out{world::to_string(d), p.run(goals, world).result};
+    out.disturbed = world.pending_disturbances().empty();
+    out.final_map = world.observe();
+    return out;
+  };
+  if (bench.physics) {
+    physics::MujocoWorld world(p.map(), *bench.physics, bench.rules, {d}, seed);
+    return run_in(world);
+  }
+  world::KinematicSimulator world(p.map(), bench.rules, {d}, seed);
+  return run_in(world);
 }
 
 reasoning::Reasoning reason(const Bench& bench, const std::string& request) {

@@ -129,4 +129,13 @@ world::SimulatorConfig Resources::simulator_config(const std::string& file) cons
   return rules;
 }
 
+physics::PhysicsConfig Resources::physics_config(const std::string& file) const {
+  physics::PhysicsConfig c =
+      physics::load_physics_config(file.empty() ? path("world/mujoco.yaml") : file, data_dir_);
+  const perception::Catalog catalog = perception::load_catalog(path("perception/catalog.yaml"));
+  for (const perception::ColorEntry& e : catalog.colors) c.colors[e.name] = e.rgb;
+  for (const auto& [word, shape] : catalog.shapes) c.shapes[word] = perception::to_string(shape);
+  return c;
+}
+
 }  // namespace llmbt::pipeline

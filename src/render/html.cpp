@@ -1,8 +1,10 @@
-// The pieces of llmbt's self-contained HTML pages (inline CSS and SVG, no script, nothing
+// The pieces of llmbt's self-contained HTML pages (inline CSS, SVG and PNG, no script, nothing
 // fetched): the page with its style sheet, inline pictures, the scene before and after, a bar
 // chart.
 #include "llmbt/render/html.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <sstream>
 
 #include "svg_text.hpp"
@@ -33,6 +35,9 @@ th:first-child, td:first-child { text-align: left; } th { background: #f3f3f3; }
 .scenes figure { flex: 1 1 480px; min-width: 0; margin: 0; border: 1px solid #eee; padding: .4em; }
 .scenes figcaption { font-weight: 600; margin-bottom: .3em; }
 .scenes svg { display: block; width: 100%; height: auto; }
+.frames { display: flex; flex-wrap: wrap; gap: .8em; margin: .4em 0 1.2em; }
+.frames figure { width: 320px; margin: 0; } .frames img { display: block; width: 320px; height: auto; }
+.frames figcaption { font-size: .85em; color: #444; margin-top: .2em; }
 pre { background: #f7f7f7; padding: .6em; white-space: pre-wrap; }
 details { margin: .3em 0; } summary { cursor: pointer; }
 </style>)";
@@ -57,6 +62,22 @@ std::string scene_change_html(const std::string& before_svg, const std::string& 
          inline_svg(before_svg) +
          "</figure><figure data-scene=\"after\"><figcaption>After</figcaption>" +
          inline_svg(after_svg) + "</figure></div>";
+}
+
+// Base64 (RFC 4648): each 3 bytes become 4 digits of 6 bits; '=' pads the last group.
+std::string png_data_uri(const std::string& png) {
+  static constexpr char kDigits[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string uri = "data:image/png;base64,";
+  uri.reserve(uri.size() + (png.size() + 2) / 3 * 4);
+  for (std::size_t at = 0; at < png.size(); at += 3) {
+    const std::size_t n = std::min<std::size_t>(3, png.size() - at);
+    std::uint32_t group = 0;
+    for (std::size_t k = 0; k < 3; ++k)
+      group = group << 8 | (k < n ? static_cast<unsigned char>(png[at + k]) : 0U);
+    for (std::size_t k = 0; k < 4; ++k) uri += k <= n ? kDigits[(group >> (18 - 6 * k)) & 63] : '=';
+  }
+  return uri;
 }
 
 std::string bar_chart(const std::vector<std::string>& labels,

@@ -327,7 +327,30 @@ Vec3 Geometry::stand_off_point(std::string_view target) const {
   const double d = std::hypot(base.x - nx, base.y - ny);
   if (d <= c_.standoff) return base;
   const double k = c_.standoff / d;
-  return {nx + (base.x - nx) * k, ny + (base.y - ny) * k, base.z};
+  return clear_of_furniture({nx + (base.x - nx) * k, ny + (base.y - ny) * k, base.z});
+}
+
+// A point inside a piece of furniture's footprint grown by base_clearance goes to the nearest
+// point outside it, so that the base never stands in a table. Moving out of one can move into
+// another: at most as many moves as there are locations.
+Vec3 Geometry::clear_of_furniture(Vec3 p) const {
+  for (std::size_t moves = 0; moves <= m_.locations.size(); ++moves) {
+    const Location* inside = nullptr;
+    for (const Location& l : m_.locations)
+      if ((l.kind == map::LocationKind::Furniture || l.kind == map::LocationKind::Container) &&
+          l.size && std::abs(p.x - l.position.x) < l.size->x / 2 + c_.base_clearance &&
+          std::abs(p.y - l.position.y) < l.size->y / 2 + c_.base_clearance)
+        inside = &l;
+    if (!inside) return p;
+    const double hx = inside->size->x / 2 + c_.base_clearance + 1e-6;
+    const double hy = inside->size->y / 2 + c_.base_clearance + 1e-6;
+    const double dx = p.x - inside->position.x, dy = p.y - inside->position.y;
+    if (hx - std::abs(dx) <= hy - std::abs(dy))
+      p.x = inside->position.x + (dx >= 0 ? hx : -hx);
+    else
+      p.y = inside->position.y + (dy >= 0 ? hy : -hy);
+  }
+  return p;
 }
 
 const Location* Geometry::room_at(double x, double y) const {

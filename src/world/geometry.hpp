@@ -143,8 +143,10 @@ class Geometry {
   std::vector<const Location*> enclosing(std::string_view id) const;
   bool open(std::string_view id) const;  // no enclosing container is closed
   // Where MoveTo drives: `standoff` short of the target's nearest point, on the straight line
-  // from the base (the base itself when it is that close already); a room: its centre.
+  // from the base (the base itself when it is that close already), then out of any furniture's
+  // footprint grown by base_clearance; a room: its centre.
   Vec3 stand_off_point(std::string_view target) const;
+  Vec3 clear_of_furniture(Vec3 p) const;
   const Location* room_at(double x, double y) const;
   bool nested_in(const Location& l, const Location& ancestor) const;
 

@@ -25,10 +25,11 @@ namespace {
 
 // --- the configuration file ---------------------------------------------------------------------
 
-constexpr std::array<std::pair<std::string_view, double SimulatorConfig::*>, 6> kNumbers{{
+constexpr std::array<std::pair<std::string_view, double SimulatorConfig::*>, 7> kNumbers{{
     {"base_speed", &SimulatorConfig::base_speed},
     {"arm_reach", &SimulatorConfig::arm_reach},
     {"standoff", &SimulatorConfig::standoff},
+    {"base_clearance", &SimulatorConfig::base_clearance},
     {"lift_height", &SimulatorConfig::lift_height},
     {"height_tolerance", &SimulatorConfig::height_tolerance},
     {"front_gap", &SimulatorConfig::front_gap},
@@ -497,6 +498,31 @@ void KinematicSimulator::drive_base(const Vec3& to) {
     o.position.y += to.y - from.y;
   }
   if (const Location* room = geometry().room_at(to.x, to.y)) state_.robot.at = room->id;
+}
+
+void KinematicSimulator::measure(const Measurement& m) {
+  const Vec3& base = state_.robot.position;
+  if (std::hypot(m.base.x - base.x, m.base.y - base.y) > 1e-9)
+    drive_base({m.base.x, m.base.y, base.z});
+  if (!m.at.empty() && state_.contains_id(m.at)) state_.robot.at = m.at;
+  for (Object& o : state_.objects) {
+    auto it = m.objects.find(o.id);
+    if (it == m.objects.end()) continue;
+    o.position = it->second.centre;
+    if (it->second.size) o.size = it->second.size;
+    if (it->second.held) {
+      o.holder = state_.robot.id;
+      o.on.reset();
+      continue;
+    }
+    o.holder.reset();
+    const Vec3 bottom{o.position.x, o.position.y, o.position.z - detail::size_of(o).z / 2};
+    if (const Location* below = geometry().support_below(bottom)) o.on = below->id;
+    if (!o.on) o.on = state_.locations.front().id;  // fell below every support: keep a valid map
+  }
+  for (const auto& [id, open] : m.open)
+    if (Location* l = state_.find_location(id)) l->open = open;
+  settle();
 }
 
 // --- disturbances -------------------------------------------------------------------------------

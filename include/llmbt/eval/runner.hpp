@@ -9,6 +9,7 @@
 
 #include "llmbt/eval/results.hpp"
 #include "llmbt/eval/suite.hpp"
+#include "llmbt/physics/mujoco_world.hpp"
 #include "llmbt/pipeline/pipeline.hpp"
 #include "llmbt/pipeline/step_writers.hpp"
 #include "llmbt/world/simulator.hpp"
@@ -22,6 +23,9 @@ struct Bench {
   const pipeline::Pipeline& pipeline;  ///< built on the suite's map
   const WriterFactory& new_writer;
   const world::SimulatorConfig& rules;
+  /// Given: BTs Update acts in the physics world (physics::MujocoWorld) with these settings;
+  /// null: in the kinematic simulator.
+  const physics::PhysicsConfig* physics = nullptr;
 };
 
 /// Request `index` of `c` with `seed`. A language model's fault is the run's Reasoning failure.

@@ -12,6 +12,7 @@
 #include "llmbt/parser/parser.hpp"
 #include "llmbt/perception/camera.hpp"
 #include "llmbt/perception/recognizer.hpp"
+#include "llmbt/physics/mujoco_world.hpp"
 #include "llmbt/reasoning/prompts.hpp"
 #include "llmbt/reasoning/text_filter.hpp"
 #include "llmbt/world/simulator.hpp"
@@ -66,6 +67,9 @@ class Resources {
   map::ExtentRules extent_rules() const;
   /// The simulator's settings from `path` (empty: world/simulator.yaml) with the extent rules.
   world::SimulatorConfig simulator_config(const std::string& path = "") const;
+  /// The physics world's settings from `path` (empty: world/mujoco.yaml), its robot files, and
+  /// the perception catalog's colors and shape words to paint and shape its bodies by.
+  physics::PhysicsConfig physics_config(const std::string& path = "") const;
 
  private:
   std::string data_dir_;

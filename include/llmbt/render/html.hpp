@@ -15,6 +15,8 @@ std::string inline_svg(const std::string& svg);
 /// The scene before and after a task, side by side (one above the other in a narrow window);
 /// the pictures are map_svg's.
 std::string scene_change_html(const std::string& before_svg, const std::string& after_svg);
+/// "data:image/png;base64,..." for PNG bytes: a picture inside the page, nothing fetched.
+std::string png_data_uri(const std::string& png);
 /// Grouped bars: one group per label, one bar per series, shares 0..1.
 std::string bar_chart(const std::vector<std::string>& labels,
                       const std::vector<std::vector<double>>& shares,

@@ -51,6 +51,7 @@ struct SimulatorConfig {
   double base_speed = 0.5;         ///< m per tick while driving
   double arm_reach = 0.9;          ///< Near: horizontal distance from the base to the target
   double standoff = 0.5;           ///< MoveTo stops this far from the target
+  double base_clearance = 0.25;    ///< and at least this far outside any furniture's footprint
   double lift_height = 0.05;       ///< Pick lifts the object this much
   double height_tolerance = 0.01;  ///< On: |object bottom - support height|
   double front_gap = 0.12;         ///< Reachable: a gap this small in front of an object blocks it
@@ -69,6 +70,20 @@ struct SimulatorConfig {
 /// Reads and validates a configuration file (YAML). Keys left out keep their defaults; unknown
 /// keys, unknown skills and non-positive numbers are errors. Throws InputError(path, line, reason).
 SimulatorConfig load_simulator_config(const std::string& path);
+
+/// What a world that carries its objects out for real (a physics world) measured, for the
+/// kinematic simulator that keeps its rules (KinematicSimulator::measure).
+struct Measurement {
+  struct Body {
+    map::Vec3 centre;
+    bool held = false;
+    std::optional<map::Vec3> size;  ///< its extents now, when it turned (a quarter turn swaps x, y)
+  };
+  std::map<std::string, Body, std::less<>> objects;  ///< the objects measured; others stay
+  map::Vec3 base;                                    ///< where the robot's base stands
+  std::string at;  ///< the location the last drive went to; "": as it was, or the room driven into
+  std::map<std::string, bool, std::less<>> open;  ///< containers with a door: open or not
+};
 
 class KinematicSimulator : public World {
  public:
@@ -96,6 +111,16 @@ class KinematicSimulator : public World {
   std::vector<std::string> pending_disturbances() const;
   /// Whether `d` could apply to the current state, whatever its trigger.
   bool can_apply(const Disturbance& d) const;
+
+  /// Takes a measured state as the truth: each measured object where it was measured, held or
+  /// resting on the location under its bottom (`support_below`: the rests-on rule then says
+  /// whether it stands on it), the base where it stands, the doors as they are. For a physics
+  /// world that keeps this simulator as its rule book (physics::MujocoWorld).
+  void measure(const Measurement& m);
+  /// A skill carried out elsewhere (by a physics world) started, or finished with success: for
+  /// the start: and done: triggers of the disturbances.
+  void record_started(const std::string& skill) { started_.insert(skill); }
+  void record_finished(const std::string& skill) { finished_.insert(skill); }
 
   const SimulatorConfig& config() const { return config_; }
   /// The action names the simulator can run.

@@ -1,0 +1,292 @@
+#include "motions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace llmbt::physics::detail {
+
+using map::Object;
+using Kind = Segment::Kind;
+
+namespace {
+
+constexpr double kMoved = 1e-3;             // m: less than this is standing still
+constexpr double kPalmClearance = 0.015;    // m: the grip site over the support, palm clear of it
+constexpr double kFingerReach = 0.045;      // m: from the grip site back to the palm's face
+constexpr double kSpare = 0.02;             // m: each finger opens this much wider than the object
+constexpr double kPalmOverTop = 0.035;      // m: from above, the grip site this far under the top
+constexpr double kTipsOverSupport = 0.025;  // m: and this far over the support at least
+constexpr double kTopDownRoom = 0.35;       // m: room over a place for the gripper and wrist
+constexpr double kHeldDepth = 0.1;          // m: what the gripper may hold in front of it
+constexpr double kOutside = 0.06;           // m: backing out of furniture, this far past its face
+constexpr double kLiftClearance = 0.012;    // m: a lifted object stays this far under a board
+
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+double distance_xy(const Vec3& a, const Vec3& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+Vec3 plus(const Vec3& a, const Vec3& d, double k) {
+  return {a.x + d.x * k, a.y + d.y * k, a.z + d.z * k};
+}
+const Vec3 kUp{0, 0, 1};
+
+// The world axis (+-x or +-y) nearest the horizontal direction from the shoulder to `p`: an
+// object's face the gripper comes at square on (the map's boxes are axis-aligned).
+Vec3 axis_toward(const Vec3& shoulder, const Vec3& p) {
+  const double dx = p.x - shoulder.x, dy = p.y - shoulder.y;
+  if (std::abs(dx) >= std::abs(dy)) return {dx >= 0 ? 1.0 : -1.0, 0, 0};
+  return {0, dy >= 0 ? 1.0 : -1.0, 0};
+}
+
+Segment segment(Kind k, std::string what) {
+  Segment s;
+  s.kind = k;
+  s.what = std::move(what);
+  return s;
+}
+
+Segment to_pose(Kind k, const Pose& p, const std::string& touch, std::string what) {
+  Segment s = segment(k, std::move(what));
+  s.pose = p;
+  s.body = touch;
+  return s;
+}
+
+Segment carry(Kind k, const Vec3& bottom, double rise, const Pose& p, const std::string& body,
+              std::string what) {
+  Segment s = to_pose(k, p, body, std::move(what));
+  s.carry_to = bottom;
+  s.rise = rise;
+  s.downward = p.axes[2].z < -0.5;
+  return s;
+}
+
+Segment fingers(double opening, std::string what) {
+  Segment s = segment(Kind::Fingers, std::move(what));
+  s.opening = opening;
+  return s;
+}
+
+Segment retreat(double distance, double rise, std::string what) {
+  Segment s = segment(Kind::Retreat, std::move(what));
+  s.distance = distance;
+  s.rise = rise;
+  return s;
+}
+
+// How far p is inside a piece of furniture's footprint, coming along d; 0: outside. And how
+// far the gripper backs out along -d from p (with `ahead` of an object in front of it): at
+// least the approach, and out of the furniture it reached into (a shelf, a fridge).
+double depth_in(const Vec3& p, const Vec3& d, const Situation& s) {
+  double depth = 0;
+  for (const Footprint& f : s.bodies) {
+    if (p.x <= f.x_lo || p.x >= f.x_hi || p.y <= f.y_lo || p.y >= f.y_hi || p.z <= f.z_lo ||
+        p.z >= f.z_hi)
+      continue;
+    depth = std::max(depth, d.x > 0   ? p.x - f.x_lo
+                            : d.x < 0 ? f.x_hi - p.x
+                            : d.y > 0 ? p.y - f.y_lo
+                                      : f.y_hi - p.y);
+  }
+  return depth;
+}
+
+double way_out(const Vec3& p, const Vec3& d, double ahead, const Situation& s,
+               const PhysicsConfig& c) {
+  const double depth = depth_in(p, d, s);
+  return std::max(c.approach, depth > 0 ? depth + ahead / 2 + kOutside : 0);
+}
+
+// How the gripper comes at an object or a place: from above when there is room over it (a
+// table), else along the world axis nearest the direction from the shoulder (into a shelf).
+struct Approach {
+  Vec3 d;        // the gripper's z axis
+  Vec3 fingers;  // the direction the fingers close along
+};
+
+Approach approach_to(const Vec3& p, double top, const Object& o, const Situation& s,
+                     bool side = false) {
+  if (!side && s.headroom({p.x, p.y, top}) > kTopDownRoom) {
+    const bool narrow_x = o.size->x <= o.size->y;
+    return {{0, 0, -1}, narrow_x ? Vec3{1, 0, 0} : Vec3{0, 1, 0}};
+  }
+  const Vec3 d = axis_toward(s.shoulder, p);
+  return {d, {-d.y, d.x, 0}};
+}
+
+Pose grip_pose(const Vec3& at, const Approach& a) {
+  if (a.d.z == 0) return horizontal_grip(at, a.d);
+  return {at, {cross(a.fingers, a.d), a.fingers, a.d}};
+}
+
+Vec3 bottom_of(const Object& o) {
+  return {o.position.x, o.position.y, o.position.z - o.size->z / 2};
+}
+
+// How high an object standing at `bottom` can be lifted: the simulator's lift, less where a
+// board above leaves less room (a shelf's top layer).
+double lift_in(const Object& o, const Vec3& bottom, const Situation& s) {
+  return std::clamp(s.headroom(bottom) - o.size->z - kLiftClearance, 0.0, s.lift);
+}
+
+// The object's width between the fingers, and its depth along a horizontal approach.
+double across(const Object& o, const Vec3& f) { return f.x != 0 ? o.size->x : o.size->y; }
+double along(const Object& o, const Vec3& d) { return d.x != 0 ? o.size->x : o.size->y; }
+
+std::string check_width(const Object& o, const Approach& a, const Situation& s) {
+  const double w = across(o, a.fingers);
+  if (w / 2 + 0.005 <= s.max_opening) return {};
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%s is too wide for the gripper (%.3f m across, at most %.3f)",
+                o.id.c_str(), w, 2 * (s.max_opening - 0.005));
+  return buf;
+}
+
+// Where the grip site closes on the object: from above, low enough on it and with the palm
+// over its top; from the side, low but with the palm over the support, and deep objects by
+// their near end so that the palm stays clear of them.
+Vec3 grasp_point(const Object& o, const Approach& a) {
+  const double bottom = o.position.z - o.size->z / 2, top = o.position.z + o.size->z / 2;
+  if (a.d.z != 0)
+    return {o.position.x, o.position.y,
+            std::max({o.position.z, top - kPalmOverTop, bottom + kTipsOverSupport})};
+  const double back = std::max(0.0, along(o, a.d) / 2 - kFingerReach);
+  Vec3 at = plus(o.position, a.d, -back);
+  at.z = std::max(o.position.z, bottom + kPalmClearance);
+  return at;
+}
+
+std::string take_up(const Object& o, const Situation& s, const PhysicsConfig& c, Motion& m) {
+  const Approach a = approach_to(o.position, o.position.z + o.size->z / 2, o, s);
+  if (auto why = check_width(o, a, s); !why.empty()) return why;
+  const Vec3 at = grasp_point(o, a);
+  const std::string what = "taking " + o.id;
+  m.push_back(fingers(std::min(s.max_opening, across(o, a.fingers) / 2 + kSpare), what));
+  m.push_back(
+      to_pose(Kind::Swing, grip_pose(plus(at, a.d, -c.approach), a), o.id, "reaching " + o.id));
+  m.push_back(to_pose(Kind::Line, grip_pose(at, a), o.id, "reaching " + o.id));
+  Segment g = segment(Kind::Grasp, "grasping " + o.id);
+  g.body = o.id;
+  m.push_back(g);
+  m.push_back(retreat(0, lift_in(o, bottom_of(o), s), "lifting " + o.id));
+  m.push_back(retreat(a.d.z != 0 ? 0 : way_out(at, a.d, along(o, a.d), s, c), 0, what));
+  return {};
+}
+
+// `centre` is where the kinematic rules set the object down: the middle of its bottom goes to
+// the support under it, however the gripper has turned it.
+std::string set_down(const Object& o, const Vec3& centre, const Situation& s,
+                     const PhysicsConfig& c, Motion& m) {
+  const Vec3 bottom{centre.x, centre.y, centre.z - o.size->z / 2};
+  // What was taken from the side is set down from the side: it stays upright.
+  const Approach a = approach_to(centre, bottom.z + o.size->z, o, s, s.held_from_side);
+  const Pose p = grip_pose(bottom, a);
+  const std::string what = "setting " + o.id + " down";
+  const double high = c.release_height + lift_in(o, bottom, s);
+  const Vec3 before = a.d.z != 0 ? bottom : plus(bottom, a.d, -c.approach);
+  m.push_back(carry(Kind::Swing, before, a.d.z != 0 ? high + c.approach : high, p, o.id, what));
+  m.push_back(carry(Kind::Line, bottom, high, p, o.id, what));
+  m.push_back(carry(Kind::Line, bottom, c.release_height, p, o.id, what));
+  Segment r = segment(Kind::Release, what);
+  r.body = o.id;
+  m.push_back(r);
+  m.push_back(fingers(std::min(s.max_opening, std::max(o.size->x, o.size->y) / 2 + kSpare), what));
+  m.push_back(retreat(a.d.z != 0 ? c.approach : way_out(bottom, a.d, 0, s, c), 0, what));
+  return {};
+}
+
+// The arm upright over the shoulder, for driving: it stands out of the base least, and what
+// does (the shoulder's offset) trails behind the base on the way `d` to the goal.
+void tuck(const Vec3& d, Motion& m) {
+  Segment s = segment(Kind::Swing, "folding the arm");
+  s.joints = Joints{std::atan2(d.x, -d.y), 0, 0, 0, 0, 0};
+  m.push_back(s);
+}
+
+// The base drives round the furniture, the arm folded.
+void drive(const Vec3& from, const Vec3& to, const Situation& s, Motion& m) {
+  const std::vector<Vec3> legs = base_route(from, to, s.furniture);
+  const Vec3& last_from = legs.size() > 1 ? legs[legs.size() - 2] : from;
+  const double length = std::max(1e-9, distance_xy(last_from, to));
+  tuck({(to.x - last_from.x) / length, (to.y - last_from.y) / length, 0}, m);
+  for (const Vec3& leg : legs) {
+    Segment g = segment(Kind::Drive, "driving");
+    g.base = leg;
+    m.push_back(g);
+  }
+}
+
+std::string open_door(const std::string& container, const Situation& s, const PhysicsConfig& c,
+                      Motion& m) {
+  auto door = std::find_if(s.doors->begin(), s.doors->end(),
+                           [&](const Door& d) { return d.container == container; });
+  if (door == s.doors->end()) return container + " has no door to open";
+  const Vec3 d{-door->outward.x, -door->outward.y, 0};
+  const std::string what = "opening " + container;
+  m.push_back(fingers(0, what));
+  m.push_back(
+      to_pose(Kind::Swing, horizontal_grip(plus(door->handle, d, -c.approach), d), "", what));
+  m.push_back(to_pose(Kind::Line, horizontal_grip(plus(door->handle, d, -0.005), d),
+                      "door:" + container, "pressing the handle of " + container));
+  m.push_back(retreat(c.approach, 0, what));
+  Segment turn = segment(Kind::Door, what);
+  turn.body = container;
+  turn.angle = door->open_sign * c.door_open_angle;
+  m.push_back(turn);
+  return {};
+}
+
+std::string objects(const map::SemanticMap& before, const map::SemanticMap& after,
+                    const Situation& s, const PhysicsConfig& c, Motion& m) {
+  for (const Object& now : after.objects) {
+    const Object* was = before.find_object(now.id);
+    if (!was) continue;
+    const bool moved = std::hypot(distance_xy(now.position, was->position),
+                                  now.position.z - was->position.z) > kMoved;
+    std::string why;
+    if (now.holder && !was->holder)
+      why = take_up(*was, s, c, m);
+    else if (!now.holder && was->holder)
+      why = set_down(*was, now.position, s, c, m);
+    else if (!now.holder && moved) {
+      why = take_up(*was, s, c, m);
+      if (why.empty()) why = set_down(*was, now.position, s, c, m);
+    }
+    if (!why.empty()) return why;
+  }
+  return {};
+}
+
+}  // namespace
+
+std::variant<Motion, std::string> plan_motion(const map::SemanticMap& before,
+                                              const map::SemanticMap& after, const Situation& s,
+                                              const PhysicsConfig& c) {
+  Motion m;
+  // A skill halted half way (the object held while the arm still lifted it) can leave the
+  // gripper in a shelf: first back out of it.
+  const Vec3 z = s.grip.axes[2];
+  if (std::abs(z.z) < 0.5) {
+    const Vec3 d = std::abs(z.x) >= std::abs(z.y) ? Vec3{z.x >= 0 ? 1.0 : -1.0, 0, 0}
+                                                  : Vec3{0, z.y >= 0 ? 1.0 : -1.0, 0};
+    if (const double depth = depth_in(s.grip.position, d, s); depth > 0)
+      m.push_back(retreat(depth + kHeldDepth / 2 + kOutside, 0, "backing out"));
+  }
+  if (distance_xy(before.robot.position, after.robot.position) > kMoved)
+    drive(before.robot.position, after.robot.position, s, m);
+  if (auto why = objects(before, after, s, c, m); !why.empty()) return why;
+  for (const map::Location& l : after.locations) {
+    const map::Location* was = before.find_location(l.id);
+    if (was && l.open.value_or(true) && !was->open.value_or(true))
+      if (auto why = open_door(l.id, s, c, m); !why.empty()) return why;
+  }
+  if (m.empty()) {  // a skill that changes nothing (looking): a moment passes
+    Segment w = segment(Kind::Wait, "looking");
+    w.seconds = 0.5;
+    m.push_back(w);
+  }
+  return m;
+}
+
+}  // namespace llmbt::physics::detail
