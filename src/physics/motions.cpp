@@ -18,6 +18,7 @@ constexpr double kSpare = 0.02;             // m: each finger opens this much wi
 constexpr double kPalmOverTop = 0.035;      // m: from above, the grip site this far under the top
 constexpr double kTipsOverSupport = 0.025;  // m: and this far over the support at least
 constexpr double kTopDownRoom = 0.35;       // m: room over a place for the gripper and wrist
+constexpr double kNearestSideReach = 0.35;  // m: the wrist's room behind a level gripper
 constexpr double kHeldDepth = 0.1;          // m: what the gripper may hold in front of it
 constexpr double kOutside = 0.06;           // m: backing out of furniture, this far past its face
 constexpr double kLiftClearance = 0.012;    // m: a lifted object stays this far under a board
@@ -179,8 +180,11 @@ std::string take_up(const Object& o, const Situation& s, const PhysicsConfig& c,
 std::string set_down(const Object& o, const Vec3& centre, const Situation& s,
                      const PhysicsConfig& c, Motion& m) {
   const Vec3 bottom{centre.x, centre.y, centre.z - o.size->z / 2};
-  // What was taken from the side is set down from the side: it stays upright.
-  const Approach a = approach_to(centre, bottom.z + o.size->z, o, s, s.held_from_side);
+  // What was taken from the side is set down from the side, so that it stays upright, unless
+  // the place is too near the shoulder for the wrist to be behind the gripper.
+  const bool side = s.held_from_side &&
+                    distance_xy(s.shoulder, centre) >= c.approach + kNearestSideReach;
+  const Approach a = approach_to(centre, bottom.z + o.size->z, o, s, side);
   const Pose p = grip_pose(bottom, a);
   const std::string what = "setting " + o.id + " down";
   const double high = c.release_height + lift_in(o, bottom, s);
