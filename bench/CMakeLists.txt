@@ -16,6 +16,10 @@ add_executable(llmbt_bench_perception bench_perception.cpp)
 target_link_libraries(llmbt_bench_perception PRIVATE llmbt benchmark::benchmark llmbt_warnings)
 target_compile_definitions(llmbt_bench_perception PRIVATE LLMBT_DATA="${PROJECT_SOURCE_DIR}/data")
 
+add_executable(llmbt_bench_world bench_world.cpp)
+target_link_libraries(llmbt_bench_world PRIVATE llmbt benchmark::benchmark llmbt_warnings)
+target_compile_definitions(llmbt_bench_world PRIVATE LLMBT_DATA="${PROJECT_SOURCE_DIR}/data")
+
 # Not a benchmark: random property cases of BTs Update against the reference planner, as many
 # as asked for (`llmbt_property_soak SEED COUNT [--kind fixed|mobile|both]`), from the test
 # helpers tests/random_world.* and tests/property_oracle.*.
@@ -29,4 +33,4 @@ target_compile_definitions(llmbt_property_soak PRIVATE LLMBT_DATA="${PROJECT_SOU
 add_executable(llmbt_speed speed.cpp)
 target_link_libraries(llmbt_speed PRIVATE nlohmann_json::nlohmann_json llmbt_warnings)
 add_dependencies(llmbt_speed llmbt_bench_tick llmbt_bench_update llmbt_bench_parser
-                 llmbt_bench_perception)
+                 llmbt_bench_perception llmbt_bench_world)

@@ -1,5 +1,5 @@
 // llmbt_speed [--filter REGEX]: the speed suite. Runs each Google Benchmark target built beside
-// it (tick, BTs Update, Parser, perception) with three repetitions and prints their medians and
+// it (tick, BTs Update, Parser, perception, worlds) with three repetitions and prints their medians and
 // counters as one table. Times are measured here, never asserted in tests.
 #include <cstdio>
 #include <filesystem>
@@ -25,7 +25,10 @@ int speed(const std::string& filter) {
       {"llmbt_bench_update", "BTs Update: a whole run, and one Expand+Insert, by goals/objects"},
       {"llmbt_bench_parser", "Parser per sentence, model load, steps to the first action"},
       {"llmbt_bench_perception",
-       "recognition per frame (320x240, 640x480, 100k unorganized points) and the camera"}};
+       "recognition per frame (320x240, 640x480, 100k unorganized points) and the camera"},
+      {"llmbt_bench_world",
+       "a task in the kinematic and the physics world (0 cargo, 1 household): ms per task, "
+       "simulated s per wall s"}};
   std::cout << std::left << std::setw(44) << "benchmark" << std::right << std::setw(14) << "median"
             << "  counters\n";
   for (const auto& [name, what] : suites) {
