@@ -13,13 +13,13 @@
 <mujoco model="ur_arm">
   <default>
     <default class="robot">
-      <!-- margin and gap: contacts are found 1 cm out, for planning with room to spare, but
+      <!-- margin and gap: contacts are found 2 cm out, for planning with room to spare, but
            push nothing until they touch -->
-      <geom contype="2" conaffinity="1" rgba="0.7 0.72 0.75 1" density="800" margin="0.01"
-            gap="0.01"/>
+      <geom contype="2" conaffinity="1" rgba="0.7 0.72 0.75 1" density="800" margin="0.02"
+            gap="0.02"/>
       <joint damping="1" armature="0.1"/>
       <default class="finger">
-        <joint type="slide" range="0.004 0.065" damping="1"/>
+        <joint type="slide" range="0.004 0.055" damping="1"/>
         <geom type="box" rgba="0.2 0.2 0.22 1"/>
       </default>
     </default>
@@ -49,7 +49,7 @@
                         quat="0.7071 0.7071 0 0"/>
                   <!-- The gripper's z axis is the wrist's y: the tool points along it. -->
                   <body name="gripper" pos="0 0.0922 0" quat="0.7071 -0.7071 0 0">
-                    <geom name="palm" type="box" size="0.012 0.075 0.02" pos="0 0 0.02"
+                    <geom name="palm" type="box" size="0.012 0.065 0.02" pos="0 0 0.02"
                           rgba="0.25 0.25 0.28 1"/>
                     <body name="finger_left" pos="0 0 0.07">
                       <joint name="finger_left" class="finger" axis="0 1 0"/>

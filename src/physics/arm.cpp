@@ -21,8 +21,9 @@ constexpr double kLineStep = 0.01;   // m between the points of a straight line
 constexpr double kSwingStep = 0.05;  // rad between the points of a joint-space move
 constexpr int kRobotType = 2;        // the contype of the robot's geoms (data/robots/ur_arm.xml)
 // m: a planned pose keeps this far from everything (the robot's geoms have a contact margin of
-// 1 cm, data/robots/ur_arm.xml); negative: a distance, not a depth.
-constexpr double kClearance = -0.004;
+// 2 cm, data/robots/ur_arm.xml); negative: a distance, not a depth.
+constexpr double kClearance = -0.01;
+constexpr double kTouching = 0.001;  // m: a straight line in may end touching, not sunk in
 constexpr std::size_t kMostGoals = 6;  // arm poses tried for one swing
 constexpr std::uint64_t kSearchSeed = 0x5eed;
 
@@ -250,10 +251,10 @@ Touches touches(const mjModel* m, const mjData* d, double depth) {
   return out;
 }
 
-bool Arm::clear(const Joints& q, int except, const Touches& already) const {
+bool Arm::clear(const Joints& q, int except, const Touches& already, double depth) const {
   set(scratch_, q);
   mj_fwdPosition(m_, scratch_);
-  for (const auto& pair : touches(m_, scratch_, kClearance))
+  for (const auto& pair : touches(m_, scratch_, depth))
     if (m_->geom_bodyid[pair.second] != except && !already.count(pair)) return false;
   return true;
 }
@@ -274,10 +275,19 @@ std::vector<Joints> Arm::between(const Joints& a, const Joints& b) {
 }
 
 std::optional<Trajectory> Arm::swing(const mjData* d, const Joints& from, const Pose& to,
-                                     const PhysicsConfig& c, int except) const {
+                                     const PhysicsConfig& c, int except,
+                                     const std::optional<Pose>& then) const {
   const std::vector<Joints> goals = solutions(d, to, from);
-  for (std::size_t i = 0; i < goals.size() && i < kMostGoals; ++i)
+  for (std::size_t i = 0; i < goals.size() && i < kMostGoals; ++i) {
+    if (then) {  // an arm pose from which the straight line on runs into nothing
+      mju_copy(scratch_->qpos, d->qpos, m_->nq);
+      auto on = line_points(goals[i], *then);
+      if (!on || !std::all_of(on->begin(), on->end(),
+                              [&](const Joints& q) { return clear(q, except, {}, kTouching); }))
+        continue;
+    }
     if (auto t = swing_to(d, from, goals[i], c, except, kSearchSeed + i)) return t;
+  }
   return std::nullopt;
 }
 
@@ -289,7 +299,7 @@ std::optional<Trajectory> Arm::swing_to(const mjData* d, const Joints& from, con
   set(scratch_, from);
   mj_fwdPosition(m_, scratch_);
   const Touches already = touches(m_, scratch_, kClearance);
-  const auto free_pose = [&](const Joints& q) { return clear(q, except, already); };
+  const auto free_pose = [&](const Joints& q) { return clear(q, except, already, kClearance); };
   if (!free_pose(goal)) return std::nullopt;
   auto way = connect(from, goal, free_pose, seed);
   if (!way) return std::nullopt;
@@ -304,6 +314,15 @@ std::optional<Trajectory> Arm::swing_to(const mjData* d, const Joints& from, con
 std::optional<Trajectory> Arm::line(const mjData* d, const Joints& from, const Pose& to,
                                     const PhysicsConfig& c) const {
   mju_copy(scratch_->qpos, d->qpos, m_->nq);
+  auto points = line_points(from, to);
+  if (!points) return std::nullopt;
+  const double length = norm(to.position - forward(from).position);
+  const std::vector<double> lengths(points->size() - 1, length / static_cast<double>(points->size() - 1));
+  return Trajectory(std::move(*points), c, lengths);
+}
+
+// The joint values along the straight line, kLineStep apart, in the scratch state.
+std::optional<std::vector<Joints>> Arm::line_points(const Joints& from, const Pose& to) const {
   const Pose start = forward(from);
   const double length = norm(to.position - start.position);
   const auto qa = quat_of(start), qb = quat_of(to);
@@ -311,7 +330,6 @@ std::optional<Trajectory> Arm::line(const mjData* d, const Joints& from, const P
   mju_subQuat(turn, qb.data(), qa.data());
   const int steps = std::max(1, static_cast<int>(std::ceil(length / kLineStep)));
   std::vector<Joints> points{from};
-  std::vector<double> lengths;
   for (int i = 1; i <= steps; ++i) {
     const double k = static_cast<double>(i) / steps;
     std::array<double, 4> q = qa;
@@ -322,9 +340,8 @@ std::optional<Trajectory> Arm::line(const mjData* d, const Joints& from, const P
     auto next = descend(pose_of(p, q), points.back());
     if (!next) return std::nullopt;
     points.push_back(*next);
-    lengths.push_back(length / steps);
   }
-  return Trajectory(std::move(points), c, lengths);
+  return points;
 }
 
 }  // namespace llmbt::physics::detail

@@ -81,9 +81,11 @@ class Arm {
   std::optional<Trajectory> line(const mjData* d, const Joints& from, const Pose& to,
                                  const PhysicsConfig& c) const;
   // A move in joint space from `from` to joint values that reach `to`, along which the robot
-  // touches nothing but the body `except` (planned in the state d); nullopt when there is none.
+  // touches nothing but the body `except` (planned in the state d), and, given `then`, from
+  // which the straight line on to `then` touches nothing either; nullopt when there is none.
   std::optional<Trajectory> swing(const mjData* d, const Joints& from, const Pose& to,
-                                  const PhysicsConfig& c, int except) const;
+                                  const PhysicsConfig& c, int except,
+                                  const std::optional<Pose>& then) const;
   // The same to the joint values `goal`; `seed` seeds the search.
   std::optional<Trajectory> swing_to(const mjData* d, const Joints& from, const Joints& goal,
                                      const PhysicsConfig& c, int except, std::uint64_t seed) const;
@@ -93,8 +95,10 @@ class Arm {
 
  private:
   std::optional<Joints> descend(const Pose& target, Joints q) const;
-  // The robot in pose q touches nothing but `except` and what it touched already.
-  bool clear(const Joints& q, int except, const Touches& already) const;
+  std::optional<std::vector<Joints>> line_points(const Joints& from, const Pose& to) const;
+  // The robot in pose q comes no nearer than -depth to anything but `except` and what it
+  // touched already (sinks no deeper than depth, when positive).
+  bool clear(const Joints& q, int except, const Touches& already, double depth) const;
   static std::vector<Joints> between(const Joints& a, const Joints& b);
   Pose forward(const Joints& q) const;
 

@@ -14,7 +14,7 @@ namespace {
 constexpr double kMoved = 1e-3;             // m: less than this is standing still
 constexpr double kPalmClearance = 0.015;    // m: the grip site over the support, palm clear of it
 constexpr double kFingerReach = 0.045;      // m: from the grip site back to the palm's face
-constexpr double kSpare = 0.02;             // m: each finger opens this much wider than the object
+constexpr double kSpare = 0.015;  // m: each finger opens this much wider than the object
 constexpr double kPalmOverTop = 0.035;      // m: from above, the grip site this far under the top
 constexpr double kTipsOverSupport = 0.025;  // m: and this far over the support at least
 constexpr double kTopDownRoom = 0.35;       // m: room over a place for the gripper and wrist

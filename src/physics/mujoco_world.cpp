@@ -360,7 +360,10 @@ std::string MujocoWorld::State::begin(Segment& s) {
           if (r.path) break;
         }
       } else {
-        r.path = s.kind == Kind::Swing ? arm->swing(d.get(), arm_cmd, to, c, touch)
+        std::optional<Pose> then;  // the straight line in after the swing
+        if (r.at + 1 < r.motion.size() && r.motion[r.at + 1].kind == Kind::Line)
+          then = resolve(r.motion[r.at + 1]);
+        r.path = s.kind == Kind::Swing ? arm->swing(d.get(), arm_cmd, to, c, touch, then)
                                        : arm->line(d.get(), arm_cmd, to, c);
       }
       if (!r.path) return "the arm cannot reach far enough for " + s.what;
