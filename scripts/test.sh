@@ -36,7 +36,7 @@ cmake --build build/consumer >/dev/null
 build/consumer/consumer >/dev/null
 build/consumer/consumer_core >/dev/null
 # The core component alone pulls in none of the heavy libraries, directly or through llmbt.
-if ldd build/consumer/consumer_core | grep -E 'pcl|vtk|curl|gvc|cgraph|rsvg'; then
+if ldd build/consumer/consumer_core | grep -E 'pcl|vtk|curl|gvc|cgraph|rsvg|mujoco|OSMesa'; then
   echo "consumer_core links a library the core component must not need" >&2
   exit 1
 fi

@@ -1,4 +1,5 @@
 #include "arm.hpp"
+#include "mj_index.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -23,7 +24,7 @@ constexpr int kRobotType = 2;        // the contype of the robot's geoms (data/r
 // m: a planned pose keeps this far from everything (the robot's geoms have a contact margin of
 // 2 cm, data/robots/ur_arm.xml); negative: a distance, not a depth.
 constexpr double kClearance = -0.01;
-constexpr double kTouching = 0.001;  // m: a straight line in may end touching, not sunk in
+constexpr double kTouching = 0.001;    // m: a straight line in may end touching, not sunk in
 constexpr std::size_t kMostGoals = 6;  // arm poses tried for one swing
 constexpr std::uint64_t kSearchSeed = 0x5eed;
 
@@ -163,17 +164,17 @@ void Arm::set_fingers(mjData* d, const std::array<double, 2>& opening) const {
 }
 
 std::array<double, 2> Arm::finger_range() const {
-  return {m_->jnt_range[2 * finger_joint_], m_->jnt_range[2 * finger_joint_ + 1]};
+  return {m_->jnt_range[slot(2, finger_joint_)], m_->jnt_range[slot(2, finger_joint_) + 1]};
 }
 
 Pose Arm::grip(const mjData* d) const {
-  const double* p = d->site_xpos + 3 * site_;
-  const double* r = d->site_xmat + 9 * site_;
+  const double* p = d->site_xpos + slot(3, site_);
+  const double* r = d->site_xmat + slot(9, site_);
   return {{p[0], p[1], p[2]}, {{{r[0], r[3], r[6]}, {r[1], r[4], r[7]}, {r[2], r[5], r[8]}}}};
 }
 
 Vec3 Arm::shoulder(const mjData* d) const {
-  const double* p = d->xpos + 3 * shoulder_body_;
+  const double* p = d->xpos + slot(3, shoulder_body_);
   return {p[0], p[1], p[2]};
 }
 
@@ -191,7 +192,8 @@ std::optional<Joints> Arm::descend(const Pose& target, Joints q) const {
     const Vec3 er = rotation_error(now, target);
     if (norm(ep) < kPositionTolerance && norm(er) < kAngleTolerance) return q;
     mj_comPos(m_, scratch_);
-    std::vector<double> jacp(3 * m_->nv), jacr(3 * m_->nv);
+    const auto width = static_cast<std::size_t>(slot(3, m_->nv));
+    std::vector<double> jacp(width), jacr(width);
     mj_jacSite(m_, scratch_, jacp.data(), jacr.data(), site_);
     Eigen::Matrix<double, 6, 6> J;
     for (int j = 0; j < 6; ++j)
@@ -207,7 +209,7 @@ std::optional<Joints> Arm::descend(const Pose& target, Joints q) const {
     for (int j = 0; j < 6; ++j) {
       const int jnt = m_->dof_jntid[dof_[j]];
       q[j] += std::clamp(dq(j), -kMaxStep, kMaxStep);
-      q[j] = std::clamp(q[j], m_->jnt_range[2 * jnt], m_->jnt_range[2 * jnt + 1]);
+      q[j] = std::clamp(q[j], m_->jnt_range[slot(2, jnt)], m_->jnt_range[slot(2, jnt) + 1]);
     }
   }
   return std::nullopt;
@@ -317,7 +319,8 @@ std::optional<Trajectory> Arm::line(const mjData* d, const Joints& from, const P
   auto points = line_points(from, to);
   if (!points) return std::nullopt;
   const double length = norm(to.position - forward(from).position);
-  const std::vector<double> lengths(points->size() - 1, length / static_cast<double>(points->size() - 1));
+  const std::vector<double> lengths(points->size() - 1,
+                                    length / static_cast<double>(points->size() - 1));
   return Trajectory(std::move(*points), c, lengths);
 }
 

@@ -14,7 +14,7 @@ namespace {
 constexpr double kMoved = 1e-3;             // m: less than this is standing still
 constexpr double kPalmClearance = 0.015;    // m: the grip site over the support, palm clear of it
 constexpr double kFingerReach = 0.045;      // m: from the grip site back to the palm's face
-constexpr double kSpare = 0.015;  // m: each finger opens this much wider than the object
+constexpr double kSpare = 0.015;            // m: each finger opens this much wider than the object
 constexpr double kPalmOverTop = 0.035;      // m: from above, the grip site this far under the top
 constexpr double kTipsOverSupport = 0.025;  // m: and this far over the support at least
 constexpr double kTopDownRoom = 0.35;       // m: room over a place for the gripper and wrist
@@ -30,7 +30,6 @@ double distance_xy(const Vec3& a, const Vec3& b) { return std::hypot(a.x - b.x, 
 Vec3 plus(const Vec3& a, const Vec3& d, double k) {
   return {a.x + d.x * k, a.y + d.y * k, a.z + d.z * k};
 }
-const Vec3 kUp{0, 0, 1};
 
 // The world axis (+-x or +-y) nearest the horizontal direction from the shoulder to `p`: an
 // object's face the gripper comes at square on (the map's boxes are axis-aligned).
@@ -182,8 +181,8 @@ std::string set_down(const Object& o, const Vec3& centre, const Situation& s,
   const Vec3 bottom{centre.x, centre.y, centre.z - o.size->z / 2};
   // What was taken from the side is set down from the side, so that it stays upright, unless
   // the place is too near the shoulder for the wrist to be behind the gripper.
-  const bool side = s.held_from_side &&
-                    distance_xy(s.shoulder, centre) >= c.approach + kNearestSideReach;
+  const bool side =
+      s.held_from_side && distance_xy(s.shoulder, centre) >= c.approach + kNearestSideReach;
   const Approach a = approach_to(centre, bottom.z + o.size->z, o, s, side);
   const Pose p = grip_pose(bottom, a);
   const std::string what = "setting " + o.id + " down";

@@ -10,6 +10,7 @@
 #include "arm.hpp"
 #include "frame_renderer.hpp"
 #include "llmbt/error.hpp"
+#include "mj_index.hpp"
 #include "motions.hpp"
 #include "scene_model.hpp"
 
@@ -19,6 +20,7 @@ using detail::Joints;
 using detail::Motion;
 using detail::Pose;
 using detail::Segment;
+using detail::slot;
 using map::Vec3;
 using Kind = Segment::Kind;
 
@@ -59,11 +61,12 @@ Vec3 at3(const double* p) { return {p[0], p[1], p[2]}; }
 // a ball's never change, a cylinder's follow its axis, a box's its three sides.
 Vec3 extents(int geom_type, const double* r, const Vec3& size) {
   auto extent = [&](int i) {
-    const double along_axis = std::abs(r[3 * i + 2]);
+    const double along_axis = std::abs(r[slot(3, i) + 2]);
     if (geom_type == mjGEOM_SPHERE) return i == 0 ? size.x : i == 1 ? size.y : size.z;
     if (geom_type == mjGEOM_CYLINDER)
       return along_axis * size.z + std::sqrt(std::max(0.0, 1 - along_axis * along_axis)) * size.x;
-    return std::abs(r[3 * i]) * size.x + std::abs(r[3 * i + 1]) * size.y + along_axis * size.z;
+    return std::abs(r[slot(3, i)]) * size.x + std::abs(r[slot(3, i) + 1]) * size.y +
+           along_axis * size.z;
   };
   return {extent(0), extent(1), extent(2)};
 }
@@ -230,22 +233,22 @@ void MujocoWorld::State::attach(int b) {
   const int eq = mj_name2id(m.get(), mjOBJ_EQUALITY, ("grasp:" + name).c_str());
   const int g = arm->gripper_body();
   double rel[3], diff[3], inv[4];
-  mju_sub3(diff, d->xpos + 3 * b, d->xpos + 3 * g);
-  mju_rotVecMatT(rel, diff, d->xmat + 9 * g);
-  double* data = m->eq_data + mjNEQDATA * eq;
+  mju_sub3(diff, d->xpos + slot(3, b), d->xpos + slot(3, g));
+  mju_rotVecMatT(rel, diff, d->xmat + slot(9, g));
+  double* data = m->eq_data + slot(mjNEQDATA, eq);
   std::fill_n(data, mjNEQDATA, 0.0);
   mju_copy3(data + 3, rel);
-  mju_negQuat(inv, d->xquat + 4 * g);
-  mju_mulQuat(data + 6, inv, d->xquat + 4 * b);
+  mju_negQuat(inv, d->xquat + slot(4, g));
+  mju_mulQuat(data + 6, inv, d->xquat + slot(4, b));
   data[10] = 1;
   m->eq_active[eq] = 1;
   held = b;
   const Pose grip = arm->grip(d.get());
-  const Vec3 p = at3(d->xpos + 3 * b);
+  const Vec3 p = at3(d->xpos + slot(3, b));
   const Vec3 off{p.x - grip.position.x, p.y - grip.position.y, p.z - grip.position.z};
   auto dot = [&](const Vec3& a) { return a.x * off.x + a.y * off.y + a.z * off.z; };
   held_rel = {dot(grip.axes[0]), dot(grip.axes[1]), dot(grip.axes[2])};
-  const double* r = d->xmat + 9 * b;
+  const double* r = d->xmat + slot(9, b);
   for (int j = 0; j < 3; ++j) {
     const Vec3 axis{r[j], r[3 + j], r[6 + j]};
     auto along = [&](const Vec3& a) { return a.x * axis.x + a.y * axis.y + a.z * axis.z; };
@@ -294,8 +297,8 @@ void MujocoWorld::State::measure() {
   for (const map::Object& o : now.objects) {
     const int b = body(o.id);
     if (b < 0 || in_hand(o.id)) continue;
-    world::Measurement::Body mb{at3(d->xpos + 3 * b), b == held, std::nullopt};
-    mb.size = extents(m->geom_type[m->body_geomadr[b]], d->xmat + 9 * b, sizes.at(o.id));
+    world::Measurement::Body mb{at3(d->xpos + slot(3, b)), b == held, std::nullopt};
+    mb.size = extents(m->geom_type[m->body_geomadr[b]], d->xmat + slot(9, b), sizes.at(o.id));
     out.objects.emplace(o.id, mb);
   }
   out.base = mobile ? base_cmd : now.robot.position;
@@ -471,8 +474,8 @@ void MujocoWorld::State::spawn(const std::string& obstacle) {
   const map::Object& o = *now.find_object(obstacle);
   const int g = m->body_geomadr[b];
   const Vec3 s = *o.size;
-  m->geom_size[3 * g] = s.x / 2, m->geom_size[3 * g + 1] = s.y / 2,
-                   m->geom_size[3 * g + 2] = s.z / 2;
+  m->geom_size[slot(3, g)] = s.x / 2, m->geom_size[slot(3, g) + 1] = s.y / 2,
+                       m->geom_size[slot(3, g) + 2] = s.z / 2;
   m->geom_rbound[g] = std::sqrt(s.x * s.x + s.y * s.y + s.z * s.z) / 2;
   bodies[obstacle] = b;
   sizes[obstacle] = s;
@@ -522,7 +525,7 @@ MujocoWorld::MujocoWorld(map::SemanticMap initial, PhysicsConfig physics,
       if (j < 0) throw InputError(s.c.base_file, 0, "the base has no joints base_x and base_y");
       s.base_qpos[i] = s.m->jnt_qposadr[j];
     }
-    s.base_origin = at3(s.m->body_pos + 3 * mj_name2id(s.m.get(), mjOBJ_BODY, "base"));
+    s.base_origin = at3(s.m->body_pos + slot(3, mj_name2id(s.m.get(), mjOBJ_BODY, "base")));
     s.base_cmd = m.robot.position;
   }
   for (const detail::Door& door : s.scene.doors) {
