@@ -224,7 +224,7 @@ std::vector<Joints> Arm::solutions(const mjData* d, const Pose& target, const Jo
   // Both shoulders: facing the target with the upper arm on one side, or turned away and
   // reaching back over with it on the other.
   for (double lift : {0.6, 1.0, 0.2, -0.4})
-    for (double elbow : {1.2, 1.8, 0.6}) {
+    for (double elbow : {1.2, 1.8, 0.6, 2.4}) {
       seeds.push_back({pan, lift, elbow, 0, 0, 0});
       seeds.push_back({pan + std::numbers::pi, -lift, -elbow, 0, 0, 0});
     }
@@ -278,8 +278,10 @@ std::vector<Joints> Arm::between(const Joints& a, const Joints& b) {
 
 std::optional<Trajectory> Arm::swing(const mjData* d, const Joints& from, const Pose& to,
                                      const PhysicsConfig& c, int except,
-                                     const std::optional<Pose>& then) const {
+                                     const std::optional<Pose>& then, std::string& why) const {
   const std::vector<Joints> goals = solutions(d, to, from);
+  why = goals.empty() ? "no arm pose reaches"
+                      : "the straight line in runs into something from every arm pose for";
   for (std::size_t i = 0; i < goals.size() && i < kMostGoals; ++i) {
     if (then) {  // an arm pose from which the straight line on runs into nothing
       mju_copy(scratch_->qpos, d->qpos, m_->nq);
@@ -288,6 +290,7 @@ std::optional<Trajectory> Arm::swing(const mjData* d, const Joints& from, const 
                               [&](const Joints& q) { return clear(q, except, {}, kTouching); }))
         continue;
     }
+    why = "no way round what is in the way for";
     if (auto t = swing_to(d, from, goals[i], c, except, kSearchSeed + i)) return t;
   }
   return std::nullopt;

@@ -82,10 +82,11 @@ class Arm {
                                  const PhysicsConfig& c) const;
   // A move in joint space from `from` to joint values that reach `to`, along which the robot
   // touches nothing but the body `except` (planned in the state d), and, given `then`, from
-  // which the straight line on to `then` touches nothing either; nullopt when there is none.
+  // which the straight line on to `then` touches nothing either; nullopt when there is none,
+  // and `why`: "no arm pose reaches", or what stopped it.
   std::optional<Trajectory> swing(const mjData* d, const Joints& from, const Pose& to,
                                   const PhysicsConfig& c, int except,
-                                  const std::optional<Pose>& then) const;
+                                  const std::optional<Pose>& then, std::string& why) const;
   // The same to the joint values `goal`; `seed` seeds the search.
   std::optional<Trajectory> swing_to(const mjData* d, const Joints& from, const Joints& goal,
                                      const PhysicsConfig& c, int except, std::uint64_t seed) const;

@@ -157,8 +157,18 @@ Vec3 grasp_point(const Object& o, const Approach& a) {
   return at;
 }
 
+// From above only where the arm reaches that high over the object (a tall object on a high
+// bar, seen from the base's stand-off, is reached level).
+bool from_above_reaches(const Approach& a, const Vec3& at, const Situation& s,
+                        const PhysicsConfig& c) {
+  return a.d.z == 0 ||
+         (s.reaches(grip_pose(at, a)) && s.reaches(grip_pose(plus(at, a.d, -c.approach), a)));
+}
+
 std::string take_up(const Object& o, const Situation& s, const PhysicsConfig& c, Motion& m) {
-  const Approach a = approach_to(o.position, o.position.z + o.size->z / 2, o, s);
+  Approach a = approach_to(o.position, o.position.z + o.size->z / 2, o, s);
+  if (!from_above_reaches(a, grasp_point(o, a), s, c))
+    a = approach_to(o.position, o.position.z + o.size->z / 2, o, s, true);
   if (auto why = check_width(o, a, s); !why.empty()) return why;
   const Vec3 at = grasp_point(o, a);
   const std::string what = "taking " + o.id;
@@ -183,7 +193,10 @@ std::string set_down(const Object& o, const Vec3& centre, const Situation& s,
   // the place is too near the shoulder for the wrist to be behind the gripper.
   const bool side =
       s.held_from_side && distance_xy(s.shoulder, centre) >= c.approach + kNearestSideReach;
-  const Approach a = approach_to(centre, bottom.z + o.size->z, o, s, side);
+  Approach a = approach_to(centre, bottom.z + o.size->z, o, s, side);
+  const Vec3 above{bottom.x, bottom.y, bottom.z + o.size->z};  // about where the grip site goes
+  if (!from_above_reaches(a, above, s, c))
+    a = approach_to(centre, bottom.z + o.size->z, o, s, true);
   const Pose p = grip_pose(bottom, a);
   const std::string what = "setting " + o.id + " down";
   const double high = c.release_height + lift_in(o, bottom, s);

@@ -55,8 +55,9 @@ struct Situation {
   // How much room there is straight up from a point to the furniture above it (a shelf's
   // board), or a large number: where the gripper can come from above.
   std::function<double(const Vec3&)> headroom;
-  double max_opening = 0;  // of one finger (its joint's range)
-  double lift = 0;         // how high Pick lifts (the simulator's lift_height)
+  std::function<bool(const Pose&)> reaches;  // some arm pose puts the gripper there
+  double max_opening = 0;                    // of one finger (its joint's range)
+  double lift = 0;                           // how high Pick lifts (the simulator's lift_height)
   const std::vector<Door>* doors = nullptr;
   std::vector<Footprint> furniture;  // where the base may not stand (grown by its clearance)
   std::vector<Footprint> bodies;     // the furniture's own footprints

@@ -366,10 +366,12 @@ std::string MujocoWorld::State::begin(Segment& s) {
         std::optional<Pose> then;  // the straight line in after the swing
         if (r.at + 1 < r.motion.size() && r.motion[r.at + 1].kind == Kind::Line)
           then = resolve(r.motion[r.at + 1]);
-        r.path = s.kind == Kind::Swing ? arm->swing(d.get(), arm_cmd, to, c, touch, then)
+        std::string why = "no straight line of the gripper reaches";
+        r.path = s.kind == Kind::Swing ? arm->swing(d.get(), arm_cmd, to, c, touch, then, why)
                                        : arm->line(d.get(), arm_cmd, to, c);
+        if (!r.path) return why + " " + s.what;
       }
-      if (!r.path) return "the arm cannot reach far enough for " + s.what;
+      if (!r.path) return "no collision-free way to fold the arm";
       break;
     }
     case Kind::Grasp:
@@ -568,6 +570,7 @@ bt::Status MujocoWorld::start(const Atom& action) {
   const detail::Situation here{
       s.arm->shoulder(s.d.get()),
       [&s](const Vec3& p) { return s.headroom(p); },
+      [&s](const Pose& p) { return !s.arm->solutions(s.d.get(), p, s.arm_cmd).empty(); },
       s.arm->finger_range()[1],
       s.rules.config().lift_height,
       &s.scene.doors,

@@ -18,7 +18,7 @@ struct SearchLimits {
   double step = 0.2;                 // rad: the longest edge of a tree, in the widest joint
   double check_step = 0.02;          // rad: poses checked along an edge (the shoulder turning this
                                      // moves the gripper about 2 cm)
-  int most_nodes = 3000;             // per tree: past this the search gives up
+  int most_nodes = 8000;             // per tree: past this the search gives up
   double lo = -3.1416, hi = 3.1416;  // the range random poses are drawn from, every joint
 };
 
