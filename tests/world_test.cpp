@@ -565,19 +565,45 @@ TEST(Actions, MoveToDrivesOnAStraightLineToAStandOffPoint) {
   EXPECT_EQ(o.status, Status::Success) << o.reason;
   const SemanticMap after = sim.observe();
   const Vec3 to = after.robot.position;
-  // The milk's footprint corner nearest the start is (3.565, -0.665); the base stops 0.5 short.
+  // The milk's footprint corner nearest the start is (3.565, -0.665); the point 0.5 short of
+  // it on the line from the start is inside the bar's footprint grown by base_clearance (the
+  // bar spans x 3.2 to 3.8), so the base stops at the grown footprint's nearest edge instead.
   const double nx = 3.565, ny = -0.665;
-  EXPECT_NEAR(std::hypot(to.x - nx, to.y - ny), 0.5, 1e-9);
+  const double k = 0.5 / std::hypot(from.x - nx, from.y - ny);
+  const Vec3 on_line{nx + (from.x - nx) * k, ny + (from.y - ny) * k, 0};
+  EXPECT_NEAR(to.x, 3.2 - 0.25, 1e-5);
+  EXPECT_NEAR(to.y, on_line.y, 1e-9);
   const double driven = std::hypot(to.x - from.x, to.y - from.y);
   EXPECT_EQ(o.ticks, static_cast<int>(std::ceil(driven / 0.5)));
-  const double cross = (to.x - from.x) * (ny - from.y) - (to.y - from.y) * (nx - from.x);
-  EXPECT_NEAR(cross, 0, 1e-9);
   EXPECT_EQ(after.robot.at, "kitchen");  // an object: the room it stands in
   EXPECT_TRUE(holds(sim, "Near(milk)"));
   EXPECT_TRUE(holds(sim, "Near(kitchen)"));
   EXPECT_FALSE(holds(sim, "Near(living_room)"));
   EXPECT_TRUE(holds(sim, "Reachable(milk)"));
   expect_valid(sim);
+}
+
+TEST(Actions, MoveToNeverStopsOnFurniture) {
+  // Every object and piece of furniture of the household: the base stops base_clearance clear
+  // of every footprint (it stood inside the table and the bar before).
+  const SemanticMap m = scene("household_service");
+  std::vector<std::string> targets;
+  for (const auto& o : m.objects) targets.push_back(o.id);
+  for (const auto& l : m.locations)
+    if (l.kind == LocationKind::Furniture || l.kind == LocationKind::Container)
+      targets.push_back(l.id);
+  for (const std::string& t : targets) {
+    KinematicSimulator sim(m);
+    ASSERT_EQ(run(sim, "MoveTo(" + t + ")").status, Status::Success) << t;
+    const Vec3 p = sim.observe().robot.position;
+    for (const auto& l : m.locations) {
+      if ((l.kind != LocationKind::Furniture && l.kind != LocationKind::Container) || !l.size)
+        continue;
+      EXPECT_FALSE(std::abs(p.x - l.position.x) < l.size->x / 2 + 0.25 - 1e-6 &&
+                   std::abs(p.y - l.position.y) < l.size->y / 2 + 0.25 - 1e-6)
+          << "MoveTo(" << t << ") stops in " << l.id;
+    }
+  }
 }
 
 TEST(Actions, MoveToCarriesTheHeldObjectAndSetsAt) {

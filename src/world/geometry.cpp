@@ -1,6 +1,7 @@
 #include "geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace llmbt::world::detail {
@@ -331,24 +332,31 @@ Vec3 Geometry::stand_off_point(std::string_view target) const {
 }
 
 // A point inside a piece of furniture's footprint grown by base_clearance goes to the nearest
-// point outside it, so that the base never stands in a table. Moving out of one can move into
-// another: at most as many moves as there are locations.
+// point on that grown footprint's edge that no other one holds (else the nearest edge point,
+// and on from there), so that the base never stands in a table. At most as many moves as
+// there are locations.
 Vec3 Geometry::clear_of_furniture(Vec3 p) const {
-  for (std::size_t moves = 0; moves <= m_.locations.size(); ++moves) {
-    const Location* inside = nullptr;
+  auto holder = [&](const Vec3& q) -> const Location* {
     for (const Location& l : m_.locations)
       if ((l.kind == map::LocationKind::Furniture || l.kind == map::LocationKind::Container) &&
-          l.size && std::abs(p.x - l.position.x) < l.size->x / 2 + c_.base_clearance &&
-          std::abs(p.y - l.position.y) < l.size->y / 2 + c_.base_clearance)
-        inside = &l;
+          l.size && std::abs(q.x - l.position.x) < l.size->x / 2 + c_.base_clearance &&
+          std::abs(q.y - l.position.y) < l.size->y / 2 + c_.base_clearance)
+        return &l;
+    return nullptr;
+  };
+  for (std::size_t moves = 0; moves <= m_.locations.size(); ++moves) {
+    const Location* inside = holder(p);
     if (!inside) return p;
     const double hx = inside->size->x / 2 + c_.base_clearance + 1e-6;
     const double hy = inside->size->y / 2 + c_.base_clearance + 1e-6;
-    const double dx = p.x - inside->position.x, dy = p.y - inside->position.y;
-    if (hx - std::abs(dx) <= hy - std::abs(dy))
-      p.x = inside->position.x + (dx >= 0 ? hx : -hx);
-    else
-      p.y = inside->position.y + (dy >= 0 ? hy : -hy);
+    const Vec3& c = inside->position;
+    std::array<Vec3, 4> edges{
+        {{c.x - hx, p.y, p.z}, {c.x + hx, p.y, p.z}, {p.x, c.y - hy, p.z}, {p.x, c.y + hy, p.z}}};
+    std::sort(edges.begin(), edges.end(), [&](const Vec3& a, const Vec3& b) {
+      return std::hypot(a.x - p.x, a.y - p.y) < std::hypot(b.x - p.x, b.y - p.y);
+    });
+    auto free = std::find_if(edges.begin(), edges.end(), [&](const Vec3& e) { return !holder(e); });
+    p = free != edges.end() ? *free : edges.front();
   }
   return p;
 }
