@@ -33,6 +33,14 @@ TEST_F(PhysicsCli, TheHardCaseSucceedsAndTheReportShowsTheArm) {
   EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out) / "frames" / "frame_001.png"));
 }
 
+TEST_F(PhysicsCli, TheCameraSeesThePhysicsWorld) {
+  const auto r =
+      run("run --scene cargo_sorting --goals \"On(object_1, position_12)\" --world mujoco "
+          "--perception camera --disturb obstacle_on:position_12@done:Pick");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("perception: camera"), std::string::npos) << r.out;
+}
+
 TEST_F(PhysicsCli, AWorldThatIsNotOneIsBadInput) {
   expect_bad_input(
       run("run --scene cargo_sorting --goals \"On(object_1, position_12)\" --world ode"),
