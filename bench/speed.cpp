@@ -1,6 +1,6 @@
 // llmbt_speed [--filter REGEX]: the speed suite. Runs each Google Benchmark target built beside
-// it (tick, BTs Update, Parser, perception, worlds) with three repetitions and prints their medians and
-// counters as one table. Times are measured here, never asserted in tests.
+// it (tick, BTs Update, Parser, perception, worlds) with three repetitions and prints their medians
+// and counters as one table. Times are measured here, never asserted in tests.
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>

@@ -105,8 +105,7 @@ void print_verdict(const RunArgs& args, const pipeline::RunRecord& record, const
   std::cout << "verdict: " << update::to_string(result.verdict) << ": " << result.reason << " ("
             << result.ticks << " ticks, " << result.expansions << " expansions, max "
             << result.max_nodes << " nodes)\n";
-  for (const auto& p : worlds.pending_disturbances())
-    std::cout << "not applied: " << p << "\n";
+  for (const auto& p : worlds.pending_disturbances()) std::cout << "not applied: " << p << "\n";
   if (worlds.seeing) {
     const nlohmann::ordered_json j = perception_json(worlds.seeing->stats());
     std::cout << "perception: camera, " << j["frames"] << " frames, recognition median "
