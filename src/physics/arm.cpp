@@ -25,7 +25,7 @@ constexpr int kRobotType = 2;        // the contype of the robot's geoms (data/r
 // 2 cm, data/robots/ur_arm.xml); negative: a distance, not a depth.
 constexpr double kClearance = -0.01;
 constexpr double kTouching = 0.001;    // m: a straight line in may end touching, not sunk in
-constexpr std::size_t kMostGoals = 6;  // arm poses tried for one swing
+constexpr std::size_t kMostGoals = 6;  // arm poses searched a way to, for one swing
 constexpr std::uint64_t kSearchSeed = 0x5eed;
 
 Vec3 cross(const Vec3& a, const Vec3& b) {
@@ -282,7 +282,8 @@ std::optional<Trajectory> Arm::swing(const mjData* d, const Joints& from, const 
   const std::vector<Joints> goals = solutions(d, to, from);
   why = goals.empty() ? "no arm pose reaches"
                       : "the straight line in runs into something from every arm pose for";
-  for (std::size_t i = 0; i < goals.size() && i < kMostGoals; ++i) {
+  std::size_t searches = 0;  // the costly part: each arm pose that passes the checks
+  for (std::size_t i = 0; i < goals.size() && searches < kMostGoals; ++i) {
     if (then) {  // an arm pose from which the straight line on runs into nothing
       mju_copy(scratch_->qpos, d->qpos, m_->nq);
       auto on = line_points(goals[i], *then);
@@ -291,6 +292,7 @@ std::optional<Trajectory> Arm::swing(const mjData* d, const Joints& from, const 
         continue;
     }
     why = "no way round what is in the way for";
+    ++searches;
     if (auto t = swing_to(d, from, goals[i], c, except, kSearchSeed + i)) return t;
   }
   return std::nullopt;

@@ -18,9 +18,9 @@ struct Footprint {
 std::vector<Footprint> furniture_footprints(const map::SemanticMap& m, double clearance);
 
 // The points the base passes, `to` last (`from` left out); just `to` when the straight line is
-// free or when no way round is found (the drive then meets what is in the way). Footprints
-// that hold `from` or `to` are not driven round.
+// free or when no way round is found (the drive then meets what is in the way). A footprint
+// that holds `from` or `to` is driven round `spare` closer, and not at all when it still does.
 std::vector<map::Vec3> base_route(const map::Vec3& from, const map::Vec3& to,
-                                  const std::vector<Footprint>& around);
+                                  const std::vector<Footprint>& around, double spare);
 
 }  // namespace llmbt::physics::detail

@@ -222,7 +222,7 @@ void tuck(const Vec3& d, Motion& m) {
 
 // The base drives round the furniture, the arm folded.
 void drive(const Vec3& from, const Vec3& to, const Situation& s, Motion& m) {
-  const std::vector<Vec3> legs = base_route(from, to, s.furniture);
+  const std::vector<Vec3> legs = base_route(from, to, s.furniture, s.route_spare);
   const Vec3& last_from = legs.size() > 1 ? legs[legs.size() - 2] : from;
   const double length = std::max(1e-9, distance_xy(last_from, to));
   tuck({(to.x - last_from.x) / length, (to.y - last_from.y) / length, 0}, m);

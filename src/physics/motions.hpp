@@ -59,7 +59,8 @@ struct Situation {
   double max_opening = 0;                    // of one finger (its joint's range)
   double lift = 0;                           // how high Pick lifts (the simulator's lift_height)
   const std::vector<Door>* doors = nullptr;
-  std::vector<Footprint> furniture;  // where the base may not stand (grown by its clearance)
+  std::vector<Footprint> furniture;  // where the base drives round (grown by its clearance)
+  double route_spare = 0;            // how much more than the stand-off's clearance that is
   std::vector<Footprint> bodies;     // the furniture's own footprints
   bool held_from_side = false;       // what the gripper holds, it took from the side
   Pose grip{};                       // where the gripper is

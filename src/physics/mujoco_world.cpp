@@ -576,6 +576,7 @@ bt::Status MujocoWorld::start(const Atom& action) {
       &s.scene.doors,
       detail::furniture_footprints(s.rules.observe(),
                                    s.rules.config().base_clearance + kArmOverhang),
+      kArmOverhang,
       detail::furniture_footprints(s.rules.observe(), 0),
       s.held >= 0 && std::abs(s.held_axes[2].z) < 0.5,
       s.arm->grip(s.d.get())};
