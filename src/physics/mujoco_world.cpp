@@ -200,7 +200,7 @@ struct MujocoWorld::State {
   void attach(int b);
   void detach();
   void write_commands();
-  std::string collision(const Segment& s) const;
+  std::string collision() const;
   void measure();
 
   // A camera beside the arm, looking at what it reaches for, far enough to see the arm whole.
@@ -275,16 +275,14 @@ void MujocoWorld::State::write_commands() {
   for (const auto& [b, where] : parked) free_pose(b, where);
 }
 
-// Which thing the robot ran into during a segment, if any.
-// The robot ran into furniture or a door: it may brush objects (the physics pushes them
-// aside), and go on touching what it touched when the segment began (backing out of it).
-std::string MujocoWorld::State::collision(const Segment& s) const {
+// What the robot ran into, if anything: furniture. It may brush objects (the physics pushes
+// them aside) and go on touching what it touched when the segment began (backing out of it);
+// doors never touch it (their contype, scene_model.cpp).
+std::string MujocoWorld::State::collision() const {
   for (const auto& [part, other] : detail::touches(m.get(), d.get(), kPenetration)) {
     const int b = m->geom_bodyid[other];
     const bool movable = m->body_jntnum[b] > 0 && m->jnt_type[m->body_jntadr[b]] == mjJNT_FREE;
     if (movable || running->start_touches.count({part, other})) continue;
-    if (s.body.starts_with("door:") && name_of_geom(other) == "the door of " + s.body.substr(5))
-      continue;
     const char* name = mj_id2name(m.get(), mjOBJ_GEOM, part);
     return std::string("the robot's ") + (name ? name : "arm") + " ran into " + name_of_geom(other);
   }
@@ -653,7 +651,7 @@ std::vector<world::WorldEvent> MujocoWorld::advance(std::uint64_t tick) {
       const Segment& seg = s.running->motion[s.running->at];
       if (seg.kind == Kind::Swing || seg.kind == Kind::Line || seg.kind == Kind::Retreat ||
           seg.kind == Kind::Drive)
-        if (std::string hit = s.collision(seg); !hit.empty())
+        if (std::string hit = s.collision(); !hit.empty())
           s.running->failure = hit + " (" + seg.what + ")";
     }
   }
