@@ -19,7 +19,7 @@
             gap="0.02"/>
       <joint damping="1" armature="0.1"/>
       <default class="finger">
-        <joint type="slide" range="0.004 0.055" damping="1"/>
+        <joint type="slide" range="0.004 0.066" damping="1"/>
         <geom type="box" rgba="0.2 0.2 0.22 1"/>
       </default>
     </default>

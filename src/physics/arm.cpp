@@ -228,6 +228,12 @@ std::vector<Joints> Arm::solutions(const mjData* d, const Pose& target, const Jo
       seeds.push_back({pan, lift, elbow, 0, 0, 0});
       seeds.push_back({pan + std::numbers::pi, -lift, -elbow, 0, 0, 0});
     }
+  // The wrist turned over: its first joint on the other side of the gripper (beside a shelf's
+  // side panel only one side has room).
+  for (double elbow : {1.2, 1.8}) {
+    seeds.push_back({pan, 0.6, elbow, 0, std::numbers::pi, 0});
+    seeds.push_back({pan + std::numbers::pi, -0.6, -elbow, 0, std::numbers::pi, 0});
+  }
   std::vector<Joints> found;
   for (const Joints& seed : seeds)
     if (auto q = descend(target, seed)) found.push_back(*q);
@@ -253,12 +259,26 @@ Touches touches(const mjModel* m, const mjData* d, double depth) {
   return out;
 }
 
-bool Arm::clear(const Joints& q, int except, const Touches& already, double depth) const {
+std::optional<std::pair<int, int>> Arm::first_touch(const Joints& q, int except,
+                                                    const Touches& already, double depth) const {
   set(scratch_, q);
   mj_fwdPosition(m_, scratch_);
   for (const auto& pair : touches(m_, scratch_, depth))
-    if (m_->geom_bodyid[pair.second] != except && !already.count(pair)) return false;
-  return true;
+    if (m_->geom_bodyid[pair.second] != except && !already.count(pair)) return pair;
+  return std::nullopt;
+}
+
+bool Arm::clear(const Joints& q, int except, const Touches& already, double depth) const {
+  return !first_touch(q, except, already, depth);
+}
+
+std::string Arm::describe(const std::pair<int, int>& touch) const {
+  const char* part = mj_id2name(m_, mjOBJ_GEOM, touch.first);
+  const char* other = mj_id2name(m_, mjOBJ_GEOM, touch.second);
+  const char* body = mj_id2name(m_, mjOBJ_BODY, m_->geom_bodyid[touch.second]);
+  std::string what = other ? other : body ? body : "something";
+  what = what.substr(0, what.find(':'));  // a board or panel: its furniture
+  return std::string("the robot's ") + (part ? part : "arm") + " against " + what;
 }
 
 // Joint-space points from a to b, at most kSwingStep apart.
@@ -280,16 +300,24 @@ std::optional<Trajectory> Arm::swing(const mjData* d, const Joints& from, const 
                                      const PhysicsConfig& c, int except,
                                      const std::optional<Pose>& then, std::string& why) const {
   const std::vector<Joints> goals = solutions(d, to, from);
-  why = goals.empty() ? "no arm pose reaches"
-                      : "the straight line in runs into something from every arm pose for";
+  why = goals.empty() ? "no arm pose reaches" : "no arm pose has a straight line in for";
   std::size_t searches = 0;  // the costly part: each arm pose that passes the checks
+  bool named = false;
   for (std::size_t i = 0; i < goals.size() && searches < kMostGoals; ++i) {
     if (then) {  // an arm pose from which the straight line on runs into nothing
       mju_copy(scratch_->qpos, d->qpos, m_->nq);
       auto on = line_points(goals[i], *then);
-      if (!on || !std::all_of(on->begin(), on->end(),
-                              [&](const Joints& q) { return clear(q, except, {}, kTouching); }))
+      if (!on) continue;
+      std::optional<std::pair<int, int>> hit;
+      for (const Joints& q : *on)
+        if ((hit = first_touch(q, except, {}, kTouching))) break;
+      if (hit) {
+        if (!named)  // the nearest pose's reason stands for all of them
+          why = "the straight line in runs into something (" + describe(*hit) +
+                ") from every arm pose for";
+        named = true;
         continue;
+      }
     }
     why = "no way round what is in the way for";
     ++searches;

@@ -100,6 +100,10 @@ class Arm {
   // The robot in pose q comes no nearer than -depth to anything but `except` and what it
   // touched already (sinks no deeper than depth, when positive).
   bool clear(const Joints& q, int except, const Touches& already, double depth) const;
+  // The first (robot geom, other geom) pair that breaks clear(), if any.
+  std::optional<std::pair<int, int>> first_touch(const Joints& q, int except,
+                                                 const Touches& already, double depth) const;
+  std::string describe(const std::pair<int, int>& touch) const;  // "the robot's palm against shelf"
   static std::vector<Joints> between(const Joints& a, const Joints& b);
   Pose forward(const Joints& q) const;
 

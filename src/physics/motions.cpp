@@ -22,6 +22,15 @@ constexpr double kNearestSideReach = 0.35;  // m: the wrist's room behind a leve
 constexpr double kHeldDepth = 0.1;          // m: what the gripper may hold in front of it
 constexpr double kOutside = 0.06;           // m: backing out of furniture, this far past its face
 constexpr double kLiftClearance = 0.012;    // m: a lifted object stays this far under a board
+constexpr double kWristBelow = 0.045;       // m: a level gripper's wrist reaches this far under it
+constexpr double kNarrower = 0.005;         // m: an object's turned side this much narrower is used
+constexpr double kTipsAhead = 0.03;         // m: the finger tips reach this far past the grip site
+constexpr double kWristBehind = 0.15;       // m: and is this far behind the grip site
+constexpr double kPitch = 0.21;             // rad (12 degrees): a short object's side approach
+constexpr double kFingersUnderTop = 0.012;  // m: the grip site under a short object's top
+// m: the base this far before what it reaches into furniture for: room for the forearm to
+// come in level under the board above, not steeply down past its edge
+constexpr double kLevelReach = 0.8;
 
 Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
@@ -37,6 +46,14 @@ Vec3 axis_toward(const Vec3& shoulder, const Vec3& p) {
   const double dx = p.x - shoulder.x, dy = p.y - shoulder.y;
   if (std::abs(dx) >= std::abs(dy)) return {dx >= 0 ? 1.0 : -1.0, 0, 0};
   return {0, dy >= 0 ? 1.0 : -1.0, 0};
+}
+
+// The furniture opening `p` is inside of, if any.
+const Opening* opening_around(const Vec3& p, const Situation& s) {
+  if (!s.openings) return nullptr;
+  auto it = std::find_if(s.openings->begin(), s.openings->end(),
+                         [&](const Opening& o) { return o.holds(p); });
+  return it == s.openings->end() ? nullptr : &*it;
 }
 
 Segment segment(Kind k, std::string what) {
@@ -99,24 +116,53 @@ double way_out(const Vec3& p, const Vec3& d, double ahead, const Situation& s,
 }
 
 // How the gripper comes at an object or a place: from above when there is room over it (a
-// table), else along the world axis nearest the direction from the shoulder (into a shelf).
+// table), else from the side: in through the front of the furniture it is in (a shelf), or
+// along the world axis nearest the direction from the shoulder. Level, or pitched down by
+// kPitch for an object so short, and so deep in furniture, that the wrist, which hangs lower
+// than the fingers, would scrape its support.
 struct Approach {
   Vec3 d;        // the gripper's z axis
   Vec3 fingers;  // the direction the fingers close along
+  double width;  // the object's width along it
+  bool from_above = false;
 };
+
+// From above, the fingers close across the narrower of the object's sides along the world's
+// axes, or across its narrowest side as it lies when that is narrower (a can dropped on its
+// side at a slant).
+Approach from_above(const Object& o, const Situation& s) {
+  const bool narrow_x = o.size->x <= o.size->y;
+  Approach a{
+      {0, 0, -1}, narrow_x ? Vec3{1, 0, 0} : Vec3{0, 1, 0}, std::min(o.size->x, o.size->y), true};
+  const auto turned = s.across_of ? s.across_of(o.id) : std::nullopt;
+  if (turned && turned->width < a.width - kNarrower) {
+    a.fingers = turned->fingers;
+    a.width = turned->width;
+  }
+  return a;
+}
 
 Approach approach_to(const Vec3& p, double top, const Object& o, const Situation& s,
                      bool side = false) {
-  if (!side && s.headroom({p.x, p.y, top}) > kTopDownRoom) {
-    const bool narrow_x = o.size->x <= o.size->y;
-    return {{0, 0, -1}, narrow_x ? Vec3{1, 0, 0} : Vec3{0, 1, 0}};
-  }
-  const Vec3 d = axis_toward(s.shoulder, p);
-  return {d, {-d.y, d.x, 0}};
+  if (!side && s.headroom({p.x, p.y, top}) > kTopDownRoom) return from_above(o, s);
+  const Opening* in = opening_around(p, s);
+  const Vec3 h = in ? Vec3{-in->outward.x, -in->outward.y, 0} : axis_toward(s.shoulder, p);
+  const bool wrist_inside = depth_in(p, h, s) > kWristBehind;
+  const double pitch = o.size->z / 2 < kWristBelow && wrist_inside ? kPitch : 0;
+  return {{h.x * std::cos(pitch), h.y * std::cos(pitch), -std::sin(pitch)},
+          {-h.y, h.x, 0},
+          h.x != 0 ? o.size->y : o.size->x};
+}
+
+// How far before `at` the gripper comes from: the approach, or from outside the furniture `at`
+// is deep in (the swing ends with the finger tips out of it, and the line goes in).
+double approach_from(const Vec3& at, const Approach& a, const Situation& s,
+                     const PhysicsConfig& c) {
+  if (a.from_above) return c.approach;
+  return std::max(c.approach, depth_in(at, a.d, s) + kTipsAhead);
 }
 
 Pose grip_pose(const Vec3& at, const Approach& a) {
-  if (a.d.z == 0) return horizontal_grip(at, a.d);
   return {at, {cross(a.fingers, a.d), a.fingers, a.d}};
 }
 
@@ -130,12 +176,13 @@ double lift_in(const Object& o, const Vec3& bottom, const Situation& s) {
   return std::clamp(s.headroom(bottom) - o.size->z - kLiftClearance, 0.0, s.lift);
 }
 
-// The object's width between the fingers, and its depth along a horizontal approach.
-double across(const Object& o, const Vec3& f) { return f.x != 0 ? o.size->x : o.size->y; }
-double along(const Object& o, const Vec3& d) { return d.x != 0 ? o.size->x : o.size->y; }
+// The object's depth along a horizontal approach.
+double along(const Object& o, const Vec3& d) {
+  return std::abs(d.x) > 1e-9 ? o.size->x : o.size->y;
+}
 
 std::string check_width(const Object& o, const Approach& a, const Situation& s) {
-  const double w = across(o, a.fingers);
+  const double w = a.width;
   if (w / 2 + 0.005 <= s.max_opening) return {};
   char buf[128];
   std::snprintf(buf, sizeof buf, "%s is too wide for the gripper (%.3f m across, at most %.3f)",
@@ -148,12 +195,13 @@ std::string check_width(const Object& o, const Approach& a, const Situation& s) 
 // their near end so that the palm stays clear of them.
 Vec3 grasp_point(const Object& o, const Approach& a) {
   const double bottom = o.position.z - o.size->z / 2, top = o.position.z + o.size->z / 2;
-  if (a.d.z != 0)
+  if (a.from_above)
     return {o.position.x, o.position.y,
             std::max({o.position.z, top - kPalmOverTop, bottom + kTipsOverSupport})};
   const double back = std::max(0.0, along(o, a.d) / 2 - kFingerReach);
   Vec3 at = plus(o.position, a.d, -back);
-  at.z = std::max(o.position.z, bottom + kPalmClearance);
+  // A short object (the gripper pitched) by its upper part: the wrist stays off the support.
+  at.z = a.d.z < 0 ? top - kFingersUnderTop : std::max(o.position.z, bottom + kPalmClearance);
   return at;
 }
 
@@ -161,7 +209,7 @@ Vec3 grasp_point(const Object& o, const Approach& a) {
 // bar, seen from the base's stand-off, is reached level).
 bool from_above_reaches(const Approach& a, const Vec3& at, const Situation& s,
                         const PhysicsConfig& c) {
-  return a.d.z == 0 ||
+  return !a.from_above ||
          (s.reaches(grip_pose(at, a)) && s.reaches(grip_pose(plus(at, a.d, -c.approach), a)));
 }
 
@@ -172,15 +220,15 @@ std::string take_up(const Object& o, const Situation& s, const PhysicsConfig& c,
   if (auto why = check_width(o, a, s); !why.empty()) return why;
   const Vec3 at = grasp_point(o, a);
   const std::string what = "taking " + o.id;
-  m.push_back(fingers(std::min(s.max_opening, across(o, a.fingers) / 2 + kSpare), what));
-  m.push_back(
-      to_pose(Kind::Swing, grip_pose(plus(at, a.d, -c.approach), a), o.id, "reaching " + o.id));
+  m.push_back(fingers(std::min(s.max_opening, a.width / 2 + kSpare), what));
+  m.push_back(to_pose(Kind::Swing, grip_pose(plus(at, a.d, -approach_from(at, a, s, c)), a), o.id,
+                      "reaching " + o.id));
   m.push_back(to_pose(Kind::Line, grip_pose(at, a), o.id, "reaching " + o.id));
   Segment g = segment(Kind::Grasp, "grasping " + o.id);
   g.body = o.id;
   m.push_back(g);
   m.push_back(retreat(0, lift_in(o, bottom_of(o), s), "lifting " + o.id));
-  m.push_back(retreat(a.d.z != 0 ? 0 : way_out(at, a.d, along(o, a.d), s, c), 0, what));
+  m.push_back(retreat(a.from_above ? 0 : way_out(at, a.d, along(o, a.d), s, c), 0, what));
   return {};
 }
 
@@ -200,15 +248,15 @@ std::string set_down(const Object& o, const Vec3& centre, const Situation& s,
   const Pose p = grip_pose(bottom, a);
   const std::string what = "setting " + o.id + " down";
   const double high = c.release_height + lift_in(o, bottom, s);
-  const Vec3 before = a.d.z != 0 ? bottom : plus(bottom, a.d, -c.approach);
-  m.push_back(carry(Kind::Swing, before, a.d.z != 0 ? high + c.approach : high, p, o.id, what));
+  const Vec3 before = a.from_above ? bottom : plus(bottom, a.d, -approach_from(bottom, a, s, c));
+  m.push_back(carry(Kind::Swing, before, a.from_above ? high + c.approach : high, p, o.id, what));
   m.push_back(carry(Kind::Line, bottom, high, p, o.id, what));
   m.push_back(carry(Kind::Line, bottom, c.release_height, p, o.id, what));
   Segment r = segment(Kind::Release, what);
   r.body = o.id;
   m.push_back(r);
   m.push_back(fingers(std::min(s.max_opening, std::max(o.size->x, o.size->y) / 2 + kSpare), what));
-  m.push_back(retreat(a.d.z != 0 ? c.approach : way_out(bottom, a.d, 0, s, c), 0, what));
+  m.push_back(retreat(a.from_above ? c.approach : way_out(bottom, a.d, 0, s, c), 0, what));
   return {};
 }
 
@@ -220,8 +268,23 @@ void tuck(const Vec3& d, Motion& m) {
   m.push_back(s);
 }
 
+// Where the base stops: where the rules say, or, for a target inside furniture (an object on a
+// shelf's layer), square before the furniture's front at kLevelReach, so that the arm reaches
+// in level through the opening, when the base can stand there.
+Vec3 stand_at(const Vec3& to, const Situation& s) {
+  const Opening* in = s.aim ? opening_around(*s.aim, s) : nullptr;
+  if (!in) return to;
+  const double reach = std::min(kLevelReach, s.most_stand_off);
+  const Vec3 p{s.aim->x + in->outward.x * reach, s.aim->y + in->outward.y * reach, to.z};
+  const bool blocked = std::any_of(s.furniture.begin(), s.furniture.end(), [&](const Footprint& f) {
+    return p.x > f.x_lo && p.x < f.x_hi && p.y > f.y_lo && p.y < f.y_hi;
+  });
+  return blocked ? to : p;
+}
+
 // The base drives round the furniture, the arm folded.
-void drive(const Vec3& from, const Vec3& to, const Situation& s, Motion& m) {
+void drive(const Vec3& from, const Vec3& rules_to, const Situation& s, Motion& m) {
+  const Vec3 to = stand_at(rules_to, s);
   const std::vector<Vec3> legs = base_route(from, to, s.furniture, s.route_spare);
   const Vec3& last_from = legs.size() > 1 ? legs[legs.size() - 2] : from;
   const double length = std::max(1e-9, distance_xy(last_from, to));

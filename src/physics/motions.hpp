@@ -49,6 +49,12 @@ struct Segment {
 
 using Motion = std::vector<Segment>;
 
+// An object's narrowest side seen from above: the horizontal direction across it, its width.
+struct Across {
+  Vec3 fingers;
+  double width = 0;
+};
+
 // What planning needs to know of the world as it is.
 struct Situation {
   Vec3 shoulder;  // the arm's first joint
@@ -56,9 +62,14 @@ struct Situation {
   // board), or a large number: where the gripper can come from above.
   std::function<double(const Vec3&)> headroom;
   std::function<bool(const Pose&)> reaches;  // some arm pose puts the gripper there
-  double max_opening = 0;                    // of one finger (its joint's range)
-  double lift = 0;                           // how high Pick lifts (the simulator's lift_height)
+  std::function<std::optional<Across>(const std::string&)> across_of;  // as the object is turned
+  double max_opening = 0;  // of one finger (its joint's range)
+  double lift = 0;         // how high Pick lifts (the simulator's lift_height)
   const std::vector<Door>* doors = nullptr;
+  const std::vector<Opening>* openings = nullptr;
+  // Where a driving skill's target is (an object or a place), when the skill drives.
+  std::optional<Vec3> aim;
+  double most_stand_off = 0;         // how far from it the base may stop (the rules' Near)
   std::vector<Footprint> furniture;  // where the base drives round (grown by its clearance)
   double route_spare = 0;            // how much more than the stand-off's clearance that is
   std::vector<Footprint> bodies;     // the furniture's own footprints

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -26,6 +27,8 @@ using Kind = Segment::Kind;
 
 namespace {
 
+constexpr double kMostlyLevel = 0.7;    // a body axis this level (cos of its slope) lies flat
+constexpr double kNearSpare = 0.05;     // m: a stand-off this far inside the rules' arm_reach
 constexpr double kPenetration = 0.003;  // m: deeper than this, a touch is a collision
 constexpr int kMostOutcomeTicks = 100000;
 // m: how far the folded arm stands out of the base more than base_clearance allows for; the
@@ -71,6 +74,24 @@ Vec3 extents(int geom_type, const double* r, const Vec3& size) {
   return {extent(0), extent(1), extent(2)};
 }
 
+// A body's narrowest side seen from above, as it is turned now: of its axes that lie more
+// level than upright, the one it is thinnest along (a cylinder: across its axis, its diameter).
+detail::Across narrowest(int geom_type, const double* r, const Vec3& size) {
+  detail::Across best{{1, 0, 0}, std::numeric_limits<double>::infinity()};
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 axis{r[i], r[slot(3, 1) + i], r[slot(3, 2) + i]};  // column i: body axis i
+    const double level = std::hypot(axis.x, axis.y);
+    if (level < kMostlyLevel) continue;
+    const double width = geom_type == mjGEOM_BOX        ? (i == 0   ? size.x
+                                                           : i == 1 ? size.y
+                                                                    : size.z)
+                         : geom_type == mjGEOM_CYLINDER ? (i == 2 ? size.z : size.x)
+                                                        : size.x;
+    if (width < best.width) best = {{axis.x / level, axis.y / level, 0}, width};
+  }
+  return best;
+}
+
 // The skill's outcome in the kinematic rules: a copy run to its end.
 std::unique_ptr<world::World> outcome(const world::KinematicSimulator& rules, const Atom& a,
                                       std::string& why) {
@@ -96,7 +117,9 @@ struct MujocoWorld::State {
     Vec3 drive_from{};
     std::string expect_held = {};  // the object that must stay in the gripper
     std::string failure = {};
-    std::string drive_to = {};           // the location a drive goes to
+    std::string drive_to = {};  // the location a drive goes to
+    std::optional<Vec3> base_before =
+        {};                              // a drive's start: where the base is measured till it ends
     detail::Touches start_touches = {};  // what the robot touched when the segment began
     bool done() const { return at >= motion.size(); }
   };
@@ -145,6 +168,15 @@ struct MujocoWorld::State {
       if (body == b) return id;
     const char* n = mj_id2name(m.get(), mjOBJ_BODY, b);
     return n ? n : "the robot";
+  }
+  // Where a driving skill's target is now: an object's centre or a place's position.
+  std::optional<Vec3> aim_of(const Atom& action) const {
+    const auto target = rules.drive_target(action);
+    if (!target) return std::nullopt;
+    const map::SemanticMap now = rules.observe();
+    if (const map::Object* o = now.find_object(*target)) return o->position;
+    if (const map::Location* l = now.find_location(*target)) return l->position;
+    return std::nullopt;
   }
   std::string name_of_geom(int g) const {
     if (m->geom_bodyid[g] != 0 &&
@@ -299,7 +331,10 @@ void MujocoWorld::State::measure() {
     mb.size = extents(m->geom_type[m->body_geomadr[b]], d->xmat + slot(9, b), sizes.at(o.id));
     out.objects.emplace(o.id, mb);
   }
-  out.base = mobile ? base_cmd : now.robot.position;
+  // A drive's effect comes at its end, as in the kinematic world: the tree would otherwise see
+  // Near hold at the arm's full reach on the way and halt the base there.
+  const bool driving = running && running->failure.empty() && running->base_before;
+  out.base = !mobile ? now.robot.position : driving ? *running->base_before : base_cmd;
   out.at = at;
   for (const auto& [id, door] : doors) out.open[id] = std::abs(door.angle) > c.door_open_angle / 2;
   rules.measure(out);
@@ -569,9 +604,18 @@ bt::Status MujocoWorld::start(const Atom& action) {
       s.arm->shoulder(s.d.get()),
       [&s](const Vec3& p) { return s.headroom(p); },
       [&s](const Pose& p) { return !s.arm->solutions(s.d.get(), p, s.arm_cmd).empty(); },
+      [&s](const std::string& id) -> std::optional<detail::Across> {
+        const int b = s.body(id);
+        if (b < 0) return std::nullopt;
+        return narrowest(s.m->geom_type[s.m->body_geomadr[b]], s.d->xmat + slot(9, b),
+                         s.sizes.at(id));
+      },
       s.arm->finger_range()[1],
       s.rules.config().lift_height,
       &s.scene.doors,
+      &s.scene.openings,
+      s.aim_of(action),
+      s.rules.config().arm_reach - kNearSpare,
       detail::furniture_footprints(s.rules.observe(),
                                    s.rules.config().base_clearance + kArmOverhang),
       kArmOverhang,
@@ -590,6 +634,9 @@ bt::Status MujocoWorld::start(const Atom& action) {
   const Vec3 from = s.rules.observe().robot.position;
   if (end.robot.at && std::hypot(end.robot.position.x - from.x, end.robot.position.y - from.y) > 0)
     s.running->drive_to = *end.robot.at;
+  if (std::any_of(s.running->motion.begin(), s.running->motion.end(),
+                  [](const Segment& seg) { return seg.kind == Kind::Drive; }))
+    s.running->base_before = s.base_cmd;
   return bt::Status::Running;
 }
 

@@ -80,11 +80,54 @@ std::set<double> inner_levels(const map::SemanticMap& m, const Location& f) {
   return levels;
 }
 
-// The horizontal unit normal of the face of `f` the robot sees: an axis, towards the robot.
-Vec3 front_normal(const Location& f, const Vec3& robot) {
-  const double dx = robot.x - f.position.x, dy = robot.y - f.position.y;
-  if (std::abs(dx) >= std::abs(dy)) return {dx >= 0 ? 1.0 : -1.0, 0, 0};
-  return {0, dy >= 0 ? 1.0 : -1.0, 0};
+// How much free floor there is before the face of `f` whose outward normal is `n` (an axis):
+// the distance to the nearest other piece of furniture across that face, at most kEnoughRoom.
+constexpr double kEnoughRoom = 1.0;  // m: room enough for the robot to stand before a front
+constexpr double kStep = 0.05;       // m: furniture lower than this is no wall (a mat, a step)
+
+double room_before(const Location& f, const Vec3& n, const map::SemanticMap& m) {
+  const Vec3 c = f.position, h{f.size->x / 2, f.size->y / 2, 0};
+  double room = kEnoughRoom;
+  for (const Location& g : m.locations) {
+    const bool beside = g.position.z < f.position.z + f.size->z &&
+                        g.position.z + (g.size ? g.size->z : 0) > f.position.z + kStep;
+    if (&g == &f || !is_furniture(g.kind) || !g.size || !beside) continue;
+    const Vec3 gc = g.position, gh{g.size->x / 2, g.size->y / 2, 0};
+    // across: the other axis' extents overlap; ahead: how far g's near side is past the face
+    const bool across =
+        n.x != 0 ? std::abs(gc.y - c.y) < gh.y + h.y : std::abs(gc.x - c.x) < gh.x + h.x;
+    const double ahead =
+        n.x != 0 ? n.x * (gc.x - c.x) - gh.x - h.x : n.y * (gc.y - c.y) - gh.y - h.y;
+    if (across && ahead > -1e-9) room = std::min(room, ahead);
+  }
+  for (const Location& r : m.locations) {  // the wall of the room it stands in
+    if (r.kind != LocationKind::Room || !r.size || std::abs(c.x - r.position.x) > r.size->x / 2 ||
+        std::abs(c.y - r.position.y) > r.size->y / 2)
+      continue;
+    const double wall = n.x != 0 ? r.size->x / 2 - n.x * (c.x - r.position.x) - h.x
+                                 : r.size->y / 2 - n.y * (c.y - r.position.y) - h.y;
+    room = std::min(room, std::max(0.0, wall));
+  }
+  return room;
+}
+
+// The horizontal unit normal of the open face of `f`: a long face (a shelf's places are spread
+// along its front), or any face of a square footprint; of these the one with room before it
+// (a fridge does not open against the counter beside it), and then the one the robot sees. A
+// fixed robot's furniture faces the robot.
+Vec3 front_normal(const Location& f, const map::SemanticMap& m) {
+  const double dx = m.robot.position.x - f.position.x, dy = m.robot.position.y - f.position.y;
+  const bool fixed = m.robot.kind != map::RobotKind::MobileManipulator;
+  const double long_x = f.size->x / f.size->y, kSquare = 1.1;
+  std::vector<Vec3> faces;
+  if (long_x <= kSquare) faces.insert(faces.end(), {{1, 0, 0}, {-1, 0, 0}});
+  if (long_x >= 1 / kSquare) faces.insert(faces.end(), {{0, 1, 0}, {0, -1, 0}});
+  auto better = [&](const Vec3& a, const Vec3& b) {
+    const double ra = fixed ? 0 : room_before(f, a, m), rb = fixed ? 0 : room_before(f, b, m);
+    if (std::abs(ra - rb) > 1e-9) return ra > rb;
+    return a.x * dx + a.y * dy > b.x * dx + b.y * dy;
+  };
+  return *std::min_element(faces.begin(), faces.end(), better);
 }
 
 // Boards at each level and at the top, side and back panels; the front open (a door, if any,
@@ -165,8 +208,11 @@ void add_furniture(XMLElement* world, const map::SemanticMap& m, SceneModel& out
               {s.x / 2, s.y / 2, s.z / 2});
       continue;
     }
-    const Vec3 front = front_normal(f, m.robot.position);
+    const Vec3 front = front_normal(f, m);
     add_hollow(world, f, levels, front);
+    const Vec3 p = f.position, h{f.size->x / 2, f.size->y / 2, f.size->z};
+    out.openings.push_back(
+        {f.id, p.x - h.x, p.y - h.y, p.x + h.x, p.y + h.y, p.z, p.z + h.z, front});
     if (container) out.doors.push_back(add_door(world, f, front, m.robot.position));
   }
 }

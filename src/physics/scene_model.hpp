@@ -19,9 +19,21 @@ struct Door {
   map::Vec3 outward;      // the front face's normal, away from the container
 };
 
+// The open front of furniture with places inside it (a shelf, a fridge): the gripper reaches
+// in through it, and the base stands before it.
+struct Opening {
+  std::string furniture;
+  double x_lo, y_lo, x_hi, y_hi, z_lo, z_hi;  // the furniture's box
+  map::Vec3 outward;                          // the front face's normal, away from it
+  bool holds(const map::Vec3& p) const {
+    return p.x > x_lo && p.x < x_hi && p.y > y_lo && p.y < y_hi && p.z >= z_lo && p.z < z_hi;
+  }
+};
+
 struct SceneModel {
   std::string xml;
   std::vector<Door> doors;
+  std::vector<Opening> openings;
   std::vector<std::string> pool;  // bodies kept aside for obstacles: "obstacle_pool:0", ...
 };
 

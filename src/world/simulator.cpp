@@ -383,6 +383,12 @@ std::vector<std::string> KinematicSimulator::skill_names() {
   return names;
 }
 
+std::optional<std::string> KinematicSimulator::drive_target(const Atom& action) const {
+  const Skill* s = find_named(kSkills, action.name);
+  if (!s || s->motion != Motion::Drive || action.args.size() != s->arity) return std::nullopt;
+  return action.args[s->at];
+}
+
 Geometry KinematicSimulator::geometry() const { return Geometry(state_, *layout_, config_); }
 
 bool KinematicSimulator::holds(const Atom& condition) const {

@@ -123,6 +123,8 @@ class KinematicSimulator : public World {
   void record_finished(const std::string& skill) { finished_.insert(skill); }
 
   const SimulatorConfig& config() const { return config_; }
+  /// What a driving skill (MoveTo) drives to: the id of its target; nullopt for other skills.
+  std::optional<std::string> drive_target(const Atom& action) const;
   /// The action names the simulator can run.
   static std::vector<std::string> skill_names();
 
