@@ -210,6 +210,35 @@ TEST(CloudFiles, MalformedFilesNameTheLine) {
 
 // --- camera -------------------------------------------------------------------------------------
 
+// A 4 x 2 frame looking along +x from 1 m up, every pixel 2 m deep but one beyond the range.
+TEST(RgbdFrames, EachPixelBecomesThePointAtItsDepthAndOneOutOfRangeNone) {
+  CameraSettings s;
+  s.width = 4, s.height = 2, s.fov_y_deg = 90, s.depth_noise = 0, s.max_range = 5;
+  RgbdFrame f{4, 2, std::vector<std::uint8_t>(24), std::vector<float>(8, 2.0F)};
+  for (std::size_t i = 0; i < 8; ++i)
+    f.rgb[3 * i] = 10, f.rgb[3 * i + 1] = 20, f.rgb[3 * i + 2] = 30;
+  f.depth_m[5] = 9;  // past max_range
+  const PointCloud c = cloud_from_rgbd(f, {{0, 0, 1}, {1, 0, 1}}, s, 1);
+  ASSERT_EQ(c.points.size(), 8u);
+  EXPECT_EQ(c.width, 4u);
+  EXPECT_EQ(c.height, 2u);
+  EXPECT_FALSE(c.points[5].valid());
+  for (std::size_t i : {0u, 1u, 2u, 3u, 4u, 6u, 7u}) {
+    ASSERT_TRUE(c.points[i].valid()) << i;
+    EXPECT_NEAR(c.points[i].x, 2.0, 1e-5) << "depth is along the view axis";
+    EXPECT_EQ(c.points[i].g, 20);
+  }
+  // The top-left pixel is above the camera and to its left (+y when looking along +x).
+  EXPECT_GT(c.points[0].z, 1);
+  EXPECT_GT(c.points[0].y, 0);
+  EXPECT_LT(c.points[7].z, 1);
+  EXPECT_LT(c.points[7].y, 0);
+  // 90 degrees up and down over 2 pixels: the centre of the top row is half way to the edge.
+  EXPECT_NEAR(c.points[0].z, 1 + 2 * 0.5, 1e-5);
+  f.depth_m.pop_back();
+  EXPECT_THROW(cloud_from_rgbd(f, {{0, 0, 1}, {1, 0, 1}}, s, 1), std::invalid_argument);
+}
+
 TEST(Camera, TheSameSeedGivesTheSameCloudAndAnotherSeedOtherNoise) {
   const map::SemanticMap scene = cargo();
   const PointCloud a = camera().capture(scene, camera().pose_for(scene), 7);

@@ -46,6 +46,9 @@ TEST_F(PhysicsCli, AWorldThatIsNotOneIsBadInput) {
       run("run --scene cargo_sorting --goals \"On(object_1, position_12)\" --world ode"),
       "--world");
   expect_bad_input(run("bench --suite cargo --llm offline --world ode"), "--world");
+  expect_bad_input(run("run --scene cargo_sorting --goals \"Holding(object_1)\" --perception "
+                       "camera --camera-frames render"),
+                   "--camera-frames");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,9 @@
 #include "llmbt/atl/atom.hpp"
 #include "llmbt/error.hpp"
 #include "llmbt/map/map_xml.hpp"
+#include "llmbt/perception/camera.hpp"
+#include "llmbt/perception/catalog.hpp"
+#include "llmbt/perception/recognizer.hpp"
 #include "llmbt/physics/mujoco_world.hpp"
 #include "llmbt/world/disturbance.hpp"
 
@@ -188,6 +192,36 @@ TEST(MujocoWorld, TheFridgeDoorTurnsOpenAndSwingsShut) {
   EXPECT_TRUE(w.holds(atom("Open(juice)")));
   for (int i = 0; i < 40; ++i) w.advance(++tick);  // the door swings shut over a second
   EXPECT_FALSE(w.holds(atom("Open(juice)")));
+}
+
+// Item 5 of the physics world: its camera frames (MuJoCo's renderer, RGB-D) become the cloud
+// the recognizer reads, and it finds every object of the scene there by its colour and shape,
+// and nothing of the robot, which filters itself out.
+TEST(MujocoWorld, ItsRenderedCameraFramesAreRecognizedAsTheScene) {
+  const perception::Catalog catalog = perception::load_catalog(kData + "/perception/catalog.yaml");
+  physics::PhysicsConfig c = settings();
+  for (const perception::ColorEntry& e : catalog.colors) c.colors[e.name] = e.rgb;
+  for (const auto& [word, shape] : catalog.shapes) c.shapes[word] = perception::to_string(shape);
+  physics::MujocoWorld w(scene("cargo_sorting"), c, rules());
+  for (std::uint64_t t = 1; t <= 10; ++t) w.advance(t);
+  const auto s = perception::load_camera_settings(kData + "/perception/camera.yaml");
+  const perception::Camera camera(s, catalog);
+  const map::SemanticMap now = w.observe();
+  const perception::CameraPose pose = camera.pose_for(now);
+  physics::Picture p = w.view(pose.position, pose.look_at, s.fov_y_deg, s.width, s.height);
+  const perception::Recognizer recognizer(
+      perception::load_recognizer_settings(kData + "/perception/recognizer.yaml"), catalog);
+  const perception::Recognition r = recognizer.recognize(
+      perception::cloud_from_rgbd({p.width, p.height, p.rgb, p.depth_m}, pose, s, 1), now);
+  EXPECT_EQ(r.objects.size(), now.objects.size()) << "each object once, nothing else";
+  for (const map::Object& o : now.objects) {
+    const auto seen = std::find_if(r.objects.begin(), r.objects.end(), [&](const auto& d) {
+      return std::hypot(d.centre.x - o.position.x, d.centre.y - o.position.y,
+                        d.centre.z - o.position.z) < 0.03;
+    });
+    ASSERT_NE(seen, r.objects.end()) << o.id;
+    EXPECT_EQ(seen->color, o.color) << o.id;
+  }
 }
 
 TEST(PhysicsConfig, AnUnknownSettingIsAnErrorWithItsLine) {

@@ -25,6 +25,7 @@ struct RunArgs {
   std::string world = "kinematic";          // or "mujoco"
   std::string physics_config;               // --physics-config
   int perceive_every = 5;
+  std::string camera_frames = "raycast";
   ReasoningArgs reasoning;  // --request and how its steps are written
   std::uint64_t seed = 1;
   bool json = false;

@@ -85,6 +85,18 @@ FilmedWorld::Shoot photographer(const RunArgs& args, const physics::MujocoWorld&
   };
 }
 
+// The camera's frames drawn by the physics world's renderer: what is really there, the arm
+// included, turned into the cloud the recognizer reads.
+perception::FrameSource rendered_frames(const physics::MujocoWorld& world,
+                                        const perception::CameraSettings& s) {
+  return [&world, s](const map::SemanticMap&, const perception::CameraPose& view,
+                     std::uint64_t seed) {
+    physics::Picture p = world.view(view.position, view.look_at, s.fov_y_deg, s.width, s.height);
+    return perception::cloud_from_rgbd({p.width, p.height, std::move(p.rgb), std::move(p.depth_m)},
+                                       view, s, seed);
+  };
+}
+
 Worlds make_worlds(const RunArgs& args, const map::SemanticMap& scene,
                    const pipeline::Pipeline& pipeline, const std::vector<atl::Atom>& goals,
                    const std::optional<pipeline::Perception>& eyes, RunReport& report) {
@@ -105,11 +117,14 @@ Worlds make_worlds(const RunArgs& args, const map::SemanticMap& scene,
     w.kinematic =
         std::make_unique<world::KinematicSimulator>(scene, w.rules, w.disturbances, args.seed);
   }
-  if (eyes)
+  if (eyes) {
+    perception::LoopSettings loop{args.perceive_every, args.seed};
+    if (args.camera_frames == "render")
+      loop.frames = rendered_frames(*w.physical, eyes->camera.settings());
     w.seeing = std::make_unique<perception::PerceivingWorld>(
         w.filmed ? static_cast<world::World&>(*w.filmed) : w.truth(), eyes->camera,
-        eyes->recognizer, pipeline.map(), w.rules,
-        perception::LoopSettings{args.perceive_every, args.seed});
+        eyes->recognizer, pipeline.map(), w.rules, std::move(loop));
+  }
   return w;
 }
 
@@ -128,6 +143,11 @@ void check_perception_args(const RunArgs& args) {
   if (args.perception != "ground-truth" && args.perception != "camera")
     throw InputError("--perception", 0,
                      "'" + args.perception + "' is not a perception (ground-truth or camera)");
+  if (args.camera_frames != "raycast" && args.camera_frames != "render")
+    throw InputError("--camera-frames", 0,
+                     "'" + args.camera_frames + "' is not a frame source (raycast or render)");
+  if (args.camera_frames == "render" && args.world != "mujoco")
+    throw InputError("--camera-frames", 0, "render needs --world mujoco");
   if (args.perceive_every < 1 || args.perceive_every > 1000)
     throw InputError("--perceive-every", 0, "expected 1 to 1000 ticks");
   if (args.world != "kinematic" && args.world != "mujoco")
@@ -215,6 +235,11 @@ void add_run_command(CLI::App& app) {
   cmd->add_option(
          "--perceive-every", args->perceive_every,
          "with --perception camera: a frame at least every N ticks (and after each action)")
+      ->capture_default_str();
+  cmd->add_option("--camera-frames", args->camera_frames,
+                  "with --perception camera: what draws the frames: raycast (the camera's own "
+                  "ray caster over the world's map) or render (with --world mujoco: MuJoCo's "
+                  "renderer, RGB-D turned into the cloud; the robot filters itself out)")
       ->capture_default_str();
   cmd->add_option("--sim-config", args->sim_config,
                   "simulator settings (default: data/world/simulator.yaml)");

@@ -483,4 +483,43 @@ PointCloud Camera::capture(const SemanticMap& scene, const CameraPose& pose, std
   return cloud;
 }
 
+PointCloud cloud_from_rgbd(const RgbdFrame& frame, const CameraPose& pose, const CameraSettings& s,
+                           std::uint64_t seed) {
+  const auto n = static_cast<std::size_t>(std::max(0, frame.width)) *
+                 static_cast<std::size_t>(std::max(0, frame.height));
+  if (n == 0 || frame.rgb.size() != 3 * n || frame.depth_m.size() != n)
+    throw std::invalid_argument("an RGB-D frame's colour and depth do not match its size");
+  const Frame f = frame_of(pose);
+  const double focal = frame.height / 2.0 / std::tan(s.fov_y_deg * std::numbers::pi / 360);
+  PointCloud cloud;
+  cloud.width = static_cast<std::uint32_t>(frame.width);
+  cloud.height = static_cast<std::uint32_t>(frame.height);
+  cloud.origin = pose.position;
+  to_quaternion(f, cloud.orientation);
+  cloud.points.resize(n);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> unit(0, 1);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int v = 0; v < frame.height; ++v)
+    for (int u = 0; u < frame.width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * frame.width + u;
+      Point& p = cloud.points[i];
+      // The ray through the pixel's centre, one unit along the view axis.
+      const Vec3 ray = add(add(scale(f.right, (u + 0.5 - frame.width / 2.0) / focal),
+                               scale(f.down, (v + 0.5 - frame.height / 2.0) / focal)),
+                           f.forward);
+      const double range = frame.depth_m[i] * detail::norm(ray);
+      if (!(range >= s.min_range && range <= s.max_range)) {
+        p.x = p.y = p.z = nan;
+        continue;
+      }
+      const double depth = frame.depth_m[i] * (1 + unit(rng) * s.depth_noise * range);
+      const Vec3 at = add(pose.position, scale(ray, depth));
+      p.x = static_cast<float>(at.x), p.y = static_cast<float>(at.y),
+      p.z = static_cast<float>(at.z);
+      p.r = frame.rgb[3 * i], p.g = frame.rgb[3 * i + 1], p.b = frame.rgb[3 * i + 2];
+    }
+  return cloud;
+}
+
 }  // namespace llmbt::perception

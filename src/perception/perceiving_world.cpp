@@ -18,10 +18,12 @@ struct Look {
 };
 
 Look look(const Camera& camera, const Recognizer& recognizer, const map::SemanticMap& world,
-          const map::SemanticMap& places, std::uint64_t seed, const std::string& source) {
+          const map::SemanticMap& places, std::uint64_t seed, const std::string& source,
+          const FrameSource& frames = {}) {
   Look l;
   for (const CameraPose& view : camera.views_for(world)) {
-    l.clouds.push_back(camera.capture(world, view, seed++, source));
+    l.clouds.push_back(frames ? frames(world, view, seed++)
+                              : camera.capture(world, view, seed++, source));
     l.frames.push_back(recognizer.recognize(l.clouds.back(), places));
   }
   return l;
@@ -66,7 +68,8 @@ void PerceivingWorld::perceive() {
   const map::SemanticMap truth = world_.observe();
   tracker_.set_places(truth);
   const Look l = look(camera_, recognizer_, truth, tracker_.belief(),
-                      settings_.seed + static_cast<std::uint64_t>(stats_.frames), "the world");
+                      settings_.seed + static_cast<std::uint64_t>(stats_.frames), "the world",
+                      settings_.frames);
   for (const Recognition& frame : l.frames) {
     ++stats_.frames;
     stats_.recognition_ms.push_back(frame.times.total());

@@ -139,6 +139,11 @@ Arm::Arm(const mjModel* m, const std::string& arm_file) : m_(m), scratch_(mj_mak
   site_ = named(m, mjOBJ_SITE, "grip", arm_file);
   gripper_ = named(m, mjOBJ_BODY, "gripper", arm_file);
   shoulder_body_ = m->jnt_bodyid[m->dof_jntid[dof_[0]]];
+  for (int g = 0; g < m->ngeom; ++g) {  // the geoms the arm's joints move
+    int b = m->geom_bodyid[g];
+    while (b > 0 && b != shoulder_body_) b = m->body_parentid[b];
+    if (b == shoulder_body_) moving_.insert(g);
+  }
 }
 
 Arm::~Arm() { mj_deleteData(scratch_); }
@@ -263,8 +268,10 @@ std::optional<std::pair<int, int>> Arm::first_touch(const Joints& q, int except,
                                                     const Touches& already, double depth) const {
   set(scratch_, q);
   mj_fwdPosition(m_, scratch_);
+  // What the base and the arm's pedestal touch, no arm pose changes.
   for (const auto& pair : touches(m_, scratch_, depth))
-    if (m_->geom_bodyid[pair.second] != except && !already.count(pair)) return pair;
+    if (moving_.count(pair.first) && m_->geom_bodyid[pair.second] != except && !already.count(pair))
+      return pair;
   return std::nullopt;
 }
 

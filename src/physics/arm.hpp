@@ -113,6 +113,7 @@ class Arm {
   std::array<int, 2> finger_qpos_{}, finger_dof_{}, finger_geom_{};
   int finger_joint_ = -1;
   int site_ = -1, gripper_ = -1, shoulder_body_ = -1;
+  std::set<int> moving_;  // the geoms the arm's joints move
 };
 
 }  // namespace llmbt::physics::detail

@@ -72,6 +72,12 @@ bool FrameRenderer::make_current() {
   return OSMesaMakeCurrent(gl_, window_.data(), GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE;
 }
 
+void FrameRenderer::show_group(int group, bool shown) {
+  if (group >= 0 && group < mjNGROUP) option_.geomgroup[group] = shown ? 1 : 0;
+}
+
+void FrameRenderer::cast_shadows(bool on) { scene_.flags[mjRND_SHADOW] = on ? 1 : 0; }
+
 Frame FrameRenderer::render(const mjData* data, const View& view, bool with_depth) {
   if (!make_current()) cannot("OSMesa could not make its GL context current");
   mjvCamera camera;

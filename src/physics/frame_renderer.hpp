@@ -43,6 +43,10 @@ class FrameRenderer {
 
   /// The world in `data` (positions computed, e.g. after mj_forward or mj_step) seen from `view`.
   Frame render(const mjData* data, const View& view, bool with_depth = false);
+  /// Whether geoms of `group` (0 to mjNGROUP - 1) are drawn; all are, at first.
+  void show_group(int group, bool shown);
+  /// Whether lights cast shadows (they do, at first).
+  void cast_shadows(bool on);
 
   /// A view that shows the whole scene from the robot's side: it looks at the centre of the
   /// bounding box of the model's geoms (planes left out, they have no end) from the side where

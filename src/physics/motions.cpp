@@ -23,6 +23,7 @@ constexpr double kHeldDepth = 0.1;          // m: what the gripper may hold in f
 constexpr double kOutside = 0.06;           // m: backing out of furniture, this far past its face
 constexpr double kLiftClearance = 0.012;    // m: a lifted object stays this far under a board
 constexpr double kWristBelow = 0.045;       // m: a level gripper's wrist reaches this far under it
+constexpr double kSquareish = 0.01;         // m: sides this near in width are about as wide
 constexpr double kNarrower = 0.005;         // m: an object's turned side this much narrower is used
 constexpr double kTipsAhead = 0.03;         // m: the finger tips reach this far past the grip site
 constexpr double kWristBehind = 0.15;       // m: and is this far behind the grip site
@@ -128,10 +129,13 @@ struct Approach {
 };
 
 // From above, the fingers close across the narrower of the object's sides along the world's
-// axes, or across its narrowest side as it lies when that is narrower (a can dropped on its
-// side at a slant).
+// axes — sideways as the arm sees it when they are about as wide (what stands in front of an
+// object or behind it is nearer than its neighbours in a row) — or across its narrowest side
+// as it lies when that is narrower (a can dropped on its side at a slant).
 Approach from_above(const Object& o, const Situation& s) {
-  const bool narrow_x = o.size->x <= o.size->y;
+  const bool square = std::abs(o.size->x - o.size->y) < kSquareish;
+  const Vec3 toward = axis_toward(s.shoulder, o.position);
+  const bool narrow_x = square ? toward.y != 0 : o.size->x <= o.size->y;
   Approach a{
       {0, 0, -1}, narrow_x ? Vec3{1, 0, 0} : Vec3{0, 1, 0}, std::min(o.size->x, o.size->y), true};
   const auto turned = s.across_of ? s.across_of(o.id) : std::nullopt;

@@ -28,6 +28,8 @@ using Kind = Segment::Kind;
 namespace {
 
 constexpr double kMostlyLevel = 0.7;    // a body axis this level (cos of its slope) lies flat
+constexpr float kCameraAmbient = 0.7F;  // of the camera's frames' light, the rest diffuse
+constexpr double kSettleWait = 0.25;    // s: a wait for things to come to rest before a skill
 constexpr double kNearSpare = 0.05;     // m: a stand-off this far inside the rules' arm_reach
 constexpr double kPenetration = 0.003;  // m: deeper than this, a touch is a collision
 constexpr int kMostOutcomeTicks = 100000;
@@ -118,8 +120,9 @@ struct MujocoWorld::State {
     std::string expect_held = {};  // the object that must stay in the gripper
     std::string failure = {};
     std::string drive_to = {};  // the location a drive goes to
-    std::optional<Vec3> base_before =
-        {};                              // a drive's start: where the base is measured till it ends
+    // A drive's start: where the base is measured until the drive ends.
+    std::optional<Vec3> base_before = {};
+    bool settling = false;  // only waiting for things to come to rest; then start() plans
     detail::Touches start_touches = {};  // what the robot touched when the segment began
     bool done() const { return at >= motion.size(); }
   };
@@ -215,6 +218,13 @@ struct MujocoWorld::State {
     q[3] = 1, q[4] = q[5] = q[6] = 0;
     std::fill_n(d->qvel + m->jnt_dofadr[j], 6, 0.0);
   }
+  double settle_seconds = 0;  // waited so far for things to come to rest before a skill
+  bool something_moves() const {
+    return std::any_of(bodies.begin(), bodies.end(), [&](const auto& entry) {
+      return entry.second != held && !parked.count(entry.second) &&
+             speed(entry.second) > c.settled_speed;
+    });
+  }
   double speed(int b) const {
     const double* v = d->qvel + m->jnt_dofadr[m->body_jntadr[b]];
     return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
@@ -236,6 +246,7 @@ struct MujocoWorld::State {
   void measure();
 
   // A camera beside the arm, looking at what it reaches for, far enough to see the arm whole.
+  FrameRenderer& renderer_of(int width, int height);
   View arm_view() const {
     const Vec3 sh = arm->shoulder(d.get()), grip = arm->grip(d.get()).position;
     const double reach = std::hypot(grip.x - sh.x, grip.y - sh.y);
@@ -600,6 +611,18 @@ bt::Status MujocoWorld::start(const Atom& action) {
   std::string why;
   const auto after = outcome(s.rules, action, why);
   if (!why.empty()) return failure_ = why, bt::Status::Failure;
+  // Plan on the world at rest: an object still falling (just dropped) is not where it lands.
+  if (s.settle_seconds < s.c.max_skill_seconds && s.something_moves()) {
+    Segment w;
+    w.kind = Kind::Wait;
+    w.seconds = kSettleWait;
+    w.what = "waiting for things to come to rest";
+    s.running = State::Running{action, {w}};
+    s.running->settling = true;
+    s.settle_seconds += kSettleWait;
+    return bt::Status::Running;
+  }
+  s.settle_seconds = 0;
   const detail::Situation here{
       s.arm->shoulder(s.d.get()),
       [&s](const Vec3& p) { return s.headroom(p); },
@@ -654,6 +677,7 @@ bt::Status MujocoWorld::resume(const Atom& action) {
   if (!r.expect_held.empty() && s.held != s.body(r.expect_held))
     return fail(action.text() + ": " + r.expect_held + " is not in the gripper");
   if (!r.failure.empty()) return fail(action.text() + ": " + r.failure);
+  if (r.settling && r.done()) return start(action);
   if (!r.committed) {  // until it grasps, lets go or turns a door, the rules may still say no
     std::string why;
     outcome(s.rules, action, why);
@@ -716,14 +740,89 @@ std::vector<std::string> MujocoWorld::pending_disturbances() const {
 
 double MujocoWorld::time() const { return s_->d->time; }
 
+FrameRenderer& MujocoWorld::State::renderer_of(int width, int height) {
+  if (!renderer || renderer_size != std::array<int, 2>{width, height}) {
+    renderer = std::make_unique<FrameRenderer>(m.get(), width, height);
+    renderer_size = {width, height};
+  }
+  return *renderer;
+}
+
 Picture MujocoWorld::picture(int width, int height) const {
   State& s = *s_;
-  if (!s.renderer || s.renderer_size != std::array<int, 2>{width, height}) {
-    s.renderer = std::make_unique<FrameRenderer>(s.m.get(), width, height);
-    s.renderer_size = {width, height};
+  Frame f = s.renderer_of(width, height).render(s.d.get(), s.arm_view());
+  return {f.width, f.height, std::move(f.rgb), {}};
+}
+
+namespace {
+
+// The model and renderer set up for a camera's frame, and put back as they were afterwards: the
+// robot filters itself and what it holds out of its camera's view (as a real robot's self
+// filter does); no shadows and an even light from the camera, so that a face seen edge-on or in
+// the arm's shadow is darker, not a black thing of its own to the recognizer, which takes colour
+// for identity; the camera's field of view.
+class CameraSetup {
+ public:
+  CameraSetup(mjModel* m, FrameRenderer& r, int held, double fov_y_deg)
+      : m_(m),
+        r_(r),
+        light_(m->vis.headlight),
+        fovy_(m->vis.global.fovy),
+        lights_(m->light_active, m->light_active + m->nlight) {
+    if (held >= 0) held_ = {m->body_geomadr[held], m->body_geomnum[held]};
+    groups_.assign(m->geom_group + held_.first, m->geom_group + held_.first + held_.second);
+    std::fill(m->geom_group + held_.first, m->geom_group + held_.first + held_.second,
+              detail::kRobotGroup);
+    r.show_group(detail::kRobotGroup, false);
+    r.cast_shadows(false);
+    auto& h = m->vis.headlight;
+    std::fill(h.ambient, h.ambient + 3, kCameraAmbient);
+    std::fill(h.diffuse, h.diffuse + 3, 1 - kCameraAmbient);
+    std::fill(h.specular, h.specular + 3, 0.0F);
+    std::fill(m->light_active, m->light_active + m->nlight, 0);
+    m->vis.global.fovy = static_cast<float>(fov_y_deg);
   }
-  Frame f = s.renderer->render(s.d.get(), s.arm_view());
-  return {f.width, f.height, std::move(f.rgb)};
+  ~CameraSetup() {
+    std::copy(groups_.begin(), groups_.end(), m_->geom_group + held_.first);
+    r_.show_group(detail::kRobotGroup, true);
+    r_.cast_shadows(true);
+    m_->vis.headlight = light_;
+    std::copy(lights_.begin(), lights_.end(), m_->light_active);
+    m_->vis.global.fovy = fovy_;
+  }
+  CameraSetup(const CameraSetup&) = delete;
+  CameraSetup& operator=(const CameraSetup&) = delete;
+
+ private:
+  mjModel* m_;
+  FrameRenderer& r_;
+  decltype(mjVisual::headlight) light_;
+  float fovy_;
+  std::vector<mjtByte> lights_;
+  std::pair<int, int> held_{0, 0};  // first geom, count
+  std::vector<int> groups_;
+};
+
+}  // namespace
+
+Picture MujocoWorld::view(const Vec3& eye, const Vec3& look_at, double fov_y_deg, int width,
+                          int height) const {
+  State& s = *s_;
+  const Vec3 d{look_at.x - eye.x, look_at.y - eye.y, look_at.z - eye.z};
+  const double distance = std::max(1e-6, std::hypot(d.x, d.y, d.z));
+  constexpr double kDegrees = 180 / std::numbers::pi;
+  // MuJoCo's free camera stands `distance` back from its look-at point along its heading.
+  const View v{{look_at.x, look_at.y, look_at.z},
+               distance,
+               std::atan2(d.y, d.x) * kDegrees,
+               std::asin(std::clamp(d.z / distance, -1.0, 1.0)) * kDegrees};
+  FrameRenderer& r = s.renderer_of(width, height);
+  // What the map holds (a body the arm is still lifting is not held yet, as in the kinematic
+  // world's camera).
+  const std::vector<const map::Object*> held = s.rules.observe().held_objects();
+  const CameraSetup setup(s.m.get(), r, held.empty() ? -1 : s.body(held.front()->id), fov_y_deg);
+  Frame f = r.render(s.d.get(), v, true);
+  return {f.width, f.height, std::move(f.rgb), std::move(f.depth_m)};
 }
 
 const std::string& MujocoWorld::model_xml() const { return s_->scene.xml; }

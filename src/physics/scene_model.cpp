@@ -284,6 +284,15 @@ XMLElement* robot_body(XMLDocument& doc, const char* name, const std::string& fi
   return b;
 }
 
+// Every geom of the robot in kRobotGroup: the camera's frames leave it out, as a robot's own
+// body is filtered out of its camera's cloud.
+void mark_robot(XMLElement* body) {
+  for (XMLElement* e = body->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    if (std::string(e->Name()) == "geom") e->SetAttribute("group", kRobotGroup);
+    mark_robot(e);
+  }
+}
+
 // Copies the robot's defaults and bodies into the scene, at the robot's base.
 void add_robot(XMLDocument& scene, XMLElement* world, const map::SemanticMap& m,
                const PhysicsConfig& c) {
@@ -298,6 +307,7 @@ void add_robot(XMLDocument& scene, XMLElement* world, const map::SemanticMap& m,
   if (m.robot.kind != map::RobotKind::MobileManipulator) {
     auto* copy = arm_body->DeepClone(&scene)->ToElement();
     copy->SetAttribute("pos", numbers({p.x, p.y, p.z}).c_str());
+    mark_robot(copy);
     world->InsertEndChild(copy);
     return;
   }
@@ -305,6 +315,7 @@ void add_robot(XMLDocument& scene, XMLElement* world, const map::SemanticMap& m,
   robot_body(base, "arm_slot", c.base_file)->InsertEndChild(arm_body->DeepClone(&base));
   auto* copy = robot_body(base, "base", c.base_file)->DeepClone(&scene)->ToElement();
   copy->SetAttribute("pos", numbers({p.x, p.y, p.z}).c_str());
+  mark_robot(copy);
   world->InsertEndChild(copy);
 }
 

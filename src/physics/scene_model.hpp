@@ -30,6 +30,9 @@ struct Opening {
   }
 };
 
+// The geom group of the robot's parts (furniture is in group 1, objects in 0).
+constexpr int kRobotGroup = 2;
+
 struct SceneModel {
   std::string xml;
   std::vector<Door> doors;

@@ -57,6 +57,22 @@ struct CameraSettings {
 /// Throws InputError(path, line, reason). Keys left out keep their defaults.
 CameraSettings load_camera_settings(const std::string& path);
 
+/// An RGB-D frame: colour (3 bytes a pixel) and depth in metres along the view axis, both rows
+/// top to bottom, from a pinhole camera with square pixels.
+struct RgbdFrame {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;
+  std::vector<float> depth_m;
+};
+
+/// The organized colored cloud of an RGB-D frame taken from `pose` with the vertical field of
+/// view `s.fov_y_deg`: each pixel inside the settings' range becomes the point at its depth,
+/// with the settings' depth noise (seeded); the rest are NaN. How a frame drawn elsewhere
+/// (physics::MujocoWorld::view) or a real camera's becomes what the recognizer reads. Throws
+/// std::invalid_argument when the frame's buffers do not match its size.
+PointCloud cloud_from_rgbd(const RgbdFrame& frame, const CameraPose& pose, const CameraSettings& s,
+                           std::uint64_t seed);
+
 class Camera {
  public:
   /// `extents` (data/map/extents.yaml): the sizes of what the scene gives none.

@@ -25,6 +25,7 @@
 //   PerceivingWorld eyes(sim, camera, recognizer, scene_file_map, {5, seed});
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -42,6 +43,12 @@ namespace llmbt::perception {
 
 using atl::Atom;
 
+/// Where the frames of a look come from: the picture of `world` from `view`. Unset: the
+/// camera's own ray caster over the world's map. A physics world that draws itself
+/// (physics::MujocoWorld::view, through cloud_from_rgbd) sets it.
+using FrameSource = std::function<PointCloud(const map::SemanticMap& world, const CameraPose& view,
+                                             std::uint64_t seed)>;
+
 struct LoopSettings {
   int every_ticks = 5;           ///< a frame at least this often
   std::uint64_t seed = 1;        ///< of the camera's noise; frame k uses seed + k
@@ -52,6 +59,7 @@ struct LoopSettings {
   std::string search_skill = "Search";
   std::string drive_skill = "MoveTo";
   std::string open_skill = "OpenDoor";
+  FrameSource frames = {};
 };
 
 /// What the loop did, for the run's report.

@@ -74,6 +74,7 @@ PhysicsConfig load_physics_config(const std::string& path, const std::string& da
 struct Picture {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgb;  ///< rows top to bottom
+  std::vector<float> depth_m;     ///< view(): metres along the view axis, the same layout
 };
 
 class MujocoWorld : public world::World {
@@ -103,6 +104,10 @@ class MujocoWorld : public world::World {
   /// A picture of the whole scene from the robot's side (OSMesa, off screen). Throws
   /// std::runtime_error when no GL context can be made.
   Picture picture(int width, int height) const;
+  /// What a pinhole RGB-D camera at `eye` looking at `look_at` (the world's z up) sees, with a
+  /// vertical field of view of `fov_y_deg`: colour and depth. Throws as picture() does.
+  Picture view(const map::Vec3& eye, const map::Vec3& look_at, double fov_y_deg, int width,
+               int height) const;
 
   /// The MJCF the world was built from, for `llmbt run --out` and for debugging.
   const std::string& model_xml() const;
