@@ -23,11 +23,11 @@ constexpr double kHeldDepth = 0.1;          // m: what the gripper may hold in f
 constexpr double kOutside = 0.06;           // m: backing out of furniture, this far past its face
 constexpr double kLiftClearance = 0.012;    // m: a lifted object stays this far under a board
 constexpr double kWristBelow = 0.045;       // m: a level gripper's wrist reaches this far under it
+constexpr double kWristBehind = 0.15;       // m: and is this far behind the grip site
+constexpr double kPitch = 0.21;             // rad (12 degrees): a short object's side approach
 constexpr double kSquareish = 0.01;         // m: sides this near in width are about as wide
 constexpr double kNarrower = 0.005;         // m: an object's turned side this much narrower is used
 constexpr double kTipsAhead = 0.03;         // m: the finger tips reach this far past the grip site
-constexpr double kWristBehind = 0.15;       // m: and is this far behind the grip site
-constexpr double kPitch = 0.21;             // rad (12 degrees): a short object's side approach
 constexpr double kFingersUnderTop = 0.012;  // m: the grip site under a short object's top
 // m: the base this far before what it reaches into furniture for: room for the forearm to
 // come in level under the board above, not steeply down past its edge
