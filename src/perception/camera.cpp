@@ -256,6 +256,17 @@ void to_quaternion(const Frame& f, double q[4]) {
   }
 }
 
+// A cloud in a camera's image layout, taken from `pose`, its points to be filled.
+PointCloud organized_cloud(int width, int height, const CameraPose& pose, const Frame& f) {
+  PointCloud cloud;
+  cloud.width = static_cast<std::uint32_t>(width);
+  cloud.height = static_cast<std::uint32_t>(height);
+  cloud.origin = pose.position;
+  to_quaternion(f, cloud.orientation);
+  cloud.points.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+  return cloud;
+}
+
 std::array<int, 4> all_pixels(const CameraSettings& s) { return {0, 0, s.width, s.height}; }
 
 // The pixels [u0, u1) x [v0, v1) a primitive can cover: its bounding box's corners projected.
@@ -455,12 +466,7 @@ PointCloud Camera::capture(const SemanticMap& scene, const CameraPose& pose, std
       }
   }
 
-  PointCloud cloud;
-  cloud.width = static_cast<std::uint32_t>(s.width);
-  cloud.height = static_cast<std::uint32_t>(s.height);
-  cloud.origin = pose.position;
-  to_quaternion(f, cloud.orientation);
-  cloud.points.resize(n);
+  PointCloud cloud = organized_cloud(s.width, s.height, pose, f);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> unit(0, 1);
   const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -491,12 +497,7 @@ PointCloud cloud_from_rgbd(const RgbdFrame& frame, const CameraPose& pose, const
     throw std::invalid_argument("an RGB-D frame's colour and depth do not match its size");
   const Frame f = frame_of(pose);
   const double focal = frame.height / 2.0 / std::tan(s.fov_y_deg * std::numbers::pi / 360);
-  PointCloud cloud;
-  cloud.width = static_cast<std::uint32_t>(frame.width);
-  cloud.height = static_cast<std::uint32_t>(frame.height);
-  cloud.origin = pose.position;
-  to_quaternion(f, cloud.orientation);
-  cloud.points.resize(n);
+  PointCloud cloud = organized_cloud(frame.width, frame.height, pose, f);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> unit(0, 1);
   const float nan = std::numeric_limits<float>::quiet_NaN();
