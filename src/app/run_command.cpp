@@ -85,8 +85,8 @@ FilmedWorld::Shoot photographer(const RunArgs& args, const physics::MujocoWorld&
   };
 }
 
-// The camera's frames drawn by the physics world's renderer: what is really there, the arm
-// included, turned into the cloud the recognizer reads.
+// The camera's frames drawn by the physics world's renderer: what is really there (the robot
+// and what it holds filtered out), turned into the cloud the recognizer reads.
 perception::FrameSource rendered_frames(const physics::MujocoWorld& world,
                                         const perception::CameraSettings& s) {
   return [&world, s](const map::SemanticMap&, const perception::CameraPose& view,

@@ -58,16 +58,13 @@ std::vector<Vec3> base_route(const Vec3& from, const Vec3& to, const std::vector
                              double spare) {
   // The base may start or end closer to a piece of furniture than the route keeps to others
   // (next to what it drives to): that footprint is kept only `spare` less wide.
-  auto holds = [](const Footprint& f, const Vec3& p) {
-    return p.x > f.x_lo && p.x < f.x_hi && p.y > f.y_lo && p.y < f.y_hi;
-  };
   std::vector<Footprint> around;
   for (Footprint f : all) {
-    if (holds(f, from) || holds(f, to)) {
+    if (f.over(from) || f.over(to)) {
       const double in = spare + 1e-3;
       f = {f.x_lo + in, f.y_lo + in, f.x_hi - in, f.y_hi - in, f.z_lo, f.z_hi};
     }
-    if (!holds(f, from) && !holds(f, to)) around.push_back(f);
+    if (!f.over(from) && !f.over(to)) around.push_back(f);
   }
   if (free_line(from, to, around)) return {to};
   std::vector<Vec3> nodes{from, to};

@@ -11,7 +11,10 @@ namespace llmbt::physics::detail {
 
 struct Footprint {
   double x_lo, y_lo, x_hi, y_hi;
-  double z_lo = 0, z_hi = 0;  // the furniture's bottom and top
+  double z_lo = 0, z_hi = 0;             // the furniture's bottom and top
+  bool over(const map::Vec3& p) const {  // p is over its floor area (its height left aside)
+    return p.x > x_lo && p.x < x_hi && p.y > y_lo && p.y < y_hi;
+  }
 };
 
 // The footprints of the map's furniture and containers, grown by `clearance`.

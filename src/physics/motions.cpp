@@ -99,9 +99,7 @@ Segment retreat(double distance, double rise, std::string what) {
 double depth_in(const Vec3& p, const Vec3& d, const Situation& s) {
   double depth = 0;
   for (const Footprint& f : s.bodies) {
-    if (p.x <= f.x_lo || p.x >= f.x_hi || p.y <= f.y_lo || p.y >= f.y_hi || p.z <= f.z_lo ||
-        p.z >= f.z_hi)
-      continue;
+    if (!f.over(p) || p.z <= f.z_lo || p.z >= f.z_hi) continue;
     depth = std::max(depth, d.x > 0   ? p.x - f.x_lo
                             : d.x < 0 ? f.x_hi - p.x
                             : d.y > 0 ? p.y - f.y_lo
@@ -280,9 +278,8 @@ Vec3 stand_at(const Vec3& to, const Situation& s) {
   if (!in) return to;
   const double reach = std::min(kLevelReach, s.most_stand_off);
   const Vec3 p{s.aim->x + in->outward.x * reach, s.aim->y + in->outward.y * reach, to.z};
-  const bool blocked = std::any_of(s.furniture.begin(), s.furniture.end(), [&](const Footprint& f) {
-    return p.x > f.x_lo && p.x < f.x_hi && p.y > f.y_lo && p.y < f.y_hi;
-  });
+  const bool blocked = std::any_of(s.furniture.begin(), s.furniture.end(),
+                                   [&](const Footprint& f) { return f.over(p); });
   return blocked ? to : p;
 }
 

@@ -212,7 +212,7 @@ void add_furniture(XMLElement* world, const map::SemanticMap& m, SceneModel& out
     add_hollow(world, f, levels, front);
     const Vec3 p = f.position, h{f.size->x / 2, f.size->y / 2, f.size->z};
     out.openings.push_back(
-        {f.id, p.x - h.x, p.y - h.y, p.x + h.x, p.y + h.y, p.z, p.z + h.z, front});
+        {f.id, {p.x - h.x, p.y - h.y, p.x + h.x, p.y + h.y, p.z, p.z + h.z}, front});
     if (container) out.doors.push_back(add_door(world, f, front, m.robot.position));
   }
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "base_route.hpp"
 #include "llmbt/map/semantic_map.hpp"
 #include "llmbt/physics/mujoco_world.hpp"
 
@@ -23,10 +24,10 @@ struct Door {
 // in through it, and the base stands before it.
 struct Opening {
   std::string furniture;
-  double x_lo, y_lo, x_hi, y_hi, z_lo, z_hi;  // the furniture's box
-  map::Vec3 outward;                          // the front face's normal, away from it
-  bool holds(const map::Vec3& p) const {
-    return p.x > x_lo && p.x < x_hi && p.y > y_lo && p.y < y_hi && p.z >= z_lo && p.z < z_hi;
+  Footprint box;                          // the furniture's
+  map::Vec3 outward;                      // the front face's normal, away from it
+  bool holds(const map::Vec3& p) const {  // its floor level counts as inside
+    return box.over(p) && p.z >= box.z_lo && p.z < box.z_hi;
   }
 };
 
