@@ -46,6 +46,16 @@ class Progress {
   bool live_;
 };
 
+// A physics run ends by its ticks (5000: 250 simulated seconds), not by the wall time it took,
+// which depends on the machine and its load: the figure is the same on any machine. The wall
+// bound stays, far off, as a safety net.
+update::Bounds bounds(const std::optional<physics::PhysicsConfig>& physics) {
+  constexpr double kPhysicsSafetyNet = 1800;  // s
+  update::Bounds b;
+  if (physics) b.max_seconds = kPhysicsSafetyNet;
+  return b;
+}
+
 std::vector<eval::SuiteResult> run_suites(const BenchArgs& args,
                                           const std::vector<eval::Suite>& suites) {
   int total = 0;
@@ -67,7 +77,8 @@ std::vector<eval::SuiteResult> run_suites(const BenchArgs& args,
     eval::BenchSettings settings{args.seed, args.runs,
                                  [&](const std::string& what) { progress.step(what); }};
     results.push_back(eval::run_suite(
-        suite, {pipeline, new_writer, rules, physics ? &*physics : nullptr}, settings));
+        suite, {pipeline, new_writer, rules, physics ? &*physics : nullptr, bounds(physics)},
+        settings));
   }
   progress.finish();
   return results;

@@ -25,7 +25,7 @@ Simulated simulate(const Bench& bench, const Case& c, const std::vector<atl::Ato
   const world::Disturbance d =
       world::random_disturbance(p.map(), p.library(), goals, seed, c.kinds);
   auto run_in = [&](auto& world) {
-    Simulated out{world::to_string(d), p.run(goals, world).result};
+    Simulated out{world::to_string(d), p.run(goals, world, {bench.bounds}).result};
     out.disturbed = world.pending_disturbances().empty();
     out.final_map = world.observe();
     return out;

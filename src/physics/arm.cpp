@@ -252,12 +252,14 @@ std::vector<Joints> Arm::solutions(const mjData* d, const Pose& target, const Jo
   return found;
 }
 
-Touches touches(const mjModel* m, const mjData* d, double depth) {
+Touches touches(const mjModel* m, const mjData* d, double depth, int carried) {
   Touches out;
+  auto robot = [&](int g) {
+    return m->geom_contype[g] == kRobotType || (carried >= 0 && m->geom_bodyid[g] == carried);
+  };
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& k = d->contact[i];
-    const bool r1 = m->geom_contype[k.geom1] == kRobotType,
-               r2 = m->geom_contype[k.geom2] == kRobotType;
+    const bool r1 = robot(k.geom1), r2 = robot(k.geom2);
     if (k.dist > -depth || r1 == r2) continue;
     out.insert(r1 ? std::pair{k.geom1, k.geom2} : std::pair{k.geom2, k.geom1});
   }
@@ -266,13 +268,39 @@ Touches touches(const mjModel* m, const mjData* d, double depth) {
 
 std::optional<std::pair<int, int>> Arm::first_touch(const Joints& q, int except,
                                                     const Touches& already, double depth) const {
-  set(scratch_, q);
-  mj_fwdPosition(m_, scratch_);
+  place(q);
   // What the base and the arm's pedestal touch, no arm pose changes.
-  for (const auto& pair : touches(m_, scratch_, depth))
-    if (moving_.count(pair.first) && m_->geom_bodyid[pair.second] != except && !already.count(pair))
+  for (const auto& pair : touches(m_, scratch_, depth, carried_))
+    if ((moving_.count(pair.first) || m_->geom_bodyid[pair.first] == carried_) &&
+        m_->geom_bodyid[pair.second] != except && !already.count(pair))
       return pair;
   return std::nullopt;
+}
+
+void Arm::carry(const mjData* d, int body) {
+  carried_ = body;
+  if (body < 0) return;
+  const double* pg = d->xpos + slot(3, gripper_);
+  const double* qg = d->xquat + slot(4, gripper_);
+  double inverse[4], offset[3];
+  mju_negQuat(inverse, qg);
+  mju_sub3(offset, d->xpos + slot(3, body), pg);
+  mju_rotVecQuat(carried_pos_.data(), offset, inverse);
+  mju_mulQuat(carried_quat_.data(), inverse, d->xquat + slot(4, body));
+}
+
+void Arm::place(const Joints& q) const {
+  set(scratch_, q);
+  if (carried_ >= 0) {
+    mj_kinematics(m_, scratch_);
+    const double* pg = scratch_->xpos + slot(3, gripper_);
+    const double* qg = scratch_->xquat + slot(4, gripper_);
+    double* at = scratch_->qpos + m_->jnt_qposadr[m_->body_jntadr[carried_]];
+    mju_rotVecQuat(at, carried_pos_.data(), qg);
+    mju_addTo3(at, pg);
+    mju_mulQuat(at + 3, qg, carried_quat_.data());
+  }
+  mj_fwdPosition(m_, scratch_);
 }
 
 bool Arm::clear(const Joints& q, int except, const Touches& already, double depth) const {
@@ -338,9 +366,8 @@ std::optional<Trajectory> Arm::swing_to(const mjData* d, const Joints& from, con
                                         std::uint64_t seed) const {
   mju_copy(scratch_->qpos, d->qpos, m_->nq);
   // What the arm touches where it is now it may go on touching on its way out.
-  set(scratch_, from);
-  mj_fwdPosition(m_, scratch_);
-  const Touches already = touches(m_, scratch_, kClearance);
+  place(from);
+  const Touches already = touches(m_, scratch_, kClearance, carried_);
   const auto free_pose = [&](const Joints& q) { return clear(q, except, already, kClearance); };
   if (!free_pose(goal)) return std::nullopt;
   auto way = connect(from, goal, free_pose, seed);

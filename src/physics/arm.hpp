@@ -52,8 +52,9 @@ class Trajectory {
 };
 
 // The robot's geoms sunk deeper than `depth` into something else: (robot geom, other geom).
+// The body `carried` (what the gripper holds), if any, counts as the robot's.
 using Touches = std::set<std::pair<int, int>>;
-Touches touches(const mjModel* m, const mjData* d, double depth);
+Touches touches(const mjModel* m, const mjData* d, double depth, int carried = -1);
 
 class Arm {
  public:
@@ -91,6 +92,10 @@ class Arm {
   std::optional<Trajectory> swing_to(const mjData* d, const Joints& from, const Joints& goal,
                                      const PhysicsConfig& c, int except, std::uint64_t seed) const;
 
+  // What the gripper holds (-1: nothing), planned as a part of the arm that must not run into
+  // anything either; it stays as it is held in the state d.
+  void carry(const mjData* d, int body);
+
   int gripper_body() const { return gripper_; }
   const std::array<int, 2>& finger_geoms() const { return finger_geom_; }
 
@@ -106,6 +111,7 @@ class Arm {
   std::string describe(const std::pair<int, int>& touch) const;  // "the robot's palm against shelf"
   static std::vector<Joints> between(const Joints& a, const Joints& b);
   Pose forward(const Joints& q) const;
+  void place(const Joints& q) const;  // the scratch state at q, the carried body in the gripper
 
   const mjModel* m_;
   mjData* scratch_;  // inverse kinematics works here, never on the world's data
@@ -114,6 +120,9 @@ class Arm {
   int finger_joint_ = -1;
   int site_ = -1, gripper_ = -1, shoulder_body_ = -1;
   std::set<int> moving_;  // the geoms the arm's joints move
+  int carried_ = -1;
+  std::array<double, 3> carried_pos_{};   // in the gripper's frame
+  std::array<double, 4> carried_quat_{};  // relative to the gripper's
 };
 
 }  // namespace llmbt::physics::detail

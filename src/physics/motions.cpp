@@ -1,6 +1,7 @@
 #include "motions.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -22,8 +23,10 @@ constexpr double kNearestSideReach = 0.35;  // m: the wrist's room behind a leve
 constexpr double kHeldDepth = 0.1;          // m: what the gripper may hold in front of it
 constexpr double kOutside = 0.06;           // m: backing out of furniture, this far past its face
 constexpr double kLiftClearance = 0.012;    // m: a lifted object stays this far under a board
+constexpr double kWristClearance = 0.01;    // m: a level wrist stays this far over a support
 constexpr double kWristBelow = 0.045;       // m: a level gripper's wrist reaches this far under it
 constexpr double kWristBehind = 0.15;       // m: and is this far behind the grip site
+constexpr double kWristFront = 0.09;        // m: the wrist's nearest part behind the grip site
 constexpr double kPitch = 0.21;             // rad (12 degrees): a short object's side approach
 constexpr double kSquareish = 0.01;         // m: sides this near in width are about as wide
 constexpr double kNarrower = 0.005;         // m: an object's turned side this much narrower is used
@@ -32,6 +35,10 @@ constexpr double kFingersUnderTop = 0.012;  // m: the grip site under a short ob
 // m: the base this far before what it reaches into furniture for: room for the forearm to
 // come in level under the board above, not steeply down past its edge
 constexpr double kLevelReach = 0.8;
+// m: a base this much farther from what it reaches for than MoveTo would stop closes in first
+constexpr double kCloseIn = 0.1;
+// m: a target this deep on a top from the side the base stands at is reached from a nearer side
+constexpr double kDeepOverTop = 0.35;
 
 Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
@@ -254,6 +261,11 @@ std::string set_down(const Object& o, const Vec3& centre, const Situation& s,
   m.push_back(carry(Kind::Swing, before, a.from_above ? high + c.approach : high, p, o.id, what));
   m.push_back(carry(Kind::Line, bottom, high, p, o.id, what));
   m.push_back(carry(Kind::Line, bottom, c.release_height, p, o.id, what));
+  // A level gripper whose wrist comes over the support (a place near a desk's edge) lets go
+  // where the wrist, hanging under it, stays clear: an object held low drops a little.
+  const Vec3 in_support{bottom.x, bottom.y, bottom.z - kWristClearance};
+  if (!a.from_above && std::abs(a.d.z) < 1e-9 && depth_in(in_support, a.d, s) > kWristFront)
+    m.back().grip_over = kWristBelow + kWristClearance;
   Segment r = segment(Kind::Release, what);
   r.body = o.id;
   m.push_back(r);
@@ -273,19 +285,53 @@ void tuck(const Vec3& d, Motion& m) {
 // Where the base stops: where the rules say, or, for a target inside furniture (an object on a
 // shelf's layer), square before the furniture's front at kLevelReach, so that the arm reaches
 // in level through the opening, when the base can stand there.
-Vec3 stand_at(const Vec3& to, const Situation& s) {
-  const Opening* in = s.aim ? opening_around(*s.aim, s) : nullptr;
-  if (!in) return to;
+// Outside every piece of furniture by the rules' clearance (the route keeps route_spare more).
+bool free_to_stand(const Vec3& p, const Situation& s) {
+  const double k = s.route_spare - 1e-6;
+  return std::none_of(s.furniture.begin(), s.furniture.end(), [&](const Footprint& f) {
+    return Footprint{f.x_lo + k, f.y_lo + k, f.x_hi - k, f.y_hi - k}.over(p);
+  });
+}
+
+// A target deep on a piece of furniture's top (an object at the back of a high bar) is reached
+// from the side of the furniture nearest to it, at the rules' gap from that side, when the base
+// can stand there and that side is kCloseIn nearer: the arm then reaches in least far.
+std::optional<Vec3> nearest_side(const Vec3& to, const Vec3& aim, const Situation& s) {
+  for (const Footprint& f : s.bodies) {
+    if (!f.over(aim) || aim.z < f.z_hi) continue;
+    // Each side: the target's depth from it, its outward normal, the point on it before aim.
+    const std::array<std::pair<double, Vec3>, 4> sides{{{aim.x - f.x_lo, {-1, 0, 0}},
+                                                        {f.x_hi - aim.x, {1, 0, 0}},
+                                                        {aim.y - f.y_lo, {0, -1, 0}},
+                                                        {f.y_hi - aim.y, {0, 1, 0}}}};
+    auto gap_of = [&](const std::pair<double, Vec3>& side) {  // how far out `to` stands of it
+      return (to.x - aim.x) * side.second.x + (to.y - aim.y) * side.second.y - side.first;
+    };
+    const auto rules = std::max_element(sides.begin(), sides.end(),
+                                        [&](auto& a, auto& b) { return gap_of(a) < gap_of(b); });
+    const auto nearest = std::min_element(sides.begin(), sides.end(),
+                                          [](auto& a, auto& b) { return a.first < b.first; });
+    if (rules->first < kDeepOverTop || rules->first - nearest->first <= kCloseIn) return {};
+    const Vec3 p = plus(aim, nearest->second, nearest->first + gap_of(*rules));
+    if (free_to_stand(p, s)) return Vec3{p.x, p.y, to.z};
+    return {};
+  }
+  return {};
+}
+
+Vec3 stand_at(const Vec3& to, const std::optional<Vec3>& aim, const Situation& s) {
+  if (!aim) return to;
+  const Opening* in = opening_around(*aim, s);
+  if (!in) return nearest_side(to, *aim, s).value_or(to);
   const double reach = std::min(kLevelReach, s.most_stand_off);
-  const Vec3 p{s.aim->x + in->outward.x * reach, s.aim->y + in->outward.y * reach, to.z};
-  const bool blocked = std::any_of(s.furniture.begin(), s.furniture.end(),
-                                   [&](const Footprint& f) { return f.over(p); });
-  return blocked ? to : p;
+  const Vec3 p{aim->x + in->outward.x * reach, aim->y + in->outward.y * reach, to.z};
+  return free_to_stand(p, s) ? p : to;
 }
 
 // The base drives round the furniture, the arm folded.
-void drive(const Vec3& from, const Vec3& rules_to, const Situation& s, Motion& m) {
-  const Vec3 to = stand_at(rules_to, s);
+void drive(const Vec3& from, const Vec3& rules_to, const std::optional<Vec3>& aim,
+           const Situation& s, Motion& m) {
+  const Vec3 to = stand_at(rules_to, aim, s);
   const std::vector<Vec3> legs = base_route(from, to, s.furniture, s.route_spare);
   const Vec3& last_from = legs.size() > 1 ? legs[legs.size() - 2] : from;
   const double length = std::max(1e-9, distance_xy(last_from, to));
@@ -295,6 +341,16 @@ void drive(const Vec3& from, const Vec3& rules_to, const Situation& s, Motion& m
     g.base = leg;
     m.push_back(g);
   }
+}
+
+// A mobile base that stands farther from what the arm reaches for than MoveTo would stop (it
+// came for something else near it, or the object fell farther off) first closes in on it, as
+// far as MoveTo would, so that the arm reaches it as it does after a MoveTo.
+void close_in(const std::string& target, const Vec3& aim, const Vec3& base, const Situation& s,
+              Motion& m) {
+  if (!s.stand_off) return;
+  const Vec3 to = stand_at(s.stand_off(target), aim, s);
+  if (distance_xy(base, to) > kCloseIn) drive(base, to, std::nullopt, s, m);
 }
 
 std::string open_door(const std::string& container, const Situation& s, const PhysicsConfig& c,
@@ -325,11 +381,14 @@ std::string objects(const map::SemanticMap& before, const map::SemanticMap& afte
     const bool moved = std::hypot(distance_xy(now.position, was->position),
                                   now.position.z - was->position.z) > kMoved;
     std::string why;
-    if (now.holder && !was->holder)
+    if (now.holder && !was->holder) {
+      close_in(was->id, was->position, before.robot.position, s, m);
       why = take_up(*was, s, c, m);
-    else if (!now.holder && was->holder)
+    } else if (!now.holder && was->holder) {
+      if (now.on) close_in(*now.on, now.position, before.robot.position, s, m);
       why = set_down(*was, now.position, s, c, m);
-    else if (!now.holder && moved) {
+    } else if (!now.holder && moved) {
+      close_in(was->id, was->position, before.robot.position, s, m);
       why = take_up(*was, s, c, m);
       if (why.empty()) why = set_down(*was, now.position, s, c, m);
     }
@@ -354,7 +413,7 @@ std::variant<Motion, std::string> plan_motion(const map::SemanticMap& before,
       m.push_back(retreat(depth + kHeldDepth / 2 + kOutside, 0, "backing out"));
   }
   if (distance_xy(before.robot.position, after.robot.position) > kMoved)
-    drive(before.robot.position, after.robot.position, s, m);
+    drive(before.robot.position, after.robot.position, s.aim, s, m);
   if (auto why = objects(before, after, s, c, m); !why.empty()) return why;
   for (const map::Location& l : after.locations) {
     const map::Location* was = before.find_location(l.id);

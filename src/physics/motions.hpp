@@ -38,6 +38,8 @@ struct Segment {
   // way they are now) and the grip site where that puts it (known once the object is grasped).
   std::optional<Vec3> carry_to;
   bool downward = false;
+  // With carry_to: the grip site at least this far over it (a level wrist clear of the support).
+  double grip_over = 0;
   double distance = 0, rise = 0;
   double opening = 0;
   std::string body;  // Grasp, Release, Door; Swing and Line: what the gripper may touch
@@ -73,8 +75,11 @@ struct Situation {
   std::vector<Footprint> furniture;  // where the base drives round (grown by its clearance)
   double route_spare = 0;            // how much more than the stand-off's clearance that is
   std::vector<Footprint> bodies;     // the furniture's own footprints
-  bool held_from_side = false;       // what the gripper holds, it took from the side
-  Pose grip{};                       // where the gripper is
+  // A mobile base: where it would stop for a target (an object, a place) as MoveTo does — where
+  // it is when it is that near already. Empty for a fixed robot.
+  std::function<Vec3(const std::string&)> stand_off;
+  bool held_from_side = false;  // what the gripper holds, it took from the side
+  Pose grip{};                  // where the gripper is
 };
 
 // The motion that takes the world from `before` to `after` (the kinematic simulator's outcome

@@ -376,7 +376,7 @@ Pose MujocoWorld::State::resolve(const Segment& s) const {
     height += std::abs(world(held_axes[j]).z) * (j == 0 ? size.x : j == 1 ? size.y : size.z);
   const Vec3 r = world(held_rel);
   p.position = {s.carry_to->x - r.x, s.carry_to->y - r.y,
-                s.carry_to->z + s.rise + height / 2 - r.z};
+                std::max(s.carry_to->z + s.rise + height / 2 - r.z, s.carry_to->z + s.grip_over)};
   return p;
 }
 
@@ -395,6 +395,7 @@ std::string MujocoWorld::State::begin(Segment& s) {
                        to.position.z - z.z * s.distance + s.rise};
       }
       const int touch = held >= 0 ? held : body(s.body);
+      arm->carry(d.get(), held);
       if (s.joints) {
         // The turn asked for first, then the others a quarter apart; each the way round
         // nearest where the arm is.
@@ -643,6 +644,9 @@ bt::Status MujocoWorld::start(const Atom& action) {
                                    s.rules.config().base_clearance + kArmOverhang),
       kArmOverhang,
       detail::furniture_footprints(s.rules.observe(), 0),
+      s.mobile ? std::function<Vec3(const std::string&)>(
+                     [&s](const std::string& target) { return s.rules.stand_off_point(target); })
+               : nullptr,
       s.held >= 0 && std::abs(s.held_axes[2].z) < 0.5,
       s.arm->grip(s.d.get())};
   auto plan = detail::plan_motion(s.rules.observe(), after->observe(), here, s.c);

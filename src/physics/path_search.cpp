@@ -89,7 +89,9 @@ std::optional<std::vector<Joints>> connect(const Joints& from, const Joints& to,
   std::uniform_real_distribution<double> any(l.lo, l.hi);
   Tree a{{from}, {-1}}, b{{to}, {-1}};
   bool a_is_start = true;
-  while (a.poses.size() < static_cast<std::size_t>(l.most_nodes)) {
+  for (int sample = 0;
+       sample < l.most_samples && a.poses.size() < static_cast<std::size_t>(l.most_nodes);
+       ++sample) {
     Joints q{};
     for (double& v : q) v = any(rng);
     int added = -1;

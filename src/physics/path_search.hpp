@@ -19,11 +19,12 @@ struct SearchLimits {
   double check_step = 0.02;          // rad: poses checked along an edge (the shoulder turning this
                                      // moves the gripper about 2 cm)
   int most_nodes = 8000;             // per tree: past this the search gives up
+  int most_samples = 2000;           // random poses drawn: past this too (both trees trapped)
   double lo = -3.1416, hi = 3.1416;  // the range random poses are drawn from, every joint
 };
 
 // Points from `from` to `to` (both included), each edge checked with `clear` every check_step;
-// nullopt when the trees did not meet within most_nodes.
+// nullopt when the trees did not meet within most_nodes or most_samples.
 std::optional<std::vector<Joints>> connect(const Joints& from, const Joints& to,
                                            const std::function<bool(const Joints&)>& clear,
                                            std::uint64_t seed, const SearchLimits& limits = {});

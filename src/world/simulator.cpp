@@ -389,6 +389,10 @@ std::optional<std::string> KinematicSimulator::drive_target(const Atom& action) 
   return action.args[s->at];
 }
 
+map::Vec3 KinematicSimulator::stand_off_point(std::string_view target) const {
+  return geometry().stand_off_point(target);
+}
+
 Geometry KinematicSimulator::geometry() const { return Geometry(state_, *layout_, config_); }
 
 bool KinematicSimulator::holds(const Atom& condition) const {

@@ -26,6 +26,7 @@ struct Bench {
   /// Given: BTs Update acts in the physics world (physics::MujocoWorld) with these settings;
   /// null: in the kinematic simulator.
   const physics::PhysicsConfig* physics = nullptr;
+  update::Bounds bounds{};  ///< of each run of BTs Update
 };
 
 /// Request `index` of `c` with `seed`. A language model's fault is the run's Reasoning failure.

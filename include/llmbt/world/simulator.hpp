@@ -125,6 +125,9 @@ class KinematicSimulator : public World {
   const SimulatorConfig& config() const { return config_; }
   /// What a driving skill (MoveTo) drives to: the id of its target; nullopt for other skills.
   std::optional<std::string> drive_target(const Atom& action) const;
+  /// Where a driving skill to `target` (an object or a place) stops the base now: standoff from
+  /// its footprint, clear of furniture; where the base is when it is that near already.
+  map::Vec3 stand_off_point(std::string_view target) const;
   /// The action names the simulator can run.
   static std::vector<std::string> skill_names();
 
