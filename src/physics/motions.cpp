@@ -37,6 +37,8 @@ constexpr double kFingersUnderTop = 0.012;  // m: the grip site under a short ob
 constexpr double kLevelReach = 0.8;
 // m: a base this much farther from what it reaches for than MoveTo would stop closes in first
 constexpr double kCloseIn = 0.1;
+// m: an object this far under the shoulder is taken with the base this far from it at least
+constexpr double kLowUnderShoulder = 0.3, kLowReach = 0.65;
 // m: a target this deep on a top from the side the base stands at is reached from a nearer side
 constexpr double kDeepOverTop = 0.35;
 
@@ -346,11 +348,26 @@ void drive(const Vec3& from, const Vec3& rules_to, const std::optional<Vec3>& ai
 // A mobile base that stands farther from what the arm reaches for than MoveTo would stop (it
 // came for something else near it, or the object fell farther off) first closes in on it, as
 // far as MoveTo would, so that the arm reaches it as it does after a MoveTo.
-void close_in(const std::string& target, const Vec3& aim, const Vec3& base, const Situation& s,
+// True when it drives.
+bool close_in(const std::string& target, const Vec3& aim, const Vec3& base, const Situation& s,
               Motion& m) {
-  if (!s.stand_off) return;
+  if (!s.stand_off) return false;
   const Vec3 to = stand_at(s.stand_off(target), aim, s);
-  if (distance_xy(base, to) > kCloseIn) drive(base, to, std::nullopt, s, m);
+  if (distance_xy(base, to) <= kCloseIn) return false;
+  drive(base, to, std::nullopt, s, m);
+  return true;
+}
+
+// An object down by the floor is taken from above with the elbow far out in front of the
+// shoulder, over the object, when the base stands near it: against whatever stands just behind
+// it (a shelf's front). A base nearer than kLowReach to it first backs off to there.
+void back_off(const Vec3& aim, const Vec3& base, const Situation& s, Motion& m) {
+  const double d = distance_xy(base, aim);
+  if (!s.stand_off || aim.z > s.shoulder.z - kLowUnderShoulder || d >= kLowReach - kCloseIn ||
+      d < 1e-6)
+    return;
+  const Vec3 to = plus(aim, {(base.x - aim.x) / d, (base.y - aim.y) / d, 0}, kLowReach);
+  if (free_to_stand(to, s)) drive(base, {to.x, to.y, base.z}, std::nullopt, s, m);
 }
 
 std::string open_door(const std::string& container, const Situation& s, const PhysicsConfig& c,
@@ -382,7 +399,8 @@ std::string objects(const map::SemanticMap& before, const map::SemanticMap& afte
                                   now.position.z - was->position.z) > kMoved;
     std::string why;
     if (now.holder && !was->holder) {
-      close_in(was->id, was->position, before.robot.position, s, m);
+      if (!close_in(was->id, was->position, before.robot.position, s, m))
+        back_off(was->position, before.robot.position, s, m);
       why = take_up(*was, s, c, m);
     } else if (!now.holder && was->holder) {
       if (now.on) close_in(*now.on, now.position, before.robot.position, s, m);
