@@ -218,7 +218,7 @@ struct MujocoWorld::State {
     q[3] = 1, q[4] = q[5] = q[6] = 0;
     std::fill_n(d->qvel + m->jnt_dofadr[j], 6, 0.0);
   }
-  double settle_seconds = 0;  // waited so far for things to come to rest before a skill
+  double settle_seconds = 0;  // waited so far for things to come to rest before this skill
   bool something_moves() const {
     return std::any_of(bodies.begin(), bodies.end(), [&](const auto& entry) {
       return entry.second != held && !parked.count(entry.second) &&
@@ -707,6 +707,7 @@ void MujocoWorld::halt(const Atom& action) {
   if (!s.running || s.running->action != action) return;
   if (s.running->committed && s.running->failure.empty()) s.rules.record_finished(action.name);
   s.running.reset();
+  s.settle_seconds = 0;  // the wait is bounded per skill: the next one waits afresh
   s.measure();
 }
 
