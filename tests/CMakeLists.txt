@@ -40,6 +40,8 @@ add_executable(llmbt_tests
   run_report_test.cpp
   physics_test.cpp
   physics_cli_test.cpp
+  path_search_test.cpp
+  motions_test.cpp
   ${PROJECT_SOURCE_DIR}/src/app/report.cpp
 )
 target_link_libraries(llmbt_tests PRIVATE llmbt tinyxml2::tinyxml2 nlohmann_json::nlohmann_json yaml-cpp

@@ -128,6 +128,41 @@ TEST(MujocoWorld, ADroppedObjectFallsAndTheCarryFails) {
   EXPECT_TRUE(w.pending_disturbances().empty());
 }
 
+// The tea stands 0.4 m in from the front of the 1.05 m bar and 0.2 m from its back: the arm
+// cannot reach over the front to it (its upper arm meets the bar), so the base stands at the
+// back; carried away, the tea does not knock over the milk 30 cm beside it.
+TEST(MujocoWorld, TakesWhatStandsDeepOnAHighTopFromItsNearerSideAndCarriesItClearOfTheRest) {
+  physics::MujocoWorld w(scene("household_service"), settings(), rules());
+  std::uint64_t tick = 0;
+  map::SemanticMap keep;
+  const map::Vec3 milk = object(w, "milk", keep).position;
+  ASSERT_EQ(carry_out(w, "MoveTo(tea)", tick).status, Status::Success);
+  EXPECT_GT(w.observe().robot.position.x, 3.8) << "behind the bar (its back is at x 3.8)";
+  const Ended pick = carry_out(w, "Pick(tea)", tick);
+  ASSERT_EQ(pick.status, Status::Success) << pick.reason;
+  ASSERT_EQ(carry_out(w, "MoveTo(table_position_8)", tick).status, Status::Success);
+  const map::Vec3 now = object(w, "milk", keep).position;
+  EXPECT_LT(std::hypot(now.x - milk.x, now.y - milk.y, now.z - milk.z), 0.01) << "untouched";
+}
+
+// A block dropped as the arm leaves the shelf lands on the floor just before the shelf's front;
+// the base backs off before taking it from above, so the forearm stays clear of the shelf.
+TEST(MujocoWorld, TakesABlockDroppedBeforeTheShelfFromTheFloor) {
+  physics::MujocoWorld w(scene("household_service"), settings(), rules(),
+                         world::parse_disturbances("drop:object_4@start:Place", "test"), 7);
+  std::uint64_t tick = 0;
+  ASSERT_EQ(carry_out(w, "MoveTo(object_4)", tick).status, Status::Success);
+  ASSERT_EQ(carry_out(w, "Pick(object_4)", tick).status, Status::Success);
+  EXPECT_EQ(carry_out(w, "Place(object_4, position_13)", tick).status, Status::Failure);
+  for (int i = 0; i < 40; ++i) w.advance(++tick);  // two seconds to land
+  map::SemanticMap keep;
+  const map::Object& fallen = object(w, "object_4", keep);
+  ASSERT_LT(fallen.position.z, 0.05) << "on the floor";
+  ASSERT_LT(fallen.position.x, -1.8) << "before the shelf's front (x -2.0)";
+  const Ended again = carry_out(w, "Pick(object_4)", tick);
+  EXPECT_EQ(again.status, Status::Success) << again.reason;
+}
+
 TEST(MujocoWorld, AnObstacleIsABodyThatSettlesWhereTheRulesPutIt) {
   physics::MujocoWorld w(scene("cargo_sorting"), settings(), rules(),
                          world::parse_disturbances("obstacle_on:position_12@tick:2", "test"), 1);
