@@ -39,8 +39,9 @@ constexpr double kLevelReach = 0.8;
 constexpr double kCloseIn = 0.1;
 // m: an object this far under the shoulder is taken with the base this far from it at least
 constexpr double kLowUnderShoulder = 0.3, kLowReach = 0.65;
-// m: a target this deep on a top from the side the base stands at is reached from a nearer side
-constexpr double kDeepOverTop = 0.35;
+// m: a target this deep on a top from the side the base stands at is reached from a side this
+// much nearer (a table's middle row, 0.1 nearer its end, is not: its neighbours stand between)
+constexpr double kDeepOverTop = 0.35, kNearerSide = 0.15;
 
 Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
@@ -297,7 +298,7 @@ bool free_to_stand(const Vec3& p, const Situation& s) {
 
 // A target deep on a piece of furniture's top (an object at the back of a high bar) is reached
 // from the side of the furniture nearest to it, at the rules' gap from that side, when the base
-// can stand there and that side is kCloseIn nearer: the arm then reaches in least far.
+// can stand there and that side is kNearerSide nearer: the arm then reaches in least far.
 std::optional<Vec3> nearest_side(const Vec3& to, const Vec3& aim, const Situation& s) {
   for (const Footprint& f : s.bodies) {
     if (!f.over(aim) || aim.z < f.z_hi) continue;
@@ -313,7 +314,7 @@ std::optional<Vec3> nearest_side(const Vec3& to, const Vec3& aim, const Situatio
                                         [&](auto& a, auto& b) { return gap_of(a) < gap_of(b); });
     const auto nearest = std::min_element(sides.begin(), sides.end(),
                                           [](auto& a, auto& b) { return a.first < b.first; });
-    if (rules->first < kDeepOverTop || rules->first - nearest->first <= kCloseIn) return {};
+    if (rules->first < kDeepOverTop || rules->first - nearest->first < kNearerSide) return {};
     const Vec3 p = plus(aim, nearest->second, nearest->first + gap_of(*rules));
     if (free_to_stand(p, s)) return Vec3{p.x, p.y, to.z};
     return {};
