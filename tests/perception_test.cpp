@@ -472,6 +472,28 @@ TEST(Tracker, AnObjectSeenGoneIsFoundAgainElsewhereUnderItsId) {
   EXPECT_EQ(tracker.belief().objects.size(), scene.objects.size());
 }
 
+// While the arm takes object_1 up (the skill still runs, so the world has it on its place), a
+// frame sees it lifted in the fingers, and another not at all: neither is news. Once the skill
+// has ended, a place seen empty is.
+TEST(Tracker, WhatTheArmIsHandlingIsNotMissingUntilItsSkillEnds) {
+  const map::SemanticMap scene = cargo();
+  Tracker tracker(scene, catalog());
+  tracker.set_handling({"object_1"});
+  map::SemanticMap lifted = scene;
+  lifted.find_object("object_1")->position.z += 0.05;
+  lifted.find_object("object_1")->on.reset();
+  see(tracker, lifted, scene, 5);
+  see(tracker, without(scene, {"object_1"}), scene, 6);
+  const map::Object* kept = tracker.belief().find_object("object_1");
+  ASSERT_NE(kept, nullptr);
+  EXPECT_EQ(kept->on, scene.find_object("object_1")->on);
+  EXPECT_TRUE(tracker.missing().empty());
+  EXPECT_EQ(tracker.belief().objects.size(), scene.objects.size());
+  tracker.set_handling({});
+  see(tracker, without(scene, {"object_1"}), scene, 7);
+  EXPECT_EQ(tracker.report().missing, std::vector<std::string>{"object_1"});
+}
+
 TEST(Tracker, ADetectionTwoMissingObjectsFitEquallyIsKeptApartAndReported) {
   const map::SemanticMap scene = cargo_with_twin();
   Tracker tracker(scene, catalog());

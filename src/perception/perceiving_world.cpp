@@ -163,9 +163,23 @@ Atom PerceivingWorld::reach(const Atom& action, const map::SemanticMap& truth) {
 bt::Status PerceivingWorld::after(bt::Status status) {
   feel_gripper();  // first: what the hand set down is let go before note_handled places it
   if (status == bt::Status::Success) note_handled();
-  if (status != bt::Status::Running) sent_.reset();
-  if (status != bt::Status::Running) perceive();
+  if (status != bt::Status::Running) {
+    sent_.reset();
+    tracker_.set_handling({});
+    perceive();
+  }
   return status;
+}
+
+// The objects a running skill (not a drive) names are the arm's to move until it ends: a frame
+// that sees one lifted off its place, or not at all, is not news (the world reports the skill's
+// effect when it ends).
+void PerceivingWorld::handle(const Atom& action) {
+  std::set<std::string> ids;
+  if (action.name != settings_.drive_skill)
+    for (const std::string& id : action.args)
+      if (tracker_.belief().find_object(id)) ids.insert(id);
+  tracker_.set_handling(std::move(ids));
 }
 
 bt::Status PerceivingWorld::start(const Atom& action) {
@@ -177,6 +191,7 @@ bt::Status PerceivingWorld::start(const Atom& action) {
   handled_from_.clear();
   for (const std::string& id : sent_->second.args)
     if (const map::Object* o = truth.find_object(id)) handled_from_[id] = o->position;
+  handle(action);
   return after(world_.start(sent_->second));
 }
 
@@ -215,6 +230,7 @@ void PerceivingWorld::halt(const Atom& action) {
     world_.halt(sent(action));
   }
   sent_.reset();
+  tracker_.set_handling({});
   feel_gripper();
   perceive();
 }

@@ -250,12 +250,13 @@ void Tracker::update(const std::vector<Recognition>& frames,
   next.objects.clear();
   for (std::size_t i = 0; i < belief_.objects.size(); ++i) {
     const map::Object& o = belief_.objects[i];
-    if (m.used[i]) continue;  // comes with its detection below
-    // Held, or lost and still not seen: as believed. Otherwise kept unless seen to be gone or
-    // standing where a seen object stands (two things cannot share a place).
+    const bool handled = handling_.count(o.id) > 0;
+    if (m.used[i] && !handled) continue;  // comes with its detection below
+    // Held, in the arm's hands, or lost and still not seen: as believed. Otherwise kept unless
+    // seen to be gone or standing where a seen object stands (two things cannot share a place).
     const bool crowded = std::any_of(seen.objects.begin(), seen.objects.end(),
                                      [&](const Detection& d) { return overlap(o, d); });
-    if (o.holder || lost_.count(o.id) || (!m.through[i] && !crowded))
+    if (handled || o.holder || lost_.count(o.id) || (!m.through[i] && !crowded))
       next.objects.push_back(o);
     else
       set_missing(o);
@@ -268,6 +269,7 @@ void Tracker::update(const std::vector<Recognition>& frames,
       continue;
     }
     const map::Object& o = belief_.objects[*m.of[s]];
+    if (handling_.count(o.id)) continue;  // kept as believed above
     lost_.erase(o.id);
     const std::optional<map::Object> back = taken_back(o, d, seen.objects);
     next.objects.push_back(seen_at(back ? *back : o, d, belief_));

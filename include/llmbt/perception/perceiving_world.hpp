@@ -107,6 +107,7 @@ class PerceivingWorld : public world::World {
   Atom reach(const Atom& action, const map::SemanticMap& truth);
   Atom sent(const Atom& action) const;
   void note_handled();
+  void handle(const Atom& action);
   // Search (perceiving_search.cpp).
   bt::Status start_search(const std::string& object);
   bt::Status resume_search();

@@ -69,6 +69,10 @@ class Tracker {
   void set_down(const std::string& id, const map::Vec3& position,
                 const std::optional<std::string>& on);
 
+  /// The arm is taking up or setting down these believed objects (a skill on them runs): until
+  /// it ends they stay as believed, seen elsewhere (in the fingers, on the way) or not at all.
+  void set_handling(std::set<std::string> ids) { handling_ = std::move(ids); }
+
   /// The robot (its base: odometry) and the locations (doors: their sensors) as the world
   /// reports them; the camera tells only where the objects are.
   void set_places(const map::SemanticMap& world);
@@ -105,6 +109,7 @@ class Tracker {
   double gate_;
   std::set<std::string> lost_;  ///< released by the hand, not seen since
   std::set<std::string> made_;  ///< the fresh ids given out (one a detection no one was)
+  std::set<std::string> handling_;
   TrackerReport report_;
 };
 
