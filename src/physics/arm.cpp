@@ -269,11 +269,18 @@ Touches touches(const mjModel* m, const mjData* d, double depth, int carried) {
 std::optional<std::pair<int, int>> Arm::first_touch(const Joints& q, int except,
                                                     const Touches& already, double depth) const {
   place(q);
-  // What the base and the arm's pedestal touch, no arm pose changes.
-  for (const auto& pair : touches(m_, scratch_, depth, carried_))
-    if ((moving_.count(pair.first) || m_->geom_bodyid[pair.first] == carried_) &&
+  // What the base and the arm's pedestal touch, no arm pose changes. What the gripper holds
+  // may brush furniture (it slides along a board as it goes in), not knock other objects over.
+  auto loose = [&](int geom) {
+    const int b = m_->geom_bodyid[geom];
+    return m_->body_jntnum[b] > 0 && m_->jnt_type[m_->body_jntadr[b]] == mjJNT_FREE;
+  };
+  for (const auto& pair : touches(m_, scratch_, depth, carried_)) {
+    const bool held = m_->geom_bodyid[pair.first] == carried_;
+    if ((moving_.count(pair.first) || (held && loose(pair.second))) &&
         m_->geom_bodyid[pair.second] != except && !already.count(pair))
       return pair;
+  }
   return std::nullopt;
 }
 
