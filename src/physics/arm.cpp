@@ -252,6 +252,10 @@ std::vector<Joints> Arm::solutions(const mjData* d, const Pose& target, const Jo
   return found;
 }
 
+bool free_body(const mjModel* m, int body) {
+  return m->body_jntnum[body] > 0 && m->jnt_type[m->body_jntadr[body]] == mjJNT_FREE;
+}
+
 Touches touches(const mjModel* m, const mjData* d, double depth, int carried) {
   Touches out;
   auto robot = [&](int g) {
@@ -271,13 +275,9 @@ std::optional<std::pair<int, int>> Arm::first_touch(const Joints& q, int except,
   place(q);
   // What the base and the arm's pedestal touch, no arm pose changes. What the gripper holds
   // may brush furniture (it slides along a board as it goes in), not knock other objects over.
-  auto loose = [&](int geom) {
-    const int b = m_->geom_bodyid[geom];
-    return m_->body_jntnum[b] > 0 && m_->jnt_type[m_->body_jntadr[b]] == mjJNT_FREE;
-  };
   for (const auto& pair : touches(m_, scratch_, depth, carried_)) {
     const bool held = m_->geom_bodyid[pair.first] == carried_;
-    if ((moving_.count(pair.first) || (held && loose(pair.second))) &&
+    if ((moving_.count(pair.first) || (held && free_body(m_, m_->geom_bodyid[pair.second]))) &&
         m_->geom_bodyid[pair.second] != except && !already.count(pair))
       return pair;
   }

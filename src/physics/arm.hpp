@@ -54,6 +54,8 @@ class Trajectory {
 // The robot's geoms sunk deeper than `depth` into something else: (robot geom, other geom).
 // The body `carried` (what the gripper holds), if any, counts as the robot's.
 using Touches = std::set<std::pair<int, int>>;
+// A body on a free joint: an object the physics moves (not furniture, not the robot).
+bool free_body(const mjModel* m, int body);
 Touches touches(const mjModel* m, const mjData* d, double depth, int carried = -1);
 
 class Arm {

@@ -316,8 +316,7 @@ std::optional<Vec3> nearest_side(const Vec3& to, const Vec3& aim, const Situatio
                                           [](auto& a, auto& b) { return a.first < b.first; });
     if (rules->first < kDeepOverTop || rules->first - nearest->first < kNearerSide) return {};
     const Vec3 p = plus(aim, nearest->second, nearest->first + gap_of(*rules));
-    if (free_to_stand(p, s)) return Vec3{p.x, p.y, to.z};
-    return {};
+    return free_to_stand(p, s) ? std::optional<Vec3>({p.x, p.y, to.z}) : std::nullopt;
   }
   return {};
 }

@@ -323,9 +323,9 @@ void MujocoWorld::State::write_commands() {
 // doors never touch it (their contype, scene_model.cpp).
 std::string MujocoWorld::State::collision() const {
   for (const auto& [part, other] : detail::touches(m.get(), d.get(), kPenetration)) {
-    const int b = m->geom_bodyid[other];
-    const bool movable = m->body_jntnum[b] > 0 && m->jnt_type[m->body_jntadr[b]] == mjJNT_FREE;
-    if (movable || running->start_touches.count({part, other})) continue;
+    if (detail::free_body(m.get(), m->geom_bodyid[other]) ||
+        running->start_touches.count({part, other}))
+      continue;
     const char* name = mj_id2name(m.get(), mjOBJ_GEOM, part);
     return std::string("the robot's ") + (name ? name : "arm") + " ran into " + name_of_geom(other);
   }
